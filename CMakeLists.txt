@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+project(coil VERSION 1.0.0 LANGUAGES C CXX)
+
+# The ABI major: it is the soname.  Bump it (and the ABI baseline) on any
+# incompatible change to include/coil/coil.h; see docs/ABI.md.
+set(COIL_ABI_MAJOR 1)
+
+option(COIL_BUILD_TESTS "Build the CMocka test suite" ON)
+option(COIL_BUILD_BENCH "Build the Google Benchmark programs (not run as tests)" ON)
+option(COIL_BUILD_EXAMPLES "Build the examples" ON)
+option(COIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+
+set(COIL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+if(COIL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+file(GLOB_RECURSE COIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+
+# One object library, linked into both the shared and the static library.
+add_library(coil_objects OBJECT ${COIL_SOURCES})
+target_include_directories(coil_objects
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_definitions(coil_objects PRIVATE COIL_BUILDING_LIBRARY EIGEN_MPL2_ONLY EIGEN_NO_DEBUG)
+target_compile_options(coil_objects PRIVATE ${COIL_WARNINGS})
+target_link_libraries(coil_objects PRIVATE Eigen3::Eigen fmt::fmt-header-only)
+set_target_properties(coil_objects PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(coil SHARED $<TARGET_OBJECTS:coil_objects>)
+target_include_directories(coil PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(coil PROPERTIES
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${COIL_ABI_MAJOR}
+  CXX_VISIBILITY_PRESET hidden
+  LINK_FLAGS "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/api/coil.map -Wl,--no-undefined")
+set_property(TARGET coil APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/api/coil.map)
+
+add_library(coil_static STATIC $<TARGET_OBJECTS:coil_objects>)
+target_include_directories(coil_static PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_definitions(coil_static INTERFACE COIL_STATIC_DEFINE)
+set_target_properties(coil_static PROPERTIES OUTPUT_NAME coil)
+target_link_libraries(coil_static INTERFACE $<BUILD_INTERFACE:stdc++> m)
+
+add_library(coil::coil ALIAS coil)
+add_library(coil::coil_static ALIAS coil_static)
+
+if(COIL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(COIL_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()

@@ -1,0 +1,57 @@
+// Mid-term memory: the M-E candidates, oldest first, in a ring that drops
+// its oldest candidate when full (DESIGN.md step 5).
+#pragma once
+
+#include <cstdint>
+
+#include "model/space.hpp"
+#include "support/arena.hpp"
+
+namespace coil {
+
+// A candidate as the filter sees it (pointers into MTM storage).
+struct CandidateRef {
+  Span a_span;
+  Span p_span;
+  const double* a;  // A-prototype coordinates (A-space dims)
+  const double* p;  // P-prototype coordinates (P-space dims)
+  bool perception_first;
+  bool absorbed;
+};
+
+class Mtm {
+ public:
+  // Carves storage for `capacity` candidates (measuring arenas only count).
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims);
+
+  // Appends a candidate, evicting the oldest when full.  Returns true when
+  // one was evicted.
+  bool push(Span a_span, const double* a, Span p_span, const double* p, bool perception_first);
+
+  std::uint32_t size() const { return count_; }
+  std::uint32_t capacity() const { return capacity_; }
+  std::uint32_t a_dims() const { return a_dims_; }
+  std::uint32_t p_dims() const { return p_dims_; }
+
+  // i = 0 is the oldest candidate.
+  CandidateRef at(std::uint32_t i) const;
+  void mark_absorbed(std::uint32_t i);
+
+  void clear() { head_ = count_ = 0; }
+
+ private:
+  std::uint32_t slot(std::uint32_t i) const {
+    std::uint32_t s = head_ + i;
+    return s >= capacity_ ? s - capacity_ : s;
+  }
+
+  std::uint32_t capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
+  std::uint32_t head_ = 0, count_ = 0;
+  Span* a_span_ = nullptr;
+  Span* p_span_ = nullptr;
+  double* a_ = nullptr;
+  double* p_ = nullptr;
+  std::uint8_t* flags_ = nullptr;  // bit 0 perception first, bit 1 absorbed
+};
+
+}  // namespace coil

@@ -1,0 +1,81 @@
+// A bump allocator over one block of memory the instance owns.
+//
+// Every buffer of an instance is carved from one block allocated once, in
+// coil_create, so a tick never calls the host allocator.  Layout is computed
+// by running the same carving code twice: first over a "measuring" arena
+// (no base pointer: it only adds up sizes), then over the real block.  Code
+// that carves must therefore never touch memory while the arena measures.
+//
+// The same class serves as the per-step scratch arena: mark() before a step
+// and release(mark) after it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <new>
+
+namespace coil {
+
+class Arena {
+ public:
+  Arena() = default;
+  // A measuring arena: alloc() returns nullptr and only counts bytes.
+  static Arena measuring() { return Arena(); }
+  Arena(void* base, std::size_t size) : base_(static_cast<unsigned char*>(base)), size_(size) {}
+
+  bool measuring_only() const { return base_ == nullptr; }
+
+  // Aligned bytes, zero-filled; nullptr when measuring or exhausted.
+  void* alloc_bytes(std::size_t bytes, std::size_t align) {
+    std::size_t start = (used_ + align - 1) & ~(align - 1);
+    if (bytes > SIZE_MAX - start) {
+      exhausted_ = true;
+      return nullptr;
+    }
+    std::size_t end = start + bytes;
+    if (base_ == nullptr) {
+      used_ = end;
+      if (used_ > high_water_) high_water_ = used_;
+      return nullptr;
+    }
+    if (end > size_) {
+      exhausted_ = true;
+      return nullptr;
+    }
+    used_ = end;
+    if (used_ > high_water_) high_water_ = used_;
+    void* p = base_ + start;
+    std::memset(p, 0, bytes);
+    return p;
+  }
+
+  template <class T>
+  T* alloc_array(std::size_t count) {
+    if (count > SIZE_MAX / sizeof(T)) {
+      exhausted_ = true;
+      return nullptr;
+    }
+    return static_cast<T*>(alloc_bytes(count * sizeof(T), alignof(T)));
+  }
+
+  using Mark = std::size_t;
+  Mark mark() const { return used_; }
+  void release(Mark m) { used_ = m; }
+
+  std::size_t used() const { return used_; }
+  std::size_t size() const { return size_; }
+  std::size_t high_water() const { return high_water_; }
+  // True once any request could not be met (a sizing bug if it happens in
+  // a real arena, since sizes were measured first).
+  bool exhausted() const { return exhausted_; }
+
+ private:
+  unsigned char* base_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t used_ = 0;
+  std::size_t high_water_ = 0;
+  bool exhausted_ = false;
+};
+
+}  // namespace coil

@@ -1,0 +1,36 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# Unit tests of one stage reach into src/ and link the static library;
+# tests of the public API use only include/ and link the shared library.
+function(coil_unit_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE coil_static PkgConfig::CMOCKA Eigen3::Eigen fmt::fmt-header-only)
+  target_compile_options(${name} PRIVATE ${COIL_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+function(coil_api_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE coil PkgConfig::CMOCKA m)
+  target_compile_options(${name} PRIVATE ${COIL_WARNINGS})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+file(GLOB COIL_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(src ${COIL_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  coil_unit_test(unit_${name} ${src})
+endforeach()
+
+file(GLOB COIL_API_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/api/test_*.c)
+foreach(src ${COIL_API_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  coil_api_test(api_${name} ${src})
+endforeach()
+
+if(COIL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
