@@ -1,0 +1,17 @@
+cmake_minimum_required(VERSION 3.16)
+project(coil_minimal_c LANGUAGES C)
+
+# Inside the libcoil tree the target exists; on its own it finds the
+# installed package (cmake -DCMAKE_PREFIX_PATH=<prefix>).
+if(NOT TARGET coil::coil)
+  find_package(coil 1 CONFIG REQUIRED)
+endif()
+
+add_executable(coil_minimal_c main.c)
+set_target_properties(coil_minimal_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
+target_link_libraries(coil_minimal_c PRIVATE coil::coil)
+target_compile_definitions(coil_minimal_c PRIVATE
+  TASK1_DEMO="${CMAKE_CURRENT_SOURCE_DIR}/../demo/task1_demo.txt")
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(coil_minimal_c PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+endif()

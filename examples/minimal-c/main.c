@@ -1,0 +1,58 @@
+/* Minimal libcoil: watch the Task 1 demonstration, print the learned policy. */
+#include <coil/coil.h>
+#include <stdio.h>
+
+#define CHECK(call)                                            \
+  if ((call) != COIL_OK) {                                     \
+    fprintf(stderr, "%s: %s\n", #call, coil_last_error(coil)); \
+    return 1;                                                  \
+  }
+
+static const char* const kOutcome[] = {"none", "matched", "repeated", "no match", "random", "held"};
+static const double kMoves[] = {-1, 0, 1}, kBearings[] = {-1, 0, 1, 100};
+
+static coil_channel_def channel(int32_t kind, const char* name, const double* labels,
+                                uint32_t count, double rest) {
+  coil_channel_def def;
+  coil_channel_def_init(&def, sizeof def);
+  def.kind = kind;
+  def.name = name;
+  def.labels = labels;
+  def.label_count = count;
+  def.rest = rest; /* perception: the value before the first tick */
+  def.role = COIL_ROLE_EVENT;
+  return def;
+}
+
+int main(int argc, char** argv) {
+  coil_channel_def ch[3] = {channel(COIL_KIND_ACTION, "rotation", kMoves, 3, 0),
+                            channel(COIL_KIND_ACTION, "motion", kMoves, 3, 0),
+                            channel(COIL_KIND_PERCEPTION, "bearing", kBearings, 4, 100)};
+  coil_t* coil = NULL;
+  CHECK(coil_create(NULL, ch, 3, &coil));
+  FILE* demo = fopen(argc > 1 ? argv[1] : TASK1_DEMO, "r");
+  char line[256];
+  double t, v[3];
+  while (demo && fgets(line, sizeof line, demo)) {
+    if (sscanf(line, "%lf %lf %lf %lf", &t, &v[0], &v[1], &v[2]) != 4) continue; /* # */
+    for (uint32_t c = 0; c < 3; ++c) CHECK(coil_push_sensor(coil, c, v[c]));
+    CHECK(coil_step(coil, t, NULL));
+  }
+  if (demo == NULL) return perror("demonstration"), 1;
+  fclose(demo);
+  CHECK(coil_set_mode(coil, COIL_MODE_ACT));
+  double perception[4], actions[4 * 2], mi[4];
+  int32_t outcome[4], item[4];
+  coil_policy_table table = {.struct_size = sizeof table,
+                             .row_capacity = 4,
+                             .perception = perception,
+                             .actions = actions,
+                             .outcome = outcome,
+                             .item_id = item,
+                             .mutual_information = mi};
+  CHECK(coil_policy(coil, &table));
+  for (uint32_t r = 0; r < table.row_count; ++r)
+    printf("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)\n", perception[r],
+           actions[2 * r], actions[2 * r + 1], kOutcome[outcome[r]], item[r], mi[r]);
+  return coil_destroy(coil) == COIL_OK ? 0 : 1;
+}
