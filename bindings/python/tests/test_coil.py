@@ -1,0 +1,195 @@
+"""Tests of the Python binding over the real shared library."""
+
+import gc
+import math
+import os
+import unittest
+
+import coil
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEMO = os.path.join(HERE, "..", "..", "..", "examples", "demo", "task1_demo.txt")
+
+
+def task1_channels():
+    return [
+        coil.Action("rotation", [-1, 0, 1], rest=0),
+        coil.Action("motion", [-1, 0, 1], rest=0),
+        coil.Perception("bearing", [-1, 0, 1, 100], role=coil.Role.EVENT, initial=100),
+    ]
+
+
+def feed_demo(learner):
+    with open(DEMO) as f:
+        for line in f:
+            if line.strip() and not line.startswith("#"):
+                t, rotation, motion, bearing = (float(x) for x in line.split())
+                learner.push("rotation", rotation)
+                learner.push("motion", motion)
+                learner.push("bearing", bearing)
+                learner.step(t)
+
+
+class Basics(unittest.TestCase):
+    def test_version(self):
+        self.assertEqual(coil.version() // 10000, 1)
+        self.assertRegex(coil.version_string(), r"^1\.\d+\.\d+")
+
+    def test_config_defaults_come_from_the_library(self):
+        config = coil.Config()
+        self.assertEqual(config.stm_capacity, 25)  # DESIGN.md default
+        config = coil.Config(stm_capacity=7, no_match_policy=coil.NoMatch.HOLD)
+        self.assertEqual(config.stm_capacity, 7)
+        self.assertEqual(config.no_match_policy, coil.NoMatch.HOLD)
+        self.assertIn("kappa", config.as_dict())
+        with self.assertRaises(AttributeError):
+            coil.Config(no_such_field=1)
+
+    def test_create_failure_raises_with_last_error(self):
+        with self.assertRaises(coil.CoilError) as cm:
+            coil.Coil([coil.Action("", [-1, 0, 1], rest=0),
+                       coil.Perception("p", [0, 1], initial=0)])
+        self.assertLess(cm.exception.status, 0)
+        self.assertIsInstance(cm.exception.status, coil.Status)
+        self.assertTrue(cm.exception.message)
+        self.assertIn(cm.exception.message, str(cm.exception))
+
+    def test_feature_helpers(self):
+        self.assertAlmostEqual(coil.wrap_angle(3 * math.pi), math.pi)
+        self.assertEqual(coil.turn(0.0, -0.5, 0.1, 0.1), 1.0)  # clockwise
+        self.assertEqual(coil.turn(0.0, 0.5, 0.1, 0.1), -1.0)
+        self.assertEqual(coil.motion(1.0, 0.0, 1.0, 0.0, 0.01, 0.5), 1.0)
+        self.assertEqual(coil.motion(0.0, 0.0, 1.0, 0.0, 0.01, 0.5), 0.0)
+        cone = dict(half_angle=1.0, ahead_half_angle=0.1)
+        self.assertEqual(coil.bearing(0, 0, 0, [(10, 0)], **cone), (coil.Bearing.AHEAD, 0))
+        self.assertEqual(coil.bearing(0, 0, 0, [(10, -5)], **cone),
+                         (coil.Bearing.CLOCKWISE, 0))
+        self.assertEqual(coil.bearing(0, 0, 0, [(-10, 0)], **cone), (coil.Bearing.NONE, None))
+        self.assertEqual(coil.bearing(0, 0, 0, [], **cone), (coil.Bearing.NONE, None))
+
+
+class Instance(unittest.TestCase):
+    def setUp(self):
+        self.learner = coil.Coil(task1_channels())
+
+    def tearDown(self):
+        self.learner.close()
+
+    def test_channels(self):
+        names = [c.name for c in self.learner.channels]
+        self.assertEqual(names, ["rotation", "motion", "bearing"])
+        self.assertEqual(self.learner.channels[2].kind, coil.Kind.PERCEPTION)
+        self.assertEqual(self.learner.channels[2].labels, (-1.0, 0.0, 1.0, 100.0))
+        self.assertEqual(self.learner.channel_index("motion"), 1)
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.channel_index("nope")
+        self.assertEqual(cm.exception.status, coil.Status.UNKNOWN_CHANNEL)
+
+    def test_push_errors_carry_the_sentence(self):
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.push("rotation", 0.5)
+        self.assertEqual(cm.exception.status, coil.Status.BAD_VALUE)
+        self.assertEqual(cm.exception.message, self.learner.last_error)
+        self.assertTrue(cm.exception.message)
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.push(17, 0)
+        self.assertEqual(cm.exception.status, coil.Status.UNKNOWN_CHANNEL)
+
+    def test_step_and_timestamps(self):
+        d = self.learner.step(0.0)
+        self.assertEqual(d.outcome, coil.Outcome.NONE)  # observe mode
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.step(0.0)
+        self.assertEqual(cm.exception.status, coil.Status.TIMESTAMP)
+        with self.assertRaises(coil.CoilError):
+            self.learner.step(float("nan"))
+
+    def test_mode(self):
+        self.assertEqual(self.learner.mode, coil.Mode.OBSERVE)
+        self.learner.mode = coil.Mode.ACT
+        self.assertEqual(self.learner.mode, coil.Mode.ACT)
+        with self.assertRaises(coil.CoilError):
+            self.learner.mode = 7
+
+    def test_query_and_policy_shape(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        policy = self.learner.policy()
+        self.assertEqual(list(policy), [(-1.0,), (0.0,), (1.0,), (100.0,)])
+        for state, row in policy.items():
+            self.assertEqual(list(row.actions), ["rotation", "motion"])
+            self.assertIsInstance(row.outcome, coil.Outcome)
+            d = self.learner.query(state)
+            self.assertEqual(d.actions, row.actions)
+            self.assertEqual(d.item_id, row.item_id)
+            self.assertEqual(self.learner.query({"bearing": state[0]}), d)
+            if row.item_id is None:
+                self.assertEqual(row.mutual_information, 0.0)
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.query([0, 0])
+        self.assertEqual(cm.exception.status, coil.Status.WRONG_LENGTH)
+        with self.assertRaises(coil.CoilError):
+            self.learner.query([0.5])
+
+    def test_items_and_stats(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        items = self.learner.items()
+        self.assertEqual(len(items), self.learner.item_count())
+        for item in items:
+            self.assertIsInstance(item.kind, coil.ItemKind)
+            self.assertTrue(set(item.a_span) <= {"rotation", "motion"})
+            self.assertTrue(set(item.p_span) <= {"bearing"})
+            self.assertTrue(set(item.means) <= set(item.a_span) | set(item.p_span))
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.item(len(items))
+        self.assertEqual(cm.exception.status, coil.Status.OUT_OF_RANGE)
+        stats = self.learner.stats()
+        self.assertGreater(stats.ticks, 0)
+
+    def test_act_mode_step_decides(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        self.learner.push("bearing", 100)
+        d = self.learner.step(1000.0)
+        self.assertNotEqual(d.outcome, coil.Outcome.NONE)
+        self.assertEqual(list(d.actions), ["rotation", "motion"])
+
+    def test_close(self):
+        self.learner.close()
+        self.learner.close()  # twice is fine
+        with self.assertRaises(ValueError):
+            self.learner.step(1.0)
+        self.assertIn("closed", repr(self.learner))
+
+    def test_raw_handle(self):
+        self.assertIsInstance(self.learner.handle, int)
+        self.assertNotEqual(self.learner.handle, 0)
+
+
+class Lifetime(unittest.TestCase):
+    def test_context_manager_and_gc(self):
+        with coil.Coil(task1_channels()) as learner:
+            learner.step(0.0)
+        self.assertIn("closed", repr(learner))
+        for _ in range(100):  # dropped without close(): __del__ destroys
+            coil.Coil(task1_channels())
+        gc.collect()
+
+    def test_log_callback_is_kept_alive(self):
+        seen = []
+        learner = coil.Coil(task1_channels(), log=lambda level, msg: seen.append((level, msg)),
+                            log_level=coil.LogLevel.DEBUG)
+        gc.collect()
+        feed_demo(learner)
+        learner.mode = coil.Mode.ACT
+        learner.close()
+        for level, msg in seen:
+            self.assertIsInstance(msg, str)
+
+    def test_memory_estimate(self):
+        self.assertGreater(coil.Coil.memory_estimate(task1_channels()), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,167 @@
+"""The ctypes declarations in coil._capi agree with the real header.
+
+Reads the COIL_CDEF block of include/coil/coil.h (or $COIL_HEADER) and
+checks every struct's fields, every function's signature and every enum
+value the package exposes, so that the bindings cannot drift silently.
+"""
+
+import ctypes
+import os
+import re
+import unittest
+
+import coil
+from coil import _capi
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+HEADER = os.environ.get("COIL_HEADER") or os.path.join(HERE, "..", "..", "..", "include", "coil",
+                                                       "coil.h")
+
+
+def cdef_block(text):
+    begin = text.index("COIL_CDEF_BEGIN")
+    begin = text.index("*/", begin) + 2
+    end = text.index("/* COIL_CDEF_END */")
+    block = re.sub(r"/\*.*?\*/", " ", text[begin:end], flags=re.S)
+    return block.replace("COIL_API", "")
+
+
+def norm(ctype):
+    """'const char *const *' -> 'const char*const*'."""
+    ctype = re.sub(r"\s+", " ", ctype).strip()
+    return re.sub(r"\s*\*\s*", "*", ctype)
+
+
+def split_decl(decl):
+    """'const double *labels' -> ('const double*', 'labels')."""
+    decl = decl.strip()
+    m = re.match(r"^(.*?)\(\s*\*\s*(\w+)\s*\)\s*\((.*)\)$", decl, re.S)
+    if m:  # function pointer
+        return "fnptr(%s)(%s)" % (norm(m.group(1)), norm(m.group(3))), m.group(2)
+    m = re.match(r"^(.*?)(\w+)$", decl, re.S)
+    return norm(m.group(1)), m.group(2)
+
+
+def structs(block):
+    out = {}
+    for m in re.finditer(r"typedef struct (\w+) \{(.*?)\} (\w+);", block, re.S):
+        fields = [split_decl(d) for d in m.group(2).split(";") if d.strip()]
+        out[m.group(1)] = fields
+    return out
+
+
+def functions(block):
+    out = {}
+    for m in re.finditer(r"^\s*([\w\s\*]+?)\s*\b(coil_\w+)\s*\(([^;]*?)\)\s*;", block, re.M | re.S):
+        ret = norm(m.group(1))
+        params = m.group(3).strip()
+        args = [] if params in ("", "void") else [split_decl(p)[0] for p in params.split(",")]
+        out[m.group(2)] = (ret, args)
+    return out
+
+
+def constants(block):
+    out = {}
+    for m in re.finditer(r"enum\s*\{(.*?)\}\s*;", block, re.S):
+        for name, value in re.findall(r"(\w+)\s*=\s*(-?\d+)", m.group(1)):
+            out[name] = int(value)
+    return out
+
+
+# C scalar -> ctypes type.  Several C names may share one ctypes type (on
+# LP64 c_size_t is c_uint64), so both sides are compared as ctypes names.
+C_SCALARS = {
+    "uint32_t": ctypes.c_uint32, "int32_t": ctypes.c_int32, "uint64_t": ctypes.c_uint64,
+    "double": ctypes.c_double, "size_t": ctypes.c_size_t, "void*": ctypes.c_void_p,
+    "char*": ctypes.c_char_p,
+}
+SCALARS = {t: t.__name__ for t in C_SCALARS.values()}
+
+
+def ctypes_spelling(t):
+    """The C type a ctypes type stands for, without const (C spelling)."""
+    if t is None:
+        return "void"
+    if t in SCALARS:
+        return SCALARS[t]
+    if isinstance(t, type) and issubclass(t, ctypes._CFuncPtr):
+        return "fnptr"
+    if isinstance(t, type) and issubclass(t, ctypes._Pointer):
+        return ctypes_spelling(t._type_) + "*"
+    if isinstance(t, type) and issubclass(t, ctypes.Structure):
+        return t.__name__
+    raise AssertionError("unexpected ctypes type %r" % (t,))
+
+
+TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_log_fn": "fnptr"}
+
+
+def c_spelling(ctype):
+    """The header's spelling reduced to what ctypes can tell apart."""
+    if ctype.startswith("fnptr"):
+        return "fnptr"
+    ctype = ctype.replace("const", "").replace(" ", "")
+    for k, v in TYPEDEFS.items():
+        if ctype.startswith(k):
+            ctype = v + ctype[len(k):]
+    for k in sorted(C_SCALARS, key=len, reverse=True):
+        if ctype.startswith(k):
+            return C_SCALARS[k].__name__ + ctype[len(k):]
+    return ctype
+
+
+class HeaderAgreement(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        with open(HEADER, encoding="utf-8") as f:
+            cls.block = cdef_block(f.read())
+
+    def test_structs(self):
+        declared = structs(self.block)
+        mine = {name: getattr(_capi, name) for name in declared if hasattr(_capi, name)}
+        self.assertEqual(sorted(declared), sorted(mine), "a header struct has no ctypes twin")
+        for name, fields in declared.items():
+            ours = [(n, ctypes_spelling(t)) for n, t in mine[name]._fields_]
+            theirs = [(n, c_spelling(t)) for t, n in fields]
+            self.assertEqual(theirs, ours, "fields of %s differ" % name)
+
+    def test_functions(self):
+        declared = functions(self.block)
+        self.assertGreater(len(declared), 20)
+        self.assertEqual(sorted(declared), sorted(_capi.FUNCTIONS),
+                         "header functions and coil._capi.FUNCTIONS differ")
+        for name, (ret, args) in declared.items():
+            restype, argtypes = _capi.FUNCTIONS[name]
+            self.assertEqual(c_spelling(ret), ctypes_spelling(restype), name + " return type")
+            self.assertEqual([c_spelling(a) for a in args],
+                             [ctypes_spelling(a) for a in argtypes], name + " parameters")
+
+    def test_function_pointers(self):
+        # The callback types, compared on their full signature.
+        fields = dict((n, t) for t, n in structs(self.block)["coil_allocator"])
+        self.assertEqual(fields["alloc"], "fnptr(void*)(void*user, size_t size, size_t align)")
+        self.assertIn("typedef void (*coil_log_fn)(void *user, int32_t level, const char *message)",
+                      re.sub(r"\s+", " ", self.block))
+
+    def test_enums(self):
+        values = constants(self.block)
+        groups = [
+            (coil.Status, "COIL_ERR_"), (coil.Kind, "COIL_KIND_"), (coil.Role, "COIL_ROLE_"),
+            (coil.Scale, "COIL_SCALE_"), (coil.Mode, "COIL_MODE_"),
+            (coil.NoMatch, "COIL_NO_MATCH_"), (coil.Smoothing, "COIL_SMOOTHING_"),
+            (coil.MiMeasure, "COIL_MI_"), (coil.ConflictRule, "COIL_CONFLICT_"),
+            (coil.ItemKind, "COIL_ITEM_"), (coil.Outcome, "COIL_OUTCOME_"),
+            (coil.LogLevel, "COIL_LOG_"), (coil.Bearing, "COIL_BEARING_"),
+        ]
+        seen = {"COIL_OK"}
+        self.assertEqual(values["COIL_OK"], coil.Status.OK)
+        for cls, prefix in groups:
+            theirs = {k[len(prefix):]: v for k, v in values.items() if k.startswith(prefix)}
+            seen.update(prefix + k for k in theirs)
+            ours = {m.name: int(m) for m in cls if not (cls is coil.Status and m.name == "OK")}
+            self.assertEqual(theirs, ours, cls.__name__)
+        self.assertEqual(sorted(set(values) - seen), [], "header constants with no Python enum")
+
+
+if __name__ == "__main__":
+    unittest.main()
