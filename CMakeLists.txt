@@ -62,10 +62,70 @@ target_include_directories(coil_static PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(coil_static INTERFACE COIL_STATIC_DEFINE)
 set_target_properties(coil_static PROPERTIES OUTPUT_NAME coil)
-target_link_libraries(coil_static INTERFACE $<BUILD_INTERFACE:stdc++> m)
+# The engine is C++: a C program linking the static library needs the C++
+# runtime and libm (fmt and Eigen are header-only, so nothing else).
+target_link_libraries(coil_static INTERFACE stdc++ m)
 
 add_library(coil::coil ALIAS coil)
 add_library(coil::coil_static ALIAS coil_static)
+
+# ------------------------------------------------------------------ install
+# Headers (the whole include/coil directory: coil.h, and coil.hpp when it
+# exists), libcoil.so.<ABI major> with its symlinks, libcoil.a, coil.pc and
+# the CMake package coil (targets coil::coil and coil::coil_static).
+include(CMakePackageConfigHelpers)
+set(COIL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/coil CACHE STRING
+  "Where the CMake package files go, relative to the prefix")
+set(COIL_INSTALL_PKGCONFIGDIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig CACHE STRING
+  "Where coil.pc goes, relative to the prefix")
+
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/coil
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  COMPONENT coil_development
+  FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+install(TARGETS coil coil_static EXPORT coilTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_runtime
+    NAMELINK_COMPONENT coil_development
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_development
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT coil_runtime
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT coilTargets
+  NAMESPACE coil::
+  DESTINATION ${COIL_INSTALL_CMAKEDIR}
+  COMPONENT coil_development)
+configure_package_config_file(
+  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/coilConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
+  INSTALL_DESTINATION ${COIL_INSTALL_CMAKEDIR})
+write_basic_package_version_file(
+  ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMajorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
+  DESTINATION ${COIL_INSTALL_CMAKEDIR}
+  COMPONENT coil_development)
+
+# coil.pc is written at install time, so that its prefix is the one installed
+# to (`cmake --install build --prefix <dir>` included).  Configuring leaves
+# the prefix as @CMAKE_INSTALL_PREFIX@ for the install step to fill in.
+set(COIL_PC_PREFIX "@CMAKE_INSTALL_PREFIX@")
+foreach(dir LIBDIR INCLUDEDIR)
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+    set(COIL_PC_${dir} "${CMAKE_INSTALL_${dir}}")
+  else()
+    set(COIL_PC_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
+  endif()
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pkgconfig/coil.pc.in
+  ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install @ONLY)
+install(CODE "configure_file(\"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install\"
+  \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc\" @ONLY)"
+  COMPONENT coil_development)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc
+  DESTINATION ${COIL_INSTALL_PKGCONFIGDIR}
+  COMPONENT coil_development)
 
 if(COIL_BUILD_TESTS)
   enable_testing()

@@ -34,3 +34,6 @@ endforeach()
 if(COIL_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# The public header on its own, and what the shared library exports.
+add_subdirectory(header)

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Install what the build needs, build, and run the main example: the arena
+# (examples/arena, program coil-arena) when it exists, else the smallest
+# example that learns the Task 1 demonstration and prints its policy.
+#
+#   scripts/run-example.sh [arguments for the example ...]
+#
+# Environment: COIL_BUILD_DIR (default build/), COIL_JOBS.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${COIL_BUILD_DIR:-$root/build}
+jobs=${COIL_JOBS:-$(nproc 2>/dev/null || echo 2)}
+
+"$root/scripts/setup-debian.sh"
+cmake -S "$root" -B "$build" -DCOIL_BUILD_EXAMPLES=ON
+cmake --build "$build" --parallel "$jobs"
+
+# The first of these that was built is run.
+for name in coil-arena coil_minimal_c; do
+  program=$(find "$build" -type f -name "$name" -perm -u+x 2>/dev/null | head -n 1)
+  if [[ -n $program ]]; then
+    echo "run-example.sh: running ${program#"$build"/}" >&2
+    exec "$program" "$@"
+  fi
+done
+
+# No example built: compile the README's C example against the build tree.
+example=$build/readme-example
+awk '/^```c$/ { on = 1; next } /^```$/ { if (on) exit } on' "$root/README.md" >"$example.c"
+"${CC:-cc}" -std=c99 -I"$root/include" "$example.c" -o "$example" \
+  -L"$build" -Wl,-rpath,"$build" -lcoil
+echo "run-example.sh: running the README example" >&2
+exec "$example" "$@"
