@@ -1,0 +1,100 @@
+// The literal mutual-information filter of DESIGN.md step 5, as the oracle
+// for the fast one in src/mutual_information/filter.cpp.
+//
+// It does exactly what the contract says and nothing clever: for every
+// non-absorbed seed, for every pair of radii taken from the sorted distinct
+// finite distances around the seed, it counts the 2x2 table over all N
+// candidates by recomputing every distance; the best (c, r_a, r_p) becomes
+// an item when it clears the threshold, its spheres are absorbed, and the
+// whole search runs again.  O(N^4) per item.  It shares only mi_score and
+// SideSpace with the code under test.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "model/space.hpp"
+#include "mutual_information/filter.hpp"
+#include "mutual_information/mtm.hpp"
+
+namespace coil {
+namespace oracle {
+
+inline double distance_a(const SideSpace& a, const CandidateRef& x, const CandidateRef& y) {
+  if (x.a_span != y.a_span || x.perception_first != y.perception_first)
+    return std::numeric_limits<double>::infinity();
+  return a.distance(x.a_span, x.a, y.a);
+}
+
+inline double distance_p(const SideSpace& p, const CandidateRef& x, const CandidateRef& y) {
+  if (x.p_span != y.p_span || x.perception_first != y.perception_first)
+    return std::numeric_limits<double>::infinity();
+  return p.distance(x.p_span, x.p, y.p);
+}
+
+// The sorted distinct finite distances from candidate c to all candidates.
+template <class Distance>
+std::vector<double> radii(const Mtm& mtm, std::uint32_t c, Distance distance) {
+  std::vector<double> r;
+  for (std::uint32_t j = 0; j < mtm.size(); ++j) {
+    double d = distance(mtm.at(c), mtm.at(j));
+    if (std::isfinite(d)) r.push_back(d);
+  }
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end()), r.end());
+  return r;
+}
+
+inline std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
+                                   const MiParams& params, NewItem* out,
+                                   std::uint32_t out_capacity) {
+  const std::uint32_t n = mtm.size();
+  auto da = [&a](const CandidateRef& x, const CandidateRef& y) { return distance_a(a, x, y); };
+  auto dp = [&p](const CandidateRef& x, const CandidateRef& y) { return distance_p(p, x, y); };
+  std::uint32_t made = 0;
+  while (made < out_capacity) {
+    bool found = false;
+    NewItem best{};
+    best.score = -std::numeric_limits<double>::infinity();
+    for (std::uint32_t c = 0; c < n; ++c) {
+      if (mtm.at(c).absorbed) continue;
+      const std::vector<double> radii_a = radii(mtm, c, da);
+      const std::vector<double> radii_p = radii(mtm, c, dp);
+      for (double r_p : radii_p) {
+        for (double r_a : radii_a) {
+          std::uint32_t n11 = 0, n1x = 0, nx1 = 0;
+          for (std::uint32_t j = 0; j < n; ++j) {
+            const bool in_a = da(mtm.at(c), mtm.at(j)) <= r_a;
+            const bool in_p = dp(mtm.at(c), mtm.at(j)) <= r_p;
+            n1x += in_a;
+            nx1 += in_p;
+            n11 += in_a && in_p;
+          }
+          const double score = mi_score(n11, n1x, nx1, n, params);
+          if (score > best.score) {
+            found = true;
+            best = NewItem{c, r_a, r_p, score, n11, mtm.at(c).perception_first};
+          }
+        }
+      }
+    }
+    if (!found || !(best.score >= params.threshold)) break;
+    out[made++] = best;
+    const CandidateRef seed = mtm.at(best.seed);
+    std::vector<std::uint32_t> inside;
+    for (std::uint32_t j = 0; j < n; ++j) {
+      const CandidateRef y = mtm.at(j);
+      if (!y.absorbed && da(seed, y) <= best.radius_a && dp(seed, y) <= best.radius_p)
+        inside.push_back(j);
+    }
+    mtm.mark_absorbed(best.seed);
+    for (std::uint32_t j : inside) mtm.mark_absorbed(j);
+  }
+  return made;
+}
+
+}  // namespace oracle
+}  // namespace coil
