@@ -10,7 +10,6 @@
 #pragma once
 
 #include <Eigen/Core>
-
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -25,13 +24,13 @@ inline int span_size(Span s) { return __builtin_popcountll(s); }
 
 // One channel as a metric space sees it.
 struct ChannelSlot {
-  std::uint32_t offset = 0;       // first coordinate of the channel's slot
-  std::uint32_t dims = 0;         // 1 (ordinal) or label_count (nominal)
+  std::uint32_t offset = 0;  // first coordinate of the channel's slot
+  std::uint32_t dims = 0;    // 1 (ordinal) or label_count (nominal)
   Scale scale = Scale::ordinal;
-  double weight = 1.0;            // distance weight w_c
+  double weight = 1.0;  // distance weight w_c
   std::uint32_t label_count = 0;
-  const double* labels = nullptr; // the declared labels
-  std::uint32_t rest_index = 0;   // index of the rest (or initial) label
+  const double* labels = nullptr;  // the declared labels
+  std::uint32_t rest_index = 0;    // index of the rest (or initial) label
 };
 
 // A-space or P-space.

@@ -1,0 +1,52 @@
+#include "behaviour/ltm.hpp"
+
+#include <cstring>
+
+namespace coil {
+
+bool Ltm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims) {
+  capacity_ = capacity;
+  a_dims_ = a_dims;
+  p_dims_ = p_dims;
+  head_ = count_ = next_id_ = 0;
+  items_ = arena.alloc_array<Item>(capacity);
+  a_ = arena.alloc_array<double>(std::size_t(capacity) * a_dims);
+  p_ = arena.alloc_array<double>(std::size_t(capacity) * p_dims);
+  return arena.measuring_only() || (items_ && a_ && p_);
+}
+
+Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const Item& item) {
+  for (std::uint32_t i = 0; i < count_; ++i) {
+    Item& e = items_[slot(i)];
+    if (e.motivation != item.motivation || e.a_span != item.a_span || e.p_span != item.p_span)
+      continue;
+    if (a_space.distance(e.a_span, e.a, item.a) > e.radius_a) continue;
+    if (p_space.distance(e.p_span, e.p, item.p) > e.radius_p) continue;
+    e.support += item.support;
+    if (item.mi > e.mi) e.mi = item.mi;
+    return Added::merged;
+  }
+  Added result = Added::added;
+  std::uint32_t s;
+  if (count_ == capacity_) {
+    s = head_;
+    head_ = slot(1);
+    result = Added::added_evicting_oldest;
+  } else {
+    s = slot(count_);
+    ++count_;
+  }
+  double* a = a_ + std::size_t(s) * a_dims_;
+  double* p = p_ + std::size_t(s) * p_dims_;
+  std::memcpy(a, item.a, sizeof(double) * a_dims_);
+  std::memcpy(p, item.p, sizeof(double) * p_dims_);
+  items_[s] = item;
+  items_[s].a = a;
+  items_[s].p = p;
+  items_[s].id = next_id_++;
+  return result;
+}
+
+Item Ltm::at(std::uint32_t i) const { return items_[slot(i)]; }
+
+}  // namespace coil

@@ -1,0 +1,98 @@
+#include "behaviour/select.hpp"
+
+#include <cstring>
+
+#include "coil/coil.h"
+
+namespace coil {
+
+void item_action(const SideSpace& a_space, const Item& item, Label* out) {
+  for (std::uint32_t k = 0; k < a_space.channel_count; ++k) {
+    bool spanned = (item.a_span >> k) & 1;
+    out[k] = static_cast<Label>(spanned ? a_space.nearest_label(k, item.a)
+                                        : a_space.slots[k].rest_index);
+  }
+}
+
+std::size_t select_scratch_bytes(std::uint32_t ltm_capacity, std::uint32_t action_channels) {
+  return std::size_t(ltm_capacity) * (2 * sizeof(std::uint32_t) + action_channels) + 3 * 64;
+}
+
+namespace {
+
+struct Ranked {
+  const Ltm* ltm;
+  const std::uint32_t* index;  // LTM index of each matching item
+  const std::uint32_t* votes;
+  int rule;
+
+  // True when matching item x ranks above matching item y.
+  bool above(std::uint32_t x, std::uint32_t y) const {
+    Item a = ltm->at(index[x]), b = ltm->at(index[y]);
+    int sa = span_size(a.p_span), sb = span_size(b.p_span);
+    if (rule == COIL_CONFLICT_MOST_SPECIFIC && sa != sb) return sa > sb;
+    if (a.mi != b.mi) return a.mi > b.mi;
+    if (votes[x] != votes[y]) return votes[x] > votes[y];
+    if (sa != sb) return sa > sb;
+    return index[x] < index[y];  // the older item
+  }
+};
+
+}  // namespace
+
+void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
+                   const double* state, const SelectParams& params, Arena& scratch,
+                   Selection* out) {
+  const std::uint32_t na = a_space.channel_count;
+  out->item = out->runner_up = -1;
+  for (std::uint32_t k = 0; k < na; ++k) {
+    out->actions[k] = static_cast<Label>(a_space.slots[k].rest_index);
+    if (out->runner_up_actions) out->runner_up_actions[k] = out->actions[k];
+  }
+  Arena::Mark mark = scratch.mark();
+  std::uint32_t* index = scratch.alloc_array<std::uint32_t>(ltm.size());
+  std::uint32_t* votes = scratch.alloc_array<std::uint32_t>(ltm.size());
+  Label* actions = scratch.alloc_array<Label>(std::size_t(ltm.size()) * na);
+  for (int pass = 0; pass < 2; ++pass) {
+    bool motivation = pass == 0;
+    if (!motivation && !params.expectation_fallback) break;
+    std::uint32_t m = 0;
+    for (std::uint32_t i = 0; i < ltm.size(); ++i) {
+      Item it = ltm.at(i);
+      if (it.motivation != motivation) continue;
+      if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
+      index[m] = i;
+      item_action(a_space, it, actions + std::size_t(m) * na);
+      ++m;
+    }
+    if (m == 0) continue;
+    for (std::uint32_t x = 0; x < m; ++x) {
+      votes[x] = 0;
+      for (std::uint32_t y = 0; y < m; ++y)
+        votes[x] +=
+            std::memcmp(actions + std::size_t(x) * na, actions + std::size_t(y) * na, na) == 0;
+    }
+    Ranked rank{&ltm, index, votes, params.conflict_rule};
+    std::uint32_t best = 0;
+    for (std::uint32_t x = 1; x < m; ++x)
+      if (rank.above(x, best)) best = x;
+    const Label* best_action = actions + std::size_t(best) * na;
+    std::int32_t second = -1;
+    for (std::uint32_t x = 0; x < m; ++x) {
+      if (std::memcmp(actions + std::size_t(x) * na, best_action, na) == 0) continue;
+      if (second < 0 || rank.above(x, static_cast<std::uint32_t>(second)))
+        second = static_cast<std::int32_t>(x);
+    }
+    out->item = static_cast<std::int32_t>(index[best]);
+    std::memcpy(out->actions, best_action, na);
+    if (second >= 0) {
+      out->runner_up = static_cast<std::int32_t>(index[second]);
+      if (out->runner_up_actions)
+        std::memcpy(out->runner_up_actions, actions + std::size_t(second) * na, na);
+    }
+    break;
+  }
+  scratch.release(mark);
+}
+
+}  // namespace coil

@@ -1,0 +1,105 @@
+// The engine: one object per instance that owns the stages of the pipeline
+// and wires them together (features -> segmentation -> co-occurrence ->
+// recurrence -> mutual information -> behaviour).  It lives at the start of
+// the one block of memory the instance allocates; every buffer it uses is
+// carved from the rest of that block.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "behaviour/ltm.hpp"
+#include "behaviour/select.hpp"
+#include "coil/coil.h"
+#include "model/channels.hpp"
+#include "mutual_information/filter.hpp"
+#include "mutual_information/mtm.hpp"
+#include "recurrence/stm.hpp"
+#include "segmentation/segmenter.hpp"
+#include "segmentation/timeline.hpp"
+#include "support/arena.hpp"
+#include "support/error.hpp"
+
+namespace coil {
+
+class Engine {
+ public:
+  // Bytes of the block an instance with this (validated) configuration
+  // needs, everything included.
+  static std::size_t block_bytes(const coil_config& config, const coil_channel_def* defs,
+                                 std::uint32_t count);
+
+  // Builds an engine in `block` (block_bytes() long, 64-aligned).
+  static Engine* build(void* block, std::size_t bytes, const coil_config& config,
+                       const coil_channel_def* defs, std::uint32_t count);
+
+  const coil_config& config() const { return config_; }
+  const ChannelSet& channels() const { return channels_; }
+  ErrorText& error() const { return error_; }
+  void* block() const { return block_; }
+  std::size_t block_size() const { return block_size_; }
+
+  coil_status push(std::uint32_t channel, double value);
+  coil_status step(double timestamp, coil_decision* decision);
+  coil_status set_mode(std::int32_t mode);
+  std::int32_t mode() const { return mode_; }
+
+  coil_status query(const double* perception, std::uint32_t count, coil_decision* decision) const;
+  coil_status policy(coil_policy_table* table) const;
+
+  const Ltm& ltm() const { return ltm_; }
+  void stats(coil_stats* out) const;
+
+ private:
+  Engine() = default;
+  bool carve(Arena& arena, const coil_channel_def* defs, std::uint32_t count);
+  static std::size_t scratch_bytes(const coil_config& config, std::uint32_t a_dims,
+                                   std::uint32_t p_dims, std::uint32_t action_channels);
+
+  // Learning (engine_learn.cpp).
+  void observe_tick(double t);
+  void close_a_event(const ClosedAEvent& a);
+  void filter_candidates(double now);
+  void log(std::int32_t level, const char* text) const;
+
+  // Acting (engine_act.cpp).
+  enum class Decided { matched, no_match, random, held };
+  Decided decide(const Label* perception_labels, std::uint64_t* rng, Selection* sel) const;
+  void act_tick(coil_decision* decision);
+  void write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const;
+  void state_coords(const Label* perception_labels, double* out) const;
+
+  coil_config config_{};
+  ChannelSet channels_;
+  Timeline timeline_;
+  Segmenter segmenter_;
+  Stm stm_;
+  Mtm mtm_;
+  Ltm ltm_;
+  mutable Arena scratch_;
+  mutable ErrorText error_;
+
+  Label* held_ = nullptr;         // the tick being built, one label per channel
+  Label* act_state_ = nullptr;    // perception labels of the last decision
+  Label* act_actions_ = nullptr;  // its action labels
+  std::int32_t act_item_ = -1;    // its item (LTM index at the time), or -1
+  std::int32_t act_item_id_ = -1;
+  std::int32_t act_item_kind_ = -1;
+  double act_mi_ = 0.0;
+  std::int32_t act_outcome_ = COIL_OUTCOME_NONE;
+  bool has_decision_ = false;
+
+  std::int32_t mode_ = COIL_MODE_OBSERVE;
+  bool has_time_ = false;
+  double last_t_ = 0.0;
+  double last_dt_ = 0.0;
+  bool candidates_arrived_ = false;
+  std::uint64_t rng_ = 0;
+
+  coil_stats stats_{};
+  void* block_ = nullptr;
+  std::size_t block_size_ = 0;
+  std::size_t main_used_ = 0;
+};
+
+}  // namespace coil

@@ -1,0 +1,128 @@
+// Observe mode: one tick through segmentation, co-occurrence, recurrence
+// and mutual-information filtering.
+#include <cstring>
+
+#include "cooccurrence/ap_events.hpp"
+#include "engine/engine.hpp"
+#include "segmentation/subevents.hpp"
+
+namespace coil {
+
+void Engine::observe_tick(double t) {
+  candidates_arrived_ = false;
+  ClosedAEvent closed{0, 0, 0, 0, false};
+  bool closes = segmenter_.closes(t, held_, &closed);
+  if (closes) close_a_event(closed);
+  bool dropped = false;
+  if (segmenter_.advance(t, held_, closes, &dropped)) ++stats_.p_events;
+  if (dropped) ++stats_.timeline_evicted;
+  filter_candidates(t);
+}
+
+void Engine::close_a_event(const ClosedAEvent& a) {
+  ++stats_.a_events;
+  if (a.cut) ++stats_.a_events_cut;
+  const SideSpace& as = channels_.actions();
+  const SideSpace& ps = channels_.perceptions();
+  const std::uint32_t r = config_.timeline_capacity, s = config_.max_subevents_per_event;
+  const std::uint32_t dims = as.dims > ps.dims ? as.dims : ps.dims;
+
+  Arena::Mark mark = scratch_.mark();
+  Segment* a_segments = scratch_.alloc_array<Segment>(r);
+  Segment* p_segments = scratch_.alloc_array<Segment>(r);
+  PEventRange* p_events = scratch_.alloc_array<PEventRange>(r);
+  double* tmp = scratch_.alloc_array<double>(2 * std::size_t(dims));
+  SubeventSet xa, xp;
+  bool ok = xa.init(scratch_, s, as.dims) && xp.init(scratch_, s, ps.dims);
+  std::uint64_t* bits = scratch_.alloc_array<std::uint64_t>(coinciding_bitset_words(s, s));
+  Triple* triples = scratch_.alloc_array<Triple>(s);
+  std::uint8_t* recurred = scratch_.alloc_array<std::uint8_t>(s);
+  if (!ok || !a_segments || !p_segments || !p_events || !tmp || !bits || !triples || !recurred) {
+    // Cannot happen: scratch is sized from the capacities.  Never fail the
+    // tick; drop the event and say so.
+    scratch_.release(mark);
+    log(COIL_LOG_WARNING, "scratch arena too small: an A-event was dropped");
+    return;
+  }
+
+  const SubeventLimits a_limits{config_.max_segments_per_subevent, config_.max_span_channels, true};
+  const SubeventLimits p_limits{config_.max_segments_per_subevent, config_.max_span_channels,
+                                false};
+  std::uint32_t na = read_segments(timeline_, channels_, COIL_KIND_ACTION, a.first_seq, a.last_seq,
+                                   a.start, a.end, a_segments, r);
+  stats_.subevents_dropped += enumerate_subevents(channels_, COIL_KIND_ACTION, a_segments, na,
+                                                  a_limits, tmp, tmp + dims, xa);
+
+  std::uint32_t np = overlapping_p_events(timeline_, a, p_events, r);
+  const RecurrenceParams rp{config_.t_a, config_.t_p};
+  for (std::uint32_t e = 0; e < np; ++e) {
+    const PEventRange& pe = p_events[e];
+    std::uint32_t n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq,
+                                    pe.last_seq, pe.start, pe.end, p_segments, r);
+    xp.clear();
+    stats_.subevents_dropped += enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n,
+                                                    p_limits, tmp, tmp + dims, xp);
+    std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped);
+    stm_.find_recurrences(as, ps, rp, xa, xp, triples, nt, scratch_, recurred);
+    for (std::uint32_t i = 0; i < nt; ++i) {
+      if (!recurred[i]) continue;
+      const Triple& tr = triples[i];
+      if (mtm_.push(xa.span(tr.a_value), xa.coords(tr.a_value), xp.span(tr.p_value),
+                    xp.coords(tr.p_value), tr.perception_first))
+        ++stats_.candidates_evicted;
+      ++stats_.candidates;
+      candidates_arrived_ = true;
+    }
+    if (stm_.push(xa, xp, triples, nt, &stats_.pairs_dropped)) ++stats_.stm_evicted;
+    ++stats_.ap_events;
+  }
+  scratch_.release(mark);
+}
+
+void Engine::filter_candidates(double now) {
+  if (!candidates_arrived_ || mtm_.size() < config_.mtm_min) return;
+  candidates_arrived_ = false;
+  ++stats_.mi_runs;
+  Arena::Mark mark = scratch_.mark();
+  NewItem* made = scratch_.alloc_array<NewItem>(config_.mtm_capacity);
+  if (made == nullptr) {
+    scratch_.release(mark);
+    log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
+    return;
+  }
+  const MiParams params{config_.kappa, config_.mi_threshold, config_.mi_smoothing,
+                        config_.mi_measure};
+  std::uint32_t n = mi_filter_run(mtm_, channels_.actions(), channels_.perceptions(), params,
+                                  scratch_, made, config_.mtm_capacity);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const NewItem& m = made[i];
+    CandidateRef c = mtm_.at(m.seed);
+    Item item{0,          m.perception_first, c.a_span, c.p_span,  c.a, c.p,
+              m.radius_a, m.radius_p,         m.score,  m.support, now};
+    Ltm::Added added = ltm_.add(channels_.actions(), channels_.perceptions(), item);
+    if (added == Ltm::Added::merged) {
+      ++stats_.items_merged;
+    } else {
+      ++stats_.items;
+      if (added == Ltm::Added::added_evicting_oldest) ++stats_.items_evicted;
+    }
+    if (config_.log != nullptr && config_.log_level <= COIL_LOG_INFO) {
+      char text[160];
+      auto r = fmt::format_to_n(text, sizeof text - 1,
+                                "{} {} item: I={:.4f} r_a={:.4f} r_p={:.4f} support={} at t={}",
+                                added == Ltm::Added::merged ? "merged" : "new",
+                                m.perception_first ? "Motivation" : "Expectation", m.score,
+                                m.radius_a, m.radius_p, m.support, now);
+      text[r.size < sizeof text - 1 ? r.size : sizeof text - 1] = '\0';
+      log(COIL_LOG_INFO, text);
+    }
+  }
+  scratch_.release(mark);
+}
+
+void Engine::log(std::int32_t level, const char* text) const {
+  if (config_.log != nullptr && level >= config_.log_level)
+    config_.log(config_.log_user, level, text);
+}
+
+}  // namespace coil

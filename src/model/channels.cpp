@@ -1,0 +1,224 @@
+#include "model/channels.hpp"
+
+#include <cmath>
+#include <cstring>
+
+namespace coil {
+
+namespace {
+
+bool utf8_valid(const char* s) {
+  const auto* p = reinterpret_cast<const unsigned char*>(s);
+  while (*p) {
+    unsigned c = *p;
+    int extra = c < 0x80           ? 0
+                : (c >> 5) == 0x6  ? 1
+                : (c >> 4) == 0xE  ? 2
+                : (c >> 3) == 0x1E ? 3
+                                   : -1;
+    if (extra < 0) return false;
+    ++p;
+    for (int k = 0; k < extra; ++k, ++p)
+      if ((*p & 0xC0) != 0x80) return false;
+  }
+  return true;
+}
+
+// The field of a definition if the caller's struct_size covers it.
+#define COIL_DEF_HAS(def, field) \
+  ((def).struct_size >= offsetof(coil_channel_def, field) + sizeof((def).field))
+
+}  // namespace
+
+coil_status ChannelSet::validate(const coil_channel_def* defs, std::uint32_t count,
+                                 ErrorText& error) {
+  if (count == 0)
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "coil_create: channel_count is 0 (declare at least one action and one "
+                     "perception channel)");
+  if (defs == nullptr) return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels is NULL");
+  if (count > kMaxChannels)
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "coil_create: channel_count is {} (at most {} channels)", count, kMaxChannels);
+  std::uint32_t actions = 0, perceptions = 0;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const coil_channel_def& d = defs[i];
+    if (d.struct_size < offsetof(coil_channel_def, weight) + sizeof(double))
+      return error.set(COIL_ERR_STRUCT_SIZE,
+                       "coil_create: channels[{}].struct_size is {} (expected at least {}; "
+                       "fill it with coil_channel_def_init)",
+                       i, d.struct_size, offsetof(coil_channel_def, weight) + sizeof(double));
+    if (d.name == nullptr)
+      return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels[{}].name is NULL", i);
+    if (d.name[0] == '\0')
+      return error.set(COIL_ERR_INVALID_ARGUMENT, "coil_create: channels[{}].name is empty", i);
+    if (std::strlen(d.name) > 255)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}].name is longer than 255 bytes", i);
+    if (!utf8_valid(d.name))
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}].name is not valid UTF-8", i);
+    for (std::uint32_t j = 0; j < i; ++j)
+      if (std::strcmp(defs[j].name, d.name) == 0)
+        return error.set(COIL_ERR_INVALID_ARGUMENT,
+                         "coil_create: channels[{}].name \"{}\" duplicates channels[{}].name", i,
+                         d.name, j);
+    if (d.kind != COIL_KIND_ACTION && d.kind != COIL_KIND_PERCEPTION)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").kind is {} (expected "
+                       "COIL_KIND_ACTION or COIL_KIND_PERCEPTION)",
+                       i, d.name, d.kind);
+    bool action = d.kind == COIL_KIND_ACTION;
+    if (d.labels == nullptr)
+      return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels[{}] (\"{}\").labels is NULL",
+                       i, d.name);
+    std::uint32_t min_labels = action ? 2 : 1;
+    if (d.label_count < min_labels || d.label_count > kMaxLabels)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").label_count is {} (expected {}..{})", i,
+                       d.name, d.label_count, min_labels, kMaxLabels);
+    bool rest_found = false;
+    for (std::uint32_t k = 0; k < d.label_count; ++k) {
+      if (!std::isfinite(d.labels[k]))
+        return error.set(COIL_ERR_BAD_VALUE,
+                         "coil_create: channels[{}] (\"{}\").labels[{}] is not finite", i, d.name,
+                         k);
+      for (std::uint32_t m = 0; m < k; ++m)
+        if (d.labels[m] == d.labels[k])
+          return error.set(COIL_ERR_INVALID_ARGUMENT,
+                           "coil_create: channels[{}] (\"{}\").labels[{}] repeats labels[{}] ({})",
+                           i, d.name, k, m, d.labels[k]);
+      if (d.labels[k] == d.rest) rest_found = true;
+      if (d.label_names != nullptr) {
+        const char* ln = d.label_names[k];
+        if (ln == nullptr)
+          return error.set(COIL_ERR_NULL_ARGUMENT,
+                           "coil_create: channels[{}] (\"{}\").label_names[{}] is NULL", i, d.name,
+                           k);
+        if (!utf8_valid(ln) || std::strlen(ln) > 255)
+          return error.set(COIL_ERR_INVALID_ARGUMENT,
+                           "coil_create: channels[{}] (\"{}\").label_names[{}] is not valid UTF-8 "
+                           "of at most 255 bytes",
+                           i, d.name, k);
+      }
+    }
+    if (!rest_found)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").rest is {}, which is not among its "
+                       "labels",
+                       i, d.name, d.rest);
+    if (!action && d.role != COIL_ROLE_EVENT && d.role != COIL_ROLE_SEGMENT)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").role is {} (expected COIL_ROLE_EVENT "
+                       "or COIL_ROLE_SEGMENT)",
+                       i, d.name, d.role);
+    if (d.scale != COIL_SCALE_ORDINAL && d.scale != COIL_SCALE_NOMINAL)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").scale is {} (expected "
+                       "COIL_SCALE_ORDINAL or COIL_SCALE_NOMINAL)",
+                       i, d.name, d.scale);
+    if (d.snap != 0 && d.snap != 1)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").snap is {} (expected 0 or 1)", i, d.name,
+                       d.snap);
+    if (!std::isfinite(d.weight) || d.weight <= 0.0)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "coil_create: channels[{}] (\"{}\").weight is {} (expected a finite "
+                       "number > 0)",
+                       i, d.name, d.weight);
+    (action ? actions : perceptions) += 1;
+  }
+  if (actions == 0)
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "coil_create: channels declares no action channel (need at least one)");
+  if (perceptions == 0)
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "coil_create: channels declares no perception channel (need at least one)");
+  return COIL_OK;
+}
+
+namespace {
+char* copy_string(Arena& arena, const char* s) {
+  std::size_t n = std::strlen(s) + 1;
+  char* p = arena.alloc_array<char>(n);
+  if (p) std::memcpy(p, s, n);
+  return p;
+}
+}  // namespace
+
+bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t count) {
+  count_ = count;
+  std::uint32_t n_action = 0, n_perception = 0;
+  for (std::uint32_t i = 0; i < count; ++i)
+    (defs[i].kind == COIL_KIND_ACTION ? n_action : n_perception) += 1;
+  channels_ = arena.alloc_array<Channel>(count);
+  action_slots_ = arena.alloc_array<ChannelSlot>(n_action);
+  perception_slots_ = arena.alloc_array<ChannelSlot>(n_perception);
+  action_globals_ = arena.alloc_array<std::uint32_t>(n_action);
+  perception_globals_ = arena.alloc_array<std::uint32_t>(n_perception);
+  std::uint32_t a = 0, p = 0, a_dims = 0, p_dims = 0;
+  Span event_mask = 0;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const coil_channel_def& d = defs[i];
+    bool action = d.kind == COIL_KIND_ACTION;
+    std::uint32_t k = action ? a++ : p++;
+    char* name = copy_string(arena, d.name);
+    double* labels = arena.alloc_array<double>(d.label_count);
+    std::uint32_t dims = d.scale == COIL_SCALE_NOMINAL ? d.label_count : 1;
+    std::uint32_t& side_dims = action ? a_dims : p_dims;
+    std::uint32_t offset = side_dims;
+    side_dims += dims;
+    if (!action && d.role == COIL_ROLE_EVENT) event_mask |= Span(1) << k;
+    if (arena.measuring_only()) continue;
+    if (!channels_ || !name || !labels) return false;
+    std::uint32_t rest = 0;
+    for (std::uint32_t m = 0; m < d.label_count; ++m) {
+      labels[m] = d.labels[m];
+      if (d.labels[m] == d.rest) rest = m;
+    }
+    Channel& c = channels_[i];
+    c.name = name;
+    c.kind = d.kind;
+    c.role = action ? COIL_ROLE_EVENT : d.role;
+    c.snap = d.snap != 0;
+    c.side_index = k;
+    ChannelSlot& s = action ? action_slots_[k] : perception_slots_[k];
+    s.offset = offset;
+    s.dims = dims;
+    s.scale = d.scale == COIL_SCALE_NOMINAL ? Scale::nominal : Scale::ordinal;
+    s.weight = d.weight;
+    s.label_count = d.label_count;
+    s.labels = labels;
+    s.rest_index = rest;
+    (action ? action_globals_ : perception_globals_)[k] = i;
+  }
+  action_space_ = SideSpace{n_action, a_dims, action_slots_};
+  perception_space_ = SideSpace{n_perception, p_dims, perception_slots_};
+  event_role_mask_ = event_mask;
+  return true;
+}
+
+bool ChannelSet::label_index(std::uint32_t i, double value, std::uint32_t* out) const {
+  if (!std::isfinite(value)) return false;
+  const ChannelSlot& s = slot(i);
+  std::uint32_t best = 0;
+  double best_d = std::fabs(value - s.labels[0]);
+  for (std::uint32_t k = 1; k < s.label_count; ++k) {
+    double d = std::fabs(value - s.labels[k]);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+    }
+  }
+  if (best_d != 0.0 && !channels_[i].snap) return false;
+  *out = best;
+  return true;
+}
+
+std::int32_t ChannelSet::find(const char* name) const {
+  for (std::uint32_t i = 0; i < count_; ++i)
+    if (std::strcmp(channels_[i].name, name) == 0) return static_cast<std::int32_t>(i);
+  return -1;
+}
+
+}  // namespace coil

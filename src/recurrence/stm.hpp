@@ -1,0 +1,68 @@
+// Short-term memory and recurrence filtering (DESIGN.md step 4, §V-D).
+//
+// STM is a FIFO of AP-events.  Each entry keeps what later arrivals compare
+// against: its distinct coinciding (A-value, P-value) pairs.  A coinciding
+// pair (a, p) of a new AP-event X recurs when some entry Y holds a pair
+// (a', p') with matching spans, d_a(a, a') <= t_a and d_p(p, p') <= t_p.
+#pragma once
+
+#include <cstdint>
+
+#include "cooccurrence/ap_events.hpp"
+#include "model/space.hpp"
+#include "segmentation/subevents.hpp"
+#include "support/arena.hpp"
+
+namespace coil {
+
+struct RecurrenceParams {
+  double t_a;
+  double t_p;
+};
+
+class Stm {
+ public:
+  // `pair_capacity` bounds the distinct pairs (and values) one entry keeps.
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t pair_capacity, std::uint32_t a_dims,
+            std::uint32_t p_dims);
+  void clear() { head_ = count_ = 0; }
+  std::uint32_t size() const { return count_; }
+
+  // Sets recurred[i] to 1 when triple i of X recurs with an entry, else 0.
+  void find_recurrences(const SideSpace& a, const SideSpace& p, const RecurrenceParams& params,
+                        const SubeventSet& xa, const SubeventSet& xp, const Triple* triples,
+                        std::uint32_t triple_count, Arena& scratch, std::uint8_t* recurred) const;
+
+  // Queues X, dropping the oldest entry when full (returns true then).
+  // *dropped counts X's pairs that did not fit in one entry.
+  bool push(const SubeventSet& xa, const SubeventSet& xp, const Triple* triples,
+            std::uint32_t triple_count, std::uint64_t* dropped);
+
+  // Scratch bytes find_recurrences() takes at most, for X's sets of at most
+  // `subevent_capacity` values.
+  static std::size_t scratch_bytes(std::uint32_t subevent_capacity, std::uint32_t pair_capacity);
+
+ private:
+  struct Entry {
+    std::uint32_t a_values, p_values, pairs;
+  };
+  std::uint32_t slot(std::uint32_t i) const {
+    std::uint32_t s = head_ + i;
+    return s >= capacity_ ? s - capacity_ : s;
+  }
+  std::size_t cell(std::uint32_t entry_slot, std::uint32_t i) const {
+    return std::size_t(entry_slot) * pair_capacity_ + i;
+  }
+
+  std::uint32_t capacity_ = 0, pair_capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
+  std::uint32_t head_ = 0, count_ = 0;
+  Entry* entries_ = nullptr;
+  Span* a_span_ = nullptr;
+  double* a_coords_ = nullptr;
+  Span* p_span_ = nullptr;
+  double* p_coords_ = nullptr;
+  std::uint16_t* pair_a_ = nullptr;
+  std::uint16_t* pair_p_ = nullptr;
+};
+
+}  // namespace coil

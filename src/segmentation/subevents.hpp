@@ -1,0 +1,75 @@
+// Subevents (DESIGN.md "Vocabulary"): every contiguous run of one or more
+// segments of an event, restricted to a non-empty subset (span) of the
+// event's channels, valued by the time-weighted mean label (ordinal) or
+// label fractions (nominal) of each spanned channel.
+//
+// A SubeventSet keeps the distinct values of one event and every
+// occurrence (value, interval); it lives in the per-step scratch arena.
+#pragma once
+
+#include <cstdint>
+
+#include "model/channels.hpp"
+#include "segmentation/timeline.hpp"
+#include "support/arena.hpp"
+
+namespace coil {
+
+// A maximal run of ticks over which the side's channels keep their labels.
+struct Segment {
+  double start;
+  double end;
+  const Label* labels;  // one per channel (global index), from the timeline
+};
+
+struct Occurrence {
+  std::uint32_t value;  // index into the set's distinct values
+  double start;
+  double end;
+};
+
+class SubeventSet {
+ public:
+  bool init(Arena& scratch, std::uint32_t capacity, std::uint32_t dims);
+  void clear() { values_ = occurrences_ = 0; }
+
+  std::uint32_t value_count() const { return values_; }
+  std::uint32_t occurrence_count() const { return occurrences_; }
+  Span span(std::uint32_t v) const { return spans_[v]; }
+  const double* coords(std::uint32_t v) const { return coords_ + std::size_t(v) * dims_; }
+  const Occurrence& occurrence(std::uint32_t i) const { return occ_[i]; }
+  std::uint32_t dims() const { return dims_; }
+
+  // Adds an occurrence of (span, coords) over [start, end); equal values
+  // share one index.  Returns false (and adds nothing) when full.
+  bool add(Span span, const double* coords, double start, double end);
+
+ private:
+  std::uint32_t capacity_ = 0, dims_ = 0, values_ = 0, occurrences_ = 0;
+  Span* spans_ = nullptr;
+  double* coords_ = nullptr;
+  Occurrence* occ_ = nullptr;
+};
+
+struct SubeventLimits {
+  std::uint32_t max_segments;  // longest run of segments
+  std::uint32_t max_span;      // most channels in one span
+  bool active_spans_only;      // A-side: every spanned channel leaves rest
+};
+
+// Reads the segments of one side over records first..last of `timeline`,
+// clipped to [start, end): runs of equal labels on that side's channels.
+// Returns the number written (at most `capacity`).
+std::uint32_t read_segments(const Timeline& timeline, const ChannelSet& channels, std::int32_t kind,
+                            std::uint64_t first, std::uint64_t last, double start, double end,
+                            Segment* out, std::uint32_t capacity);
+
+// Enumerates the subevents of one event from its segments into `out`.
+// `scratch_coords` holds side.dims doubles.  Returns the number of
+// occurrences that did not fit.
+std::uint64_t enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
+                                  const Segment* segments, std::uint32_t segment_count,
+                                  const SubeventLimits& limits, double* scratch_coords,
+                                  double* scratch_restricted, SubeventSet& out);
+
+}  // namespace coil
