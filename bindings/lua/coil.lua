@@ -1,0 +1,602 @@
+--- libcoil for LuaJIT: learn a task by watching an expert play it.
+--
+--   local coil = require "coil"
+--   local learner = coil.new{
+--     coil.action("rotation", {-1, 0, 1}, {rest = 0}),
+--     coil.action("motion", {-1, 0, 1}, {rest = 0}),
+--     coil.perception("bearing", {-1, 0, 1, 100}, {role = coil.ROLE.EVENT, initial = 100}),
+--   }
+--
+-- The FFI declarations are not a copy: at load time the module reads the
+-- COIL_CDEF block of the real header (coil/coil.h) and hands it to
+-- ffi.cdef, so the Lua view of every struct, function and constant is the
+-- header's.  Where things are looked for (first found wins):
+--   library: $COIL_LIBRARY (a path), else libcoil.so.1, else "coil";
+--   header:  $COIL_HEADER, else <prefix>/include/coil/coil.h next to the
+--            library named by $COIL_LIBRARY, else relative to this file
+--            (<prefix>/share/lua/5.1/ or the source tree's bindings/lua/),
+--            else /usr/local/include, /usr/include.
+--
+-- Errors are raised as coil.Error tables {status, name, message, func}
+-- (message is coil_last_error); tostring() gives one line.  Channel and
+-- item indices are 1-based here (C's are 0-based).  As in C, one learner
+-- belongs to one thread (Lua state) at a time; distinct ones are
+-- independent.
+local ffi = require "ffi"
+
+local M = { ABI_MAJOR = 1 }
+
+local function read_file(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local s = f:read("*a")
+  f:close()
+  return s
+end
+
+local function dirname(path)
+  return path:match("^(.*)/[^/]*$") or "."
+end
+
+--- The declarations of a coil.h text, as ffi.cdef takes them.
+function M.extract_cdef(header)
+  local first = header:find("COIL_CDEF_BEGIN", 1, true)
+  local last = header:find("/* COIL_CDEF_END */", 1, true)
+  assert(first and last, "coil: no COIL_CDEF_BEGIN/COIL_CDEF_END block in the header")
+  local _, close = header:find("*/", first, true)  -- end of the marker comment
+  return (header:sub(close + 1, last - 1):gsub("COIL_API", ""))
+end
+
+local function header_candidates(libpath)
+  local list = {}
+  local env = os.getenv("COIL_HEADER")
+  if env and env ~= "" then list[#list + 1] = env end
+  if libpath and libpath:find("/", 1, true) then
+    local libdir = dirname(libpath)  -- <prefix>/lib or <prefix>/lib/<multiarch>
+    list[#list + 1] = dirname(libdir) .. "/include/coil/coil.h"
+    list[#list + 1] = dirname(dirname(libdir)) .. "/include/coil/coil.h"
+  end
+  local source = debug.getinfo(1, "S").source
+  if source:sub(1, 1) == "@" then
+    local here = dirname(source:sub(2))
+    list[#list + 1] = here .. "/../../../include/coil/coil.h"  -- <prefix>/share/lua/5.1
+    list[#list + 1] = here .. "/../../include/coil/coil.h"     -- bindings/lua in the tree
+  end
+  list[#list + 1] = "/usr/local/include/coil/coil.h"
+  list[#list + 1] = "/usr/include/coil/coil.h"
+  return list
+end
+
+local function load_library()
+  local env = os.getenv("COIL_LIBRARY")
+  local names = (env and env ~= "") and { env } or { "libcoil.so." .. M.ABI_MAJOR, "coil" }
+  local errors = {}
+  for _, name in ipairs(names) do
+    local ok, lib = pcall(ffi.load, name)
+    if ok then return lib, name end
+    errors[#errors + 1] = tostring(lib)
+  end
+  error("coil: cannot load the libcoil shared library (set COIL_LIBRARY to its path): " ..
+        table.concat(errors, "; "), 0)
+end
+
+local lib, libname = load_library()
+local header_path, header
+for _, path in ipairs(header_candidates(libname)) do
+  header = read_file(path)
+  if header then header_path = path break end
+end
+if not header then
+  error("coil: cannot find coil/coil.h (set COIL_HEADER to its path)", 0)
+end
+M.cdef = M.extract_cdef(header)
+M.header_path = header_path
+M.library_name = libname
+if not pcall(ffi.typeof, "struct coil_config") then  -- another module may have declared it
+  ffi.cdef(M.cdef)
+end
+M.lib = lib
+
+-- ------------------------------------------------------------------
+-- Constants, read from the header's enums: coil.STATUS.BAD_VALUE == -6 ...
+-- ------------------------------------------------------------------
+local GROUPS = {
+  { "STATUS", "COIL_ERR_" }, { "KIND", "COIL_KIND_" }, { "ROLE", "COIL_ROLE_" },
+  { "SCALE", "COIL_SCALE_" }, { "MODE", "COIL_MODE_" }, { "NO_MATCH", "COIL_NO_MATCH_" },
+  { "SMOOTHING", "COIL_SMOOTHING_" }, { "MI", "COIL_MI_" }, { "CONFLICT", "COIL_CONFLICT_" },
+  { "ITEM", "COIL_ITEM_" }, { "OUTCOME", "COIL_OUTCOME_" }, { "LOG", "COIL_LOG_" },
+  { "BEARING", "COIL_BEARING_" },
+}
+M.constants = {}
+for name in M.cdef:gmatch("(COIL_[%u%d_]+)%s*=") do
+  M.constants[name] = tonumber(lib[name])
+end
+for _, g in ipairs(GROUPS) do
+  local t, names = {}, {}
+  for name, value in pairs(M.constants) do
+    if name:sub(1, #g[2]) == g[2] then
+      local short = name:sub(#g[2] + 1)
+      t[short] = value
+      names[value] = short
+    end
+  end
+  M[g[1]] = t
+  M[g[1] .. "_NAME"] = names
+end
+M.STATUS.OK = M.constants.COIL_OK
+M.STATUS_NAME[M.STATUS.OK] = "OK"
+
+function M.version() return tonumber(lib.coil_version()) end
+function M.version_string() return ffi.string(lib.coil_version_string()) end
+if math.floor(M.version() / 10000) ~= M.ABI_MAJOR then
+  error(("coil: %s is libcoil %s; this module needs ABI %d"):format(libname, M.version_string(),
+        M.ABI_MAJOR), 0)
+end
+
+-- ------------------------------------------------------------------
+-- Errors.
+-- ------------------------------------------------------------------
+local Error = {}
+Error.__index = Error
+Error.__tostring = function(e)
+  local text = e.name .. (e.message ~= "" and (": " .. e.message) or "")
+  return e.func and (e.func .. ": " .. text) or text
+end
+M.Error = Error
+
+function M.is_error(value) return getmetatable(value) == Error end
+
+local function raise(status, handle, func)
+  status = tonumber(status)
+  local e = setmetatable({
+    status = status,
+    name = M.STATUS_NAME[status] or tostring(status),
+    message = ffi.string(lib.coil_last_error(handle)),
+    func = func,
+  }, Error)
+  error(e, 3)
+end
+
+local function check(status, handle, func)
+  if status ~= 0 then raise(status, handle, func) end
+end
+
+-- ------------------------------------------------------------------
+-- Configuration: a Lua table of coil_config fields over the C defaults.
+-- ------------------------------------------------------------------
+local HIDDEN = { struct_size = true, allocator = true, log = true, log_user = true,
+                 log_level = true, reserved0 = true, reserved1 = true }
+
+local function config_fields()
+  local names = {}
+  local block = M.cdef:match("typedef struct coil_config {(.-)} coil_config;")
+  for decl in block:gsub("/%*.-%*/", ""):gmatch("([^;]+);") do
+    local name = decl:match("([%w_]+)%s*$")
+    if name and not HIDDEN[name] then names[#names + 1] = name end
+  end
+  return names
+end
+M.CONFIG_FIELDS = config_fields()
+
+local function make_config(fields)
+  local raw = ffi.new("coil_config")
+  check(lib.coil_config_init(raw, ffi.sizeof(raw)), nil, "coil_config_init")
+  for k, v in pairs(fields or {}) do
+    if HIDDEN[k] or not pcall(function() return raw[k] end) then
+      error("coil: no config field '" .. tostring(k) .. "'", 3)
+    end
+    if type(v) == "boolean" then v = v and 1 or 0 end
+    raw[k] = v
+  end
+  return raw
+end
+
+--- The defaults coil_config_init gives, as a Lua table.
+function M.default_config()
+  local raw, t = make_config(), {}
+  for _, name in ipairs(M.CONFIG_FIELDS) do t[name] = tonumber(raw[name]) end
+  return t
+end
+
+-- ------------------------------------------------------------------
+-- Channels.
+-- ------------------------------------------------------------------
+local function channel(kind, name, labels, opts)
+  assert(type(name) == "string", "coil: a channel needs a name")
+  assert(type(labels) == "table", "coil: a channel needs a table of labels")
+  return { kind = kind, name = name, labels = labels, opts = opts or {} }
+end
+
+--- An action channel; opts: rest, scale, snap, weight, label_names.
+function M.action(name, labels, opts) return channel(M.KIND.ACTION, name, labels, opts) end
+
+--- A perception channel; opts: role, initial, scale, snap, weight, label_names.
+function M.perception(name, labels, opts)
+  return channel(M.KIND.PERCEPTION, name, labels, opts)
+end
+
+local function channel_defs(channels, keep)
+  local n = #channels
+  local defs = ffi.new("coil_channel_def[?]", math.max(n, 1))
+  for i, c in ipairs(channels) do
+    local d = defs[i - 1]
+    check(lib.coil_channel_def_init(d, ffi.sizeof("coil_channel_def")), nil,
+          "coil_channel_def_init")
+    d.kind = c.kind
+    d.name = c.name  -- the Lua string is kept alive in `channels` during the call
+    local labels = ffi.new("double[?]", math.max(#c.labels, 1), c.labels)
+    keep[#keep + 1] = labels
+    d.labels = labels
+    d.label_count = #c.labels
+    local o = c.opts
+    if o.label_names then
+      local names = ffi.new("const char*[?]", #o.label_names)
+      for j, s in ipairs(o.label_names) do names[j - 1] = s end
+      keep[#keep + 1] = names
+      keep[#keep + 1] = o.label_names
+      d.label_names = names
+    end
+    local rest = (c.kind == M.KIND.ACTION) and o.rest or o.initial
+    if rest ~= nil then d.rest = rest end
+    if o.role ~= nil then d.role = o.role end
+    if o.scale ~= nil then d.scale = o.scale end
+    if o.snap ~= nil then d.snap = o.snap and 1 or 0 end
+    if o.weight ~= nil then d.weight = o.weight end
+  end
+  return defs, n
+end
+
+-- ------------------------------------------------------------------
+-- Value types.
+-- ------------------------------------------------------------------
+local Decision = { __name = "coil.Decision" }
+Decision.__index = Decision
+Decision.__tostring = function(d)
+  local parts = {}
+  for _, name in ipairs(d.action_names) do
+    if d.actions[name] then parts[#parts + 1] = ("%s=%g"):format(name, d.actions[name]) end
+  end
+  return ("Decision(%s, item %s, I=%.4f, %s)"):format(M.OUTCOME_NAME[d.outcome] or d.outcome,
+    tostring(d.item_id), d.mutual_information, table.concat(parts, " "))
+end
+M.Decision = Decision
+
+local Item = { __name = "coil.Item" }
+Item.__index = Item
+Item.__tostring = function(it)
+  return ("Item(%d, %s, support %d, I=%.4f)"):format(it.id, M.ITEM_NAME[it.kind] or it.kind,
+    it.support, it.mutual_information)
+end
+M.Item = Item
+
+local function id_or_nil(v)
+  v = tonumber(v)
+  return v >= 0 and v or nil
+end
+
+-- ------------------------------------------------------------------
+-- The learner.
+-- ------------------------------------------------------------------
+local Coil = {}
+Coil.__index = Coil
+M.Coil = Coil
+
+--- A new learner.  channels: an array of coil.action / coil.perception;
+-- config: a table of coil_config fields; opts.log(level, message) and
+-- opts.log_level (LuaJIT callback: keep the learner's calls out of
+-- JIT-compiled loops when logging, see LuaJIT's FFI notes on callbacks).
+function M.new(channels, config, opts)
+  opts = opts or {}
+  local raw = make_config(config)
+  local self = setmetatable({}, Coil)
+  if opts.log then
+    local fn = opts.log
+    self._log = ffi.cast("coil_log_fn", function(_, level, message)
+      fn(tonumber(level), ffi.string(message))
+    end)
+    raw.log = self._log
+    raw.log_level = opts.log_level or M.LOG.INFO
+  end
+  local keep = {}
+  local defs, n = channel_defs(channels, keep)
+  local out = ffi.new("coil_t*[1]")
+  local status = lib.coil_create(raw, defs, n, out)
+  if status ~= 0 then
+    if self._log then self._log:free() end
+    raise(status, nil, "coil_create")
+  end
+  self._h = ffi.gc(out[0], lib.coil_destroy)
+  self:_describe()
+  return self
+end
+
+--- Bytes coil_create would ask the allocator for.
+function M.memory_estimate(channels, config)
+  local raw = make_config(config)
+  local keep = {}
+  local defs, n = channel_defs(channels, keep)
+  local out = ffi.new("uint64_t[1]")
+  check(lib.coil_memory_estimate(raw, defs, n, out), nil, "coil_memory_estimate")
+  return tonumber(out[0])
+end
+
+function Coil:_handle()
+  if self._h == nil then error("coil: the learner is closed", 3) end
+  return self._h
+end
+
+function Coil:_describe()
+  local h = self._h
+  local n = ffi.new("uint32_t[1]")
+  check(lib.coil_channel_count(h, n), h, "coil_channel_count")
+  self.channels, self.action_names, self.perception_names = {}, {}, {}
+  self._index = {}
+  for i = 0, n[0] - 1 do
+    local kind, count, name = ffi.new("int32_t[1]"), ffi.new("uint32_t[1]"),
+                              ffi.new("const char*[1]")
+    check(lib.coil_channel_kind(h, i, kind, count), h, "coil_channel_kind")
+    check(lib.coil_channel_name(h, i, name), h, "coil_channel_name")
+    local labels = ffi.new("double[?]", math.max(count[0], 1))
+    check(lib.coil_channel_labels(h, i, labels, count[0], count), h, "coil_channel_labels")
+    local info = { index = i + 1, name = ffi.string(name[0]), kind = tonumber(kind[0]),
+                   labels = {} }
+    for j = 0, count[0] - 1 do info.labels[j + 1] = labels[j] end
+    self.channels[i + 1] = info
+    self._index[info.name] = i
+    local list = info.kind == M.KIND.ACTION and self.action_names or self.perception_names
+    list[#list + 1] = info.name
+  end
+  local na = math.max(#self.action_names, 1)
+  self._actions = ffi.new("double[?]", na)
+  self._decision = ffi.new("coil_decision")
+  self._perception = ffi.new("double[?]", math.max(#self.perception_names, 1))
+end
+
+--- Destroy the instance now (it is also destroyed when collected).
+function Coil:close()
+  if self._h ~= nil then
+    local h = self._h
+    self._h = nil
+    ffi.gc(h, nil)
+    lib.coil_destroy(h)
+  end
+  if self._log then
+    self._log:free()
+    self._log = nil
+  end
+end
+
+function Coil:is_closed() return self._h == nil end
+
+--- The raw coil_t* (still owned by the learner).
+function Coil:handle() return self:_handle() end
+
+function Coil:last_error() return ffi.string(lib.coil_last_error(self:_handle())) end
+
+--- 1-based index of a channel name.
+function Coil:channel_index(name)
+  local h = self:_handle()
+  local out = ffi.new("uint32_t[1]")
+  check(lib.coil_channel_find(h, name, out), h, "coil_channel_find")
+  return out[0] + 1
+end
+
+local function c_index(self, channel)
+  if type(channel) == "string" then
+    local i = self._index[channel]
+    if i then return i end
+    return self:channel_index(channel) - 1  -- raises UNKNOWN_CHANNEL
+  end
+  return channel - 1
+end
+
+--- Set a channel (name or 1-based index) for the tick being built.
+function Coil:push(channel, value)
+  local h = self:_handle()
+  check(lib.coil_push_sensor(h, c_index(self, channel), value), h, "coil_push_sensor")
+end
+
+function Coil:_prepare()
+  local d = self._decision
+  d.struct_size = ffi.sizeof("coil_decision")
+  d.actions = self._actions
+  d.actions_capacity = #self.action_names
+  return d
+end
+
+function Coil:_result()
+  local d = self._decision
+  local out = setmetatable({
+    outcome = tonumber(d.outcome),
+    item_id = id_or_nil(d.item_id),
+    item_kind = id_or_nil(d.item_kind),
+    mutual_information = tonumber(d.mutual_information),
+    actions = {},
+    action_names = self.action_names,
+  }, Decision)
+  for i = 1, math.min(tonumber(d.action_count), #self.action_names) do
+    out.actions[self.action_names[i]] = self._actions[i - 1]
+  end
+  return out
+end
+
+--- Close the tick starting at `timestamp`; returns the Decision (outcome
+-- NONE in observe mode).
+function Coil:step(timestamp)
+  local h = self:_handle()
+  check(lib.coil_step(h, timestamp, self:_prepare()), h, "coil_step")
+  return self:_result()
+end
+
+function Coil:set_mode(mode)
+  local h = self:_handle()
+  check(lib.coil_set_mode(h, mode), h, "coil_set_mode")
+end
+
+function Coil:mode()
+  local h = self:_handle()
+  local out = ffi.new("int32_t[1]")
+  check(lib.coil_get_mode(h, out), h, "coil_get_mode")
+  return tonumber(out[0])
+end
+
+--- The act-mode decision for a state: an array with one label per
+-- perception channel (declaration order) or a table name -> label.
+function Coil:query(state)
+  local h = self:_handle()
+  local n = #state
+  if n == 0 and next(state) ~= nil then  -- by name
+    local ordered = {}
+    for i, name in ipairs(self.perception_names) do ordered[i] = state[name] end
+    state, n = ordered, #self.perception_names
+  end
+  local p = ffi.new("double[?]", math.max(n, 1))
+  for i = 1, n do p[i - 1] = state[i] end
+  check(lib.coil_query(h, p, n, self:_prepare()), h, "coil_query")
+  return self:_result()
+end
+
+--- The whole policy: an array of rows in odometer order, each
+-- {perception = {name = label}, actions = {name = label}, outcome,
+--  item_id, mutual_information, runner_up_actions, runner_up_item_id,
+--  runner_up_mutual_information}.
+function Coil:policy()
+  local h = self:_handle()
+  local t = ffi.new("coil_policy_table")
+  t.struct_size = ffi.sizeof(t)
+  local status = lib.coil_policy(h, t)
+  if status ~= 0 and status ~= M.STATUS.BUFFER_TOO_SMALL then check(status, h, "coil_policy") end
+  local rows, pc, ac = tonumber(t.row_count), tonumber(t.perception_count),
+                       tonumber(t.action_count)
+  local function doubles(n) return ffi.new("double[?]", math.max(n, 1)) end
+  local function ints(n) return ffi.new("int32_t[?]", math.max(n, 1)) end
+  local perception, actions, runner = doubles(rows * pc), doubles(rows * ac), doubles(rows * ac)
+  local mi, runner_mi = doubles(rows), doubles(rows)
+  local outcome, item, runner_item = ints(rows), ints(rows), ints(rows)
+  t.row_capacity = rows
+  t.perception, t.actions, t.runner_up_actions = perception, actions, runner
+  t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
+  t.outcome, t.item_id, t.runner_up_item_id = outcome, item, runner_item
+  if rows > 0 then check(lib.coil_policy(h, t), h, "coil_policy") end
+  local out = {}
+  for r = 0, tonumber(t.row_count) - 1 do
+    local row = { perception = {}, actions = {}, runner_up_actions = {},
+                  outcome = tonumber(outcome[r]), item_id = id_or_nil(item[r]),
+                  mutual_information = mi[r], runner_up_item_id = id_or_nil(runner_item[r]),
+                  runner_up_mutual_information = runner_mi[r] }
+    for i, name in ipairs(self.perception_names) do
+      row.perception[name] = perception[r * pc + i - 1]
+    end
+    for i, name in ipairs(self.action_names) do
+      row.actions[name] = actions[r * ac + i - 1]
+      row.runner_up_actions[name] = runner[r * ac + i - 1]
+    end
+    out[r + 1] = row
+  end
+  return out
+end
+
+function Coil:item_count()
+  local h = self:_handle()
+  local out = ffi.new("uint32_t[1]")
+  check(lib.coil_item_count(h, out), h, "coil_item_count")
+  return tonumber(out[0])
+end
+
+local function span_names(self, mask)
+  local names = {}
+  for i, c in ipairs(self.channels) do
+    if bit.band(bit.rshift(mask, i - 1), 1ULL) ~= 0ULL then names[#names + 1] = c.name end
+  end
+  return names
+end
+
+--- Item `index` of LTM (1 = oldest).
+function Coil:item(index)
+  local h = self:_handle()
+  local n = #self.channels
+  local means = ffi.new("double[?]", math.max(n, 1))
+  local info = ffi.new("coil_item_info")
+  info.struct_size = ffi.sizeof(info)
+  info.means, info.means_capacity = means, n
+  check(lib.coil_item_get(h, index - 1, info), h, "coil_item_get")
+  local it = setmetatable({
+    id = tonumber(info.id), kind = tonumber(info.kind), support = tonumber(info.support),
+    a_span = span_names(self, info.a_span), p_span = span_names(self, info.p_span),
+    radius_a = info.radius_a, radius_p = info.radius_p,
+    mutual_information = info.mutual_information, created_at = info.created_at, means = {},
+  }, Item)
+  for i = 1, math.min(tonumber(info.means_count), n) do
+    local v = means[i - 1]
+    if v == v then it.means[self.channels[i].name] = v end  -- NaN: outside the spans
+  end
+  return it
+end
+
+--- All of LTM, oldest first.
+function Coil:items()
+  local list = {}
+  for i = 1, self:item_count() do list[i] = self:item(i) end
+  return list
+end
+
+--- The counters of coil_stats, as a table of numbers.
+function Coil:stats()
+  local h = self:_handle()
+  local s = ffi.new("coil_stats")
+  s.struct_size = ffi.sizeof(s)
+  check(lib.coil_stats_get(h, s), h, "coil_stats_get")
+  local out = {}
+  local block = M.cdef:match("typedef struct coil_stats {(.-)} coil_stats;")
+  for name in block:gsub("/%*.-%*/", ""):gmatch("uint64_t%s+([%w_]+)%s*;") do
+    out[name] = tonumber(s[name])
+  end
+  return out
+end
+
+Coil.__tostring = function(self)
+  if self._h == nil then return "coil.Coil(closed)" end
+  local names = {}
+  for i, c in ipairs(self.channels) do names[i] = c.name end
+  return "coil.Coil(" .. table.concat(names, ", ") .. ")"
+end
+
+-- ------------------------------------------------------------------
+-- Feature extraction helpers.  Radians, anticlockwise.
+-- ------------------------------------------------------------------
+local out1 = ffi.new("double[1]")
+
+function M.wrap_angle(angle)
+  check(lib.coil_feature_wrap_angle(angle, out1), nil, "coil_feature_wrap_angle")
+  return out1[0]
+end
+
+function M.turn(before, after, dt, dead_band)
+  check(lib.coil_feature_turn(before, after, dt, dead_band, out1), nil, "coil_feature_turn")
+  return out1[0]
+end
+
+function M.motion(dx, dy, dt, heading, dead_band, forward_half_angle)
+  check(lib.coil_feature_motion(dx, dy, dt, heading, dead_band, forward_half_angle, out1), nil,
+        "coil_feature_motion")
+  return out1[0]
+end
+
+--- label, index (1-based, nil when none is visible) of the target nearest
+-- the centre of view.  targets: array of {x, y}; cone: {half_angle,
+-- ahead_half_angle, range}.
+function M.bearing(x, y, heading, targets, cone)
+  local c = ffi.new("coil_view_cone")
+  c.struct_size = ffi.sizeof(c)
+  c.half_angle, c.ahead_half_angle, c.range = cone.half_angle, cone.ahead_half_angle,
+                                              cone.range or 0
+  local xy = ffi.new("double[?]", math.max(2 * #targets, 1))
+  for i, t in ipairs(targets) do xy[2 * i - 2], xy[2 * i - 1] = t[1], t[2] end
+  local label, index = ffi.new("double[1]"), ffi.new("int32_t[1]")
+  check(lib.coil_feature_bearing(x, y, heading, c, xy, #targets, label, index), nil,
+        "coil_feature_bearing")
+  local i = tonumber(index[0])
+  return label[0], i >= 0 and i + 1 or nil
+end
+
+return M
