@@ -283,8 +283,8 @@ M.Coil = Coil
 
 --- A new learner.  channels: an array of coil.action / coil.perception;
 -- config: a table of coil_config fields; opts.log(level, message) and
--- opts.log_level (LuaJIT callback: keep the learner's calls out of
--- JIT-compiled loops when logging, see LuaJIT's FFI notes on callbacks).
+-- opts.log_level.  A learner with a log function holds one of LuaJIT's
+-- few callback slots until close() (not freed by garbage collection).
 function M.new(channels, config, opts)
   opts = opts or {}
   local raw = make_config(config)
@@ -553,6 +553,14 @@ function Coil:stats()
   end
   return out
 end
+
+-- The calls that may invoke the log callback run interpreted: LuaJIT
+-- forbids a callback from a C function called by JIT-compiled code ("bad
+-- callback").  Their cost is the C work, not the Lua around it.
+jit.off(M.new)
+jit.off(Coil.step)
+jit.off(Coil.set_mode)
+jit.off(Coil.close)
 
 Coil.__tostring = function(self)
   if self._h == nil then return "coil.Coil(closed)" end

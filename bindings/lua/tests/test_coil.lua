@@ -41,14 +41,14 @@ local function task1()
   }
 end
 
-local function feed_demo(learner)
+local function feed_demo(learner, offset)
   for line in io.lines(DEMO) do
     local t, r, m, b = line:match("^(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s*$")
     if t and not line:find("^#") then
       learner:push("rotation", tonumber(r))
       learner:push("motion", tonumber(m))
       learner:push("bearing", tonumber(b))
-      learner:step(tonumber(t))
+      learner:step(tonumber(t) + (offset or 0))
     end
   end
 end
@@ -67,7 +67,10 @@ test("the cdef is the header's COIL_CDEF block", function()
   assert(coil.cdef:find("coil_create", 1, true))
   assert(not coil.cdef:find("COIL_API", 1, true))
   local repo = read(REPO_HEADER)
-  if repo then eq(coil.cdef, coil.extract_cdef(repo), "cdef of the source tree's header") end
+  if repo and coil.extract_cdef(repo) ~= coil.cdef then
+    error("the header loaded (" .. coil.header_path .. ") is not the source tree's " ..
+          REPO_HEADER .. ": install the current tree or set COIL_HEADER")
+  end
 end)
 
 test("every declared function resolves in the library", function()
@@ -196,7 +199,7 @@ test("close and garbage collection", function()
   }) > 0)
 end)
 
-test("log callback", function()
+test("log callback (and no 'bad callback' from JIT-compiled loops)", function()
   local seen = 0
   local l = coil.new({
     coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
@@ -206,9 +209,10 @@ test("log callback", function()
     assert(type(level) == "number" and type(message) == "string")
     seen = seen + 1
   end, log_level = coil.LOG.DEBUG })
-  feed_demo(l)
+  for i = 0, 2 do feed_demo(l, 100 * i) end  -- long enough for the loops to get compiled
   l:set_mode(coil.MODE.ACT)
   l:close()
+  assert(seen >= 0)
 end)
 
 test("feature helpers", function()

@@ -3,9 +3,11 @@
 import gc
 import math
 import os
+import sys
 import unittest
 
-import coil
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import coil  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEMO = os.path.join(HERE, "..", "..", "..", "examples", "demo", "task1_demo.txt")

@@ -8,10 +8,12 @@ value the package exposes, so that the bindings cannot drift silently.
 import ctypes
 import os
 import re
+import sys
 import unittest
 
-import coil
-from coil import _capi
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import coil  # noqa: E402
+from coil import _capi  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 HEADER = os.environ.get("COIL_HEADER") or os.path.join(HERE, "..", "..", "..", "include", "coil",
