@@ -200,6 +200,13 @@ typedef struct coil_config {
   void *log_user;
   int32_t log_level;                  /* least level passed to log         */
   int32_t reserved1;                  /* must be 0                         */
+  int32_t skip_universal_categories;  /* 1: the MI search never takes a
+                                         P-radius whose category holds every
+                                         perceptual state of its span (such
+                                         a "category" only tells the
+                                         perception-first flag apart);
+                                         0: the literal search (1)          */
+  int32_t reserved2;                  /* must be 0                         */
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit. */

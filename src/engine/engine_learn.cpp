@@ -91,7 +91,7 @@ void Engine::filter_candidates(double now) {
     return;
   }
   const MiParams params{config_.kappa, config_.mi_threshold, config_.mi_smoothing,
-                        config_.mi_measure};
+                        config_.mi_measure, config_.skip_universal_categories != 0};
   std::uint32_t n = mi_filter_run(mtm_, channels_.actions(), channels_.perceptions(), params,
                                   scratch_, made, config_.mtm_capacity);
   for (std::uint32_t i = 0; i < n; ++i) {

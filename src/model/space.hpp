@@ -69,6 +69,27 @@ struct SideSpace {
     return distance(sx, x, y);
   }
 
+  // The largest distance from value x (over `span`) to any perceptual or
+  // action state made of pure declared labels: a sphere around x of at
+  // least this radius holds every state of the span.
+  double farthest_pure_distance(Span span, const double* x) const {
+    double sum = 0.0;
+    int n = 0;
+    for (Span s = span; s != 0; s &= s - 1) {
+      const ChannelSlot& c = slots[__builtin_ctzll(s)];
+      double far = 0.0;
+      for (std::uint32_t l = 0; l < c.label_count; ++l) {
+        // Ordinal: |label - mean|; nominal: TV(one-hot l, f) = 1 - f_l.
+        double d = c.scale == Scale::ordinal ? std::fabs(c.labels[l] - x[c.offset])
+                                             : 1.0 - x[c.offset + l];
+        if (d > far) far = d;
+      }
+      sum += c.weight * far;
+      ++n;
+    }
+    return n == 0 ? 0.0 : sum / n;
+  }
+
   // Index of the declared label of channel `c` nearest to value `x`:
   // ordinal, the label nearest the mean; nominal, the largest fraction.
   // Ties go to the rest label, then to the first declared label.

@@ -18,6 +18,9 @@ struct MiParams {
   double threshold = 0.0;
   int smoothing = 0;  // COIL_SMOOTHING_*
   int measure = 0;    // COIL_MI_*
+  // Never take a P-radius at which the seed's P-category holds every
+  // perceptual state of its span (SideSpace::farthest_pure_distance).
+  bool skip_universal_categories = false;
 };
 
 // The score of one 2x2 table: n11 candidates inside both spheres, n1x inside
