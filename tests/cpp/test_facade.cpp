@@ -1,0 +1,264 @@
+// Tests of the C++ facade (include/coil/coil.hpp) over the shared library.
+// Built twice: with exceptions and with -fno-exceptions (COIL_TEST_NO_EXCEPTIONS).
+#include <cmath>
+#include <coil/coil.hpp>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#if defined(COIL_TEST_NO_EXCEPTIONS)
+static_assert(COIL_HPP_EXCEPTIONS == 0, "built with -fno-exceptions: the facade must not throw");
+#else
+static_assert(COIL_HPP_EXCEPTIONS == 1, "built with exceptions: value() throws");
+#endif
+static_assert(!std::is_copy_constructible_v<coil::Engine>, "Engine is move-only");
+static_assert(!std::is_copy_assignable_v<coil::Engine>, "Engine is move-only");
+static_assert(std::is_nothrow_move_constructible_v<coil::Engine>, "moves do not throw");
+static_assert(std::is_nothrow_move_assignable_v<coil::Engine>, "moves do not throw");
+static_assert(static_cast<int>(coil::Outcome::kHeld) == COIL_OUTCOME_HELD, "pinned values");
+static_assert(static_cast<int>(coil::StatusCode::kInternal) == COIL_ERR_INTERNAL, "pinned");
+
+static int failures = 0;
+static const double kPi = std::acos(-1.0);
+#define CHECK(cond)                                                          \
+  do {                                                                       \
+    if (!(cond)) {                                                           \
+      std::fprintf(stderr, "%s:%d: CHECK(%s)\n", __FILE__, __LINE__, #cond); \
+      ++failures;                                                            \
+    }                                                                        \
+  } while (0)
+
+static std::vector<coil::ChannelDef> task1_channels() {
+  return {
+      coil::ActionChannel("rotation", {-1, 0, 1}).rest(0),
+      coil::ActionChannel("motion", {-1, 0, 1}).rest(0),
+      coil::PerceptionChannel("bearing", {-1, 0, 1, 100}).role(coil::Role::kEvent).initial(100),
+  };
+}
+
+static coil::Engine make_engine() {
+  auto engine = coil::Engine::create(task1_channels());
+  CHECK(engine.ok());
+  return engine.ok() ? std::move(*engine) : coil::Engine();
+}
+
+static void feed_demo(coil::Engine& engine) {
+  std::ifstream demo(COIL_TEST_DEMO);
+  CHECK(demo.good());
+  for (std::string line; std::getline(demo, line);) {
+    std::istringstream in(line);
+    double t, v[3];
+    if (!(in >> t >> v[0] >> v[1] >> v[2])) continue;
+    for (uint32_t c = 0; c < 3; ++c) CHECK(engine.push(c, v[c]).ok());
+    CHECK(engine.step(t, nullptr).ok());
+  }
+}
+
+static void test_version() {
+  CHECK(coil::version() == coil_version());
+  CHECK(std::strcmp(coil::version_string(), coil_version_string()) == 0);
+  CHECK(coil::header_matches_library());
+  CHECK(std::strcmp(coil::status_string(COIL_ERR_BAD_VALUE), coil_status_string(-6)) == 0);
+}
+
+static void test_config_has_the_c_defaults() {
+  coil_config c;
+  std::memset(&c, 0, sizeof c);
+  CHECK(coil_config_init(&c, sizeof c) == COIL_OK);
+  coil::Config config;
+  CHECK(config.init_status() == COIL_OK);
+  CHECK(std::memcmp(&c, &config.raw(), sizeof c) == 0);
+  config.stm_capacity(7).no_match_policy(coil::NoMatch::kHold).expectation_fallback(false);
+  CHECK(config.raw().stm_capacity == 7);
+  CHECK(config.raw().no_match_policy == COIL_NO_MATCH_HOLD);
+  CHECK(config.raw().expectation_fallback == 0);
+}
+
+static void test_channel_defs() {
+  coil_channel_def c;
+  CHECK(coil_channel_def_init(&c, sizeof c) == COIL_OK);
+  coil::PerceptionChannel p("bearing", {-1, 0, 1, 100});
+  p.initial(100).role(coil::Role::kSegment).label_names({"left", "ahead", "right", "none"});
+  const coil_channel_def& d = p.raw();
+  CHECK(d.struct_size == sizeof(coil_channel_def));
+  CHECK(d.kind == COIL_KIND_PERCEPTION);
+  CHECK(std::strcmp(d.name, "bearing") == 0);
+  CHECK(d.label_count == 4 && d.labels[3] == 100);
+  CHECK(d.rest == 100 && d.role == COIL_ROLE_SEGMENT);
+  CHECK(d.label_names != nullptr && std::strcmp(d.label_names[2], "right") == 0);
+  CHECK(d.weight == c.weight && d.scale == c.scale && d.snap == c.snap);  // C defaults
+  coil::ActionChannel a("fire", {0, 1});
+  CHECK(a.raw().kind == COIL_KIND_ACTION && a.raw().label_names == nullptr);
+  coil::ChannelDef sliced = a.rest(0).weight(2);  // the typed builders slice to ChannelDef
+  CHECK(sliced.raw().weight == 2 && sliced.kind() == coil::Kind::kAction);
+}
+
+static void test_create_errors() {
+  auto bad = coil::Engine::create({coil::ActionChannel("", {-1, 0, 1}).rest(0),
+                                   coil::PerceptionChannel("p", {0, 1}).initial(0)});
+  CHECK(!bad.ok());
+  CHECK(bad.code() == COIL_ERR_INVALID_ARGUMENT);
+  CHECK(bad.error().status() == coil::StatusCode::kInvalidArgument);
+  CHECK(!bad.error().message.empty());
+  CHECK(std::strcmp(bad.error().name(), coil_status_string(COIL_ERR_INVALID_ARGUMENT)) == 0);
+#if COIL_HPP_EXCEPTIONS
+  bool thrown = false;
+  try {
+    (void)bad.value();
+  } catch (const coil::Exception& e) {
+    thrown = e.error().code == COIL_ERR_INVALID_ARGUMENT &&
+             std::string(e.what()).find(bad.error().message) != std::string::npos;
+  }
+  CHECK(thrown);
+#endif
+  auto none = coil::Engine::create({});
+  CHECK(!none.ok() && !none.error().message.empty());
+}
+
+static void test_ownership() {
+  coil::Engine empty;
+  CHECK(!empty && empty.get() == nullptr);
+  coil::Engine a = make_engine();
+  coil_t* raw = a.get();
+  CHECK(raw != nullptr);
+  coil::Engine b(std::move(a));
+  CHECK(b.get() == raw && a.get() == nullptr);  // NOLINT: moved-from is empty
+  a = std::move(b);
+  CHECK(a.get() == raw && !b);
+  coil_t* released = a.release();
+  CHECK(released == raw && !a);
+  coil::Engine adopted(released);  // and back: adopts and will destroy
+  CHECK(adopted.channel_count() == 3 && adopted.action_count() == 2);
+  a = make_engine();  // move-assigning over a live engine destroys the old one
+  CHECK(a.get() != nullptr);
+}
+
+static void test_channels_and_errors() {
+  coil::Engine e = make_engine();
+  CHECK(e.channel_count() == 3);
+  auto idx = e.find_channel("motion");
+  CHECK(idx.ok() && *idx == 1);
+  auto missing = e.find_channel("nope");
+  CHECK(!missing.ok() && missing.code() == COIL_ERR_UNKNOWN_CHANNEL);
+  auto info = e.channel(2);
+  CHECK(info.ok() && info->name == "bearing" && info->kind == coil::Kind::kPerception);
+  CHECK(info.ok() && info->labels == std::vector<double>({-1, 0, 1, 100}));
+  CHECK(e.channel(3).code() == COIL_ERR_UNKNOWN_CHANNEL);
+  coil::Status s = e.push(0, 0.5);
+  CHECK(s.code() == COIL_ERR_BAD_VALUE);
+  CHECK(!s.error().message.empty() && s.error().message == e.last_error());
+  CHECK(e.push(9, 0).code() == COIL_ERR_UNKNOWN_CHANNEL);
+  CHECK(e.step(1.0, nullptr).ok());
+  CHECK(e.step(1.0).code() == COIL_ERR_TIMESTAMP);
+  CHECK(e.step(std::nan("")).code() == COIL_ERR_TIMESTAMP);
+  CHECK(e.set_mode(static_cast<coil::Mode>(7)).code() == COIL_ERR_INVALID_ARGUMENT);
+  CHECK(e.mode().ok() && *e.mode() == coil::Mode::kObserve);
+}
+
+static void test_learning_matches_the_c_api() {
+  coil::Engine e = make_engine();
+  feed_demo(e);
+  CHECK(e.set_mode(coil::Mode::kAct).ok());
+  CHECK(e.mode().value_or(coil::Mode::kObserve) == coil::Mode::kAct);
+  auto policy = e.policy();
+  CHECK(policy.ok());
+  if (!policy.ok()) return;
+  CHECK(policy->perception_count == 1 && policy->action_count == 2);
+  CHECK(policy->rows.size() == 4);
+  // The same table straight from C.
+  double perception[4], actions[8], mi[4];
+  int32_t outcome[4], item[4];
+  coil_policy_table t{};
+  t.struct_size = sizeof t;
+  t.row_capacity = 4;
+  t.perception = perception;
+  t.actions = actions;
+  t.mutual_information = mi;
+  t.outcome = outcome;
+  t.item_id = item;
+  CHECK(coil_policy(e.get(), &t) == COIL_OK && t.row_count == 4);
+  for (uint32_t r = 0; r < 4 && r < policy->rows.size(); ++r) {
+    const coil::PolicyRow& row = policy->rows[r];
+    CHECK(row.perception.size() == 1 && row.perception[0] == perception[r]);
+    CHECK(row.actions.size() == 2 && row.actions[0] == actions[2 * r]);
+    CHECK(row.actions[1] == actions[2 * r + 1]);
+    CHECK(static_cast<int32_t>(row.outcome) == outcome[r] && row.item_id == item[r]);
+    CHECK(row.mutual_information == mi[r]);
+    CHECK(row.runner_up_actions.size() == 2);
+    auto d = e.query(row.perception);
+    CHECK(d.ok() && d->actions == row.actions && d->item_id == row.item_id);
+  }
+  CHECK(e.query({0, 0}).code() == COIL_ERR_WRONG_LENGTH);
+
+  uint32_t n = 0;
+  CHECK(coil_item_count(e.get(), &n) == COIL_OK);
+  auto items = e.items();
+  CHECK(items.ok() && items->size() == n);
+  for (uint32_t i = 0; items.ok() && i < n; ++i) {
+    double means[3];
+    coil_item_info info{};
+    info.struct_size = sizeof info;
+    info.means = means;
+    info.means_capacity = 3;
+    CHECK(coil_item_get(e.get(), i, &info) == COIL_OK);
+    const coil::Item& it = (*items)[i];
+    CHECK(it.id == info.id && static_cast<int32_t>(it.kind) == info.kind);
+    CHECK(it.support == info.support && it.a_span == info.a_span && it.p_span == info.p_span);
+    CHECK(it.mutual_information == info.mutual_information && it.means.size() == 3);
+  }
+  CHECK(e.item(n).code() == COIL_ERR_OUT_OF_RANGE);
+  auto stats = e.stats();
+  CHECK(stats.ok() && stats->ticks > 0);
+
+  // An act-mode step, reusing a Decision.
+  coil::Decision d;
+  CHECK(e.push(2, 0).ok());
+  CHECK(e.step(1000.0, &d).ok());
+  CHECK(d.outcome != coil::Outcome::kNone && d.actions.size() == 2);
+  CHECK(d.actions == policy->rows[1].actions);  // bearing 0 is row 1
+}
+
+static void test_memory_estimate() {
+  auto bytes = coil::Engine::memory_estimate(task1_channels());
+  CHECK(bytes.ok() && *bytes > 0);
+}
+
+static void test_features() {
+  auto w = coil::wrap_angle(3 * kPi);
+  CHECK(w.ok() && std::fabs(*w - kPi) < 1e-12);
+  CHECK(coil::turn(0.0, -0.5, 0.1, 0.1).value_or(0) == 1);
+  CHECK(coil::motion(1, 0, 1, 0, 0.01, 0.5).value_or(0) == 1);
+  CHECK(!coil::wrap_angle(std::nan("")).ok());
+  coil::ViewCone cone;
+  cone.half_angle = 1.0;
+  cone.ahead_half_angle = 0.1;
+  auto b = coil::bearing(0, 0, 0, cone, {10, -5, 10, 0});
+  CHECK(b.ok() && b->label == static_cast<double>(COIL_BEARING_AHEAD) && b->target_index == 1);
+  auto none = coil::bearing(0, 0, 0, cone, {});
+  CHECK(none.ok() && none->label == static_cast<double>(COIL_BEARING_NONE) &&
+        none->target_index == -1);
+}
+
+int main() {
+  test_version();
+  test_config_has_the_c_defaults();
+  test_channel_defs();
+  test_create_errors();
+  test_ownership();
+  test_channels_and_errors();
+  test_learning_matches_the_c_api();
+  test_memory_estimate();
+  test_features();
+  if (failures != 0) {
+    std::fprintf(stderr, "%d checks failed\n", failures);
+    return 1;
+  }
+  std::printf("test_facade (%s): all checks passed\n",
+              COIL_HPP_EXCEPTIONS ? "exceptions" : "no exceptions");
+  return 0;
+}
