@@ -165,14 +165,14 @@ end
 -- Configuration: a Lua table of coil_config fields over the C defaults.
 -- ------------------------------------------------------------------
 local HIDDEN = { struct_size = true, allocator = true, log = true, log_user = true,
-                 log_level = true, reserved0 = true, reserved1 = true }
+                 log_level = true }
 
 local function config_fields()
   local names = {}
   local block = M.cdef:match("typedef struct coil_config {(.-)} coil_config;")
   for decl in block:gsub("/%*.-%*/", ""):gmatch("([^;]+);") do
     local name = decl:match("([%w_]+)%s*$")
-    if name and not HIDDEN[name] then names[#names + 1] = name end
+    if name and not HIDDEN[name] and not name:find("^reserved") then names[#names + 1] = name end
   end
   return names
 end
@@ -182,7 +182,7 @@ local function make_config(fields)
   local raw = ffi.new("coil_config")
   check(lib.coil_config_init(raw, ffi.sizeof(raw)), nil, "coil_config_init")
   for k, v in pairs(fields or {}) do
-    if HIDDEN[k] or not pcall(function() return raw[k] end) then
+    if HIDDEN[k] or tostring(k):find("^reserved") or not pcall(function() return raw[k] end) then
       error("coil: no config field '" .. tostring(k) .. "'", 3)
     end
     if type(v) == "boolean" then v = v and 1 or 0 end

@@ -256,6 +256,9 @@ class Config {
   Config& mi_smoothing(Smoothing v) { return set(raw_.mi_smoothing, static_cast<int32_t>(v)); }
   Config& mi_measure(MiMeasure v) { return set(raw_.mi_measure, static_cast<int32_t>(v)); }
   Config& conflict_rule(ConflictRule v) { return set(raw_.conflict_rule, static_cast<int32_t>(v)); }
+  Config& skip_universal_categories(bool v) {
+    return set(raw_.skip_universal_categories, v ? 1 : 0);
+  }
   Config& allocator(const coil_allocator& v) { return set(raw_.allocator, v); }
   Config& memory_budget(uint64_t bytes) { return set(raw_.memory_budget, bytes); }
   // fn is called synchronously on the thread using the instance.

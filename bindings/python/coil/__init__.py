@@ -173,7 +173,8 @@ class Config:
     """
 
     FIELDS = tuple(n for n, _ in _capi.coil_config._fields_ if n not in (
-        "struct_size", "allocator", "log", "log_user", "log_level", "reserved0", "reserved1"))
+        "struct_size", "allocator", "log", "log_user", "log_level")
+        and not n.startswith("reserved"))
 
     def __init__(self, **fields):
         raw = _capi.coil_config()

@@ -61,6 +61,8 @@ class coil_config(ctypes.Structure):
         ("log_user", ctypes.c_void_p),
         ("log_level", ctypes.c_int32),
         ("reserved1", ctypes.c_int32),
+        ("skip_universal_categories", ctypes.c_int32),
+        ("reserved2", ctypes.c_int32),
     ]
 
 
