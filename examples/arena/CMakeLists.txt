@@ -1,0 +1,46 @@
+# coil-arena: the paper's experiments (Tables II and III) in a simulated
+# arena, with libcoil as the learner through its public C API only.
+# docs/ARENA.md says what it does.
+
+# The simulation, the expert, the scorer and the peer: no libcoil calls.
+add_library(coil_arena_sim STATIC
+  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp peer.cpp report.cpp svg.cpp progress.cpp)
+target_include_directories(coil_arena_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The report's types name coil_stats; the header is all it needs.
+target_include_directories(coil_arena_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_compile_options(coil_arena_sim PRIVATE ${COIL_WARNINGS})
+
+# The bots' use of libcoil: sensors (feature helpers), learner, trials.
+add_library(coil_arena_bots STATIC features.cpp imitator.cpp settings.cpp experiment.cpp json.cpp
+  options.cpp)
+target_link_libraries(coil_arena_bots PUBLIC coil_arena_sim coil)
+target_compile_options(coil_arena_bots PRIVATE ${COIL_WARNINGS})
+
+add_executable(coil-arena main.cpp)
+target_link_libraries(coil-arena PRIVATE coil_arena_bots)
+target_compile_options(coil-arena PRIVATE ${COIL_WARNINGS})
+
+# Tests (registered when the project's tests are on).
+add_executable(arena_test_scoring tests/test_scoring.cpp)
+target_link_libraries(arena_test_scoring PRIVATE coil_arena_sim)
+target_compile_options(arena_test_scoring PRIVATE ${COIL_WARNINGS})
+
+add_executable(arena_test_world tests/test_world.cpp)
+target_link_libraries(arena_test_world PRIVATE coil_arena_bots)
+target_compile_options(arena_test_world PRIVATE ${COIL_WARNINGS})
+
+if(COIL_BUILD_TESTS)
+  add_test(NAME arena_scoring COMMAND arena_test_scoring)
+  add_test(NAME arena_world COMMAND arena_test_world)
+  # The same seed gives byte-identical output.
+  add_test(NAME arena_deterministic
+    COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  # A short reproduction of both tables (two trials per tactic).
+  add_test(NAME arena_reproduction
+    COMMAND coil-arena --trials 2 --seed 7 --no-progress --trace
+            --json-out ${CMAKE_CURRENT_BINARY_DIR}/reproduction.json)
+  set_tests_properties(arena_reproduction PROPERTIES
+    PASS_REGULAR_EXPRESSION "TABLE II.*Mean correct behaviour.*TABLE III.*Good in the key states")
+endif()

@@ -1,0 +1,77 @@
+// One trial of each task: the demonstration (expert plays, imitator follows
+// and libcoil observes), the scoring of what was learned (COIL and the
+// peer), and the acting phase (imitator alone, beside the expert alone in
+// the same fresh world).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "expert.hpp"
+#include "features.hpp"
+#include "imitator.hpp"
+#include "scoring.hpp"
+#include "settings.hpp"
+#include "task2.hpp"
+#include "world.hpp"
+
+namespace arena {
+
+struct ArenaConfig {
+  WorldParams world;
+  NoiseModel noise;
+  FeatureParams features;
+  LearnerSettings learner;
+};
+
+// What the SVG draws.
+struct Paths {
+  std::vector<Vec2> expert, imitator;  // while observing, one point per sensor tick
+  std::vector<Vec2> acting;            // the imitator alone
+  std::vector<Vec2> expert_acting;     // the expert alone in the acting world
+  std::vector<Vec2> targets_start;     // vials, or bots at the start of the demonstration
+  std::vector<int> target_team;        // 0 vial, 1 friend, 2 enemy
+  std::vector<Vec2> act_targets_start;
+  std::vector<int> act_target_team;
+  std::vector<Vec2> shots_hit;  // where the expert's hits landed (Task 2)
+};
+
+struct TrialCommon {
+  Tactic tactic = Tactic::CW;
+  int index = 0;
+  std::uint64_t seed = 0;
+  double demo_seconds = 0;          // how long the demonstration lasted
+  std::vector<std::string> items;   // LTM after observing, described
+  std::vector<std::string> policy;  // one line per scored state
+  coil_stats stats{};
+  int inconsistencies = 0;
+  std::size_t peer_states = 0;
+  Paths paths;
+};
+
+struct Trial1 {
+  TrialCommon c;
+  Score1 coil, peer;
+  int demo_vials = 0;           // expert, during the demonstration
+  double expert_per_min = 0;    // vials per minute, expert alone, acting world
+  double imitator_per_min = 0;  // the imitator alone, same world and time
+};
+
+struct Trial2 {
+  TrialCommon c;
+  Score2 coil, peer;
+  Tally demo;  // the expert during the demonstration
+  Tally expert_act, imitator_act;
+  double act_seconds_expert = 0, act_seconds_imitator = 0;
+};
+
+Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
+                  bool record_paths);
+Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
+                  bool record_paths);
+
+// The seed of trial `index` of `tactic` in `task`, from the run's --seed.
+std::uint64_t trial_seed(std::uint64_t base, int task, Tactic tactic, int index);
+
+}  // namespace arena

@@ -1,0 +1,122 @@
+#include "features.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace arena {
+
+namespace {
+
+void check(coil_status s, const char* what) {
+  if (s == COIL_OK) return;
+  throw std::runtime_error(std::string(what) + ": " + coil_status_string(s) + ": " +
+                           coil_last_error(nullptr));
+}
+
+}  // namespace
+
+coil_view_cone make_cone(const WorldParams& w) {
+  coil_view_cone cone{};
+  cone.struct_size = sizeof cone;
+  cone.half_angle = w.view_half_angle;
+  cone.ahead_half_angle = w.ahead_half_angle;
+  cone.range = w.view_range;
+  return cone;
+}
+
+Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::vector<double>& xy,
+                   const std::vector<int>& index) {
+  Bearing b;
+  int32_t chosen = -1;
+  check(coil_feature_bearing(observer.x, observer.y, observer.heading, &cone,
+                             xy.empty() ? nullptr : xy.data(), static_cast<uint32_t>(index.size()),
+                             &b.label, &chosen),
+        "coil_feature_bearing");
+  b.target = chosen >= 0 ? index[static_cast<std::size_t>(chosen)] : -1;
+  return b;
+}
+
+void ExpertObserver::motion_labels(const Body& expert, double& rotation, double* motion) {
+  const double dt = w_->sensor_dt();
+  if (!primed_) {
+    primed_ = true;
+    last_ = expert;
+    rotation = 0.0;
+    if (motion) *motion = 0.0;
+    return;
+  }
+  check(coil_feature_turn(last_.heading, expert.heading, dt, f_.turn_dead_band, &rotation),
+        "coil_feature_turn");
+  if (motion) {
+    check(coil_feature_motion(expert.x - last_.x, expert.y - last_.y, dt, expert.heading,
+                              f_.motion_dead_band, f_.forward_half_angle, motion),
+          "coil_feature_motion");
+  }
+  last_ = expert;
+}
+
+Task1Labels ExpertObserver::observe1(const Body& imitator, const Body& expert,
+                                     const VialField& field) {
+  Task1Labels l;
+  motion_labels(expert, l.rotation, &l.motion);
+  // Only the vials in the imitator's own view cone are known to it.
+  xy_.clear();
+  index_.clear();
+  const auto& vials = field.vials();
+  for (std::size_t i = 0; i < vials.size(); ++i) {
+    if (!vials[i].present || !in_view(imitator, vials[i].x, vials[i].y, *w_)) continue;
+    xy_.push_back(vials[i].x);
+    xy_.push_back(vials[i].y);
+    index_.push_back(static_cast<int>(i));
+  }
+  l.bearing = bearing_of(expert, cone_, xy_, index_).label;
+  return l;
+}
+
+Task2Labels ExpertObserver::observe2(const Body& imitator, const Body& expert, bool expert_firing,
+                                     const BotField& field) {
+  Task2Labels l;
+  motion_labels(expert, l.rotation, nullptr);
+  l.firing = expert_firing ? 1.0 : 0.0;
+  xy_.clear();
+  index_.clear();
+  const auto& ts = field.targets();
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    if (!ts[i].alive() || !in_view(imitator, ts[i].body.x, ts[i].body.y, *w_)) continue;
+    xy_.push_back(ts[i].body.x);
+    xy_.push_back(ts[i].body.y);
+    index_.push_back(static_cast<int>(i));
+  }
+  Bearing b = bearing_of(expert, cone_, xy_, index_);
+  l.bearing = b.label;
+  if (b.target >= 0) {
+    l.affiliation =
+        ts[static_cast<std::size_t>(b.target)].team == Team::Enemy ? kAffEnemy : kAffFriend;
+  }
+  return l;
+}
+
+double own_bearing1(const Body& self, const VialField& field, const WorldParams& w) {
+  std::vector<double> xy;
+  std::vector<int> index;
+  field.present(xy, index);
+  return bearing_of(self, make_cone(w), xy, index).label;
+}
+
+Task2Labels own_perception2(const Body& self, const BotField& field, const WorldParams& w) {
+  std::vector<double> xy;
+  std::vector<int> index;
+  field.alive(xy, index);
+  Bearing b = bearing_of(self, make_cone(w), xy, index);
+  Task2Labels l;
+  l.bearing = b.label;
+  if (b.target >= 0) {
+    l.affiliation = field.targets()[static_cast<std::size_t>(b.target)].team == Team::Enemy
+                        ? kAffEnemy
+                        : kAffFriend;
+  }
+  return l;
+}
+
+}  // namespace arena

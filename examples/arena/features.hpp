@@ -1,0 +1,74 @@
+// The imitator's sensors.  Everything the learner hears passes through
+// here, and through libcoil's feature helpers (coil_feature_*): the
+// expert's rotation and motion from its observed pose, and the bearing (and
+// for Task 2 the affiliation) of the target nearest the centre of the
+// expert's view, computed with the expert's pose as observer but only over
+// the targets the imitator itself can see (expert-centric coordinates, as
+// in the paper).
+#pragma once
+
+#include <vector>
+
+#include "coil/coil.h"
+#include "task1.hpp"
+#include "task2.hpp"
+#include "world.hpp"
+
+namespace arena {
+
+// Thresholds of the feature helpers.
+struct FeatureParams {
+  double turn_dead_band = deg(10.0);    // rad/s: slower turns are "not rotating"
+  double motion_dead_band = 0.5;        // m/s: slower is "not moving"
+  double forward_half_angle = deg(45);  // displacement within this of the heading: forward
+};
+
+// Affiliation labels of Task 2 (a nominal channel).
+enum : int { kAffNone = 0, kAffFriend = 1, kAffEnemy = 2 };
+
+struct Bearing {
+  double label = COIL_BEARING_NONE;
+  int target = -1;  // index into the field's list, or -1
+};
+
+// The view cone the bearing helper is given (the world's cone).
+coil_view_cone make_cone(const WorldParams& w);
+
+// The bearing class of the target nearest the centre of `observer`'s view,
+// over the candidate targets (x, y pairs; `index` maps them to the field).
+Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::vector<double>& xy,
+                   const std::vector<int>& index);
+
+// Labels of the channels, in the order the learner declares them.
+struct Task1Labels {
+  double rotation = 0, motion = 0, bearing = COIL_BEARING_NONE;
+};
+struct Task2Labels {
+  double rotation = 0, firing = 0, bearing = COIL_BEARING_NONE, affiliation = kAffNone;
+};
+
+// What the imitator makes of the expert, one sensor cycle at a time.
+class ExpertObserver {
+ public:
+  ExpertObserver(const WorldParams& w, const FeatureParams& f)
+      : w_(&w), f_(f), cone_(make_cone(w)) {}
+  Task1Labels observe1(const Body& imitator, const Body& expert, const VialField& field);
+  Task2Labels observe2(const Body& imitator, const Body& expert, bool expert_firing,
+                       const BotField& field);
+
+ private:
+  void motion_labels(const Body& expert, double& rotation, double* motion);
+  const WorldParams* w_;
+  FeatureParams f_;
+  coil_view_cone cone_;
+  bool primed_ = false;
+  Body last_;
+  std::vector<double> xy_;
+  std::vector<int> index_;
+};
+
+// The imitator's own perception while it acts alone.
+double own_bearing1(const Body& self, const VialField& field, const WorldParams& w);
+Task2Labels own_perception2(const Body& self, const BotField& field, const WorldParams& w);
+
+}  // namespace arena

@@ -1,0 +1,282 @@
+#include "imitator.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace arena {
+
+namespace {
+
+ChannelSpec action(const char* name, std::vector<double> labels, std::vector<std::string> names) {
+  ChannelSpec c;
+  c.name = name;
+  c.kind = COIL_KIND_ACTION;
+  c.labels = std::move(labels);
+  c.label_names = std::move(names);
+  c.rest = 0.0;
+  return c;
+}
+
+ChannelSpec bearing(int role) {
+  ChannelSpec c;
+  c.name = "bearing";
+  c.kind = COIL_KIND_PERCEPTION;
+  c.labels = {-1.0, 0.0, 1.0, 100.0};
+  c.label_names = {"item anticlockwise", "item ahead", "item clockwise", "no item visible"};
+  c.role = role;
+  c.rest = 100.0;
+  return c;
+}
+
+bool same_actions(const double* a, const double* b, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<ChannelSpec> task1_channels() {
+  return {action("rotation", {-1, 0, 1}, {"anticlockwise", "none", "clockwise"}),
+          action("motion", {-1, 0, 1}, {"other than forward", "none", "forward"}),
+          bearing(COIL_ROLE_EVENT)};
+}
+
+std::vector<ChannelSpec> task2_channels() {
+  ChannelSpec aff;
+  aff.name = "affiliation";
+  aff.kind = COIL_KIND_PERCEPTION;
+  aff.labels = {0.0, 1.0, 2.0};
+  aff.label_names = {"none", "friend", "enemy"};
+  aff.role = COIL_ROLE_EVENT;
+  aff.rest = 0.0;
+  aff.scale = COIL_SCALE_NOMINAL;
+  return {action("rotation", {-1, 0, 1}, {"anticlockwise", "none", "clockwise"}),
+          action("firing", {0, 1}, {"not firing", "firing"}), bearing(COIL_ROLE_SEGMENT), aff};
+}
+
+void Learner::check(coil_status s, const char* what) const {
+  if (s == COIL_OK) return;
+  throw std::runtime_error(std::string(what) + ": " + coil_status_string(s) + ": " +
+                           coil_last_error(h_));
+}
+
+Learner::Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings& settings)
+    : specs_(channels) {
+  for (ChannelSpec& c : specs_) {
+    auto it = settings.channels.find(c.name);
+    if (it == settings.channels.end()) continue;
+    if (it->second.has_weight) c.weight = it->second.weight;
+    if (it->second.has_scale) c.scale = it->second.scale;
+  }
+  std::vector<coil_channel_def> defs(specs_.size());
+  std::vector<std::vector<const char*>> names(specs_.size());
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    const ChannelSpec& c = specs_[i];
+    coil_channel_def& d = defs[i];
+    if (coil_channel_def_init(&d, sizeof d) != COIL_OK) {
+      throw std::runtime_error(std::string("coil_channel_def_init: ") + coil_last_error(nullptr));
+    }
+    d.kind = c.kind;
+    d.name = c.name.c_str();
+    d.labels = c.labels.data();
+    for (const std::string& n : c.label_names) names[i].push_back(n.c_str());
+    d.label_names = names[i].empty() ? nullptr : names[i].data();
+    d.label_count = static_cast<uint32_t>(c.labels.size());
+    d.role = c.role;
+    d.rest = c.rest;
+    d.scale = c.scale;
+    d.snap = 0;
+    d.weight = c.weight;
+    (c.kind == COIL_KIND_ACTION ? action_idx_ : perception_idx_)
+        .push_back(static_cast<uint32_t>(i));
+  }
+  coil_status s =
+      coil_create(&settings.config, defs.data(), static_cast<uint32_t>(defs.size()), &h_);
+  if (s != COIL_OK) {
+    throw std::runtime_error(std::string("coil_create: ") + coil_status_string(s) + ": " +
+                             coil_last_error(nullptr));
+  }
+  actions_buf_.assign(action_idx_.size(), 0.0);
+}
+
+Learner::~Learner() { coil_destroy(h_); }
+
+void Learner::observe(double t, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    check(coil_push_sensor(h_, static_cast<uint32_t>(i), values[i]), "coil_push_sensor");
+  }
+  check(coil_step(h_, t, nullptr), "coil_step");
+  policy_loaded_ = false;
+}
+
+void Learner::set_mode(int mode) {
+  check(coil_set_mode(h_, mode), "coil_set_mode");
+  policy_loaded_ = false;
+}
+
+Choice Learner::act(double t, const std::vector<double>& perception, int* outcome) {
+  for (std::size_t i = 0; i < perception.size(); ++i) {
+    check(coil_push_sensor(h_, perception_idx_[i], perception[i]), "coil_push_sensor");
+  }
+  coil_decision d{};
+  d.struct_size = sizeof d;
+  d.actions = actions_buf_.data();
+  d.actions_capacity = static_cast<uint32_t>(actions_buf_.size());
+  check(coil_step(h_, t, &d), "coil_step");
+  if (outcome) *outcome = d.outcome;
+  Choice c;
+  c.decided = true;  // whatever came out is executed, rest labels included
+  c.actions.assign(actions_buf_.begin(), actions_buf_.end());
+  return c;
+}
+
+void Learner::load_policy() {
+  coil_policy_table t{};
+  t.struct_size = sizeof t;
+  coil_status s = coil_policy(h_, &t);
+  if (s != COIL_ERR_BUFFER_TOO_SMALL && s != COIL_OK) check(s, "coil_policy");
+  rows_ = t.row_count;
+  const std::size_t np = perception_idx_.size(), na = action_idx_.size();
+  p_perception_.assign(rows_ * np, 0.0);
+  p_actions_.assign(rows_ * na, 0.0);
+  p_ru_actions_.assign(rows_ * na, 0.0);
+  p_mi_.assign(rows_, 0.0);
+  p_ru_mi_.assign(rows_, 0.0);
+  p_outcome_.assign(rows_, 0);
+  p_item_.assign(rows_, -1);
+  p_ru_item_.assign(rows_, -1);
+  t = coil_policy_table{};
+  t.struct_size = sizeof t;
+  t.row_capacity = rows_;
+  t.perception = p_perception_.data();
+  t.actions = p_actions_.data();
+  t.outcome = p_outcome_.data();
+  t.item_id = p_item_.data();
+  t.mutual_information = p_mi_.data();
+  t.runner_up_actions = p_ru_actions_.data();
+  t.runner_up_item_id = p_ru_item_.data();
+  t.runner_up_mutual_information = p_ru_mi_.data();
+  check(coil_policy(h_, &t), "coil_policy");
+  policy_loaded_ = true;
+}
+
+StateDecision Learner::decide(const std::vector<double>& perception) {
+  if (!policy_loaded_) load_policy();
+  coil_decision d{};
+  d.struct_size = sizeof d;
+  d.actions = actions_buf_.data();
+  d.actions_capacity = static_cast<uint32_t>(actions_buf_.size());
+  check(coil_query(h_, perception.data(), static_cast<uint32_t>(perception.size()), &d),
+        "coil_query");
+  StateDecision out;
+  out.best.decided = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED;
+  out.best.actions.assign(actions_buf_.begin(), actions_buf_.end());
+  const std::size_t np = perception_idx_.size(), na = action_idx_.size();
+  for (uint32_t r = 0; r < rows_; ++r) {
+    if (!same_actions(&p_perception_[r * np], perception.data(), np)) continue;
+    if (p_item_[r] != d.item_id || !same_actions(&p_actions_[r * na], actions_buf_.data(), na)) {
+      ++inconsistencies_;
+    }
+    if (out.best.decided && p_ru_item_[r] >= 0) {
+      double a = p_mi_[r], b = p_ru_mi_[r];
+      if (std::fabs(a - b) <= 1e-9 * std::fmax(1.0, std::fabs(a))) {
+        out.tie = true;
+        out.runner_up.decided = true;
+        out.runner_up.actions.assign(p_ru_actions_.begin() + static_cast<long>(r * na),
+                                     p_ru_actions_.begin() + static_cast<long>((r + 1) * na));
+      }
+    }
+    break;
+  }
+  return out;
+}
+
+std::vector<ItemTrace> Learner::items() const {
+  uint32_t n = 0;
+  check(coil_item_count(h_, &n), "coil_item_count");
+  std::vector<ItemTrace> out(n);
+  for (uint32_t i = 0; i < n; ++i) {
+    ItemTrace& it = out[i];
+    it.means.assign(specs_.size(), 0.0);
+    it.info.struct_size = sizeof it.info;
+    it.info.means = it.means.data();
+    it.info.means_capacity = static_cast<uint32_t>(it.means.size());
+    check(coil_item_get(h_, i, &it.info), "coil_item_get");
+    it.info.means = nullptr;
+  }
+  return out;
+}
+
+coil_stats Learner::stats() const {
+  coil_stats s{};
+  s.struct_size = sizeof s;
+  check(coil_stats_get(h_, &s), "coil_stats_get");
+  return s;
+}
+
+std::string Learner::describe(const ItemTrace& item) const {
+  const coil_item_info& i = item.info;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%c#%u I=%.4f support=%u r_a=%.3g r_p=%.3g t=%.1f",
+                i.kind == COIL_ITEM_MOTIVATION ? 'M' : 'E', i.id, i.mutual_information, i.support,
+                i.radius_a, i.radius_p, i.created_at);
+  std::string out = buf;
+  auto span = [&](uint64_t mask, const char* tag) {
+    out += std::string("  ") + tag + "{";
+    bool first = true;
+    for (std::size_t c = 0; c < specs_.size(); ++c) {
+      if (!(mask >> c & 1u)) continue;
+      std::snprintf(buf, sizeof buf, "%s%s=%.3g", first ? "" : " ", specs_[c].name.c_str(),
+                    item.means[c]);
+      out += buf;
+      first = false;
+    }
+    out += "}";
+  };
+  span(i.a_span, "A");
+  span(i.p_span, "P");
+  return out;
+}
+
+void follow(Body& me, const Body& expert, const WorldParams& w, double dt) {
+  const double fx = std::cos(expert.heading), fy = std::sin(expert.heading);
+  const double rx = fy, ry = -fx;  // the expert's right
+  double tx = expert.x - w.follow_back * fx + w.follow_side * rx;
+  double ty = expert.y - w.follow_back * fy + w.follow_side * ry;
+  clamp_to_cavern(tx, ty, w.bot_radius, w);
+  double dx = tx - me.x, dy = ty - me.y;
+  double d = std::hypot(dx, dy);
+  double step = w.follower_speed * dt;
+  if (d > step) {
+    dx *= step / d;
+    dy *= step / d;
+  }
+  me.x += dx;
+  me.y += dy;
+  clamp_to_cavern(me.x, me.y, w.bot_radius, w);
+  double turn = wrap(expert.heading - me.heading);
+  double max_turn = w.follower_turn * dt;
+  if (turn > max_turn) turn = max_turn;
+  if (turn < -max_turn) turn = -max_turn;
+  me.heading = wrap(me.heading + turn);
+}
+
+Command execute(const Choice& c, int task, const WorldParams& w) {
+  Command cmd;
+  if (c.actions.size() < 2) return cmd;
+  // Rotation label 1 is clockwise: a negative (anticlockwise-positive) rate.
+  cmd.turn = -c.actions[0] * w.turn_rate;
+  if (task == 1) {
+    cmd.speed = c.actions[1] * w.run_speed;
+  } else {
+    cmd.fire = c.actions[1] == 1.0;
+  }
+  return cmd;
+}
+
+}  // namespace arena

@@ -1,0 +1,88 @@
+// The imitator: a bot that follows the expert while libcoil watches through
+// its sensors, then acts alone on what libcoil learned.  It uses libcoil
+// only through the public C API.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "coil/coil.h"
+#include "scoring.hpp"
+#include "settings.hpp"
+#include "world.hpp"
+
+namespace arena {
+
+// One channel as the arena declares it (the paper's channels, §VI).
+struct ChannelSpec {
+  std::string name;
+  int kind = COIL_KIND_ACTION;
+  std::vector<double> labels;
+  std::vector<std::string> label_names;
+  int role = COIL_ROLE_EVENT;
+  double rest = 0.0;
+  int scale = COIL_SCALE_ORDINAL;
+  double weight = 1.0;
+};
+
+// Task 1: rotation, motion (actions); bearing (perception, event role).
+std::vector<ChannelSpec> task1_channels();
+// Task 2: rotation, firing (actions); bearing (segment role), affiliation
+// (event role, nominal).
+std::vector<ChannelSpec> task2_channels();
+
+// One LTM item, as coil_item_get reports it.
+struct ItemTrace {
+  coil_item_info info{};
+  std::vector<double> means;
+};
+
+class Learner {
+ public:
+  Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings& settings);
+  ~Learner();
+  Learner(const Learner&) = delete;
+  Learner& operator=(const Learner&) = delete;
+
+  // Observe mode: one tick with every channel's label.
+  void observe(double t, const std::vector<double>& values);
+  void set_mode(int mode);
+  // Act mode: push the imitator's own perception, step, return the decision.
+  Choice act(double t, const std::vector<double>& perception, int* outcome = nullptr);
+  // What the learner would do in a perceptual state (coil_query), with the
+  // runner-up of coil_policy for the tie rule.
+  StateDecision decide(const std::vector<double>& perception);
+
+  std::vector<ItemTrace> items() const;
+  coil_stats stats() const;
+  std::string describe(const ItemTrace& item) const;
+  // States where coil_query and coil_policy disagreed (should stay 0).
+  int inconsistencies() const { return inconsistencies_; }
+  const std::vector<ChannelSpec>& channels() const { return specs_; }
+
+ private:
+  void check(coil_status s, const char* what) const;
+  void load_policy();
+
+  coil_t* h_ = nullptr;
+  std::vector<ChannelSpec> specs_;
+  std::vector<uint32_t> action_idx_, perception_idx_;
+  std::vector<double> actions_buf_;
+  bool policy_loaded_ = false;
+  uint32_t rows_ = 0;
+  std::vector<double> p_perception_, p_actions_, p_mi_, p_ru_actions_, p_ru_mi_;
+  std::vector<int32_t> p_outcome_, p_item_, p_ru_item_;
+  int inconsistencies_ = 0;
+};
+
+// Moves the observing imitator toward its place behind and to one side of
+// the expert, facing the expert's heading, within its speed and turn limits.
+void follow(Body& me, const Body& expert, const WorldParams& w, double dt);
+
+// Carries out an act-mode decision for one physics step: rotation -1/1
+// turns anticlockwise/clockwise at the full turn rate, motion 1/-1 runs
+// forward/backward, firing 1 holds the trigger.
+Command execute(const Choice& c, int task, const WorldParams& w);
+
+}  // namespace arena

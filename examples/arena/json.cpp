@@ -1,0 +1,321 @@
+#include "json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "settings.hpp"
+
+namespace arena {
+
+void JsonWriter::sep(const char* key) {
+  if (!first_.back()) std::fputc(',', out_);
+  first_.back() = false;
+  if (depth_ > 0) {
+    std::fputc('\n', out_);
+    for (int i = 0; i < depth_; ++i) std::fputs("  ", out_);
+  }
+  if (key) {
+    str(key);
+    std::fputs(": ", out_);
+  }
+}
+
+void JsonWriter::str(const std::string& s) {
+  std::fputc('"', out_);
+  for (unsigned char ch : s) {
+    switch (ch) {
+      case '"':
+        std::fputs("\\\"", out_);
+        break;
+      case '\\':
+        std::fputs("\\\\", out_);
+        break;
+      case '\n':
+        std::fputs("\\n", out_);
+        break;
+      case '\t':
+        std::fputs("\\t", out_);
+        break;
+      default:
+        if (ch < 0x20) {
+          std::fprintf(out_, "\\u%04x", ch);
+        } else {
+          std::fputc(ch, out_);
+        }
+    }
+  }
+  std::fputc('"', out_);
+}
+
+void JsonWriter::begin_object(const char* key) {
+  sep(key);
+  std::fputc('{', out_);
+  first_.push_back(true);
+  ++depth_;
+}
+
+void JsonWriter::end_object() {
+  first_.pop_back();
+  --depth_;
+  std::fputc('\n', out_);
+  for (int i = 0; i < depth_; ++i) std::fputs("  ", out_);
+  std::fputc('}', out_);
+  if (depth_ == 0) std::fputc('\n', out_);
+}
+
+void JsonWriter::begin_array(const char* key) {
+  sep(key);
+  std::fputc('[', out_);
+  first_.push_back(true);
+  ++depth_;
+}
+
+void JsonWriter::end_array() {
+  first_.pop_back();
+  --depth_;
+  std::fputc('\n', out_);
+  for (int i = 0; i < depth_; ++i) std::fputs("  ", out_);
+  std::fputc(']', out_);
+}
+
+void JsonWriter::value(double v) {
+  sep(nullptr);
+  if (!std::isfinite(v)) {
+    std::fputs("null", out_);
+  } else {
+    std::fprintf(out_, "%.10g", v);
+  }
+}
+
+void JsonWriter::value(const std::string& v) {
+  sep(nullptr);
+  str(v);
+}
+
+void JsonWriter::field(const char* key, double v) {
+  sep(key);
+  if (!std::isfinite(v)) {
+    std::fputs("null", out_);
+  } else {
+    std::fprintf(out_, "%.10g", v);
+  }
+}
+
+void JsonWriter::field(const char* key, int v) {
+  sep(key);
+  std::fprintf(out_, "%d", v);
+}
+
+void JsonWriter::field(const char* key, const std::string& v) {
+  sep(key);
+  str(v);
+}
+
+namespace {
+
+void hist(JsonWriter& j, const char* key, const Hist1& h) {
+  j.begin_object(key);
+  j.field("100", h.count[0]);
+  j.field("75", h.count[1]);
+  j.field("50", h.count[2]);
+  j.field("25", h.count[3]);
+  j.field("0", h.count[4]);
+  j.end_object();
+}
+
+void learner1(JsonWriter& j, const char* key, const Hist1& h) {
+  if (key) j.begin_object(key);
+  j.field("trials", h.trials);
+  j.field("mean_correct", h.mean);
+  j.field("fully_correct", h.count[0]);
+  hist(j, "histogram", h);
+  j.begin_object("closest_policy");
+  for (int p = 0; p < 4; ++p) j.field(table1_policy_name(p), h.policy[p]);
+  j.end_object();
+  if (key) j.end_object();
+}
+
+void learner2(JsonWriter& j, const char* key, const Sum2& s) {
+  if (key) j.begin_object(key);
+  j.field("trials", s.trials);
+  j.field("good", s.g);
+  j.field("safe", s.s);
+  j.field("trigger_happy", s.t);
+  j.field("bad", s.b);
+  j.field("mean_correct", s.mean);
+  if (key) j.end_object();
+}
+
+std::string hex(std::uint64_t v) {
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
+  return buf;
+}
+
+void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials) {
+  j.begin_object("task1");
+  Hist1 all, peer;
+  double vi = 0, ve = 0;
+  for (const Trial1& t : trials) {
+    all.add(t.coil);
+    peer.add(t.peer);
+    vi += t.imitator_per_min;
+    ve += t.expert_per_min;
+  }
+  all.finish();
+  peer.finish();
+  learner1(j, nullptr, all);
+  learner1(j, "peer", peer);
+  j.begin_object("paper");
+  j.field("mean_correct", 85.0);
+  j.field("fully_correct", 14);
+  j.field("decision_tree_mean_correct", 100.0);
+  j.end_object();
+  const double n = trials.empty() ? 1.0 : static_cast<double>(trials.size());
+  j.begin_object("acting");
+  j.field("imitator_vials_per_min", vi / n);
+  j.field("expert_vials_per_min", ve / n);
+  j.end_object();
+  j.begin_array("tactics");
+  for (Tactic tac : info.tactics) {
+    Hist1 h, p;
+    for (const Trial1& t : trials) {
+      if (t.c.tactic != tac) continue;
+      h.add(t.coil);
+      p.add(t.peer);
+    }
+    h.finish();
+    p.finish();
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(tac)));
+    learner1(j, nullptr, h);
+    learner1(j, "peer", p);
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_array("per_trial");
+  for (const Trial1& t : trials) {
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(t.c.tactic)));
+    j.field("index", t.c.index);
+    j.field("seed", hex(t.c.seed));
+    j.field("correct", t.coil.percent);
+    j.field("closest_policy", std::string(table1_policy_name(t.coil.best_policy)));
+    j.begin_array("learned");
+    for (Act1 a : t.coil.learned) j.value(std::string(act1_name(a)));
+    j.end_array();
+    j.field("peer_correct", t.peer.percent);
+    j.field("items", static_cast<int>(t.c.items.size()));
+    j.field("demo_vials", t.demo_vials);
+    j.field("imitator_vials_per_min", t.imitator_per_min);
+    j.field("expert_vials_per_min", t.expert_per_min);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials) {
+  j.begin_object("task2");
+  Sum2 all, peer;
+  double ei = 0, ee = 0, fi = 0, fe = 0;
+  for (const Trial2& t : trials) {
+    all.add(t.coil);
+    peer.add(t.peer);
+    ei += t.imitator_act.enemies_down;
+    ee += t.expert_act.enemies_down;
+    fi += t.imitator_act.friend_hits;
+    fe += t.expert_act.friend_hits;
+  }
+  all.finish();
+  peer.finish();
+  learner2(j, nullptr, all);
+  learner2(j, "peer", peer);
+  j.begin_object("paper");
+  j.field("good", 21.5);
+  j.field("safe", 7.0);
+  j.field("trigger_happy", 1.5);
+  j.field("bad", 0.0);
+  j.field("mean_correct", 69.0);
+  j.field("decision_tree_good", 30.0);
+  j.field("decision_tree_mean_correct", 70.0);
+  j.end_object();
+  const double n = trials.empty() ? 1.0 : static_cast<double>(trials.size());
+  j.begin_object("acting");
+  j.field("imitator_enemies_down", ei / n);
+  j.field("expert_enemies_down", ee / n);
+  j.field("imitator_friend_hits", fi / n);
+  j.field("expert_friend_hits", fe / n);
+  j.end_object();
+  j.begin_array("tactics");
+  for (Tactic tac : info.tactics) {
+    Sum2 s, p;
+    for (const Trial2& t : trials) {
+      if (t.c.tactic != tac) continue;
+      s.add(t.coil);
+      p.add(t.peer);
+    }
+    s.finish();
+    p.finish();
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(tac)));
+    learner2(j, nullptr, s);
+    learner2(j, "peer", p);
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_array("per_trial");
+  for (const Trial2& t : trials) {
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(t.c.tactic)));
+    j.field("index", t.c.index);
+    j.field("seed", hex(t.c.seed));
+    j.field("key_states", key_state_letter(t.coil));
+    j.field("good", t.coil.good);
+    j.field("safe", t.coil.safe);
+    j.field("trigger_happy", t.coil.trigger_happy);
+    j.field("bad", t.coil.bad);
+    j.field("correct", t.coil.percent);
+    j.field("peer_key_states", key_state_letter(t.peer));
+    j.field("peer_correct", t.peer.percent);
+    j.field("items", static_cast<int>(t.c.items.size()));
+    j.field("demo_seconds", t.c.demo_seconds);
+    j.field("imitator_enemies_down", t.imitator_act.enemies_down);
+    j.field("imitator_friend_hits", t.imitator_act.friend_hits);
+    j.field("expert_enemies_down", t.expert_act.enemies_down);
+    j.field("expert_friend_hits", t.expert_act.friend_hits);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
+}  // namespace
+
+void write_json(std::FILE* out, const RunInfo& info, const coil_config& config,
+                const std::vector<Trial1>* t1, const std::vector<Trial2>* t2) {
+  JsonWriter j(out);
+  j.begin_object();
+  j.field("command", info.command);
+  j.field("seed", std::to_string(info.seed));
+  j.field("trials_per_tactic", info.trials_per_tactic);
+  j.begin_object("learner");
+  for (const std::string& kv : describe_config(config)) {
+    const std::size_t eq = kv.find('=');
+    j.field(kv.substr(0, eq).c_str(), kv.substr(eq + 1));
+  }
+  j.begin_array("set");
+  for (const std::string& s : info.learner_set) j.value(s);
+  j.end_array();
+  j.end_object();
+  j.begin_array("world_set");
+  for (const std::string& s : info.world_set) j.value(s);
+  j.end_array();
+  if (t1) task1(j, info, *t1);
+  if (t2) task2(j, info, *t2);
+  j.end_object();
+}
+
+}  // namespace arena

@@ -1,0 +1,129 @@
+// coil-arena: the paper's two experiments in a simulated arena, with
+// libcoil as the learner.  docs/ARENA.md tells what it does and how.
+#include <cstdio>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "experiment.hpp"
+#include "json.hpp"
+#include "options.hpp"
+#include "progress.hpp"
+#include "report.hpp"
+#include "svg.hpp"
+
+using namespace arena;
+
+namespace {
+
+std::string title1(const Trial1& t) {
+  return "Task 1, " + std::string(tactic_name(t.c.tactic)) + " trial " + std::to_string(t.c.index) +
+         ": COIL " + std::to_string(t.coil.percent) + "% (closest " +
+         table1_policy_name(t.coil.best_policy) + "), peer " + std::to_string(t.peer.percent) +
+         "%; vials/min acting: imitator " + num(t.imitator_per_min) + ", expert " +
+         num(t.expert_per_min);
+}
+
+std::string title2(const Trial2& t) {
+  return "Task 2, " + std::string(tactic_name(t.c.tactic)) + " trial " + std::to_string(t.c.index) +
+         ": COIL " + key_state_letter(t.coil) + " " + num(t.coil.percent) + "%, peer " +
+         key_state_letter(t.peer) + " " + num(t.peer.percent) +
+         "%; acting: enemies down imitator " + std::to_string(t.imitator_act.enemies_down) +
+         " / expert " + std::to_string(t.expert_act.enemies_down) + ", friend hits " +
+         std::to_string(t.imitator_act.friend_hits) + " / " +
+         std::to_string(t.expert_act.friend_hits);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  std::string error;
+  if (!parse_options(argc, argv, o, &error)) {
+    std::fprintf(stderr, "coil-arena: %s\n", error.c_str());
+    return 2;
+  }
+  if (o.help) {
+    print_help(stdout);
+    return 0;
+  }
+  if (o.list) {
+    print_params(stdout, o);
+    return 0;
+  }
+  try {
+    const bool do1 = o.task == 0 || o.task == 1, do2 = o.task == 0 || o.task == 2;
+    const int per_task = o.trials * static_cast<int>(o.tactics.size());
+    Progress bar(o.progress, per_task * ((do1 ? 1 : 0) + (do2 ? 1 : 0)));
+    std::vector<Trial1> t1;
+    std::vector<Trial2> t2;
+    int drawn = -1;  // global trial number drawn to the SVG
+    int global = 0;
+    bool svg_done = false;
+    auto want_svg = [&](int g) { return !o.svg.empty() && g == o.svg_trial; };
+    if (do1) {
+      for (Tactic tac : o.tactics) {
+        for (int i = 0; i < o.trials; ++i, ++global) {
+          const bool rec = want_svg(global);
+          t1.push_back(run_trial1(o.cfg, tac, i, trial_seed(o.seed, 1, tac, i), rec));
+          if (rec) {
+            if (!write_svg(o.svg, o.cfg.world, t1.back().c.paths, 1, title1(t1.back()))) {
+              throw std::runtime_error("cannot write " + o.svg);
+            }
+            t1.back().c.paths = Paths{};
+            drawn = global;
+            svg_done = true;
+          }
+          bar.tick(std::string("task 1 ") + tactic_name(tac));
+        }
+      }
+    }
+    if (do2) {
+      for (Tactic tac : o.tactics) {
+        for (int i = 0; i < o.trials; ++i, ++global) {
+          const bool rec = want_svg(global);
+          t2.push_back(run_trial2(o.cfg, tac, i, trial_seed(o.seed, 2, tac, i), rec));
+          if (rec) {
+            if (!write_svg(o.svg, o.cfg.world, t2.back().c.paths, 2, title2(t2.back()))) {
+              throw std::runtime_error("cannot write " + o.svg);
+            }
+            t2.back().c.paths = Paths{};
+            drawn = global;
+            svg_done = true;
+          }
+          bar.tick(std::string("task 2 ") + tactic_name(tac));
+        }
+      }
+    }
+    bar.done();
+    if (!o.svg.empty() && !svg_done) {
+      std::fprintf(stderr, "coil-arena: --svg-trial %d is past the run's %d trials\n", o.svg_trial,
+                   global);
+      return 2;
+    }
+    (void)drawn;
+    if (o.json) {
+      write_json(stdout, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
+    } else {
+      std::fprintf(stdout, "coil-arena: libcoil %s, the arena of docs/ARENA.md\n",
+                   coil_version_string());
+      if (do1) print_task1(stdout, o.info, t1);
+      if (do2) print_task2(stdout, o.info, t2);
+      if (o.trace) {
+        if (do1) print_traces1(stdout, t1, o.trace_all);
+        if (do2) print_traces2(stdout, t2, o.trace_all);
+      }
+    }
+    if (!o.json_file.empty()) {
+      std::FILE* f = std::fopen(o.json_file.c_str(), "w");
+      if (!f) throw std::runtime_error("cannot write " + o.json_file);
+      write_json(f, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
+      std::fclose(f);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "coil-arena: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

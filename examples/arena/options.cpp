@@ -1,0 +1,208 @@
+#include "options.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "settings.hpp"
+
+namespace arena {
+
+namespace {
+
+bool parse_int(const std::string& s, long long lo, long long hi, long long* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  long long v = std::strtoll(s.c_str(), &end, 10);
+  if (*end != '\0' || v < lo || v > hi) return false;
+  *out = v;
+  return true;
+}
+
+bool split_kv(const std::string& s, std::string& k, std::string& v) {
+  const std::size_t eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) return false;
+  k = s.substr(0, eq);
+  v = s.substr(eq + 1);
+  return true;
+}
+
+}  // namespace
+
+bool parse_options(int argc, char** argv, Options& o, std::string* error) {
+  if (!init_settings(o.cfg.learner, error)) return false;
+  o.info.command = "coil-arena";
+  // --flag=value is the same as --flag value.
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    o.info.command += " " + a;
+    const std::size_t eq = a.find('=');
+    if (a.rfind("--", 0) == 0 && eq != std::string::npos) {
+      args.push_back(a.substr(0, eq));
+      args.push_back(a.substr(eq + 1));
+    } else {
+      args.push_back(a);
+    }
+  }
+  const int n_args = static_cast<int>(args.size());
+  auto need = [&](int& i, const std::string& flag, std::string& out) {
+    if (i + 1 >= n_args) {
+      if (error) *error = flag + " needs a value";
+      return false;
+    }
+    out = args[static_cast<std::size_t>(++i)];
+    return true;
+  };
+  for (int i = 0; i < n_args; ++i) {
+    std::string a = args[static_cast<std::size_t>(i)], v;
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+      continue;
+    }
+    if (a == "--list-params") {
+      o.list = true;
+      continue;
+    }
+    if (a == "--json") {
+      o.json = true;
+      continue;
+    }
+    if (a == "--trace") {
+      o.trace = true;
+      continue;
+    }
+    if (a == "--trace-all") {
+      o.trace = o.trace_all = true;
+      continue;
+    }
+    if (a == "--progress") {
+      o.progress = 1;
+      continue;
+    }
+    if (a == "--no-progress") {
+      o.progress = 0;
+      continue;
+    }
+    if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
+        a == "--svg-trial" || a == "--json-out" || a == "--set" || a == "--world") {
+      if (!need(i, a, v)) return false;
+    } else {
+      if (error) *error = "unknown option '" + a + "' (see --help)";
+      return false;
+    }
+    long long n = 0;
+    if (a == "--task") {
+      if (v == "both" || v == "all") {
+        o.task = 0;
+      } else if (!parse_int(v, 1, 2, &n)) {
+        if (error) *error = "--task is 1, 2 or both";
+        return false;
+      } else {
+        o.task = static_cast<int>(n);
+      }
+    } else if (a == "--trials") {
+      if (!parse_int(v, 1, 100000, &n)) {
+        if (error) *error = "--trials is a count of trials per tactic, 1 or more";
+        return false;
+      }
+      o.trials = static_cast<int>(n);
+    } else if (a == "--seed") {
+      char* end = nullptr;
+      unsigned long long s = std::strtoull(v.c_str(), &end, 0);
+      if (v.empty() || *end != '\0') {
+        if (error) *error = "--seed is a non-negative integer";
+        return false;
+      }
+      o.seed = s;
+    } else if (a == "--tactic") {
+      if (v == "cw" || v == "CW") {
+        o.tactics = {Tactic::CW};
+      } else if (v == "acw" || v == "ACW") {
+        o.tactics = {Tactic::ACW};
+      } else if (v == "mix" || v == "Mix") {
+        o.tactics = {Tactic::Mix};
+      } else if (v == "all") {
+        o.tactics = {Tactic::CW, Tactic::ACW, Tactic::Mix};
+      } else {
+        if (error) *error = "--tactic is cw, acw, mix or all";
+        return false;
+      }
+    } else if (a == "--svg") {
+      o.svg = v;
+    } else if (a == "--svg-trial") {
+      if (!parse_int(v, 0, 10000000, &n)) {
+        if (error) *error = "--svg-trial is a trial number from 0";
+        return false;
+      }
+      o.svg_trial = static_cast<int>(n);
+    } else if (a == "--json-out") {
+      o.json_file = v;
+    } else if (a == "--set") {
+      std::string k, val;
+      if (!split_kv(v, k, val)) {
+        if (error) *error = "--set takes name=value";
+        return false;
+      }
+      if (!set_learner_param(o.cfg.learner, k, val, error)) return false;
+    } else if (a == "--world") {
+      std::string k, val;
+      if (!split_kv(v, k, val)) {
+        if (error) *error = "--world takes name=value";
+        return false;
+      }
+      if (!set_world_param(o.cfg.world, k, val, error)) return false;
+      o.info.world_set.push_back(v);
+    }
+  }
+  o.info.seed = o.seed;
+  o.info.trials_per_tactic = o.trials;
+  o.info.tactics = o.tactics;
+  o.info.learner_set = o.cfg.learner.applied;
+  return true;
+}
+
+void print_help(std::FILE* out) {
+  std::fputs(
+      "usage: coil-arena [options]\n"
+      "Runs the experiments of Wood & Bryson's COIL paper (Tables II and III) in a\n"
+      "simulated arena, with libcoil as the learner, and prints the tables beside the\n"
+      "paper's.\n\n"
+      "  --task 1|2|both     which task (default both)\n"
+      "  --trials N          trials per tactic (default 10, as the paper)\n"
+      "  --seed S            base seed of the run (default 1)\n"
+      "  --tactic T          cw, acw, mix or all (default all)\n"
+      "  --set NAME=VALUE    a learner parameter (coil_config field, or CHANNEL.weight,\n"
+      "                      CHANNEL.scale); repeatable; --list-params lists them\n"
+      "  --world NAME=VALUE  a world parameter (geometry, timing; angles in degrees)\n"
+      "  --json              print a JSON summary instead of the tables\n"
+      "  --json-out FILE     also write the JSON summary to FILE\n"
+      "  --svg FILE          draw one trial (the first, or --svg-trial K) to FILE\n"
+      "  --trace             print the learned items of the trials that failed\n"
+      "  --trace-all         print the learned items of every trial\n"
+      "  --progress          progress bar on stderr (default: only on a terminal)\n"
+      "  --no-progress       never a progress bar\n"
+      "  --list-params       the learner's and the world's parameters and values\n"
+      "  --help              this text\n",
+      out);
+}
+
+void print_params(std::FILE* out, const Options& o) {
+  std::fprintf(out, "learner (--set):\n");
+  for (const std::string& s : describe_config(o.cfg.learner.config)) {
+    std::fprintf(out, "  %s\n", s.c_str());
+  }
+  for (const auto& [name, ov] : o.cfg.learner.channels) {
+    if (ov.has_weight) std::fprintf(out, "  %s.weight=%g\n", name.c_str(), ov.weight);
+    if (ov.has_scale) {
+      std::fprintf(out, "  %s.scale=%s\n", name.c_str(),
+                   ov.scale == COIL_SCALE_NOMINAL ? "nominal" : "ordinal");
+    }
+  }
+  std::fprintf(out, "  (other channels: weight 1, ordinal; bearing labels -1 0 1 100)\n");
+  std::fprintf(out, "world (--world):\n");
+  for (const std::string& s : describe_world(o.cfg.world)) std::fprintf(out, "  %s\n", s.c_str());
+}
+
+}  // namespace arena

@@ -1,0 +1,36 @@
+// The command line of coil-arena.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiment.hpp"
+#include "report.hpp"
+
+namespace arena {
+
+struct Options {
+  int task = 0;     // 0: both
+  int trials = 10;  // per tactic
+  std::uint64_t seed = 1;
+  std::vector<Tactic> tactics = {Tactic::CW, Tactic::ACW, Tactic::Mix};
+  bool json = false;       // JSON on stdout instead of the tables
+  std::string json_file;   // JSON to a file, tables on stdout
+  std::string svg;         // draw one trial
+  int svg_trial = 0;       // which trial of the run (0 = the first)
+  bool trace = false;      // items of the failing trials
+  bool trace_all = false;  // items of every trial
+  int progress = -1;       // -1: when stderr is a terminal
+  bool help = false;
+  bool list = false;  // --list-params
+  ArenaConfig cfg;
+  RunInfo info;
+};
+
+// false with a sentence on a bad command line.
+bool parse_options(int argc, char** argv, Options& o, std::string* error);
+void print_help(std::FILE* out);
+void print_params(std::FILE* out, const Options& o);
+
+}  // namespace arena

@@ -1,0 +1,268 @@
+#include "report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace arena {
+
+namespace {
+
+// The paper's figures.
+const int kPaper1[3][5] = {{5, 3, 2, 0, 0}, {4, 6, 0, 0, 0}, {5, 5, 0, 0, 0}};
+const double kPaper2[3][5] = {{6, 4, 0, 0, 72}, {7.5, 2, 0.5, 0, 71}, {8, 1, 1, 0, 65}};
+
+int bucket(int percent) { return (100 - percent) / 25; }
+
+void header(std::FILE* out, const RunInfo& info) {
+  std::fprintf(out, "command: %s\n", info.command.c_str());
+  std::fprintf(out, "seed %llu, %d trials per tactic", static_cast<unsigned long long>(info.seed),
+               info.trials_per_tactic);
+  if (!info.learner_set.empty()) {
+    std::fprintf(out, "; learner:");
+    for (const auto& s : info.learner_set) std::fprintf(out, " %s", s.c_str());
+  } else {
+    std::fprintf(out, "; learner: libcoil defaults");
+  }
+  if (!info.world_set.empty()) {
+    std::fprintf(out, "; world:");
+    for (const auto& s : info.world_set) std::fprintf(out, " %s", s.c_str());
+  }
+  std::fprintf(out, "\n");
+}
+
+template <class T>
+std::vector<const T*> of_tactic(const std::vector<T>& trials, Tactic t) {
+  std::vector<const T*> out;
+  for (const T& x : trials) {
+    if (x.c.tactic == t) out.push_back(&x);
+  }
+  return out;
+}
+
+int tactic_index(Tactic t) { return static_cast<int>(t); }
+
+}  // namespace
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s = buf;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  if (s == "-0") s = "0";
+  return s;
+}
+
+void Hist1::add(const Score1& s) {
+  ++count[bucket(s.percent)];
+  ++trials;
+  mean += s.percent;
+  ++policy[s.best_policy];
+}
+void Hist1::finish() {
+  if (trials > 0) mean /= trials;
+}
+
+void Sum2::add(const Score2& x) {
+  g += x.good;
+  s += x.safe;
+  t += x.trigger_happy;
+  b += x.bad;
+  mean += x.percent;
+  ++trials;
+}
+void Sum2::finish() {
+  if (trials > 0) mean /= trials;
+}
+
+void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>& trials) {
+  std::fprintf(out,
+               "\nTABLE II. Results for Task 1 (collect health vials), ours beside the paper's\n");
+  header(out, info);
+  std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %7s   %-22s\n", "Tactic", "learner", "100", "75",
+               "50", "25", "0", "mean", "paper: 100 75 50 25 0");
+  Hist1 tc, tp;
+  int paper_total[5] = {0, 0, 0, 0, 0};
+  double vpm_i = 0, vpm_e = 0;
+  int demo_vials = 0;
+  for (Tactic t : info.tactics) {
+    Hist1 hc, hp;
+    for (const Trial1* x : of_tactic(trials, t)) {
+      hc.add(x->coil);
+      hp.add(x->peer);
+      tc.add(x->coil);
+      tp.add(x->peer);
+      vpm_i += x->imitator_per_min;
+      vpm_e += x->expert_per_min;
+      demo_vials += x->demo_vials;
+    }
+    hc.finish();
+    hp.finish();
+    const int* pp = kPaper1[tactic_index(t)];
+    for (int i = 0; i < 5; ++i) paper_total[i] += pp[i];
+    std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%   %10d %2d %2d %2d %1d\n",
+                 tactic_name(t), "COIL", hc.count[0], hc.count[1], hc.count[2], hc.count[3],
+                 hc.count[4], num(hc.mean).c_str(), pp[0], pp[1], pp[2], pp[3], pp[4]);
+    std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%\n", "", "peer", hp.count[0], hp.count[1],
+                 hp.count[2], hp.count[3], hp.count[4], num(hp.mean).c_str());
+  }
+  tc.finish();
+  tp.finish();
+  std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
+               tc.count[0], tc.count[1], tc.count[2], tc.count[3], tc.count[4],
+               num(tc.mean).c_str(), paper_total[0], paper_total[1], paper_total[2], paper_total[3],
+               paper_total[4]);
+  std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%\n", "", "peer", tp.count[0], tp.count[1],
+               tp.count[2], tp.count[3], tp.count[4], num(tp.mean).c_str());
+  std::fprintf(
+      out,
+      "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%% (paper's decision tree 100%%)\n",
+      num(tc.mean).c_str(), num(tp.mean).c_str());
+  std::fprintf(out, "Fully correct: COIL %d/%d (paper 14/30); peer %d/%d\n", tc.count[0], tc.trials,
+               tp.count[0], tp.trials);
+  std::fprintf(out,
+               "Closest Table I policy, COIL: O1 %d, O2 %d, NO1 %d, NO2 %d (paper 15, 11, 2, 1)\n",
+               tc.policy[0], tc.policy[1], tc.policy[2], tc.policy[3]);
+  const int n = tc.trials > 0 ? tc.trials : 1;
+  std::fprintf(out,
+               "Acting alone %s: vials per minute, imitator %s, expert %s (same worlds); "
+               "expert while demonstrating %s\n",
+               "for 60 s", num(vpm_i / n).c_str(), num(vpm_e / n).c_str(),
+               num(demo_vials / static_cast<double>(n)).c_str());
+  if (tp.mean > tc.mean) {
+    std::fprintf(out, "The peer (behaviour cloning) beats COIL on Task 1: %s%% against %s%%.\n",
+                 num(tp.mean).c_str(), num(tc.mean).c_str());
+  }
+}
+
+void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials) {
+  std::fprintf(out,
+               "\nTABLE III. Results for Task 2 (fire at enemies, spare friends), ours beside the "
+               "paper's\n");
+  header(out, info);
+  std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %7s   %-27s\n", "Tactic", "learner", "G", "S", "T",
+               "B", "mean", "paper: G   S   T   B  mean");
+  Sum2 tc, tp;
+  double paper_total[5] = {0, 0, 0, 0, 0};
+  double demo_secs = 0;
+  Tally demo, ei, ee;
+  for (Tactic t : info.tactics) {
+    Sum2 c, p;
+    for (const Trial2* x : of_tactic(trials, t)) {
+      c.add(x->coil);
+      p.add(x->peer);
+      tc.add(x->coil);
+      tp.add(x->peer);
+      demo_secs += x->c.demo_seconds;
+      demo.enemies_down += x->demo.enemies_down;
+      demo.friend_hits += x->demo.friend_hits;
+      ei.enemies_down += x->imitator_act.enemies_down;
+      ei.friend_hits += x->imitator_act.friend_hits;
+      ei.friends_down += x->imitator_act.friends_down;
+      ei.shots += x->imitator_act.shots;
+      ee.enemies_down += x->expert_act.enemies_down;
+      ee.friend_hits += x->expert_act.friend_hits;
+      ee.friends_down += x->expert_act.friends_down;
+      ee.shots += x->expert_act.shots;
+    }
+    c.finish();
+    p.finish();
+    const double* pp = kPaper2[tactic_index(t)];
+    for (int i = 0; i < 4; ++i) paper_total[i] += pp[i];
+    std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", tactic_name(t),
+                 "COIL", num(c.g).c_str(), num(c.s).c_str(), num(c.t).c_str(), num(c.b).c_str(),
+                 num(c.mean).c_str(), num(pp[0]).c_str(), num(pp[1]).c_str(), num(pp[2]).c_str(),
+                 num(pp[3]).c_str(), num(pp[4]).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "peer", num(p.g).c_str(),
+                 num(p.s).c_str(), num(p.t).c_str(), num(p.b).c_str(), num(p.mean).c_str());
+  }
+  tc.finish();
+  tp.finish();
+  std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", "Total", "COIL",
+               num(tc.g).c_str(), num(tc.s).c_str(), num(tc.t).c_str(), num(tc.b).c_str(),
+               num(tc.mean).c_str(), num(paper_total[0]).c_str(), num(paper_total[1]).c_str(),
+               num(paper_total[2]).c_str(), num(paper_total[3]).c_str(), "69");
+  std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "peer", num(tp.g).c_str(),
+               num(tp.s).c_str(), num(tp.t).c_str(), num(tp.b).c_str(), num(tp.mean).c_str());
+  std::fprintf(out,
+               "Good in the key states: COIL %s/%d (paper 21.5/30); peer %s/%d (paper's decision "
+               "tree 30/30, mean 70%%)\n",
+               num(tc.g).c_str(), tc.trials, num(tp.g).c_str(), tp.trials);
+  const int n = tc.trials > 0 ? tc.trials : 1;
+  const double dn = n;
+  std::fprintf(out,
+               "Demonstrations lasted %s s on average; the expert downed %s enemies and hit "
+               "friends %s times per trial\n",
+               num(demo_secs / dn).c_str(), num(demo.enemies_down / dn).c_str(),
+               num(demo.friend_hits / dn).c_str());
+  std::fprintf(out,
+               "Acting alone (60 s or until every enemy is down), per trial: enemies down "
+               "imitator %s, expert %s; friend hits imitator %s, expert %s; friends down "
+               "imitator %s, expert %s; shots imitator %s, expert %s\n",
+               num(ei.enemies_down / dn).c_str(), num(ee.enemies_down / dn).c_str(),
+               num(ei.friend_hits / dn).c_str(), num(ee.friend_hits / dn).c_str(),
+               num(ei.friends_down / dn).c_str(), num(ee.friends_down / dn).c_str(),
+               num(ei.shots / dn).c_str(), num(ee.shots / dn).c_str());
+  if (tp.mean > tc.mean || tp.g > tc.g) {
+    std::fprintf(out,
+                 "The peer (behaviour cloning) beats COIL on Task 2: mean %s%% against %s%%, "
+                 "Good %s against %s.\n",
+                 num(tp.mean).c_str(), num(tc.mean).c_str(), num(tp.g).c_str(), num(tc.g).c_str());
+  }
+}
+
+namespace {
+
+void trace_common(std::FILE* out, const TrialCommon& c) {
+  std::fprintf(out,
+               "  demo %s s: %llu ticks, %llu A-events (%llu cut), %llu P-events, %llu AP-events, "
+               "%llu candidates (%llu evicted), %llu MI runs, %llu items (%llu merged); peer "
+               "states %zu\n",
+               num(c.demo_seconds).c_str(), static_cast<unsigned long long>(c.stats.ticks),
+               static_cast<unsigned long long>(c.stats.a_events),
+               static_cast<unsigned long long>(c.stats.a_events_cut),
+               static_cast<unsigned long long>(c.stats.p_events),
+               static_cast<unsigned long long>(c.stats.ap_events),
+               static_cast<unsigned long long>(c.stats.candidates),
+               static_cast<unsigned long long>(c.stats.candidates_evicted),
+               static_cast<unsigned long long>(c.stats.mi_runs),
+               static_cast<unsigned long long>(c.stats.items),
+               static_cast<unsigned long long>(c.stats.items_merged), c.peer_states);
+  if (c.inconsistencies) {
+    std::fprintf(out, "  WARNING: coil_query and coil_policy disagreed in %d states\n",
+                 c.inconsistencies);
+  }
+  for (const std::string& p : c.policy) std::fprintf(out, "  policy  %s\n", p.c_str());
+  for (const std::string& i : c.items) std::fprintf(out, "  item    %s\n", i.c_str());
+}
+
+}  // namespace
+
+void print_traces1(std::FILE* out, const std::vector<Trial1>& trials, bool all) {
+  std::fprintf(out, "\nTask 1 traces (%s)\n", all ? "every trial" : "trials below 100%");
+  for (const Trial1& t : trials) {
+    if (!all && t.coil.percent == 100) continue;
+    std::fprintf(out, "trial %s #%d seed %016llx: COIL %d%% (closest %s), peer %d%%\n",
+                 tactic_name(t.c.tactic), t.c.index, static_cast<unsigned long long>(t.c.seed),
+                 t.coil.percent, table1_policy_name(t.coil.best_policy), t.peer.percent);
+    trace_common(out, t.c);
+  }
+}
+
+void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all) {
+  std::fprintf(out, "\nTask 2 traces (%s)\n", all ? "every trial" : "trials not Good");
+  for (const Trial2& t : trials) {
+    if (!all && t.coil.good >= 1.0) continue;
+    std::fprintf(
+        out, "trial %s #%d seed %016llx: COIL %s %s%% (G %s S %s T %s B %s), peer %s %s%%\n",
+        tactic_name(t.c.tactic), t.c.index, static_cast<unsigned long long>(t.c.seed),
+        key_state_letter(t.coil).c_str(), num(t.coil.percent).c_str(), num(t.coil.good).c_str(),
+        num(t.coil.safe).c_str(), num(t.coil.trigger_happy).c_str(), num(t.coil.bad).c_str(),
+        key_state_letter(t.peer).c_str(), num(t.peer.percent).c_str());
+    trace_common(out, t.c);
+  }
+}
+
+}  // namespace arena

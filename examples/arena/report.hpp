@@ -1,0 +1,49 @@
+// The tables in the paper's layout (Tables II and III), ours beside the
+// paper's, with the peer as a row of its own, and the item traces.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "experiment.hpp"
+
+namespace arena {
+
+struct RunInfo {
+  std::string command;  // the command line, for the record
+  std::uint64_t seed = 1;
+  int trials_per_tactic = 10;
+  std::vector<Tactic> tactics;
+  std::vector<std::string> learner_set;  // --set arguments
+  std::vector<std::string> world_set;    // --world arguments
+};
+
+// Summaries shared by the text and JSON reports.
+struct Hist1 {
+  int count[5] = {0, 0, 0, 0, 0};  // 100, 75, 50, 25, 0
+  int trials = 0;
+  double mean = 0;               // % correct
+  int policy[4] = {0, 0, 0, 0};  // closest Table I policy
+  void add(const Score1& s);
+  void finish();
+};
+struct Sum2 {
+  double g = 0, s = 0, t = 0, b = 0;
+  double mean = 0;
+  int trials = 0;
+  void add(const Score2& x);
+  void finish();
+};
+
+void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>& trials);
+void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials);
+// Items and policy of each trial (all, or only those that failed: < 100 %
+// in Task 1, not Good in Task 2).
+void print_traces1(std::FILE* out, const std::vector<Trial1>& trials, bool all);
+void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all);
+
+// A number with at most two decimals and no trailing zeros ("7.5", "21").
+std::string num(double v);
+
+}  // namespace arena

@@ -1,0 +1,89 @@
+// Scoring exactly as the paper (§VI), on any learned policy: COIL's, as
+// coil_query and coil_policy report it, or the peer's.  Definitions in
+// docs/ARENA.md, "Scoring".
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace arena {
+
+// One decision for one perceptual state.
+struct Choice {
+  bool decided = false;         // false: no decision (the paper's null assignment)
+  std::vector<double> actions;  // one label per action channel, declaration order
+};
+
+// The decision, and whether it shares the top with a different action: the
+// paper's "decimals arise ..." -- such a state counts half for each action.
+struct StateDecision {
+  Choice best;
+  bool tie = false;
+  Choice runner_up;  // meaningful when tie
+};
+
+// ---------------------------------------------------------------- Task 1
+// The paper's actions: what an (rotation, motion) decision amounts to.
+enum class Act1 { TurnACW = 0, TurnCW = 1, Move = 2, Other = 3 };
+const char* act1_name(Act1 a);  // "turn ACW", "turn CW", "move", "other"
+// Turn ACW/CW: rotation -1/1 with motion 0; move: motion 1 with rotation 0;
+// anything else (both at once, backward, rest labels, no decision): other.
+Act1 classify1(const Choice& c);
+
+// Perceptual classes in the paper's Table I column order.
+constexpr int kTask1Classes = 4;
+constexpr std::array<double, kTask1Classes> kTask1Bearings = {-1.0, 0.0, 1.0, 100.0};
+const char* task1_class_name(int i);  // "item ACW", "item ahead", "item CW", "none"
+
+// Table I: O1, O2, NO1, NO2.
+constexpr int kTableIPolicies = 4;
+const char* table1_policy_name(int p);
+const std::array<std::array<Act1, kTask1Classes>, kTableIPolicies>& table1();
+
+struct Score1 {
+  std::array<Act1, kTask1Classes> learned{};
+  int matched = 0;      // best number of matching pairs, 0..4
+  int percent = 0;      // 25 x matched
+  int best_policy = 0;  // the Table I policy matched best (ties: O1, O2, NO1, NO2)
+  int ties = 0;         // states whose runner-up shared the top (not split in Task 1)
+};
+Score1 score_task1(const std::array<StateDecision, kTask1Classes>& by_class);
+
+// ---------------------------------------------------------------- Task 2
+// Bearing labels x affiliation labels, the odometer over both.
+constexpr int kBearings = 4;      // -1, 0, 1, 100
+constexpr int kAffiliations = 3;  // 0 none, 1 friend, 2 enemy
+constexpr std::array<double, kBearings> kTask2Bearings = {-1.0, 0.0, 1.0, 100.0};
+constexpr std::array<double, kAffiliations> kTask2Affiliations = {0.0, 1.0, 2.0};
+
+// The seven classes that can occur (bearing 100 exactly when no target is
+// visible); the other five are not scored.
+struct Task2Class {
+  int bearing;      // index into kTask2Bearings
+  int affiliation;  // index into kTask2Affiliations
+  const char* name;
+  const char* optimal;  // the optimal action, in words
+};
+const std::array<Task2Class, 7>& task2_classes();
+
+// Does choice c do the optimal thing in class k?  (actions: rotation, firing)
+bool task2_correct(int k, const Choice& c);
+bool fires(const Choice& c);
+
+struct Score2 {
+  double good = 0, safe = 0, trigger_happy = 0, bad = 0;  // sum to 1 (halves on ties)
+  double fire_ks1 = 0, fire_ks2 = 0;                      // fraction firing in KS1, KS2
+  std::array<double, 7> credit{};                         // per scored class, 0, 0.5 or 1
+  double percent = 0;                                     // mean credit x 100
+  int ties = 0;
+};
+// policy[b][a]: the decision at bearing index b, affiliation index a.
+using Policy2 = std::array<std::array<StateDecision, kAffiliations>, kBearings>;
+Score2 score_task2(const Policy2& policy);
+
+// "G", "S", "T", "B" of the key states for a whole-number result; for
+// split results the largest share.
+std::string key_state_letter(const Score2& s);
+
+}  // namespace arena
