@@ -1,0 +1,534 @@
+// Event segmentation (DESIGN.md step 2, "Vocabulary"): the timeline ring,
+// A-events and P-events from the Segmenter, segments read back from the
+// timeline, and the subevents enumerated from them.
+#include "stage_fixtures.hpp"
+
+using namespace coil;
+using namespace fx;
+
+namespace {
+
+// Task 1 channels: global 0 rotation, 1 motion, 2 bearing.
+constexpr std::uint32_t kRot = 0, kMot = 1, kBear = 2;
+// A-side indices.
+constexpr unsigned kR = 0, kM = 1;
+
+// ------------------------------------------------------------ timeline
+
+void test_timeline_ring(void**) {
+  Memory m(4096);
+  Timeline tl;
+  assert_true(tl.init(m.arena(), 4, 2));
+  assert_true(tl.empty());
+  assert_false(tl.full());
+  for (int k = 0; k < 4; ++k) {
+    const Label l[2] = {static_cast<Label>(k), static_cast<Label>(k + 10)};
+    assert_false(tl.append(double(k), l, k % 2 == 0));
+  }
+  assert_true(tl.full());
+  assert_int_equal(tl.first_seq(), 0);
+  assert_int_equal(tl.last_seq(), 3);
+  for (std::uint64_t s = 0; s < 4; ++s) assert_true(tl.holds(s));
+  assert_false(tl.holds(4));
+  assert_true(tl.start(2) == 2.0);
+  assert_int_equal(tl.labels(2)[0], 2);
+  assert_int_equal(tl.labels(2)[1], 12);
+  assert_true(tl.p_event_start(2));
+  assert_false(tl.p_event_start(1));
+
+  // A fifth record evicts the oldest; sequence numbers go on.
+  const Label l4[2] = {4, 14};
+  assert_true(tl.append(4.0, l4, false));
+  assert_int_equal(tl.first_seq(), 1);
+  assert_int_equal(tl.last_seq(), 4);
+  assert_false(tl.holds(0));
+  assert_true(tl.holds(1) && tl.holds(4));
+  assert_true(tl.start(4) == 4.0);
+  assert_int_equal(tl.labels(4)[0], 4);
+  assert_false(tl.p_event_start(4));
+  assert_true(tl.start(1) == 1.0);  // untouched by the wrap-around
+  assert_int_equal(tl.labels(1)[1], 11);
+
+  // Cleared: nothing held, and a stale number never comes back.
+  tl.clear();
+  assert_true(tl.empty());
+  assert_false(tl.holds(4));
+  const Label l5[2] = {5, 15};
+  assert_false(tl.append(5.0, l5, true));
+  assert_int_equal(tl.first_seq(), 5);
+  assert_int_equal(tl.last_seq(), 5);
+  assert_false(tl.holds(4));
+}
+
+// ------------------------------------------------------------ A-events
+
+// An A-event opens when an action channel leaves rest and closes on the
+// tick on which every action channel is back at rest; changing between
+// active labels, or handing over from one channel to another, keeps it
+// open.  Ticks without a change add no record.
+void test_a_event_open_close(void**) {
+  Channels ch(task1_specs());
+  SegDriver d(ch, 64, 0.0);
+  d.tick(0.0);  // seq 0: all at rest
+  assert_false(d.segmenter().a_open());
+  d.tick(1.0);  // unchanged: no record
+  assert_int_equal(d.timeline().last_seq(), 0);
+  d.set(kRot, kPos);
+  d.tick(2.0);  // seq 1
+  assert_true(d.segmenter().a_open());
+  assert_true(d.segmenter().a_start() == 2.0);
+  d.tick(3.0);
+  d.set(kRot, kNeg);
+  assert_false(d.tick(4.0));  // seq 2: still active
+  d.set(kRot, kRest);
+  d.set(kMot, kPos);
+  assert_false(d.tick(5.0));  // seq 3: motion carries it on
+  d.set(kMot, kRest);
+  assert_true(d.tick(6.0));  // seq 4: every action at rest
+  assert_false(d.segmenter().a_open());
+  assert_int_equal(d.closed.size(), 1);
+  const ClosedAEvent& a = d.closed[0];
+  assert_int_equal(a.first_seq, 1);
+  assert_int_equal(a.last_seq, 3);
+  assert_true(a.start == 2.0 && a.end == 6.0);
+  assert_false(a.cut);
+  d.tick(7.0);
+  assert_int_equal(d.closed.size(), 1);
+  // The next one starts fresh.
+  d.set(kRot, kPos);
+  d.tick(8.0);  // seq 5
+  assert_true(d.segmenter().a_open() && d.segmenter().a_start() == 8.0);
+  d.set(kRot, kRest);
+  d.tick(8.5);
+  assert_int_equal(d.closed.size(), 2);
+  assert_int_equal(d.closed[1].first_seq, 5);
+  assert_int_equal(d.closed[1].last_seq, 5);
+  assert_true(d.closed[1].start == 8.0 && d.closed[1].end == 8.5);
+  // Perception changes alone neither open nor close A-events.
+  d.set_value(kBear, 1);
+  d.tick(9.0);
+  assert_false(d.segmenter().a_open());
+  assert_int_equal(d.closed.size(), 2);
+}
+
+// max_a_event_seconds = 5: the A-event is cut on the first tick at least
+// 5 s after it started, and the action goes on in a new A-event from that
+// tick (a record is written there even though nothing changed).
+void test_a_event_cut_at_max_length(void**) {
+  Channels ch(task1_specs());
+  SegDriver d(ch, 64, 5.0);
+  d.set(kRot, kPos);
+  d.tick(0.0);  // seq 0
+  d.tick(2.5);
+  assert_false(d.tick(4.999));
+  assert_true(d.tick(5.0));  // cut; seq 1 opens the next
+  assert_int_equal(d.closed.size(), 1);
+  assert_int_equal(d.closed[0].first_seq, 0);
+  assert_int_equal(d.closed[0].last_seq, 0);
+  assert_true(d.closed[0].start == 0.0 && d.closed[0].end == 5.0);
+  assert_true(d.closed[0].cut);
+  assert_true(d.segmenter().a_open());
+  assert_true(d.segmenter().a_start() == 5.0);
+  assert_int_equal(d.timeline().last_seq(), 1);
+  assert_true(d.timeline().start(1) == 5.0);
+  d.set(kRot, kRest);
+  assert_true(d.tick(7.0));  // ends normally
+  assert_int_equal(d.closed.size(), 2);
+  assert_int_equal(d.closed[1].first_seq, 1);
+  assert_int_equal(d.closed[1].last_seq, 1);
+  assert_true(d.closed[1].start == 5.0 && d.closed[1].end == 7.0);
+  assert_false(d.closed[1].cut);
+}
+
+// Timeline of 3 records.  The A-event is cut when appending would drop its
+// own first record, and handed over while the timeline still holds it;
+// dropping older records (before the A-event) does not cut it.
+//   t=0 rest (seq 0); t=1 R=1 (seq 1, the A-event's first); t=2 R=-1
+//   (seq 2, full); t=3 R=1: the drop takes seq 0 only, no cut (seq 3);
+//   t=4 R=-1: the drop would take seq 1 -> cut [1, 4) over seq 1..3,
+//   then the A-event goes on from seq 4.
+void test_a_event_cut_when_timeline_full(void**) {
+  Channels ch(task1_specs());
+  SegDriver d(ch, 3, 0.0);
+  bool held_when_closed = false;
+  d.on_close = [&](const ClosedAEvent& a) {
+    held_when_closed = d.timeline().holds(a.first_seq) && d.timeline().holds(a.last_seq);
+  };
+  d.tick(0.0);
+  d.set(kRot, kPos);
+  d.tick(1.0);
+  d.set(kRot, kNeg);
+  d.tick(2.0);
+  assert_true(d.timeline().full());
+  d.set(kRot, kPos);
+  assert_false(d.tick(3.0));
+  assert_int_equal(d.records_dropped, 1);
+  assert_int_equal(d.timeline().first_seq(), 1);
+  d.set(kRot, kNeg);
+  assert_true(d.tick(4.0));
+  assert_true(held_when_closed);
+  assert_int_equal(d.closed.size(), 1);
+  const ClosedAEvent& a = d.closed[0];
+  assert_int_equal(a.first_seq, 1);
+  assert_int_equal(a.last_seq, 3);
+  assert_true(a.start == 1.0 && a.end == 4.0);
+  assert_true(a.cut);
+  assert_int_equal(d.records_dropped, 2);
+  assert_true(d.segmenter().a_open() && d.segmenter().a_start() == 4.0);
+  d.tick(5.0);
+  d.set(kRot, kRest);
+  assert_true(d.tick(6.0));
+  assert_int_equal(d.closed.size(), 2);
+  assert_int_equal(d.closed[1].first_seq, 4);
+  assert_int_equal(d.closed[1].last_seq, 4);
+  assert_true(d.closed[1].start == 4.0 && d.closed[1].end == 6.0);
+  assert_false(d.closed[1].cut);
+}
+
+// ------------------------------------------------------------ P-events
+
+// Task 2 channels: 2 bearing has the *segment* role, 3 affiliation the
+// *event* role.  Only affiliation changes (and the first record) start
+// P-events; bearing and action changes only add records (segments).
+void test_p_event_roles(void**) {
+  Channels ch(task2_specs());
+  SegDriver d(ch, 64, 0.0);
+  d.tick(0.0);  // first record: a P-event
+  d.set_value(2, 1);
+  d.tick(1.0);  // bearing: segment only
+  assert_int_equal(d.timeline().last_seq(), 1);
+  assert_false(d.timeline().p_event_start(1));
+  d.set_value(3, 2);
+  d.tick(2.0);  // affiliation enemy: P-event
+  d.set_value(0, 1);
+  d.tick(3.0);  // rotation: no P-event
+  d.set_value(2, 0);
+  d.set_value(1, 1);
+  d.tick(4.0);  // bearing and firing: no P-event
+  d.set_value(3, 1);
+  d.set_value(2, -1);
+  d.tick(5.0);  // affiliation friend (with bearing): P-event
+  d.tick(6.0);  // nothing: no record
+  assert_int_equal(d.p_events, 3);
+  assert_int_equal(d.p_event_times.size(), 3);
+  assert_true(d.p_event_times[0] == 0.0 && d.p_event_times[1] == 2.0 &&
+              d.p_event_times[2] == 5.0);
+  assert_int_equal(d.timeline().last_seq(), 5);
+  const bool expected[6] = {true, false, true, false, false, true};
+  for (std::uint64_t s = 0; s < 6; ++s) assert_int_equal(d.timeline().p_event_start(s), expected[s]);
+}
+
+// Task 1: bearing has the event role, so every bearing change starts one.
+void test_p_event_task1(void**) {
+  Channels ch(task1_specs());
+  SegDriver d(ch, 64, 0.0);
+  d.tick(0.0);
+  d.set_value(kBear, 1);
+  d.tick(1.0);
+  d.set(kRot, kPos);
+  d.tick(2.0);
+  d.set_value(kBear, 0);
+  d.tick(3.0);
+  d.set_value(kBear, 0);  // the same value again: no change
+  d.tick(4.0);
+  assert_int_equal(d.p_events, 3);
+}
+
+// ------------------------------------------------------------ read_segments
+
+// Records in which only the other side changed merge into one segment.
+//   t:      0    1    2    3    4    5    | 6
+//   R       0    0    1    1    1    1    | 0   -> A-event [2, 6), seq 2..5
+//   M       0    0    0    0    1    1    | 0
+//   B       100  1    1    0    0    100  |
+// A-side segments: [2, 4) (R=1, M=0), [4, 6) (R=1, M=1).
+// P-side, records 1..5 over [1, 6): [1, 3) B=1, [3, 5) B=0, [5, 6) B=100.
+void test_read_segments_merging(void**) {
+  Channels ch(task1_specs());
+  SegDriver d(ch, 64, 0.0);
+  std::vector<Segment> a_segs, p_segs, a_clip, a_short;
+  std::vector<std::vector<Label>> a_labels, p_labels;
+  d.on_close = [&](const ClosedAEvent& a) {
+    assert_int_equal(a.first_seq, 2);
+    assert_int_equal(a.last_seq, 5);
+    a_segs = read(d.timeline(), ch, COIL_KIND_ACTION, a.first_seq, a.last_seq, a.start, a.end);
+    for (const Segment& s : a_segs) a_labels.emplace_back(s.labels, s.labels + ch.count());
+    p_segs = read(d.timeline(), ch, COIL_KIND_PERCEPTION, 1, a.last_seq, 1.0, a.end);
+    for (const Segment& s : p_segs) p_labels.emplace_back(s.labels, s.labels + ch.count());
+    a_clip = read(d.timeline(), ch, COIL_KIND_ACTION, a.first_seq, a.last_seq, 2.5, 5.5);
+    a_short = read(d.timeline(), ch, COIL_KIND_ACTION, a.first_seq, a.last_seq, a.start, a.end, 1);
+  };
+  d.tick(0.0);
+  d.set_value(kBear, 1);
+  d.tick(1.0);
+  d.set(kRot, kPos);
+  d.tick(2.0);
+  d.set_value(kBear, 0);
+  d.tick(3.0);
+  d.set(kMot, kPos);
+  d.tick(4.0);
+  d.set_value(kBear, 100);
+  d.tick(5.0);
+  d.set(kRot, kRest);
+  d.set(kMot, kRest);
+  assert_true(d.tick(6.0));
+
+  assert_int_equal(a_segs.size(), 2);
+  assert_true(a_segs[0].start == 2.0 && a_segs[0].end == 4.0);
+  assert_true(a_segs[1].start == 4.0 && a_segs[1].end == 6.0);
+  assert_int_equal(a_labels[0][kRot], kPos);
+  assert_int_equal(a_labels[0][kMot], kRest);
+  assert_int_equal(a_labels[1][kRot], kPos);
+  assert_int_equal(a_labels[1][kMot], kPos);
+
+  assert_int_equal(p_segs.size(), 3);
+  assert_true(p_segs[0].start == 1.0 && p_segs[0].end == 3.0);
+  assert_true(p_segs[1].start == 3.0 && p_segs[1].end == 5.0);
+  assert_true(p_segs[2].start == 5.0 && p_segs[2].end == 6.0);
+  assert_int_equal(p_labels[0][kBear], kBCw);
+  assert_int_equal(p_labels[1][kBear], kBAhead);
+  assert_int_equal(p_labels[2][kBear], kBNone);
+
+  // Clipped to [2.5, 5.5).
+  assert_int_equal(a_clip.size(), 2);
+  assert_true(a_clip[0].start == 2.5 && a_clip[0].end == 4.0);
+  assert_true(a_clip[1].start == 4.0 && a_clip[1].end == 5.5);
+  // Room for one segment: the first, whole (merging still runs).
+  assert_int_equal(a_short.size(), 1);
+  assert_true(a_short[0].start == 2.0 && a_short[0].end == 4.0);
+}
+
+// ------------------------------------------------------------ subevents
+
+// Rotation 1 over [0, 1), -1 over [1, 2), 1 over [2, 4); motion at rest.
+// Runs of at most 2 segments: [0], [1], [2], [0-1], [1-2]: 5 occurrences,
+// all spanning rotation only (motion never leaves rest).  Values:
+//   [0] and [2]: 1 (one value), [1]: -1, [0-1]: (1 - 1) / 2 = 0,
+//   [1-2]: (1 (-1) + 2 (1)) / 3 = 1/3.
+// Up to 3 segments adds [0-2]: (1 - 1 + 2) / 4 = 0.5.  Up to 1: 3 runs.
+void test_runs_up_to_max_segments(void**) {
+  Channels ch(task1_specs());
+  const SideSpace& as = ch.a();
+  auto cw = ch.rest_labels(), acw = ch.rest_labels();
+  cw[kRot] = kPos;
+  acw[kRot] = kNeg;
+  const std::vector<Segment> segs = {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)};
+  const std::uint32_t o = as.slots[kR].offset;
+
+  Subevents two(64, as.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_ACTION, segs, {2, 4, true}, two), 0);
+  assert_int_equal(two.set().occurrence_count(), 5);
+  assert_int_equal(two.count_span(bit(kR)), 5);
+  assert_int_equal(two.set().value_count(), 4);
+  auto value_at = [&](Subevents& s, double a, double b) {
+    int i = s.find(bit(kR), a, b);
+    assert_true(i >= 0);
+    return s.set().occurrence(static_cast<std::uint32_t>(i)).value;
+  };
+  assert_int_equal(value_at(two, 0, 1), value_at(two, 2, 4));
+  assert_true(two.set().coords(value_at(two, 0, 1))[o] == 1.0);
+  assert_true(two.set().coords(value_at(two, 1, 2))[o] == -1.0);
+  assert_true(two.set().coords(value_at(two, 0, 2))[o] == 0.0);
+  assert_true(near(two.set().coords(value_at(two, 1, 4))[o], 1.0 / 3.0));
+  assert_int_equal(two.find(bit(kR), 0, 4), -1);
+
+  Subevents three(64, as.dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, {3, 4, true}, three);
+  assert_int_equal(three.set().occurrence_count(), 6);
+  assert_true(three.set().coords(value_at(three, 0, 4))[o] == 0.5);
+
+  Subevents one(64, as.dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, {1, 4, true}, one);
+  assert_int_equal(one.set().occurrence_count(), 3);
+  assert_int_equal(one.set().value_count(), 2);
+}
+
+// Spans up to max_span channels: one segment turning and moving gives
+// {R}, {M} and {R, M} with max_span 2, only the singletons with 1.  The
+// same on the P side (Task 2: bearing and affiliation).
+void test_spans_up_to_max_span(void**) {
+  Channels ch(task1_specs());
+  auto both = ch.rest_labels();
+  both[kRot] = kPos;
+  both[kMot] = kPos;
+  Subevents s2(16, ch.a().dims), s1(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, both)}, {3, 2, true}, s2);
+  enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, both)}, {3, 1, true}, s1);
+  assert_int_equal(s2.set().occurrence_count(), 3);
+  assert_true(s2.find(bit(kR) | bit(kM), 0, 1) >= 0);
+  assert_int_equal(s1.set().occurrence_count(), 2);
+  assert_true(s1.find(bit(kR), 0, 1) >= 0 && s1.find(bit(kM), 0, 1) >= 0);
+  assert_int_equal(s1.find(bit(kR) | bit(kM), 0, 1), -1);
+
+  Channels ch2(task2_specs());
+  auto p = ch2.rest_labels();
+  p[2] = ch2.index(2, 1);
+  p[3] = ch2.index(3, 2);
+  Subevents p2(16, ch2.p().dims), p1(16, ch2.p().dims);
+  enumerate(ch2, COIL_KIND_PERCEPTION, {segment(0, 1, p)}, {3, 4, false}, p2);
+  enumerate(ch2, COIL_KIND_PERCEPTION, {segment(0, 1, p)}, {3, 1, false}, p1);
+  assert_int_equal(p2.set().occurrence_count(), 3);
+  assert_int_equal(p1.set().occurrence_count(), 2);
+}
+
+// DESIGN.md: an A-subevent spans only action channels that leave rest
+// somewhere in its run.
+//   s0 [0, 1): R=1, M=0;  s1 [1, 2): R=1, M=1;  s2 [2, 3): R=0, M=1.
+// Runs and their allowed spans (active channels):
+//   [0] {R}: 1 subset; [1] {R, M}: 3; [2] {M}: 1; [0-1], [1-2], [0-2]
+//   {R, M}: 3 each -> 14 occurrences.  Without the rule every run has all
+//   3 subsets -> 18.
+void test_active_spans_only(void**) {
+  Channels ch(task1_specs());
+  const SideSpace& as = ch.a();
+  auto l0 = ch.rest_labels(), l1 = ch.rest_labels(), l2 = ch.rest_labels();
+  l0[kRot] = kPos;
+  l1[kRot] = kPos;
+  l1[kMot] = kPos;
+  l2[kMot] = kPos;
+  const std::vector<Segment> segs = {segment(0, 1, l0), segment(1, 2, l1), segment(2, 3, l2)};
+  const Span R = bit(kR), M = bit(kM);
+
+  Subevents act(64, as.dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, {3, 4, true}, act);
+  assert_int_equal(act.set().occurrence_count(), 14);
+  assert_int_equal(act.find(M, 0, 1), -1);      // motion at rest in s0
+  assert_int_equal(act.find(R | M, 0, 1), -1);  // nor with rotation
+  assert_int_equal(act.find(R, 2, 3), -1);      // rotation at rest in s2
+  assert_true(act.find(R, 0, 1) >= 0);
+  assert_true(act.find(M, 2, 3) >= 0);
+  // Motion over [0, 2) is active (in s1): its mean 0.5; rotation over
+  // [0, 3) is (1 + 1 + 0) / 3.
+  int i = act.find(M, 0, 2);
+  assert_true(i >= 0);
+  assert_true(act.set().coords(act.set().occurrence(std::uint32_t(i)).value)[as.slots[kM].offset] ==
+              0.5);
+  i = act.find(R, 0, 3);
+  assert_true(i >= 0);
+  assert_true(near(act.set().coords(act.set().occurrence(std::uint32_t(i)).value)[0], 2.0 / 3.0));
+
+  Subevents all(64, as.dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, {3, 4, false}, all);
+  assert_int_equal(all.set().occurrence_count(), 18);
+  i = all.find(M, 0, 1);
+  assert_true(i >= 0);  // "not moving"
+  assert_true(all.set().coords(all.set().occurrence(std::uint32_t(i)).value)[as.slots[kM].offset] ==
+              0.0);
+}
+
+// Values are weighted by time, not by segment count: rotation 1 for 1 s
+// then -1 for 3 s has mean (1 - 3) / 4 = -0.5 (by count it would be 0).
+// Nominal: affiliation none 1 s, friend 1 s, enemy 2 s -> (1/4, 1/4, 1/2).
+void test_time_weighted_values(void**) {
+  Channels ch(task1_specs());
+  auto cw = ch.rest_labels(), acw = ch.rest_labels();
+  cw[kRot] = kPos;
+  acw[kRot] = kNeg;
+  Subevents s(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, {segment(10, 11, cw), segment(11, 14, acw)}, {3, 4, true}, s);
+  int i = s.find(bit(kR), 10, 14);
+  assert_true(i >= 0);
+  assert_true(s.set().coords(s.set().occurrence(std::uint32_t(i)).value)[0] == -0.5);
+
+  Channels ch2(task2_specs());
+  auto a = ch2.rest_labels(), b = ch2.rest_labels(), c = ch2.rest_labels();
+  b[3] = ch2.index(3, 1);
+  c[3] = ch2.index(3, 2);
+  Subevents p(64, ch2.p().dims);
+  enumerate(ch2, COIL_KIND_PERCEPTION, {segment(0, 1, a), segment(1, 2, b), segment(2, 4, c)},
+            {3, 4, false}, p);
+  i = p.find(bit(1), 0, 4);
+  assert_true(i >= 0);
+  const double* x = p.set().coords(p.set().occurrence(std::uint32_t(i)).value);
+  const std::uint32_t o = ch2.p().slots[1].offset;
+  assert_true(x[o] == 0.25 && x[o + 1] == 0.25 && x[o + 2] == 0.5);
+}
+
+// A channel held at one label over the run gets the label exactly, so that
+// pure values of any durations are equal (and share one value index):
+// rotation 1 over [0, 0.1) and [0.1, 0.3) (motion changes in between) is
+// 1 over [0, 0.3) exactly; 0.1/0.3 + 0.2/0.3 would not be.
+void test_pure_values_exact(void**) {
+  Channels ch(task1_specs());
+  auto l0 = ch.rest_labels(), l1 = ch.rest_labels();
+  l0[kRot] = kPos;
+  l1[kRot] = kPos;
+  l1[kMot] = kNeg;
+  Subevents s(64, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, {segment(0.0, 0.1, l0), segment(0.1, 0.3, l1)}, {3, 4, true}, s);
+  int i = s.find(bit(kR), 0.0, 0.3), j = s.find(bit(kR), 0.0, 0.1), k = s.find(bit(kR), 0.1, 0.3);
+  assert_true(i >= 0 && j >= 0 && k >= 0);
+  const std::uint32_t vi = s.set().occurrence(std::uint32_t(i)).value;
+  assert_true(s.set().coords(vi)[0] == 1.0);
+  assert_int_equal(vi, s.set().occurrence(std::uint32_t(j)).value);
+  assert_int_equal(vi, s.set().occurrence(std::uint32_t(k)).value);
+
+  // Nominal one-hot, exactly.
+  Channels ch2(task2_specs());
+  auto p0 = ch2.rest_labels(), p1 = ch2.rest_labels();
+  p0[3] = ch2.index(3, 2);
+  p1[3] = ch2.index(3, 2);
+  p1[2] = ch2.index(2, 1);
+  Subevents p(64, ch2.p().dims);
+  enumerate(ch2, COIL_KIND_PERCEPTION, {segment(0.0, 0.1, p0), segment(0.1, 0.3, p1)},
+            {3, 4, false}, p);
+  i = p.find(bit(1), 0.0, 0.3);
+  assert_true(i >= 0);
+  const double* x = p.set().coords(p.set().occurrence(std::uint32_t(i)).value);
+  const std::uint32_t o = ch2.p().slots[1].offset;
+  assert_true(x[o] == 0.0 && x[o + 1] == 0.0 && x[o + 2] == 1.0);
+}
+
+// A full set adds nothing more and the enumeration counts what it dropped.
+void test_subevent_capacity(void**) {
+  Channels ch(task1_specs());
+  auto cw = ch.rest_labels(), acw = ch.rest_labels();
+  cw[kRot] = kPos;
+  acw[kRot] = kNeg;
+  Subevents s(3, ch.a().dims);
+  // 5 occurrences (as in test_runs_up_to_max_segments), room for 3.
+  std::uint64_t dropped = enumerate(
+      ch, COIL_KIND_ACTION, {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)},
+      {2, 4, true}, s);
+  assert_int_equal(dropped, 2);
+  assert_int_equal(s.set().occurrence_count(), 3);
+}
+
+// SubeventSet::add: equal (span, coordinates) share a value; the same
+// coordinates over another span are another value.
+void test_subevent_set_values(void**) {
+  Channels ch(task1_specs());
+  Subevents s(8, ch.a().dims);
+  Value v(ch.a());
+  v.pure(kR, kPos);
+  std::uint32_t a = s.add(bit(kR), v, 0, 1);
+  std::uint32_t b = s.add(bit(kR), v, 5, 6);
+  std::uint32_t c = s.add(bit(kR) | bit(kM), v, 0, 1);
+  assert_int_equal(a, b);
+  assert_int_not_equal(a, c);
+  assert_int_equal(s.set().value_count(), 2);
+  assert_int_equal(s.set().occurrence_count(), 3);
+  assert_true(s.set().occurrence(1).start == 5.0 && s.set().occurrence(1).end == 6.0);
+}
+
+}  // namespace
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_timeline_ring),
+      cmocka_unit_test(test_a_event_open_close),
+      cmocka_unit_test(test_a_event_cut_at_max_length),
+      cmocka_unit_test(test_a_event_cut_when_timeline_full),
+      cmocka_unit_test(test_p_event_roles),
+      cmocka_unit_test(test_p_event_task1),
+      cmocka_unit_test(test_read_segments_merging),
+      cmocka_unit_test(test_runs_up_to_max_segments),
+      cmocka_unit_test(test_spans_up_to_max_span),
+      cmocka_unit_test(test_active_spans_only),
+      cmocka_unit_test(test_time_weighted_values),
+      cmocka_unit_test(test_pure_values_exact),
+      cmocka_unit_test(test_subevent_capacity),
+      cmocka_unit_test(test_subevent_set_values),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
