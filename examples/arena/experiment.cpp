@@ -109,6 +109,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   ExpertObserver obs(w, cfg.features);
   Learner learner(task1_channels(), cfg.learner);
   Cloner peer;
+  for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) {
     for (const Vial& v : field.vials()) {
       r.c.paths.targets_start.push_back({v.x, v.y});
@@ -121,6 +122,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const double t = k * sdt;
     Task1Labels l = obs.observe1(imitator, expert, field);
     learner.observe(t, {l.rotation, l.motion, l.bearing});
+    if (record_paths) r.c.paths.ticks.push_back({t, l.rotation, l.motion, l.bearing});
     peer.record({l.bearing}, {l.rotation, l.motion});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());
@@ -230,6 +232,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   ExpertObserver obs(w, cfg.features);
   Learner learner(task2_channels(), cfg.learner);
   Cloner peer;
+  for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
   const int cap_ticks = ticks_for(w.task2_cap, w);
   Weapon gun;
@@ -239,6 +242,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const double t = k * sdt;
     Task2Labels l = obs.observe2(imitator, expert, trigger, bots);
     learner.observe(t, {l.rotation, l.firing, l.bearing, l.affiliation});
+    if (record_paths)
+      r.c.paths.ticks.push_back({t, l.rotation, l.firing, l.bearing, l.affiliation});
     peer.record({l.bearing, l.affiliation}, {l.rotation, l.firing});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());

@@ -35,6 +35,10 @@ struct Paths {
   std::vector<Vec2> act_targets_start;
   std::vector<int> act_target_team;
   std::vector<Vec2> shots_hit;  // where the expert's hits landed (Task 2)
+  // The demonstration as libcoil heard it: one row per sensor tick, the
+  // timestamp then every channel's label in declaration order.
+  std::vector<std::string> channels;
+  std::vector<std::vector<double>> ticks;
 };
 
 struct TrialCommon {

@@ -240,6 +240,17 @@ bool Expert2::friend_ahead(const Body& self, const BotField& field) const {
   return std::fabs(relative_angle(self, t.body.x, t.body.y)) <= w_->ahead_half_angle;
 }
 
+bool Expert2::friend_in_line(const Body& self, const BotField& field, double range) const {
+  for (const Target& t : field.targets()) {
+    if (!t.alive() || t.team != Team::Friend) continue;
+    const double d = distance(self, t.body.x, t.body.y);
+    if (d >= range) continue;
+    const double clearance = std::atan(2.0 * w_->bot_radius / std::fmax(d, w_->bot_radius));
+    if (std::fabs(relative_angle(self, t.body.x, t.body.y)) <= clearance) return true;
+  }
+  return false;
+}
+
 void Expert2::plan(double now, const Body& self, const BotField& field) {
   const Percept2& p = percept_.believed();
   const auto& ts = field.targets();
@@ -356,7 +367,8 @@ Command Expert2::control(double now, const Body& self, const BotField& field, bo
           c.turn = dir_ * rate_;
           return c;
         }
-        c.fire = true;
+        // A friend in the line of fire, nearer than the target: hold fire.
+        c.fire = !friend_in_line(self, field, distance(self, e.body.x, e.body.y));
         double d = std::fmax(distance(self, e.body.x, e.body.y), w_->bot_radius);
         double radius = std::atan(w_->bot_radius / d);
         if (std::fabs(rel) > n_.fire_aim_fraction * radius) {

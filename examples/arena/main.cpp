@@ -61,16 +61,22 @@ int main(int argc, char** argv) {
     int drawn = -1;  // global trial number drawn to the SVG
     int global = 0;
     bool svg_done = false;
-    auto want_svg = [&](int g) { return !o.svg.empty() && g == o.svg_trial; };
+    auto want_svg = [&](int g) { return (!o.svg.empty() || !o.dump.empty()) && g == o.svg_trial; };
+    auto draw = [&](const Paths& p, int task, const std::string& title) {
+      if (!o.svg.empty() && !write_svg(o.svg, o.cfg.world, p, task, title)) {
+        throw std::runtime_error("cannot write " + o.svg);
+      }
+      if (!o.dump.empty() && !write_dump(o.dump, p, title)) {
+        throw std::runtime_error("cannot write " + o.dump);
+      }
+    };
     if (do1) {
       for (Tactic tac : o.tactics) {
         for (int i = 0; i < o.trials; ++i, ++global) {
           const bool rec = want_svg(global);
           t1.push_back(run_trial1(o.cfg, tac, i, trial_seed(o.seed, 1, tac, i), rec));
           if (rec) {
-            if (!write_svg(o.svg, o.cfg.world, t1.back().c.paths, 1, title1(t1.back()))) {
-              throw std::runtime_error("cannot write " + o.svg);
-            }
+            draw(t1.back().c.paths, 1, title1(t1.back()));
             t1.back().c.paths = Paths{};
             drawn = global;
             svg_done = true;
@@ -85,9 +91,7 @@ int main(int argc, char** argv) {
           const bool rec = want_svg(global);
           t2.push_back(run_trial2(o.cfg, tac, i, trial_seed(o.seed, 2, tac, i), rec));
           if (rec) {
-            if (!write_svg(o.svg, o.cfg.world, t2.back().c.paths, 2, title2(t2.back()))) {
-              throw std::runtime_error("cannot write " + o.svg);
-            }
+            draw(t2.back().c.paths, 2, title2(t2.back()));
             t2.back().c.paths = Paths{};
             drawn = global;
             svg_done = true;
@@ -97,7 +101,7 @@ int main(int argc, char** argv) {
       }
     }
     bar.done();
-    if (!o.svg.empty() && !svg_done) {
+    if ((!o.svg.empty() || !o.dump.empty()) && !svg_done) {
       std::fprintf(stderr, "coil-arena: --svg-trial %d is past the run's %d trials\n", o.svg_trial,
                    global);
       return 2;

@@ -86,7 +86,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       continue;
     }
     if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
-        a == "--svg-trial" || a == "--json-out" || a == "--set" || a == "--world") {
+        a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
+        a == "--world") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -131,6 +132,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       }
     } else if (a == "--svg") {
       o.svg = v;
+    } else if (a == "--dump") {
+      o.dump = v;
     } else if (a == "--svg-trial") {
       if (!parse_int(v, 0, 10000000, &n)) {
         if (error) *error = "--svg-trial is a trial number from 0";
@@ -179,6 +182,9 @@ void print_help(std::FILE* out) {
       "  --json              print a JSON summary instead of the tables\n"
       "  --json-out FILE     also write the JSON summary to FILE\n"
       "  --svg FILE          draw one trial (the first, or --svg-trial K) to FILE\n"
+      "  --dump FILE         write that trial's demonstration, tick by tick, as libcoil\n"
+      "                      heard it (timestamp and every channel's label)\n"
+      "  --svg-trial K       the trial --svg and --dump take, counted from 0 over the run\n"
       "  --trace             print the learned items of the trials that failed\n"
       "  --trace-all         print the learned items of every trial\n"
       "  --progress          progress bar on stderr (default: only on a terminal)\n"

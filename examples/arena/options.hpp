@@ -18,7 +18,8 @@ struct Options {
   bool json = false;       // JSON on stdout instead of the tables
   std::string json_file;   // JSON to a file, tables on stdout
   std::string svg;         // draw one trial
-  int svg_trial = 0;       // which trial of the run (0 = the first)
+  std::string dump;        // write that trial's demonstration ticks to FILE
+  int svg_trial = 0;       // which trial of the run (0 = the first), for --svg and --dump
   bool trace = false;      // items of the failing trials
   bool trace_all = false;  // items of every trial
   int progress = -1;       // -1: when stderr is a terminal

@@ -105,4 +105,19 @@ bool write_svg(const std::string& file, const WorldParams& w, const Paths& paths
   return std::fclose(f) == 0;
 }
 
+bool write_dump(const std::string& file, const Paths& p, const std::string& title) {
+  std::FILE* f = std::fopen(file.c_str(), "w");
+  if (!f) return false;
+  std::fprintf(f, "# %s\n# t", title.c_str());
+  for (const std::string& c : p.channels) std::fprintf(f, " %s", c.c_str());
+  std::fprintf(f, "\n");
+  for (const auto& row : p.ticks) {
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      std::fprintf(f, i == 0 ? "%.1f" : " %g", row[i]);
+    }
+    std::fprintf(f, "\n");
+  }
+  return std::fclose(f) == 0;
+}
+
 }  // namespace arena

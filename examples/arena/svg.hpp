@@ -16,4 +16,8 @@ namespace arena {
 bool write_svg(const std::string& file, const WorldParams& w, const Paths& p, int task,
                const std::string& title);
 
+// --dump FILE: the demonstration's ticks as text, one line per tick, with
+// a header naming the channels.  false if the file cannot be written.
+bool write_dump(const std::string& file, const Paths& p, const std::string& title);
+
 }  // namespace arena

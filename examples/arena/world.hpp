@@ -43,9 +43,9 @@ struct WorldParams {
   int friends = 8;
   int enemies = 8;
   double target_speed = 0.25;  // m/s, wandering
-  int hits_to_down = 3;
-  double fire_rate = 4.0;          // shots per second while the trigger is held
-  double shot_spread = deg(0.75);  // s.d. of a shot's direction
+  int hits_to_down = 8;
+  double fire_rate = 2.5;         // shots per second while the trigger is held
+  double shot_spread = deg(1.5);  // s.d. of a shot's direction
   // The imitator while observing
   double follow_back = 2.0;         // m behind the expert
   double follow_side = 1.0;         // m to its right
