@@ -1,0 +1,346 @@
+/* Shared by the public-API tests: the paper's channel sets, a scripted
+ * Task-1-like expert, snapshots of what an instance learned, and the
+ * assertion that an error sentence names an argument.  Header-only (static
+ * inline, so a test that uses part of it does not warn about the rest). */
+#ifndef COIL_TESTS_API_SUPPORT_H
+#define COIL_TESTS_API_SUPPORT_H
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmocka_all.h"
+#include "coil/coil.h"
+
+/* ------------------------------------------------------------------ */
+/* Error sentences.                                                    */
+/* ------------------------------------------------------------------ */
+
+/* coil_last_error(h) is not empty and contains `word`. */
+#define assert_error_names(h, word) assert_error_names_at((h), (word), __FILE__, __LINE__)
+static inline void assert_error_names_at(const coil_t* h, const char* word, const char* file,
+                                         int line) {
+  const char* text = coil_last_error(h);
+  if (text == NULL) {
+    print_error("%s:%d: coil_last_error returned NULL\n", file, line);
+    fail();
+  }
+  if (text[0] == '\0' || strstr(text, word) == NULL) {
+    print_error("%s:%d: error sentence \"%s\" does not name \"%s\"\n", file, line, text, word);
+    fail();
+  }
+}
+
+/* The call returned `status` and its sentence names `word`. */
+#define assert_fails(h, call, status, word)                                 \
+  do {                                                                      \
+    coil_status fails_s_ = (call);                                          \
+    if (fails_s_ != (status)) {                                             \
+      print_error("%s:%d: %s returned %d (%s), expected %d; error: %s\n", \
+                  __FILE__, __LINE__, #call, (int)fails_s_,                 \
+                  coil_status_string(fails_s_), (int)(status),              \
+                  coil_last_error(h));                                      \
+      fail();                                                               \
+    }                                                                       \
+    assert_error_names_at((h), (word), __FILE__, __LINE__);                 \
+  } while (0)
+
+#define assert_ok(h, call)                                                            \
+  do {                                                                                \
+    coil_status ok_s_ = (call);                                                       \
+    if (ok_s_ != COIL_OK) {                                                           \
+      print_error("%s:%d: %s returned %d (%s): %s\n", __FILE__, __LINE__, #call,     \
+                  (int)ok_s_, coil_status_string(ok_s_), coil_last_error(h));         \
+      fail();                                                                         \
+    }                                                                                 \
+  } while (0)
+
+/* ------------------------------------------------------------------ */
+/* Channels.                                                           */
+/* ------------------------------------------------------------------ */
+
+static const double kMoves[] = {-1.0, 0.0, 1.0};
+static const double kBearings[] = {-1.0, 0.0, 1.0, 100.0};
+static const double kFiring[] = {0.0, 1.0};
+static const double kAffiliation[] = {0.0, 1.0, 2.0};
+
+static inline coil_channel_def channel_def(int32_t kind, const char* name, const double* labels,
+                                           uint32_t count, double rest) {
+  coil_channel_def def;
+  memset(&def, 0, sizeof def);
+  assert_int_equal(coil_channel_def_init(&def, (uint32_t)sizeof def), COIL_OK);
+  def.kind = kind;
+  def.name = name;
+  def.labels = labels;
+  def.label_count = count;
+  def.rest = rest;
+  def.role = COIL_ROLE_EVENT;
+  return def;
+}
+
+/* Task 1: rotation, motion (actions), bearing (perception, event role). */
+enum { T1_ROTATION = 0, T1_MOTION = 1, T1_BEARING = 2, T1_CHANNELS = 3 };
+static inline void task1_channels(coil_channel_def ch[T1_CHANNELS], int32_t bearing_scale) {
+  ch[0] = channel_def(COIL_KIND_ACTION, "rotation", kMoves, 3, 0.0);
+  ch[1] = channel_def(COIL_KIND_ACTION, "motion", kMoves, 3, 0.0);
+  ch[2] = channel_def(COIL_KIND_PERCEPTION, "bearing", kBearings, 4, 100.0);
+  ch[2].scale = bearing_scale;
+}
+
+/* Task 2: rotation, firing (actions); affiliation (nominal, event role),
+ * bearing (segment role). */
+static inline void task2_channels(coil_channel_def ch[4]) {
+  ch[0] = channel_def(COIL_KIND_ACTION, "rotation", kMoves, 3, 0.0);
+  ch[1] = channel_def(COIL_KIND_ACTION, "firing", kFiring, 2, 0.0);
+  ch[2] = channel_def(COIL_KIND_PERCEPTION, "affiliation", kAffiliation, 3, 0.0);
+  ch[2].scale = COIL_SCALE_NOMINAL;
+  ch[3] = channel_def(COIL_KIND_PERCEPTION, "bearing", kBearings, 4, 100.0);
+  ch[3].role = COIL_ROLE_SEGMENT;
+}
+
+static inline coil_t* create_task1(const coil_config* config, int32_t bearing_scale) {
+  coil_channel_def ch[T1_CHANNELS];
+  coil_t* h = NULL;
+  task1_channels(ch, bearing_scale);
+  assert_ok(NULL, coil_create(config, ch, T1_CHANNELS, &h));
+  assert_non_null(h);
+  return h;
+}
+
+/* ------------------------------------------------------------------ */
+/* A scripted Task-1-like expert at 10 Hz.                             */
+/* ------------------------------------------------------------------ */
+
+typedef struct demo_clock {
+  uint64_t tick; /* timestamps are tick / 10.0, so they never drift */
+  /* Optional: the value actually pushed for (channel, value) at this tick
+   * (e.g. off-label noise for snapping channels). */
+  double (*noise)(uint32_t channel, double value, uint64_t tick);
+  /* Optional: called after the pushes and before each step. */
+  void (*before_step)(coil_t* h, struct demo_clock* c);
+  void* user;
+} demo_clock;
+
+static inline demo_clock demo_start(void) {
+  demo_clock c;
+  memset(&c, 0, sizeof c);
+  return c;
+}
+
+static inline double demo_now(const demo_clock* c) { return (double)c->tick / 10.0; }
+/* The timestamp of the step before (exactly as it was passed). */
+static inline double demo_prev(const demo_clock* c) { return (double)(c->tick - 1) / 10.0; }
+
+/* Hold (rotation, motion, bearing) for `ticks` ticks of 0.1 s. */
+static inline void demo_hold(coil_t* h, demo_clock* c, double rotation, double motion,
+                             double bearing, uint32_t ticks) {
+  const double v[T1_CHANNELS] = {rotation, motion, bearing};
+  for (uint32_t k = 0; k < ticks; ++k) {
+    for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
+      if (k == 0 || c->noise != NULL)
+        assert_ok(h, coil_push_sensor(h, ch, c->noise ? c->noise(ch, v[ch], c->tick) : v[ch]));
+    if (c->before_step) c->before_step(h, c);
+    assert_ok(h, coil_step(h, demo_now(c), NULL));
+    c->tick++;
+  }
+}
+
+static inline uint32_t demo_rand(uint64_t* s, uint32_t lo, uint32_t hi) {
+  *s = *s * 6364136223846793005ull + 1442695040888963407ull;
+  return lo + (uint32_t)((*s >> 33) % (uint64_t)(hi - lo + 1));
+}
+
+/* One episode: nothing visible, the expert turns clockwise; a vial appears
+ * clockwise (keeps turning) or anticlockwise (turns back toward it after a
+ * reaction delay); ahead, it stops turning and moves forward; picks it up
+ * (nothing visible); now and then a short pause with everything at rest. */
+static inline void demo_episode(coil_t* h, demo_clock* c, uint64_t* rng, int anticlockwise) {
+  demo_hold(h, c, 1, 0, 100, demo_rand(rng, 8, 15)); /* search clockwise */
+  if (anticlockwise) {
+    demo_hold(h, c, 1, 0, -1, demo_rand(rng, 1, 2)); /* reaction delay */
+    demo_hold(h, c, -1, 0, -1, demo_rand(rng, 3, 6));
+  } else {
+    demo_hold(h, c, 1, 0, 1, demo_rand(rng, 3, 6));
+  }
+  demo_hold(h, c, 0, 1, 0, demo_rand(rng, 8, 12)); /* forward to the vial */
+  if (demo_rand(rng, 0, 2) == 0) demo_hold(h, c, 0, 0, 100, demo_rand(rng, 2, 4)); /* pause */
+}
+
+/* About `seconds` of demonstration, one anticlockwise episode in three. */
+static inline void demo_run(coil_t* h, demo_clock* c, uint64_t seed, double seconds) {
+  uint64_t rng = seed;
+  uint32_t n = 0;
+  double end = demo_now(c) + seconds;
+  while (demo_now(c) < end) demo_episode(h, c, &rng, (n++ % 3) == 1);
+}
+
+/* ------------------------------------------------------------------ */
+/* Snapshots of what an instance learned.                              */
+/* ------------------------------------------------------------------ */
+
+typedef struct snapshot {
+  uint32_t rows, perceptions, actions, channels, items;
+  double* perception;
+  double* choice;
+  int32_t* outcome;
+  int32_t* item_id;
+  double* mi;
+  double* runner_up;
+  int32_t* runner_up_id;
+  double* runner_up_mi;
+  coil_item_info* info; /* means pointers cleared, so infos compare bytewise */
+  double* means;        /* items x channels */
+  coil_stats stats;
+} snapshot;
+
+static inline void snapshot_take(const coil_t* h, snapshot* s) {
+  coil_policy_table t;
+  memset(s, 0, sizeof *s);
+  memset(&t, 0, sizeof t);
+  t.struct_size = (uint32_t)sizeof t;
+  assert_int_equal(coil_policy(h, &t), COIL_ERR_BUFFER_TOO_SMALL);
+  s->rows = t.row_count;
+  s->perceptions = t.perception_count;
+  s->actions = t.action_count;
+  assert_true(s->rows > 0);
+  s->perception = (double*)calloc((size_t)s->rows * s->perceptions, sizeof(double));
+  s->choice = (double*)calloc((size_t)s->rows * s->actions, sizeof(double));
+  s->runner_up = (double*)calloc((size_t)s->rows * s->actions, sizeof(double));
+  s->outcome = (int32_t*)calloc(s->rows, sizeof(int32_t));
+  s->item_id = (int32_t*)calloc(s->rows, sizeof(int32_t));
+  s->runner_up_id = (int32_t*)calloc(s->rows, sizeof(int32_t));
+  s->mi = (double*)calloc(s->rows, sizeof(double));
+  s->runner_up_mi = (double*)calloc(s->rows, sizeof(double));
+  t.row_capacity = s->rows;
+  t.perception = s->perception;
+  t.actions = s->choice;
+  t.outcome = s->outcome;
+  t.item_id = s->item_id;
+  t.mutual_information = s->mi;
+  t.runner_up_actions = s->runner_up;
+  t.runner_up_item_id = s->runner_up_id;
+  t.runner_up_mutual_information = s->runner_up_mi;
+  assert_ok(h, coil_policy(h, &t));
+  assert_int_equal(t.row_count, s->rows);
+
+  assert_ok(h, coil_channel_count(h, &s->channels));
+  assert_ok(h, coil_item_count(h, &s->items));
+  s->info = (coil_item_info*)calloc(s->items + 1, sizeof(coil_item_info));
+  s->means = (double*)calloc((size_t)(s->items + 1) * s->channels, sizeof(double));
+  for (uint32_t i = 0; i < s->items; ++i) {
+    coil_item_info* it = &s->info[i];
+    it->struct_size = (uint32_t)sizeof *it;
+    it->means = s->means + (size_t)i * s->channels;
+    it->means_capacity = s->channels;
+    assert_ok(h, coil_item_get(h, i, it));
+    assert_int_equal(it->means_count, s->channels);
+    it->means = NULL;
+  }
+  memset(&s->stats, 0, sizeof s->stats);
+  s->stats.struct_size = (uint32_t)sizeof s->stats;
+  assert_ok(h, coil_stats_get(h, &s->stats));
+}
+
+static inline void snapshot_free(snapshot* s) {
+  free(s->perception);
+  free(s->choice);
+  free(s->outcome);
+  free(s->item_id);
+  free(s->mi);
+  free(s->runner_up);
+  free(s->runner_up_id);
+  free(s->runner_up_mi);
+  free(s->info);
+  free(s->means);
+  memset(s, 0, sizeof *s);
+}
+
+/* The policy table and the items are bit-identical (means compared as bits,
+ * so NaN outside a span compares equal to itself). */
+static inline void assert_same_learning(const snapshot* a, const snapshot* b) {
+  assert_int_equal(a->rows, b->rows);
+  assert_int_equal(a->perceptions, b->perceptions);
+  assert_int_equal(a->actions, b->actions);
+  assert_int_equal(a->channels, b->channels);
+  assert_memory_equal(a->perception, b->perception, sizeof(double) * a->rows * a->perceptions);
+  assert_memory_equal(a->choice, b->choice, sizeof(double) * a->rows * a->actions);
+  assert_memory_equal(a->runner_up, b->runner_up, sizeof(double) * a->rows * a->actions);
+  assert_memory_equal(a->outcome, b->outcome, sizeof(int32_t) * a->rows);
+  assert_memory_equal(a->item_id, b->item_id, sizeof(int32_t) * a->rows);
+  assert_memory_equal(a->runner_up_id, b->runner_up_id, sizeof(int32_t) * a->rows);
+  assert_memory_equal(a->mi, b->mi, sizeof(double) * a->rows);
+  assert_memory_equal(a->runner_up_mi, b->runner_up_mi, sizeof(double) * a->rows);
+  assert_int_equal(a->items, b->items);
+  if (a->items > 0) {
+    assert_memory_equal(a->info, b->info, sizeof(coil_item_info) * a->items);
+    assert_memory_equal(a->means, b->means, sizeof(double) * a->items * a->channels);
+  }
+}
+
+/* The learning counters (everything but the scratch high-water mark) agree. */
+static inline void assert_same_counters(const coil_stats* a, const coil_stats* b) {
+  assert_int_equal(a->ticks, b->ticks);
+  assert_int_equal(a->a_events, b->a_events);
+  assert_int_equal(a->a_events_cut, b->a_events_cut);
+  assert_int_equal(a->p_events, b->p_events);
+  assert_int_equal(a->ap_events, b->ap_events);
+  assert_int_equal(a->stm_evicted, b->stm_evicted);
+  assert_int_equal(a->candidates, b->candidates);
+  assert_int_equal(a->candidates_evicted, b->candidates_evicted);
+  assert_int_equal(a->mi_runs, b->mi_runs);
+  assert_int_equal(a->items, b->items);
+  assert_int_equal(a->items_merged, b->items_merged);
+  assert_int_equal(a->items_evicted, b->items_evicted);
+  assert_int_equal(a->timeline_evicted, b->timeline_evicted);
+  assert_int_equal(a->subevents_dropped, b->subevents_dropped);
+  assert_int_equal(a->pairs_dropped, b->pairs_dropped);
+  assert_int_equal(a->decisions, b->decisions);
+  assert_int_equal(a->arena_bytes, b->arena_bytes);
+  assert_int_equal(a->allocator_calls, b->allocator_calls);
+}
+
+/* Print LTM, one item a line, so that a failure can be diagnosed. */
+static inline void print_items(const coil_t* h, const char* title) {
+  uint32_t n = 0, channels = 0;
+  double means[64];
+  const char* kinds[] = {"Motivation", "Expectation"};
+  assert_ok(h, coil_item_count(h, &n));
+  assert_ok(h, coil_channel_count(h, &channels));
+  printf("%s: %u items\n", title, n);
+  for (uint32_t i = 0; i < n; ++i) {
+    coil_item_info it;
+    memset(&it, 0, sizeof it);
+    it.struct_size = (uint32_t)sizeof it;
+    it.means = means;
+    it.means_capacity = 64;
+    assert_ok(h, coil_item_get(h, i, &it));
+    printf("  item %u (id %u) %-11s I=%.4f support=%u r_a=%.4f r_p=%.4f t=%.1f  ", i, it.id,
+           kinds[it.kind == COIL_ITEM_EXPECTATION], it.mutual_information, it.support,
+           it.radius_a, it.radius_p, it.created_at);
+    for (uint32_t c = 0; c < it.means_count; ++c) {
+      const char* name = "?";
+      (void)coil_channel_name(h, c, &name);
+      if (isnan(means[c]))
+        printf(" %s=-", name);
+      else
+        printf(" %s=%.3g%s", name, means[c],
+               ((it.a_span | it.p_span) >> c) & 1 ? "" : "(?)");
+    }
+    printf("\n");
+  }
+}
+
+/* The decision for one perceptual state (Task 1: one perception channel). */
+static inline coil_decision query1(const coil_t* h, double bearing, double actions[2]) {
+  coil_decision d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = (uint32_t)sizeof d;
+  d.actions = actions;
+  d.actions_capacity = 2;
+  assert_ok(h, coil_query(h, &bearing, 1, &d));
+  assert_int_equal(d.action_count, 2);
+  return d;
+}
+
+#endif
