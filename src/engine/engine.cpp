@@ -14,6 +14,11 @@ constexpr std::size_t kAlign = 64;
 std::size_t round_up(std::size_t n) { return (n + kAlign - 1) & ~(kAlign - 1); }
 }  // namespace
 
+std::uint32_t Engine::items_per_filter_run(const coil_config& c) {
+  // One run can make no more items than LTM keeps (or seeds it has).
+  return c.ltm_capacity < c.mtm_capacity ? c.ltm_capacity : c.mtm_capacity;
+}
+
 std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, std::uint32_t p_dims,
                                   std::uint32_t action_channels) {
   const std::size_t r = c.timeline_capacity, s = c.max_subevents_per_event;
@@ -31,8 +36,8 @@ std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, st
       s * (sizeof(Triple) + 1) +
       Stm::scratch_bytes(static_cast<std::uint32_t>(s), c.max_pairs_per_ap_event);
   // The mutual-information filter and the items it makes.
-  std::size_t filter =
-      mi_filter_scratch_bytes(c.mtm_capacity) + std::size_t(c.mtm_capacity) * sizeof(NewItem);
+  std::size_t filter = mi_filter_scratch_bytes(c.mtm_capacity) +
+                       std::size_t(items_per_filter_run(c)) * sizeof(NewItem);
   // A decision (act mode, query, policy rows).
   std::size_t act = select_scratch_bytes(c.ltm_capacity, action_channels) +
                     2 * dims * sizeof(double) + 4 * std::size_t(kMaxChannels);

@@ -53,6 +53,7 @@ class Engine {
  private:
   Engine() = default;
   bool carve(Arena& arena, const coil_channel_def* defs, std::uint32_t count);
+  static std::uint32_t items_per_filter_run(const coil_config& config);
   static std::size_t scratch_bytes(const coil_config& config, std::uint32_t a_dims,
                                    std::uint32_t p_dims, std::uint32_t action_channels);
 

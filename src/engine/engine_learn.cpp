@@ -84,7 +84,8 @@ void Engine::filter_candidates(double now) {
   candidates_arrived_ = false;
   ++stats_.mi_runs;
   Arena::Mark mark = scratch_.mark();
-  NewItem* made = scratch_.alloc_array<NewItem>(config_.mtm_capacity);
+  const std::uint32_t most = items_per_filter_run(config_);
+  NewItem* made = scratch_.alloc_array<NewItem>(most);
   if (made == nullptr) {
     scratch_.release(mark);
     log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
@@ -93,7 +94,7 @@ void Engine::filter_candidates(double now) {
   const MiParams params{config_.kappa, config_.mi_threshold, config_.mi_smoothing,
                         config_.mi_measure, config_.skip_universal_categories != 0};
   std::uint32_t n = mi_filter_run(mtm_, channels_.actions(), channels_.perceptions(), params,
-                                  scratch_, made, config_.mtm_capacity);
+                                  scratch_, made, most);
   for (std::uint32_t i = 0; i < n; ++i) {
     const NewItem& m = made[i];
     CandidateRef c = mtm_.at(m.seed);

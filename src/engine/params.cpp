@@ -26,8 +26,8 @@ void default_config(coil_config* c) {
   c->seed = 0x5EED;
   c->ltm_capacity = 64;
   c->timeline_capacity = 256;
-  c->max_pairs_per_ap_event = 64;
-  c->max_subevents_per_event = 256;
+  c->max_pairs_per_ap_event = 32;
+  c->max_subevents_per_event = 128;
   c->mi_smoothing = COIL_SMOOTHING_GLOBAL;
   c->mi_measure = COIL_MI_BITS;
   c->conflict_rule = COIL_CONFLICT_HIGHEST_MI;
