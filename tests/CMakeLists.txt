@@ -37,3 +37,8 @@ endif()
 
 # The public header on its own, and what the shared library exports.
 add_subdirectory(header)
+
+# The C++ facade's tests (with and without exceptions), when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/CMakeLists.txt)
+  add_subdirectory(cpp)
+endif()
