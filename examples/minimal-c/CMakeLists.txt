@@ -9,7 +9,12 @@ endif()
 
 add_executable(coil_minimal_c main.c)
 set_target_properties(coil_minimal_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON)
-target_link_libraries(coil_minimal_c PRIVATE coil::coil)
+option(COIL_EXAMPLE_STATIC "Link libcoil.a (coil::coil_static) instead of libcoil.so" OFF)
+if(COIL_EXAMPLE_STATIC)
+  target_link_libraries(coil_minimal_c PRIVATE coil::coil_static)
+else()
+  target_link_libraries(coil_minimal_c PRIVATE coil::coil)
+endif()
 target_compile_definitions(coil_minimal_c PRIVATE
   TASK1_DEMO="${CMAKE_CURRENT_SOURCE_DIR}/../demo/task1_demo.txt")
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")

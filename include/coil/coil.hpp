@@ -49,6 +49,11 @@
 #endif
 
 namespace coil {
+// The facade's own inline namespace: users write coil::Engine, but the
+// mangled names (coil::facade_v1::...) cannot collide with anything else in
+// namespace coil, such as the library's internals when libcoil.a is linked
+// statically into a C++ program.
+inline namespace facade_v1 {
 
 // ------------------------------------------------------------------
 // Enumerations, pinned to the C values.
@@ -725,6 +730,7 @@ inline Result<BearingResult> bearing(double x, double y, double heading, const V
   return out;
 }
 
+}  // namespace facade_v1
 }  // namespace coil
 
 #endif /* COIL_COIL_HPP */

@@ -23,6 +23,12 @@ static_assert(std::is_nothrow_move_assignable_v<coil::Engine>, "moves do not thr
 static_assert(static_cast<int>(coil::Outcome::kHeld) == COIL_OUTCOME_HELD, "pinned values");
 static_assert(static_cast<int>(coil::StatusCode::kInternal) == COIL_ERR_INTERNAL, "pinned");
 
+#if defined(COIL_STATIC_DEFINE)
+static const char* const kLinkage = "libcoil.a";
+#else
+static const char* const kLinkage = "libcoil.so";
+#endif
+
 static int failures = 0;
 static const double kPi = std::acos(-1.0);
 #define CHECK(cond)                                                          \
@@ -258,7 +264,7 @@ int main() {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;
   }
-  std::printf("test_facade (%s): all checks passed\n",
-              COIL_HPP_EXCEPTIONS ? "exceptions" : "no exceptions");
+  std::printf("test_facade (%s, %s): all checks passed\n",
+              COIL_HPP_EXCEPTIONS ? "exceptions" : "no exceptions", kLinkage);
   return 0;
 }
