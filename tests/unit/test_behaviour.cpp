@@ -1,0 +1,389 @@
+// Long-term memory and action selection (DESIGN.md step 5 end, step 6,
+// §V-F): filing and merging M-E items, and choosing among the items whose
+// P-category contains the perceptual state.
+#include "stage_fixtures.hpp"
+
+using namespace coil;
+using namespace fx;
+
+namespace {
+
+// A-side: 0 rotation, 1 motion (-1/0/1, rest 0).  P-side: 0 bearing
+// (-1/0/1/100), 1 affiliation (nominal none / friend / enemy).
+std::vector<ChannelSpec> specs() {
+  return {action("rotation", {-1, 0, 1}, 0), action("motion", {-1, 0, 1}, 0),
+          perception("bearing", {-1, 0, 1, 100}, 100),
+          perception("affiliation", {0, 1, 2}, 0, COIL_ROLE_SEGMENT, COIL_SCALE_NOMINAL)};
+}
+constexpr unsigned kR = 0, kM = 1, kB = 0, kAff = 1;
+const Span R = bit(kR), M = bit(kM), B = bit(kB), AFF = bit(kAff);
+constexpr Label kFriend = 1, kEnemy = 2;
+
+class LtmBox {
+ public:
+  LtmBox(const Channels& ch, std::uint32_t capacity)
+      : ch_(ch),
+        mem_(std::size_t(capacity) * (sizeof(Item) + 8 * (ch.a().dims + ch.p().dims)) + 4096),
+        scratch_(select_scratch_bytes(capacity, ch.a().channel_count) + 4096) {
+    if (!ltm.init(mem_.arena(), capacity, ch.a().dims, ch.p().dims)) std::abort();
+  }
+
+  Ltm::Added add(bool motivation, Span as, const Value& a, Span ps, const Value& p, double ra,
+                 double rp, double mi, std::uint32_t support = 1, double created = 0.0) {
+    Item it{0, motivation, as, ps, a.data(), p.data(), ra, rp, mi, support, created};
+    return ltm.add(ch_.a(), ch_.p(), it);
+  }
+
+  struct Choice {
+    int item, runner_up;
+    std::vector<Label> actions, runner_up_actions;
+  };
+  Choice select(const Value& state, bool fallback = true,
+                int rule = COIL_CONFLICT_HIGHEST_MI) {
+    const std::uint32_t na = ch_.a().channel_count;
+    Choice c{-2, -2, std::vector<Label>(na, 99), std::vector<Label>(na, 99)};
+    Selection sel;
+    sel.actions = c.actions.data();
+    sel.runner_up_actions = c.runner_up_actions.data();
+    const SelectParams params{fallback, rule};
+    select_action(ltm, ch_.a(), ch_.p(), state.data(), params, scratch_.arena(), &sel);
+    assert_int_equal(scratch_.arena().used(), 0);
+    c.item = sel.item;
+    c.runner_up = sel.runner_up;
+    return c;
+  }
+
+  Ltm ltm;
+
+ private:
+  const Channels& ch_;
+  Memory mem_;
+  Memory scratch_;
+};
+
+// Common values.
+struct Vals {
+  explicit Vals(const Channels& ch)
+      : cw(ch.a()), cw75(ch.a()), acw(ch.a()), fwd(ch.a()), b_cw(ch.p()), b_ahead(ch.p()),
+        b_cw_enemy(ch.p()), friend_(ch.p()) {
+    cw.pure(kR, kPos);
+    cw75.mean(kR, 0.75);
+    acw.pure(kR, kNeg);
+    fwd.pure(kM, kPos);
+    b_cw.pure(kB, kBCw);
+    b_ahead.pure(kB, kBAhead);
+    b_cw_enemy.pure(kB, kBCw).pure(kAff, kEnemy);
+    friend_.pure(kAff, kFriend);
+  }
+  Value cw, cw75, acw, fwd, b_cw, b_ahead, b_cw_enemy, friend_;
+};
+
+// A perceptual state: every perception channel at a pure label.
+Value state(const Channels& ch, Label bearing, Label affiliation = 0) {
+  Value s(ch.p());
+  s.pure(kB, bearing).pure(kAff, affiliation);
+  return s;
+}
+
+// ------------------------------------------------------------ LTM
+
+// add() copies the prototypes and numbers the items.
+void test_ltm_add_copies(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  Value a(ch.a());
+  a.pure(kR, kPos);
+  assert_true(l.add(true, R, a, B, v.b_cw, 0, 0, 0.5, 2, 7.0) == Ltm::Added::added);
+  a.pure(kR, kNeg);  // the caller's buffer changes; the item does not
+  assert_int_equal(l.ltm.size(), 1);
+  Item it = l.ltm.at(0);
+  assert_int_equal(it.id, 0);
+  assert_true(it.motivation);
+  assert_int_equal(it.a_span, R);
+  assert_int_equal(it.p_span, B);
+  assert_true(it.a[ch.a().slots[kR].offset] == 1.0);
+  assert_true(it.p[ch.p().slots[kB].offset] == 1.0);
+  assert_true(it.mi == 0.5 && it.support == 2 && it.created_at == 7.0);
+  assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
+  assert_int_equal(l.ltm.at(1).id, 1);
+}
+
+// Same kind, same spans, the new prototypes inside the existing item's
+// A-unit and P-category (distance <= radius): support added, higher I
+// kept, the existing prototype and radii unchanged.
+//   item: rotation 1 (r_a 0.5) | bearing 1 (r_p 0), I 0.4, support 2.
+//   + rotation 0.75 | bearing 1, I 0.3, support 3 -> merged: 5, I 0.4
+//   + rotation 0.5  | bearing 1, I 0.9, support 1 -> merged (d = 0.5): 6, 0.9
+//   + rotation 0.25 | bearing 1 -> outside the A-unit: a new item
+//   + rotation 1    | bearing 0 -> outside the P-category: a new item
+void test_ltm_merge(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 8);
+  Value r50(ch.a()), r25(ch.a());
+  r50.mean(kR, 0.5);
+  r25.mean(kR, 0.25);
+  l.add(true, R, v.cw, B, v.b_cw, 0.5, 0.0, 0.4, 2);
+  assert_true(l.add(true, R, v.cw75, B, v.b_cw, 0.1, 0.0, 0.3, 3) == Ltm::Added::merged);
+  assert_int_equal(l.ltm.size(), 1);
+  assert_int_equal(l.ltm.at(0).support, 5);
+  assert_true(l.ltm.at(0).mi == 0.4);
+  assert_true(l.add(true, R, r50, B, v.b_cw, 0.0, 0.0, 0.9, 1) == Ltm::Added::merged);
+  Item it = l.ltm.at(0);
+  assert_int_equal(it.support, 6);
+  assert_true(it.mi == 0.9);
+  assert_true(it.a[0] == 1.0 && it.radius_a == 0.5 && it.radius_p == 0.0);
+  assert_true(l.add(true, R, r25, B, v.b_cw, 0.0, 0.0, 0.9) == Ltm::Added::added);
+  assert_true(l.add(true, R, v.cw, B, v.b_ahead, 0.0, 0.0, 0.9) == Ltm::Added::added);
+  assert_int_equal(l.ltm.size(), 3);
+}
+
+// A Motivation item and an Expectation item never merge, nor do items
+// whose spans differ, whatever their prototypes.
+void test_ltm_no_merge_across_kind_or_span(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 8);
+  l.add(true, R, v.cw, B, v.b_cw, 1.0, 1.0, 0.5);
+  assert_true(l.add(false, R, v.cw, B, v.b_cw, 1.0, 1.0, 0.5) == Ltm::Added::added);
+  assert_true(l.add(true, R | M, v.cw, B, v.b_cw, 1.0, 1.0, 0.5) == Ltm::Added::added);
+  assert_true(l.add(true, R, v.cw, B | AFF, v.b_cw, 1.0, 1.0, 0.5) == Ltm::Added::added);
+  assert_int_equal(l.ltm.size(), 4);
+  assert_true(l.add(false, R, v.cw, B, v.b_cw, 0.0, 0.0, 0.1) == Ltm::Added::merged);
+  assert_int_equal(l.ltm.at(1).support, 2);
+  assert_int_equal(l.ltm.at(0).support, 1);
+}
+
+// A full LTM drops its oldest item; ids go on.
+void test_ltm_eviction(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 2);
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
+  assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
+  assert_true(l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.5) == Ltm::Added::added_evicting_oldest);
+  assert_int_equal(l.ltm.size(), 2);
+  assert_int_equal(l.ltm.at(0).id, 1);
+  assert_int_equal(l.ltm.at(1).id, 2);
+  assert_true(l.ltm.at(1).a[ch.a().slots[kM].offset] == 1.0);
+  // The evicted one is gone: its twin is new again.
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added_evicting_oldest);
+  assert_int_equal(l.ltm.at(1).id, 3);
+}
+
+// ------------------------------------------------------------ selection
+
+// No items: no decision, every action at rest.
+void test_select_empty(void**) {
+  Channels ch(specs());
+  LtmBox l(ch, 4);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, -1);
+  assert_int_equal(c.runner_up, -1);
+  assert_true(c.actions[kR] == kRest && c.actions[kM] == kRest);
+  assert_true(c.runner_up_actions[kR] == kRest && c.runner_up_actions[kM] == kRest);
+}
+
+// Motivation items first, even against an Expectation item of higher I.
+void test_select_motivation_first(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(false, R, v.cw, B, v.b_cw, 0, 0, 0.9);
+  l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.2);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 1);
+  assert_int_equal(c.actions[kR], kNeg);
+  assert_int_equal(c.runner_up, -1);  // the runner-up comes from the same kind
+}
+
+// Highest I; the runner-up is the best item proposing another action.
+void test_select_highest_mi(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.3);
+  l.add(true, M, v.fwd, B, v.b_cw, 0, 0, 0.6);
+  l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 1);
+  assert_true(c.actions[kR] == kRest && c.actions[kM] == kPos);
+  assert_int_equal(c.runner_up, 2);
+  assert_true(c.runner_up_actions[kR] == kNeg && c.runner_up_actions[kM] == kRest);
+}
+
+// Equal I: more items voting for the same action win.  Items 1 (rotation
+// 1) and 2 (rotation 0.75) both propose "turn clockwise" (2 votes); item 0,
+// older, proposes anticlockwise (1 vote).  Of the two, the older.
+void test_select_tie_votes(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5);
+  l.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.5);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 1);
+  assert_int_equal(c.actions[kR], kPos);
+  assert_int_equal(c.runner_up, 0);
+  assert_int_equal(c.runner_up_actions[kR], kNeg);
+}
+
+// Equal I and votes: the wider (more specific) P-span wins, then the
+// older item.
+void test_select_tie_span_then_older(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  {
+    LtmBox l(ch, 4);
+    l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5);
+    l.add(true, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.5);
+    auto c = l.select(state(ch, kBCw, kEnemy));
+    assert_int_equal(c.item, 1);
+    assert_int_equal(c.actions[kR], kPos);
+    assert_int_equal(c.runner_up, 0);
+  }
+  {
+    LtmBox l(ch, 4);
+    l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5);
+    l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5);
+    auto c = l.select(state(ch, kBCw, kEnemy));
+    assert_int_equal(c.item, 0);
+    assert_int_equal(c.actions[kR], kNeg);
+    assert_int_equal(c.runner_up, 1);
+  }
+}
+
+// COIL_CONFLICT_MOST_SPECIFIC ranks by P-span size first, then as usual.
+void test_select_most_specific(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9);
+  l.add(true, R, v.acw, B | AFF, v.b_cw_enemy, 0, 0, 0.2);
+  auto s = state(ch, kBCw, kEnemy);
+  auto c = l.select(s, true, COIL_CONFLICT_HIGHEST_MI);
+  assert_int_equal(c.item, 0);
+  assert_int_equal(c.runner_up, 1);
+  c = l.select(s, true, COIL_CONFLICT_MOST_SPECIFIC);
+  assert_int_equal(c.item, 1);
+  assert_int_equal(c.actions[kR], kNeg);
+  assert_int_equal(c.runner_up, 0);
+  // Where the specific item does not match, the general one decides.
+  c = l.select(state(ch, kBCw, kFriend), true, COIL_CONFLICT_MOST_SPECIFIC);
+  assert_int_equal(c.item, 0);
+}
+
+// No Motivation item matches: the Expectation items decide, unless the
+// fallback is off.
+void test_select_expectation_fallback(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.acw, B, v.b_ahead, 0, 0, 0.9);  // does not match bearing 1
+  l.add(false, R, v.cw, B, v.b_cw, 0, 0, 0.3);
+  l.add(false, M, v.fwd, B, v.b_cw, 0, 0, 0.1);
+  auto on = l.select(state(ch, kBCw), true);
+  assert_int_equal(on.item, 1);
+  assert_int_equal(on.actions[kR], kPos);
+  assert_int_equal(on.runner_up, 2);
+  auto off = l.select(state(ch, kBCw), false);
+  assert_int_equal(off.item, -1);
+  assert_int_equal(off.runner_up, -1);
+  assert_true(off.actions[kR] == kRest && off.actions[kM] == kRest);
+  // Where a Motivation item matches, the fallback changes nothing.
+  auto m = l.select(state(ch, kBAhead), true);
+  assert_int_equal(m.item, 0);
+}
+
+// The runner-up skips items proposing the winner's action.
+void test_select_runner_up(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9);
+  l.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.8);
+  l.add(true, M, v.fwd, B, v.b_cw, 0, 0, 0.3);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 0);
+  assert_int_equal(c.runner_up, 2);
+  assert_true(c.runner_up_actions[kR] == kRest && c.runner_up_actions[kM] == kPos);
+  LtmBox same(ch, 4);
+  same.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9);
+  same.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.8);
+  c = same.select(state(ch, kBCw));
+  assert_int_equal(c.item, 0);
+  assert_int_equal(c.runner_up, -1);
+  assert_true(c.runner_up_actions[kR] == kRest && c.runner_up_actions[kM] == kRest);
+}
+
+// Channels outside the A-span get their rest label, whatever the
+// prototype's coordinates there; inside it, the label nearest the mean.
+void test_select_outside_span_rest(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  Value a(ch.a());
+  a.mean(kR, 0.75).mean(kM, -1.0);  // motion not in the span
+  l.add(true, R, a, B, v.b_cw, 0, 0, 0.5);
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 0);
+  assert_int_equal(c.actions[kR], kPos);
+  assert_int_equal(c.actions[kM], kRest);
+  Label out[2] = {9, 9};
+  item_action(ch.a(), l.ltm.at(0), out);
+  assert_true(out[kR] == kPos && out[kM] == kRest);
+  // With both channels spanned, both are decided.
+  Value b(ch.a());
+  b.mean(kR, -0.6).mean(kM, 0.9);
+  Item it{0, true, R | M, B, b.data(), v.b_cw.data(), 0, 0, 0.5, 1, 0};
+  item_action(ch.a(), it, out);
+  assert_true(out[kR] == kNeg && out[kM] == kPos);
+}
+
+// The P-category contains the state when the distance over the item's
+// P-span is at most r_p; channels outside the span do not count.
+void test_select_p_category(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  {
+    LtmBox l(ch, 4);
+    l.add(true, R, v.cw, B, v.b_cw, 0, 1.0, 0.5);  // bearing 1, r_p 1
+    assert_int_equal(l.select(state(ch, kBCw, kEnemy)).item, 0);
+    assert_int_equal(l.select(state(ch, kBAhead)).item, 0);  // d = 1
+    assert_int_equal(l.select(state(ch, kBAcw)).item, -1);   // d = 2
+    assert_int_equal(l.select(state(ch, kBNone)).item, -1);  // d = 99
+  }
+  {
+    LtmBox l(ch, 4);
+    l.add(true, R, v.cw, AFF, v.friend_, 0, 0.0, 0.5);  // friend, r_p 0
+    assert_int_equal(l.select(state(ch, kBNone, kFriend)).item, 0);
+    assert_int_equal(l.select(state(ch, kBNone, kEnemy)).item, -1);
+    LtmBox wide(ch, 4);
+    wide.add(true, R, v.cw, AFF, v.friend_, 0, 1.0, 0.5);  // every affiliation
+    assert_int_equal(wide.select(state(ch, kBNone, kEnemy)).item, 0);
+  }
+}
+
+}  // namespace
+
+int main(void) {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(test_ltm_add_copies),
+      cmocka_unit_test(test_ltm_merge),
+      cmocka_unit_test(test_ltm_no_merge_across_kind_or_span),
+      cmocka_unit_test(test_ltm_eviction),
+      cmocka_unit_test(test_select_empty),
+      cmocka_unit_test(test_select_motivation_first),
+      cmocka_unit_test(test_select_highest_mi),
+      cmocka_unit_test(test_select_tie_votes),
+      cmocka_unit_test(test_select_tie_span_then_older),
+      cmocka_unit_test(test_select_most_specific),
+      cmocka_unit_test(test_select_expectation_fallback),
+      cmocka_unit_test(test_select_runner_up),
+      cmocka_unit_test(test_select_outside_span_rest),
+      cmocka_unit_test(test_select_p_category),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
