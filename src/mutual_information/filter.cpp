@@ -47,26 +47,42 @@ struct SeedResult {
   bool found;
 };
 
+// A memo of mi_score by its integer arguments (n is fixed in one run): a
+// direct-mapped cache, so a miss only costs the score.  n11 = 0 marks an
+// empty slot, since only positively associated tables (n11 > 0) go in.
+struct ScoreSlot {
+  std::uint32_t n11, n1x, nx1;
+  double score;
+};
+constexpr std::size_t kScoreCacheMax = 4096;
+
 // Everything run() carves, all sized by the candidate count n.
 struct Scratch {
   std::size_t table_size = 0;
-  std::uint32_t* table = nullptr;       // hash slots: group + 1, 0 = empty
+  std::uint32_t* table = nullptr;       // hash slots: entry + 1, 0 = empty
   std::uint64_t* group_hash = nullptr;  // per group
-  std::uint32_t* rep = nullptr;         // per group: its first member
+  CandidateRef* rep = nullptr;          // per group: its first member
   std::uint32_t* weight = nullptr;      // per group: its member count
   std::uint32_t* seed = nullptr;        // per group: first non-absorbed member, or kNone
   double* dist_a = nullptr;             // per group: distance from the seed
   double* dist_p = nullptr;
-  std::uint32_t* order_a = nullptr;  // groups at a finite distance, nearest first
-  std::uint32_t* order_p = nullptr;
-  std::uint32_t* level_a = nullptr;  // per group: its A-level, or kNone
+  std::uint32_t* level_a = nullptr;  // per group: its A-level, or kNone when infinite
+  std::uint32_t* level_p = nullptr;
+  double* values = nullptr;          // distinct distances, as first met
+  std::uint32_t* sorted = nullptr;   // their indices, ascending by value
+  std::uint32_t* rank = nullptr;     // per distinct distance: its level
   double* radius_a = nullptr;        // per A-level: the radius
+  double* radius_p = nullptr;        // per P-level: the radius
   std::uint32_t* cum_a = nullptr;    // per A-level: candidates inside the A-unit
   std::uint32_t* count = nullptr;    // per A-level: of those, inside the P-category
+  std::uint32_t* p_start = nullptr;  // per P-level: first of its groups in order_p
+  std::uint32_t* order_p = nullptr;  // groups by P-level
   SeedResult* result = nullptr;      // per group
   std::uint32_t* ranked = nullptr;   // seeding groups, best first
+  std::size_t cache_size = 0;
+  ScoreSlot* cache = nullptr;
 };
-constexpr std::size_t kScratchArrays = 16;
+constexpr std::size_t kScratchArrays = 22;
 
 std::size_t table_size_for(std::uint32_t n) {
   std::size_t size = 1;
@@ -79,22 +95,29 @@ bool carve(Arena& arena, std::uint32_t n, Scratch& s) {
   s.table_size = table_size_for(n);
   s.table = arena.alloc_array<std::uint32_t>(s.table_size);
   s.group_hash = arena.alloc_array<std::uint64_t>(n);
-  s.rep = arena.alloc_array<std::uint32_t>(n);
+  s.rep = arena.alloc_array<CandidateRef>(n);
   s.weight = arena.alloc_array<std::uint32_t>(n);
   s.seed = arena.alloc_array<std::uint32_t>(n);
   s.dist_a = arena.alloc_array<double>(n);
   s.dist_p = arena.alloc_array<double>(n);
-  s.order_a = arena.alloc_array<std::uint32_t>(n);
-  s.order_p = arena.alloc_array<std::uint32_t>(n);
   s.level_a = arena.alloc_array<std::uint32_t>(n);
+  s.level_p = arena.alloc_array<std::uint32_t>(n);
+  s.values = arena.alloc_array<double>(n);
+  s.sorted = arena.alloc_array<std::uint32_t>(n);
+  s.rank = arena.alloc_array<std::uint32_t>(n);
   s.radius_a = arena.alloc_array<double>(n);
+  s.radius_p = arena.alloc_array<double>(n);
   s.cum_a = arena.alloc_array<std::uint32_t>(n);
   s.count = arena.alloc_array<std::uint32_t>(n);
+  s.p_start = arena.alloc_array<std::uint32_t>(std::size_t(n) + 1);
+  s.order_p = arena.alloc_array<std::uint32_t>(n);
   s.result = arena.alloc_array<SeedResult>(n);
   s.ranked = arena.alloc_array<std::uint32_t>(n);
+  s.cache_size = std::min(2 * table_size_for(n), kScoreCacheMax);
+  s.cache = arena.alloc_array<ScoreSlot>(s.cache_size);
   return s.table && s.group_hash && s.rep && s.weight && s.seed && s.dist_a && s.dist_p &&
-         s.order_a && s.order_p && s.level_a && s.radius_a && s.cum_a && s.count && s.result &&
-         s.ranked;
+         s.level_a && s.level_p && s.values && s.sorted && s.rank && s.radius_a && s.radius_p &&
+         s.cum_a && s.count && s.p_start && s.order_p && s.result && s.ranked && s.cache;
 }
 
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
@@ -131,20 +154,26 @@ bool same_prototype(const CandidateRef& x, const CandidateRef& y, std::uint32_t 
          same_coords(x.a, y.a, a_dims) && same_coords(x.p, y.p, p_dims);
 }
 
-// Groups the candidates by prototype; returns the number of groups.
-std::uint32_t group_candidates(const Mtm& mtm, Scratch& s) {
+// Groups the candidates by prototype, Expectation groups (perception
+// first = false) before Motivation groups; returns the number of groups and
+// sets `split` to the first Motivation group.  A seed only ever sees groups
+// of its own flag: all others are at infinite distance on both sides.
+std::uint32_t group_candidates(const Mtm& mtm, Scratch& s, std::uint32_t& split) {
   const std::uint32_t n = mtm.size();
   const std::size_t mask = s.table_size - 1;
   std::uint32_t groups = 0;
-  for (std::uint32_t j = 0; j < n; ++j) {
+  split = 0;
+  for (std::uint32_t k = 0; k < 2 * n; ++k) {
+    if (k == n) split = groups;
+    const std::uint32_t j = k < n ? k : k - n;
     const CandidateRef x = mtm.at(j);
+    if (x.perception_first != (k >= n)) continue;
     const std::uint64_t h = hash_prototype(x, mtm.a_dims(), mtm.p_dims());
     std::size_t slot = std::size_t(h) & mask;
     std::uint32_t g = kNone;
     while (s.table[slot] != 0) {
       std::uint32_t other = s.table[slot] - 1;
-      if (s.group_hash[other] == h &&
-          same_prototype(x, mtm.at(s.rep[other]), mtm.a_dims(), mtm.p_dims())) {
+      if (s.group_hash[other] == h && same_prototype(x, s.rep[other], mtm.a_dims(), mtm.p_dims())) {
         g = other;
         break;
       }
@@ -154,7 +183,7 @@ std::uint32_t group_candidates(const Mtm& mtm, Scratch& s) {
       g = groups++;
       s.table[slot] = g + 1;
       s.group_hash[g] = h;
-      s.rep[g] = j;
+      s.rep[g] = x;
       s.weight[g] = 0;
       s.seed[g] = kNone;
     }
@@ -164,63 +193,114 @@ std::uint32_t group_candidates(const Mtm& mtm, Scratch& s) {
   return groups;
 }
 
+// mi_score(n11, n1x, nx1, n), through the cache.
+double cached_score(Scratch& s, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
+                    std::uint32_t n, const MiParams& params) {
+  // Not positively associated: mi_score's answer, without a call.
+  if (std::uint64_t(n11) * n <= std::uint64_t(n1x) * nx1) return -kInf;
+  const std::uint64_t key = mix(mix(n11, n1x), nx1);
+  ScoreSlot& slot = s.cache[std::size_t(key) & (s.cache_size - 1)];
+  if (slot.n11 == n11 && slot.n1x == n1x && slot.nx1 == nx1) return slot.score;
+  slot = ScoreSlot{n11, n1x, nx1, mi_score(n11, n1x, nx1, n, params)};
+  return slot.score;
+}
+
+// The radii on one side: the distinct finite distances, ascending.  Sets
+// level[h] for every group (kNone when infinite) and radius[level]; returns
+// the number of levels.  Groups [begin, end) only; O(end - begin) with a
+// hash of the few distinct values.
+std::uint32_t assign_levels(const double* dist, std::uint32_t begin, std::uint32_t end, Scratch& s,
+                            std::uint32_t* level, double* radius) {
+  const std::size_t mask = table_size_for(end - begin) - 1;
+  std::memset(s.table, 0, (mask + 1) * sizeof(std::uint32_t));
+  std::uint32_t levels = 0;
+  for (std::uint32_t h = begin; h < end; ++h) {
+    const double d = dist[h];
+    if (!std::isfinite(d)) {
+      level[h] = kNone;
+      continue;
+    }
+    const double key = d == 0.0 ? 0.0 : d;
+    std::uint64_t bits;
+    std::memcpy(&bits, &key, sizeof bits);
+    std::size_t slot = std::size_t(mix(0, bits)) & mask;
+    for (;;) {
+      const std::uint32_t e = s.table[slot];
+      if (e == 0) {
+        s.values[levels] = d;
+        s.table[slot] = ++levels;
+        level[h] = levels - 1;
+        break;
+      }
+      if (s.values[e - 1] == d) {
+        level[h] = e - 1;
+        break;
+      }
+      slot = (slot + 1) & mask;
+    }
+  }
+  const double* values = s.values;
+  for (std::uint32_t i = 0; i < levels; ++i) s.sorted[i] = i;
+  std::sort(s.sorted, s.sorted + levels,
+            [values](std::uint32_t x, std::uint32_t y) { return values[x] < values[y]; });
+  for (std::uint32_t i = 0; i < levels; ++i) {
+    s.rank[s.sorted[i]] = i;
+    radius[i] = values[s.sorted[i]];
+  }
+  for (std::uint32_t h = begin; h < end; ++h)
+    if (level[h] != kNone) level[h] = s.rank[level[h]];
+  return levels;
+}
+
 // The best (r_a, r_p) of the seed of group g, by (r_p asc, r_a asc) with
-// strict >, exactly as the literal loops would find it.
+// strict >, exactly as the literal loops would find it.  Groups [begin,
+// end) are those of the seed's flag; the others count in n only.
 SeedResult best_of_seed(const Mtm& mtm, const SideSpace& a, const SideSpace& p,
-                        const MiParams& params, Scratch& s, std::uint32_t groups, std::uint32_t g) {
+                        const MiParams& params, Scratch& s, std::uint32_t begin, std::uint32_t end,
+                        std::uint32_t g) {
   const std::uint32_t n = mtm.size();
   const CandidateRef c = mtm.at(s.seed[g]);
-  std::uint32_t na = 0, np = 0;
-  for (std::uint32_t h = 0; h < groups; ++h) {
-    const CandidateRef y = mtm.at(s.rep[h]);
-    const double da = candidate_distance_a(a, c, y);
-    const double dp = candidate_distance_p(p, c, y);
-    s.dist_a[h] = da;
-    s.dist_p[h] = dp;
-    s.level_a[h] = kNone;
-    if (std::isfinite(da)) s.order_a[na++] = h;
-    if (std::isfinite(dp)) s.order_p[np++] = h;
+  for (std::uint32_t h = begin; h < end; ++h) {
+    s.dist_a[h] = candidate_distance_a(a, c, s.rep[h]);
+    s.dist_p[h] = candidate_distance_p(p, c, s.rep[h]);
   }
-  const double* dist_a = s.dist_a;
-  const double* dist_p = s.dist_p;
-  std::sort(s.order_a, s.order_a + na,
-            [dist_a](std::uint32_t x, std::uint32_t y) { return dist_a[x] < dist_a[y]; });
-  std::sort(s.order_p, s.order_p + np,
-            [dist_p](std::uint32_t x, std::uint32_t y) { return dist_p[x] < dist_p[y]; });
+  const std::uint32_t levels_a = assign_levels(s.dist_a, begin, end, s, s.level_a, s.radius_a);
+  const std::uint32_t levels_p = assign_levels(s.dist_p, begin, end, s, s.level_p, s.radius_p);
 
-  // A-levels: the distinct finite A-distances, ascending.
-  std::uint32_t levels = 0;
-  for (std::uint32_t i = 0; i < na; ++i) {
-    const std::uint32_t h = s.order_a[i];
-    if (levels == 0 || dist_a[h] != s.radius_a[levels - 1]) {
-      s.radius_a[levels] = dist_a[h];
-      s.cum_a[levels] = levels == 0 ? 0 : s.cum_a[levels - 1];
-      s.count[levels] = 0;
-      ++levels;
-    }
-    s.cum_a[levels - 1] += s.weight[h];
-    s.level_a[h] = levels - 1;
+  // n1x of every r_a, and the groups bucketed by P-level.
+  std::memset(s.cum_a, 0, levels_a * sizeof(std::uint32_t));
+  std::memset(s.count, 0, levels_a * sizeof(std::uint32_t));
+  std::memset(s.p_start, 0, (levels_p + 1) * sizeof(std::uint32_t));
+  for (std::uint32_t h = begin; h < end; ++h) {
+    if (s.level_a[h] != kNone) s.cum_a[s.level_a[h]] += s.weight[h];
+    if (s.level_p[h] != kNone) ++s.p_start[s.level_p[h] + 1];
   }
+  for (std::uint32_t k = 1; k < levels_a; ++k) s.cum_a[k] += s.cum_a[k - 1];
+  for (std::uint32_t k = 0; k < levels_p; ++k) {
+    s.p_start[k + 1] += s.p_start[k];
+    s.rank[k] = s.p_start[k];  // fill cursor
+  }
+  for (std::uint32_t h = begin; h < end; ++h)
+    if (s.level_p[h] != kNone) s.order_p[s.rank[s.level_p[h]]++] = h;
 
   SeedResult best{-kInf, 0.0, 0.0, 0, false};
   std::uint32_t nx1 = 0;
-  std::uint32_t i = 0;
-  while (i < np) {
+  std::uint32_t lowest = levels_a;  // counts below this A-level are zero
+  for (std::uint32_t kp = 0; kp < levels_p; ++kp) {
     // Grow the P-category to the next radius.
-    const double radius_p = dist_p[s.order_p[i]];
-    do {
+    for (std::uint32_t i = s.p_start[kp]; i < s.p_start[kp + 1]; ++i) {
       const std::uint32_t h = s.order_p[i];
       nx1 += s.weight[h];
       const std::uint32_t level = s.level_a[h];
-      if (level != kNone) s.count[level] += s.weight[h];
-      ++i;
-    } while (i < np && dist_p[s.order_p[i]] == radius_p);
+      if (level == kNone) continue;
+      s.count[level] += s.weight[h];
+      if (level < lowest) lowest = level;
+    }
     std::uint32_t n11 = 0;
-    for (std::uint32_t k = 0; k < levels; ++k) {
+    for (std::uint32_t k = lowest; k < levels_a; ++k) {
       n11 += s.count[k];
-      if (n11 == 0) continue;  // not positively associated
-      const double score = mi_score(n11, s.cum_a[k], nx1, n, params);
-      if (score > best.score) best = SeedResult{score, s.radius_a[k], radius_p, n11, true};
+      const double score = cached_score(s, n11, s.cum_a[k], nx1, n, params);
+      if (score > best.score) best = SeedResult{score, s.radius_a[k], s.radius_p[kp], n11, true};
     }
   }
   return best;
@@ -271,11 +351,14 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
     return 0;
   }
 
-  const std::uint32_t groups = group_candidates(mtm, s);
+  std::uint32_t split = 0;
+  const std::uint32_t groups = group_candidates(mtm, s, split);
   std::uint32_t seeds = 0;
   for (std::uint32_t g = 0; g < groups; ++g) {
     if (s.seed[g] == kNone) continue;
-    s.result[g] = best_of_seed(mtm, a, p, params, s, groups, g);
+    const bool motivation = g >= split;
+    s.result[g] =
+        best_of_seed(mtm, a, p, params, s, motivation ? split : 0, motivation ? groups : split, g);
     if (s.result[g].found) s.ranked[seeds++] = g;
   }
   const SeedResult* result = s.result;

@@ -310,6 +310,19 @@ void test_hand_worked(void**) {
   assert_int_equal(items[2].support, 1);
   for (std::uint32_t j = 0; j < 6; ++j) assert_true(low.mtm.at(j).absorbed);
 
+  // A threshold equal to c5's score still admits it (score >= threshold).
+  const MiParams exact =
+      params_of(0.0, 0, COIL_MI_BITS, mi_score(1, 4, 1, 6, params_of(0.0, 0, COIL_MI_BITS)));
+  MtmBox edge(6, 1, 1);
+  edge.fill(records, 0);
+  made = run_fast(edge.mtm, s.a, s.p, exact, items, 8);
+  assert_int_equal(made, 3);
+  assert_int_equal(items[2].seed, 5);
+  assert_true(items[2].score == exact.threshold);
+  MtmBox edge_oracle(6, 1, 1);
+  edge_oracle.fill(records, 0);
+  assert_int_equal(oracle::mi_filter_run(edge_oracle.mtm, s.a, s.p, exact, items, 8), 3);
+
   // out_capacity 1: only c3's item, only c3 c4 absorbed.
   MtmBox one(6, 1, 1);
   one.fill(records, 0);
@@ -588,6 +601,42 @@ void test_fast_equals_oracle(void**) {
   assert_true(total_absorbed > 4 * std::uint32_t(trials));
 }
 
+// Candidates whose coordinates agree but whose spans differ are different
+// prototypes: a strafe of 0 inside the span is stored like a strafe outside
+// it, and a bearing of 0 (the label) like no bearing.  The fast search must
+// not merge them.
+void test_span_collisions(void**) {
+  Spaces s;
+  std::uint64_t st = 0x5BA7u;
+  const double turns[] = {1.0, -1.0};
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Record> records;
+    const std::uint32_t n = 4 + random_below(st, 40);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      Record r;
+      r.a_span = random_below(st, 2) ? 1 : 3;  // turn, or turn + strafe (strafe 0)
+      r.p_span = random_below(st, 2) ? 2 : 3;  // affiliation, or + bearing 0
+      r.a.assign(s.a.dims, 0.0);
+      r.p.assign(s.p.dims, 0.0);
+      r.a[0] = turns[random_below(st, 2)];
+      r.a[2] = 1.0;  // weapon slot: zero outside the span, but set here alike
+      r.p[1 + random_below(st, 2)] = 1.0;
+      r.perception_first = random_below(st, 4) != 0;
+      r.absorbed = random_below(st, 8) == 0;
+      records.push_back(r);
+    }
+    MiParams params = params_of(trial % 2 ? 10.0 : 0.0, trial % 3 == 0, trial % 4 == 1,
+                                trial % 5 == 0 ? -kInf : 0.0);
+    MtmBox fast(n, s.a.dims, s.p.dims), slow(n, s.a.dims, s.p.dims);
+    fast.fill(records, 0);
+    slow.fill(records, 0);
+    std::vector<NewItem> fi(n), oi(n);
+    const std::uint32_t nf = run_fast(fast.mtm, s.a, s.p, params, fi.data(), n);
+    const std::uint32_t no = oracle::mi_filter_run(slow.mtm, s.a, s.p, params, oi.data(), n);
+    assert_true(same_answer(fi.data(), nf, fast.mtm, oi.data(), no, slow.mtm, trial));
+  }
+}
+
 }  // namespace
 
 int main(void) {
@@ -597,7 +646,7 @@ int main(void) {
       cmocka_unit_test(test_score_not_positive), cmocka_unit_test(test_candidate_distances),
       cmocka_unit_test(test_hand_worked),        cmocka_unit_test(test_hand_worked_flags),
       cmocka_unit_test(test_pre_absorbed),       cmocka_unit_test(test_edges),
-      cmocka_unit_test(test_fast_equals_oracle),
+      cmocka_unit_test(test_fast_equals_oracle), cmocka_unit_test(test_span_collisions),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
