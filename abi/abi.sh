@@ -8,21 +8,23 @@
 # BUILD_DIR is a configured and built libcoil tree with debug information
 # (the default RelWithDebInfo build; default: $COIL_BUILD_DIR or build/).
 # Needs libabigail's abidw and abidiff (Debian: abigail-tools), installed here
-# if missing.  The allowed changes are those of abi/suppressions.abignore
-# (fields appended to the structs that carry struct_size) plus new functions;
-# everything else abidiff reports fails the check.
+# if missing.  Allowed: new functions, and fields appended to the structs
+# listed in abi/growable-structs.txt when every old field kept its offset
+# and type (abi/layout.py checks that and tells abidiff to accept exactly
+# those structs' growth).  Everything else abidiff reports fails the check.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-check}
 build=${2:-${COIL_BUILD_DIR:-$root/build}}
 baseline=$root/abi/libcoil.abi
-suppressions=$root/abi/suppressions.abignore
+growable=$root/abi/growable-structs.txt
 
 say() { echo "abi.sh: $*"; }
 die() { echo "abi.sh: FAILED: $*" >&2; exit 1; }
 
 case $mode in check | update) ;; *) die "usage: abi/abi.sh check|update [BUILD_DIR]" ;; esac
 
+command -v python3 >/dev/null || "$root/scripts/setup-debian.sh" python3
 if ! command -v abidw >/dev/null || ! command -v abidiff >/dev/null; then
   if [[ -x $root/scripts/setup-debian.sh ]]; then
     "$root/scripts/setup-debian.sh" abigail-tools
@@ -65,8 +67,11 @@ if [[ $old_soname != "$new_soname" ]]; then
     "a new major version renews the baseline in the same change (abi/abi.sh update)"
 fi
 
+# The structs that only grew at the end, as abidiff suppressions.
+python3 "$root/abi/layout.py" "$baseline" "$work/current.abi" "$growable" >"$work/grown.abignore" ||
+  die "abi/layout.py"
 status=0
-abidiff --suppressions "$suppressions" --no-added-syms --harmless \
+abidiff --suppressions "$work/grown.abignore" --no-added-syms \
   "$baseline" "$work/current.abi" >"$work/report.txt" 2>&1 || status=$?
 if [[ $status -ne 0 ]]; then
   cat "$work/report.txt"
@@ -75,12 +80,16 @@ if [[ $status -ne 0 ]]; then
   die "ABI change outside the policy (docs/ABI.md) against ${baseline#"$root"/} (exit $status)"
 fi
 # Allowed, but worth a word: new functions the baseline does not cover yet.
-abidiff --suppressions "$suppressions" "$baseline" "$work/current.abi" >"$work/added.txt" 2>&1 ||
-  true
+abidiff --suppressions "$work/grown.abignore" "$baseline" "$work/current.abi" \
+  >"$work/added.txt" 2>&1 || true
 added=$(grep -cE "^  \[A\] " "$work/added.txt" || true)
 if [[ $added -gt 0 ]]; then
   grep -E "^  \[A\] " "$work/added.txt"
   say "note: $added added function(s), allowed in a minor release; renew the baseline at the" \
     "release (abi/abi.sh update)"
+fi
+if grep -q suppress_type "$work/grown.abignore"; then
+  say "note: structs grew at the end (allowed; renew the baseline at the release):" \
+    "$(sed -n 's/^  name = //p' "$work/grown.abignore" | tr '\n' ' ')"
 fi
 say "ok: $new_soname matches ${baseline#"$root"/} ($(grep -c '<elf-symbol ' "$baseline") symbols)"
