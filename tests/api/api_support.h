@@ -120,7 +120,32 @@ typedef struct demo_clock {
   /* Optional: called after the pushes and before each step. */
   void (*before_step)(coil_t* h, struct demo_clock* c);
   void* user;
+  /* Optional: record the ticks here instead of feeding an instance (h may
+   * then be NULL). */
+  struct demo_recording* record;
 } demo_clock;
+
+/* A demonstration as one (rotation, motion, bearing) row per tick. */
+typedef struct demo_recording {
+  double (*rows)[T1_CHANNELS];
+  size_t count, capacity;
+} demo_recording;
+
+static inline void demo_record_row(demo_recording* r, const double v[T1_CHANNELS]) {
+  if (r->count == r->capacity) {
+    r->capacity = r->capacity ? 2 * r->capacity : 1024;
+    r->rows = (double(*)[T1_CHANNELS])realloc(r->rows, r->capacity * sizeof *r->rows);
+    assert_non_null(r->rows);
+  }
+  memcpy(r->rows[r->count++], v, sizeof *r->rows);
+}
+
+/* Feed tick `k` of a recording (push every channel, then step at k / 10). */
+static inline void demo_play_tick(coil_t* h, const demo_recording* r, size_t k) {
+  for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
+    assert_ok(h, coil_push_sensor(h, ch, r->rows[k][ch]));
+  assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
+}
 
 static inline demo_clock demo_start(void) {
   demo_clock c;
@@ -136,6 +161,10 @@ static inline double demo_prev(const demo_clock* c) { return (double)(c->tick - 
 static inline void demo_hold(coil_t* h, demo_clock* c, double rotation, double motion,
                              double bearing, uint32_t ticks) {
   const double v[T1_CHANNELS] = {rotation, motion, bearing};
+  if (c->record != NULL) {
+    for (uint32_t k = 0; k < ticks; ++k, c->tick++) demo_record_row(c->record, v);
+    return;
+  }
   for (uint32_t k = 0; k < ticks; ++k) {
     for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
       if (k == 0 || c->noise != NULL)
@@ -154,10 +183,17 @@ static inline uint32_t demo_rand(uint64_t* s, uint32_t lo, uint32_t hi) {
 /* One episode: nothing visible, the expert turns clockwise; a vial appears
  * clockwise (keeps turning) or anticlockwise (turns back toward it after a
  * reaction delay); ahead, it stops turning and moves forward; picks it up
- * (nothing visible); now and then a short pause with everything at rest. */
+ * (nothing visible).  Now and then a short pause with everything at rest:
+ * after the pick-up, or in the search, when the vial may appear during the
+ * pause (then the turn toward it starts after it is seen). */
 static inline void demo_episode(coil_t* h, demo_clock* c, uint64_t* rng, int anticlockwise) {
+  const double side = anticlockwise ? -1 : 1;
   demo_hold(h, c, 1, 0, 100, demo_rand(rng, 8, 15)); /* search clockwise */
-  if (anticlockwise) {
+  if (demo_rand(rng, 0, 3) == 0) {
+    demo_hold(h, c, 0, 0, 100, demo_rand(rng, 2, 4));  /* pause */
+    demo_hold(h, c, 0, 0, side, demo_rand(rng, 2, 3)); /* seen, reaction delay */
+    demo_hold(h, c, side, 0, side, demo_rand(rng, 3, 6));
+  } else if (anticlockwise) {
     demo_hold(h, c, 1, 0, -1, demo_rand(rng, 1, 2)); /* reaction delay */
     demo_hold(h, c, -1, 0, -1, demo_rand(rng, 3, 6));
   } else {
