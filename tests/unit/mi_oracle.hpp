@@ -60,15 +60,17 @@ inline std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace
     NewItem best{};
     best.score = -std::numeric_limits<double>::infinity();
     for (std::uint32_t c = 0; c < n; ++c) {
-      if (mtm.at(c).absorbed) continue;
+      const CandidateRef seed = mtm.at(c);
+      if (seed.absorbed) continue;
       const std::vector<double> radii_a = radii(mtm, c, da);
       const std::vector<double> radii_p = radii(mtm, c, dp);
       for (double r_p : radii_p) {
         for (double r_a : radii_a) {
           std::uint32_t n11 = 0, n1x = 0, nx1 = 0;
           for (std::uint32_t j = 0; j < n; ++j) {
-            const bool in_a = da(mtm.at(c), mtm.at(j)) <= r_a;
-            const bool in_p = dp(mtm.at(c), mtm.at(j)) <= r_p;
+            const CandidateRef y = mtm.at(j);
+            const bool in_a = da(seed, y) <= r_a;
+            const bool in_p = dp(seed, y) <= r_p;
             n1x += in_a;
             nx1 += in_p;
             n11 += in_a && in_p;
@@ -76,18 +78,18 @@ inline std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace
           const double score = mi_score(n11, n1x, nx1, n, params);
           if (score > best.score) {
             found = true;
-            best = NewItem{c, r_a, r_p, score, n11, mtm.at(c).perception_first};
+            best = NewItem{c, r_a, r_p, score, n11, seed.perception_first};
           }
         }
       }
     }
     if (!found || !(best.score >= params.threshold)) break;
     out[made++] = best;
-    const CandidateRef seed = mtm.at(best.seed);
+    const CandidateRef chosen = mtm.at(best.seed);
     std::vector<std::uint32_t> inside;
     for (std::uint32_t j = 0; j < n; ++j) {
       const CandidateRef y = mtm.at(j);
-      if (!y.absorbed && da(seed, y) <= best.radius_a && dp(seed, y) <= best.radius_p)
+      if (!y.absorbed && da(chosen, y) <= best.radius_a && dp(chosen, y) <= best.radius_p)
         inside.push_back(j);
     }
     mtm.mark_absorbed(best.seed);
