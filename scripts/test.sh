@@ -4,7 +4,8 @@
 #   scripts/test.sh [cmake configure arguments ...]
 #
 # Environment: COIL_BUILD_DIR (default build/), COIL_JOBS (default: the
-# number of processors), CC/CXX as usual for the compiler.  For example
+# number of processors), COIL_TEST_TIMEOUT (seconds per test, default 600),
+# CC/CXX as usual for the compiler.  For example
 #   COIL_BUILD_DIR=build/asan scripts/test.sh -DCOIL_SANITIZE=ON
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -15,4 +16,4 @@ jobs=${COIL_JOBS:-$(nproc 2>/dev/null || echo 2)}
 cmake -S "$root" -B "$build" -DCOIL_BUILD_TESTS=ON "$@"
 cmake --build "$build" --parallel "$jobs"
 cd "$build"
-ctest --output-on-failure --parallel "$jobs"
+ctest --output-on-failure --parallel "$jobs" --timeout "${COIL_TEST_TIMEOUT:-600}"
