@@ -245,7 +245,8 @@ bool Expert2::friend_in_line(const Body& self, const BotField& field, double ran
     if (!t.alive() || t.team != Team::Friend) continue;
     const double d = distance(self, t.body.x, t.body.y);
     if (d >= range) continue;
-    const double clearance = std::atan(2.0 * w_->bot_radius / std::fmax(d, w_->bot_radius));
+    // The friend's disc plus a hand's breadth (0.15 m) of margin.
+    const double clearance = std::atan((w_->bot_radius + 0.15) / std::fmax(d, w_->bot_radius));
     if (std::fabs(relative_angle(self, t.body.x, t.body.y)) <= clearance) return true;
   }
   return false;

@@ -137,7 +137,7 @@ class Expert2 {
   void begin_search(double now);
   void begin_orient(double rel, bool correction);
   bool friend_ahead(const Body& self, const BotField& field) const;
-  // A live friend nearer than `range` whose disc, widened by a bot radius,
+  // A live friend nearer than `range` whose disc, widened by 0.15 m,
   // covers the line of fire.
   bool friend_in_line(const Body& self, const BotField& field, double range) const;
   double search_direction();

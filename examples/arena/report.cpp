@@ -205,11 +205,17 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                num(ei.friend_hits / dn).c_str(), num(ee.friend_hits / dn).c_str(),
                num(ei.friends_down / dn).c_str(), num(ee.friends_down / dn).c_str(),
                num(ei.shots / dn).c_str(), num(ee.shots / dn).c_str());
-  if (tp.mean > tc.mean || tp.g > tc.g) {
+  if (tp.g > tc.g) {
     std::fprintf(out,
-                 "The peer (behaviour cloning) beats COIL on Task 2: mean %s%% against %s%%, "
-                 "Good %s against %s.\n",
-                 num(tp.mean).c_str(), num(tc.mean).c_str(), num(tp.g).c_str(), num(tc.g).c_str());
+                 "The peer (behaviour cloning) beats COIL on Task 2 in the key states: Good %s "
+                 "against %s.\n",
+                 num(tp.g).c_str(), num(tc.g).c_str());
+  }
+  if (tp.mean > tc.mean) {
+    std::fprintf(out,
+                 "The peer (behaviour cloning) beats COIL on Task 2 in mean %% correct: %s%% "
+                 "against %s%%.\n",
+                 num(tp.mean).c_str(), num(tc.mean).c_str());
   }
 }
 
