@@ -286,7 +286,10 @@ SeedResult best_of_seed(const Mtm& mtm, const SideSpace& a, const SideSpace& p,
   SeedResult best{-kInf, 0.0, 0.0, 0, false};
   std::uint32_t nx1 = 0;
   std::uint32_t lowest = levels_a;  // counts below this A-level are zero
-  for (std::uint32_t kp = 0; kp < levels_p; ++kp) {
+  // A P-category this wide holds every perceptual state of its span.
+  const double universal =
+      params.skip_universal_categories ? p.farthest_pure_distance(c.p_span, c.p) : kInf;
+  for (std::uint32_t kp = 0; kp < levels_p && s.radius_p[kp] < universal; ++kp) {
     // Grow the P-category to the next radius.
     for (std::uint32_t i = s.p_start[kp]; i < s.p_start[kp + 1]; ++i) {
       const std::uint32_t h = s.order_p[i];

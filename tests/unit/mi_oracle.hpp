@@ -64,7 +64,11 @@ inline std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace
       if (seed.absorbed) continue;
       const std::vector<double> radii_a = radii(mtm, c, da);
       const std::vector<double> radii_p = radii(mtm, c, dp);
+      const double universal = params.skip_universal_categories
+                                   ? p.farthest_pure_distance(seed.p_span, seed.p)
+                                   : std::numeric_limits<double>::infinity();
       for (double r_p : radii_p) {
+        if (r_p >= universal) continue;  // the category would hold every state
         for (double r_a : radii_a) {
           std::uint32_t n11 = 0, n1x = 0, nx1 = 0;
           for (std::uint32_t j = 0; j < n; ++j) {

@@ -577,6 +577,7 @@ void test_fast_equals_oracle(void**) {
     params.kappa = kKappa[random_below(st, 4)];
     params.smoothing = int(random_below(st, 2));
     params.measure = int(random_below(st, 2));
+    params.skip_universal_categories = chance(st, 0.5);
     params.threshold = params.measure == COIL_MI_BITS ? kBitsThreshold[random_below(st, 5)]
                                                       : kUncertaintyThreshold[random_below(st, 5)];
     const std::uint32_t capacity_choice = random_below(st, 8);
@@ -627,6 +628,7 @@ void test_span_collisions(void**) {
     }
     MiParams params = params_of(trial % 2 ? 10.0 : 0.0, trial % 3 == 0, trial % 4 == 1,
                                 trial % 5 == 0 ? -kInf : 0.0);
+    params.skip_universal_categories = trial % 7 < 3;
     MtmBox fast(n, s.a.dims, s.p.dims), slow(n, s.a.dims, s.p.dims);
     fast.fill(records, 0);
     slow.fill(records, 0);
