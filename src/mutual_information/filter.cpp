@@ -10,11 +10,15 @@
 //   A group seeds once, through its oldest non-absorbed member; its later
 //   members would give the same result with a later seed index, so they lose
 //   every tie and are absorbed together with the first one.
-// - One distance row per seed, sorted once per side.  The radii are the
-//   distinct finite distances; every group falls into one A-level and one
-//   P-level.  Sweeping the P-levels upward, each group enters the count of
-//   its A-level once; a prefix over the A-levels then gives n11 for every
-//   r_a.  Per seed: O(M dims + M log M + L_p L_a).
+// - One distance row per seed, over the groups of the seed's own flag only
+//   (every other group is at infinite distance on both sides and counts in
+//   n alone).  The radii are the distinct finite distances, found with a
+//   small hash and sorted (few of them); every group falls into one A-level
+//   and one P-level.  Sweeping the P-levels upward, each group enters the
+//   count of its A-level once; a prefix over the A-levels then gives n11
+//   for every r_a.  Per seed: O(M dims + L log L + L_p L_a).
+// - mi_score is pure, so a small direct-mapped memo of it by
+//   (n11, n1x, nx1) saves the logarithms of tables met again.
 // - Absorbed candidates keep counting in every table, so each seed's best
 //   configuration never changes while items are made: it is computed once,
 //   and the repetition becomes a greedy pass by (score desc, seed asc) that

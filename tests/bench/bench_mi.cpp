@@ -48,11 +48,12 @@ const Task1Spaces& spaces() {
 
 double uniform(std::uint64_t& st) { return double(splitmix64(st) >> 11) * 0x1p-53; }
 
-// An active action value: mostly pure, sometimes a turn with a pause in it.
-double action_value(std::uint64_t& st, double label) {
+// An active action value: mostly pure, sometimes a turn with a pause in it
+// (a few typical shares, or any share when `continuous`).
+double action_value(std::uint64_t& st, double label, bool continuous) {
   static const double kShares[] = {0.5, 0.75, 0.8};
   if (uniform(st) < 0.8) return label;
-  return label * kShares[random_below(st, 3)];
+  return label * (continuous ? 0.05 + 0.9 * uniform(st) : kShares[random_below(st, 3)]);
 }
 
 struct Candidate {
@@ -64,7 +65,9 @@ struct Candidate {
 
 // The expert's policy (turn toward a visible vial, clockwise when none is
 // visible, strafe now and then) plus noise, as candidates would record it.
-std::vector<Candidate> task1_candidates(std::uint32_t n, std::uint64_t seed) {
+// `continuous` makes every mixture distinct: the worst case, many radii.
+std::vector<Candidate> task1_candidates(std::uint32_t n, std::uint64_t seed,
+                                        bool continuous = false) {
   std::uint64_t st = seed;
   std::vector<Candidate> out(n);
   for (Candidate& c : out) {
@@ -76,18 +79,21 @@ std::vector<Candidate> task1_candidates(std::uint32_t n, std::uint64_t seed) {
     c.a[0] = c.a[1] = 0.0;
     if (turn == 0.0 || uniform(st) < 0.15) {
       c.a_span = 2;
-      c.a[1] = action_value(st, strafe);
+      c.a[1] = action_value(st, strafe, continuous);
     } else if (uniform(st) < 0.15) {
       c.a_span = 3;
-      c.a[0] = action_value(st, turn);
-      c.a[1] = action_value(st, strafe);
+      c.a[0] = action_value(st, turn, continuous);
+      c.a[1] = action_value(st, strafe, continuous);
     } else {
       c.a_span = 1;
-      c.a[0] = action_value(st, turn);
+      c.a[0] = action_value(st, turn, continuous);
     }
     c.p[0] = bearing;
     // A bearing that changed inside the subevent: a time-weighted mixture.
-    if (uniform(st) < 0.08) c.p[0] = 0.5 * bearing + 0.5 * kBearing[random_below(st, 3)];
+    if (uniform(st) < 0.08) {
+      const double share = continuous ? uniform(st) : 0.5;
+      c.p[0] = share * bearing + (1.0 - share) * kBearing[random_below(st, 3)];
+    }
     c.perception_first = uniform(st) < 0.7;
   }
   return out;
@@ -206,8 +212,8 @@ void oracle_run(benchmark::State& state, std::uint32_t n) {
 
 // Fast only, at sizes the oracle cannot reach (a Task 2 trial makes
 // thousands of candidates).
-void fast_large(benchmark::State& state, std::uint32_t n) {
-  Fixture f(task1_candidates(n, 0xB16u + n), task1_params());
+void fast_large(benchmark::State& state, std::uint32_t n, bool continuous) {
+  Fixture f(task1_candidates(n, 0xB16u + n, continuous), task1_params());
   NewItem out[64];
   std::uint32_t items = 0;
   for (auto _ : state) {
@@ -234,7 +240,11 @@ int main(int argc, char** argv) {
   }
   for (std::uint32_t n : {2000u, 10000u})
     benchmark::RegisterBenchmark(("MiFilterLarge/fast/" + std::to_string(n)).c_str(),
-                                 [n](benchmark::State& s) { fast_large(s, n); })
+                                 [n](benchmark::State& s) { fast_large(s, n, false); })
+        ->Unit(benchmark::kMicrosecond);
+  for (std::uint32_t n : {500u, 2000u})
+    benchmark::RegisterBenchmark(("MiFilterLarge/fast_continuous/" + std::to_string(n)).c_str(),
+                                 [n](benchmark::State& s) { fast_large(s, n, true); })
         ->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
