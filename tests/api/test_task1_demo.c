@@ -12,6 +12,9 @@
  *   vial clockwise (1)         -> keeps turning clockwise, 0.3-0.6 s
  *   or vial anticlockwise (-1) -> after 0.1-0.2 s turns anticlockwise
  *                                 (rotation -1), 0.3-0.6 s  (one episode in 3)
+ *   one episode in four instead pauses in the search (all at rest), the
+ *   vial appears during the pause, and after 0.2-0.3 s the expert turns
+ *   toward it (so "vial to the side" also comes before the turn)
  *   vial ahead (0)             -> stops turning, moves forward (motion 1), 0.8-1.2 s
  *   picked up (100)            -> one episode in three: a pause, all at rest
  *
@@ -70,27 +73,10 @@ static void expect(const coil_t* h, double bearing, double rotation, double moti
 
 static void test_task1_nominal(void** state) {
   coil_t* h = learn(COIL_SCALE_NOMINAL, "nominal bearing");
-  double a[2] = {-9, -9};
-  coil_decision d;
   (void)state;
+  expect(h, 1, 1, 0, "turn clockwise");
   expect(h, 0, 0, 1, "move forward");
   expect(h, -1, -1, 0, "turn anticlockwise");
-  d = query1(h, 1, a);
-  if (d.outcome != COIL_OUTCOME_MATCHED || a[0] != 1 || a[1] != 0) {
-    /* KNOWN ENGINE ISSUE (wide P-categories, being fixed): a Motivation
-     * item "rotation -1 / bearing -1" is made with r_p = 1 (nominal: every
-     * bearing) and r_a = 2 (every rotation), so it matches "vial clockwise"
-     * too and outranks the item "rotation 1 / bearing 1" (see the items
-     * printed above).  config.skip_universal_categories is meant to stop
-     * this, but the MI filter does not read it yet.  Skipped, not weakened:
-     * remove this skip() when the fix lands; the assertion is below. */
-    printf("KNOWN ISSUE: bearing 1 -> rotation %g motion %g (%s, item %d); expected turn "
-           "clockwise\n",
-           a[0], a[1], kOutcome[d.outcome], d.item_id);
-    assert_ok(h, coil_destroy(h));
-    skip();
-  }
-  expect(h, 1, 1, 0, "turn clockwise");
   assert_ok(h, coil_destroy(h));
 }
 
@@ -102,25 +88,32 @@ static void test_task1_ordinal_report(void** state) {
   assert_ok(h, coil_destroy(h));
 }
 
-/* How many of the three key states are right, over ten demonstrations
- * (seeds 1..10) of each scale: reported, not required. */
+/* The three key states of one demonstration: how many are right (printing
+ * the wrong ones). */
 static int score(const coil_t* h) {
   const double bearing[3] = {1, 0, -1}, rotation[3] = {1, 0, -1}, motion[3] = {0, 1, 0};
   int right = 0;
   for (int i = 0; i < 3; ++i) {
     double a[2];
     coil_decision d = query1(h, bearing[i], a);
-    right += d.outcome == COIL_OUTCOME_MATCHED && a[0] == rotation[i] && a[1] == motion[i];
+    int ok = d.outcome == COIL_OUTCOME_MATCHED && a[0] == rotation[i] && a[1] == motion[i];
+    right += ok;
+    if (!ok)
+      printf("[bearing %g -> rotation %g motion %g, %s]", bearing[i], a[0], a[1],
+             kOutcome[d.outcome]);
   }
   return right;
 }
 
-static void test_task1_seeds_report(void** state) {
+/* Ten demonstrations (seeds 1..10) of each scale.  Nominal: every one must
+ * be fully right.  Ordinal: reported only. */
+static void test_task1_ten_demonstrations(void** state) {
   const int32_t scales[2] = {COIL_SCALE_NOMINAL, COIL_SCALE_ORDINAL};
   const char* names[2] = {"nominal", "ordinal"};
+  int perfect[2] = {0, 0};
   (void)state;
   for (int s = 0; s < 2; ++s) {
-    int total = 0, perfect = 0;
+    int total = 0;
     printf("%s bearing, seeds 1..10, key states right (of 3):", names[s]);
     for (uint64_t seed = 1; seed <= 10; ++seed) {
       coil_t* h = create_task1(NULL, scales[s]);
@@ -128,21 +121,23 @@ static void test_task1_seeds_report(void** state) {
       int right;
       demo_run(h, &clock, seed, 60.0);
       assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+      printf(" #%d:", (int)seed);
       right = score(h);
-      printf(" %d", right);
+      printf("%d", right);
       total += right;
-      perfect += right == 3;
+      perfect[s] += right == 3;
       assert_ok(h, coil_destroy(h));
     }
-    printf("  (%d/30, %d/10 fully right)\n", total, perfect);
+    printf("  (%d/30, %d/10 fully right)\n", total, perfect[s]);
   }
+  assert_int_equal(perfect[0], 10);
 }
 
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_task1_nominal),
       cmocka_unit_test(test_task1_ordinal_report),
-      cmocka_unit_test(test_task1_seeds_report),
+      cmocka_unit_test(test_task1_ten_demonstrations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
