@@ -4,15 +4,15 @@
 
 # The simulation, the expert, the scorer and the peer: no libcoil calls.
 add_library(coil_arena_sim STATIC
-  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp peer.cpp report.cpp svg.cpp progress.cpp)
+  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp peer.cpp svg.cpp progress.cpp)
 target_include_directories(coil_arena_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The report's types name coil_stats; the header is all it needs.
 target_include_directories(coil_arena_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(coil_arena_sim PRIVATE ${COIL_WARNINGS})
 
 # The bots' use of libcoil: sensors (feature helpers), learner, trials.
-add_library(coil_arena_bots STATIC features.cpp imitator.cpp settings.cpp experiment.cpp json.cpp
-  options.cpp)
+add_library(coil_arena_bots STATIC
+  features.cpp imitator.cpp settings.cpp whatif.cpp experiment.cpp report.cpp json.cpp options.cpp)
 target_link_libraries(coil_arena_bots PUBLIC coil_arena_sim coil)
 target_compile_options(coil_arena_bots PRIVATE ${COIL_WARNINGS})
 

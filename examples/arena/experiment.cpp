@@ -67,6 +67,11 @@ std::string choice_text(const Learner& l, const Choice& c) {
   return out;
 }
 
+bool same_choice(const Choice& a, const Choice& b) {
+  if (a.decided != b.decided) return false;
+  return !a.decided || a.actions == b.actions;
+}
+
 void finish_common(TrialCommon& c, Learner& l) {
   for (const ItemTrace& it : l.items()) c.items.push_back(l.describe(it));
   c.stats = l.stats();
@@ -149,6 +154,23 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   }
   r.coil = score_task1(coil_p);
   r.peer = score_task1(peer_p);
+  {
+    const std::vector<ItemTrace> items = learner.items();
+    const bool fallback = cfg.learner.config.expectation_fallback != 0;
+    for (int rule = 0; rule < kRules; ++rule) {
+      std::array<StateDecision, kTask1Classes> p;
+      for (int i = 0; i < kTask1Classes; ++i) {
+        p[static_cast<std::size_t>(i)] =
+            reselect(items, learner.channels(), {kTask1Bearings[static_cast<std::size_t>(i)]},
+                     static_cast<Rule>(rule), fallback);
+        if (rule == 0 && !same_choice(p[static_cast<std::size_t>(i)].best,
+                                      coil_p[static_cast<std::size_t>(i)].best)) {
+          ++r.c.whatif_mismatches;
+        }
+      }
+      r.whatif[static_cast<std::size_t>(rule)] = score_task1(p);
+    }
+  }
   for (int i = 0; i < kTask1Classes; ++i) {
     const StateDecision& d = coil_p[static_cast<std::size_t>(i)];
     std::string line = std::string(task1_class_name(i)) + ": " + choice_text(learner, d.best) +
@@ -284,6 +306,28 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   }
   r.coil = score_task2(coil_p);
   r.peer = score_task2(peer_p);
+  {
+    const std::vector<ItemTrace> items = learner.items();
+    const bool fallback = cfg.learner.config.expectation_fallback != 0;
+    for (int rule = 0; rule < kRules; ++rule) {
+      Policy2 p;
+      for (int b = 0; b < kBearings; ++b) {
+        for (int a = 0; a < kAffiliations; ++a) {
+          auto& d = p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)];
+          d = reselect(items, learner.channels(),
+                       {kTask2Bearings[static_cast<std::size_t>(b)],
+                        kTask2Affiliations[static_cast<std::size_t>(a)]},
+                       static_cast<Rule>(rule), fallback);
+          if (rule == 0 &&
+              !same_choice(d.best,
+                           coil_p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)].best)) {
+            ++r.c.whatif_mismatches;
+          }
+        }
+      }
+      r.whatif[static_cast<std::size_t>(rule)] = score_task2(p);
+    }
+  }
   for (std::size_t kk = 0; kk < task2_classes().size(); ++kk) {
     const Task2Class& cl = task2_classes()[kk];
     const StateDecision& d =

@@ -14,6 +14,7 @@
 #include "scoring.hpp"
 #include "settings.hpp"
 #include "task2.hpp"
+#include "whatif.hpp"
 #include "world.hpp"
 
 namespace arena {
@@ -51,12 +52,16 @@ struct TrialCommon {
   coil_stats stats{};
   int inconsistencies = 0;
   std::size_t peer_states = 0;
+  // States where the arena's re-selection by libcoil's own rule disagreed
+  // with coil_query (whatif.hpp; should stay 0).
+  int whatif_mismatches = 0;
   Paths paths;
 };
 
 struct Trial1 {
   TrialCommon c;
   Score1 coil, peer;
+  std::array<Score1, kRules> whatif{};
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
   double imitator_per_min = 0;  // the imitator alone, same world and time
@@ -65,6 +70,7 @@ struct Trial1 {
 struct Trial2 {
   TrialCommon c;
   Score2 coil, peer;
+  std::array<Score2, kRules> whatif{};
   Tally demo;  // the expert during the demonstration
   Tally expert_act, imitator_act;
   double act_seconds_expert = 0, act_seconds_imitator = 0;

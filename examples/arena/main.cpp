@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
                    coil_version_string());
       if (do1) print_task1(stdout, o.info, t1);
       if (do2) print_task2(stdout, o.info, t2);
+      if (o.whatif) print_whatif(stdout, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
       if (o.trace) {
         if (do1) print_traces1(stdout, t1, o.trace_all);
         if (do2) print_traces2(stdout, t2, o.trace_all);

@@ -69,6 +69,10 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       o.json = true;
       continue;
     }
+    if (a == "--whatif") {
+      o.whatif = true;
+      continue;
+    }
     if (a == "--trace") {
       o.trace = true;
       continue;
@@ -185,6 +189,8 @@ void print_help(std::FILE* out) {
       "  --dump FILE         write that trial's demonstration, tick by tick, as libcoil\n"
       "                      heard it (timestamp and every channel's label)\n"
       "  --svg-trial K       the trial --svg and --dump take, counted from 0 over the run\n"
+      "  --whatif            also score the policy re-selected from the learned items\n"
+      "                      under other conflict rules (evidence for the engine)\n"
       "  --trace             print the learned items of the trials that failed\n"
       "  --trace-all         print the learned items of every trial\n"
       "  --progress          progress bar on stderr (default: only on a terminal)\n"

@@ -20,6 +20,7 @@ struct Options {
   std::string svg;         // draw one trial
   std::string dump;        // write that trial's demonstration ticks to FILE
   int svg_trial = 0;       // which trial of the run (0 = the first), for --svg and --dump
+  bool whatif = false;     // scores under other conflict rules (whatif.hpp)
   bool trace = false;      // items of the failing trials
   bool trace_all = false;  // items of every trial
   int progress = -1;       // -1: when stderr is a terminal

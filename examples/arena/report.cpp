@@ -271,4 +271,41 @@ void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all) 
   }
 }
 
+void print_whatif(std::FILE* out, const std::vector<Trial1>* t1, const std::vector<Trial2>* t2) {
+  std::fprintf(
+      out,
+      "\nWhat-if: the policy re-selected on the arena's side from the learned items "
+      "(coil_item_get)\nunder other conflict rules; evidence for the engine, not libcoil's "
+      "act mode.\n");
+  int mismatches = 0;
+  if (t1) {
+    for (const Trial1& t : *t1) mismatches += t.c.whatif_mismatches;
+  }
+  if (t2) {
+    for (const Trial2& t : *t2) mismatches += t.c.whatif_mismatches;
+  }
+  std::fprintf(out, "%-30s %18s %32s\n", "rule", "Task 1 mean, full", "Task 2 G S T B, mean");
+  for (int r = 0; r < kRules; ++r) {
+    std::string a = "-", b = "-";
+    if (t1 && !t1->empty()) {
+      Hist1 h;
+      for (const Trial1& t : *t1) h.add(t.whatif[static_cast<std::size_t>(r)]);
+      h.finish();
+      a = num(h.mean) + "%, " + std::to_string(h.count[0]) + "/" + std::to_string(h.trials);
+    }
+    if (t2 && !t2->empty()) {
+      Sum2 s2;
+      for (const Trial2& t : *t2) s2.add(t.whatif[static_cast<std::size_t>(r)]);
+      s2.finish();
+      b = num(s2.g) + " " + num(s2.s) + " " + num(s2.t) + " " + num(s2.b) + ", " + num(s2.mean) +
+          "%";
+    }
+    std::fprintf(out, "%-30s %18s %32s\n", rule_name(static_cast<Rule>(r)), a.c_str(), b.c_str());
+  }
+  std::fprintf(out,
+               "(the first row re-selects by libcoil's own rule: it differs from coil_query in %d "
+               "states)\n",
+               mismatches);
+}
+
 }  // namespace arena

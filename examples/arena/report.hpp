@@ -43,6 +43,10 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
 void print_traces1(std::FILE* out, const std::vector<Trial1>& trials, bool all);
 void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all);
 
+// --whatif: the scores under other conflict rules, re-selected on the
+// arena's side from the learned items (whatif.hpp).
+void print_whatif(std::FILE* out, const std::vector<Trial1>* t1, const std::vector<Trial2>* t2);
+
 // A number with at most two decimals and no trailing zeros ("7.5", "21").
 std::string num(double v);
 
