@@ -39,9 +39,12 @@ void default_free(void*, void* p, size_t, size_t) { std::free(p); }
 
 coil_status check_decision(ErrorText& error, const char* fn, const coil_decision* d,
                            std::uint32_t actions) {
-  if (d->struct_size < sizeof(coil_decision))
-    return error.set(COIL_ERR_STRUCT_SIZE, "{}: decision->struct_size is {} (expected {})", fn,
-                     d->struct_size, sizeof(coil_decision));
+  constexpr std::uint32_t min = COIL_V1_SIZE(coil_decision, action_count);
+  if (d->struct_size < min)
+    return error.set(
+        COIL_ERR_STRUCT_SIZE,
+        "{}: decision->struct_size is {} (expected at least {}, sizeof(coil_decision))", fn,
+        d->struct_size, min);
   if (d->actions == nullptr && d->actions_capacity != 0)
     return error.set(COIL_ERR_NULL_ARGUMENT,
                      "{}: decision->actions is NULL but decision->actions_capacity is {}", fn,

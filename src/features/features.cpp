@@ -190,11 +190,12 @@ COIL_API coil_status coil_feature_bearing(double x, double y, double heading,
       return thread_error().set(COIL_ERR_NULL_ARGUMENT,
                                 "{}: cone is NULL (must point to a coil_view_cone)", fn);
     }
-    if (cone->struct_size < sizeof(coil_view_cone)) {
+    if (cone->struct_size < offsetof(coil_view_cone, range) + sizeof(cone->range)) {
       return thread_error().set(COIL_ERR_STRUCT_SIZE,
                                 "{}: cone->struct_size is {} (must be at least {}, "
                                 "sizeof(coil_view_cone))",
-                                fn, cone->struct_size, sizeof(coil_view_cone));
+                                fn, cone->struct_size,
+                                offsetof(coil_view_cone, range) + sizeof(cone->range));
     }
     if (cone->reserved0 != 0) {
       return thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: cone->reserved0 is {} (must be 0)",

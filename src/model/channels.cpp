@@ -7,19 +7,34 @@ namespace coil {
 
 namespace {
 
+// Well-formed UTF-8 (RFC 3629): no overlong forms, no surrogates, nothing
+// past U+10FFFF.
 bool utf8_valid(const char* s) {
   const auto* p = reinterpret_cast<const unsigned char*>(s);
   while (*p) {
-    unsigned c = *p;
-    int extra = c < 0x80           ? 0
-                : (c >> 5) == 0x6  ? 1
-                : (c >> 4) == 0xE  ? 2
-                : (c >> 3) == 0x1E ? 3
-                                   : -1;
-    if (extra < 0) return false;
+    const unsigned c = *p;
+    int extra;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c < 0x80) {
+      extra = 0;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      extra = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      extra = 2;
+      if (c == 0xE0) lo = 0xA0;  // overlong
+      if (c == 0xED) hi = 0x9F;  // surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      extra = 3;
+      if (c == 0xF0) lo = 0x90;  // overlong
+      if (c == 0xF4) hi = 0x8F;  // past U+10FFFF
+    } else {
+      return false;
+    }
     ++p;
-    for (int k = 0; k < extra; ++k, ++p)
-      if ((*p & 0xC0) != 0x80) return false;
+    for (int k = 0; k < extra; ++k, ++p) {
+      const unsigned b = *p;
+      if (k == 0 ? (b < lo || b > hi) : (b & 0xC0) != 0x80) return false;
+    }
   }
   return true;
 }

@@ -575,14 +575,9 @@ static void test_bad_channel_names_strict_utf8(void** state) {
       assert_null(out);
     }
   }
-  /* ENGINE BUG (src/model/channels.cpp, utf8_valid): it checks only the
-   * shape of each sequence, so overlong forms, surrogates and code points
-   * past U+10FFFF pass.  Reported; skipped until fixed. */
-  if (accepted > 0) {
-    printf("  %d of %zu invalid UTF-8 names accepted (engine bug, skipped)\n", accepted,
-           sizeof invalid / sizeof invalid[0]);
-    skip();
-  }
+  /* Every malformed sequence (overlong, surrogate, past U+10FFFF) is
+   * refused. */
+  assert_int_equal(accepted, 0);
 }
 
 /* ------------------------------------------------------------------ */
