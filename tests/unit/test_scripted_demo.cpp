@@ -440,6 +440,103 @@ void test_demo_same_a_event_recurs(void**) {
   assert_int_equal(s.candidates, 1);
 }
 
+// ------------------------------------------------------------ demo 4
+
+// A-events cut at max_a_event_seconds, and the open A-event closed by
+// leaving observe mode (coil_set_mode: it ends one tick-length after the
+// last tick).  Task 1 channels, max_a_event_seconds 2, mtm_min 100.
+//   t=1 B=1 | t=2 R=1 | t=4: 4 - 2 >= 2, A1 [2,4) is cut and the turn goes
+//   on in A2 from 4 | t=5 R=0: A2 [4,5) closes | t=6 R=1 | t=7 (nothing),
+//   then set_mode(ACT): A3 [6,8) closes.
+// All three are {R}=1 inside the P-event of B=1 begun at 1 (perception
+// first): AP1 queued; AP2 recurs with AP1 (the two halves of one cut
+// turn) -> candidate; AP3 recurs with AP1 and AP2 -> one candidate.
+void test_demo_cut_and_mode_switch(void**) {
+  coil_config cfg = base_config();
+  cfg.stm_capacity = 25;
+  cfg.mtm_min = 100;
+  cfg.max_a_event_seconds = 2.0;
+  Demo d;
+  d.create(cfg, task1_specs());
+  d.step(0);
+  d.push(2, 1);
+  d.step(1);
+  d.push(0, 1);
+  d.step(2);
+  d.step(3);
+  d.step(4);
+  coil_stats s = d.stats();
+  assert_int_equal(s.a_events, 1);
+  assert_int_equal(s.a_events_cut, 1);
+  d.push(0, 0);
+  d.step(5);
+  s = d.stats();
+  assert_int_equal(s.a_events, 2);
+  assert_int_equal(s.a_events_cut, 1);
+  assert_int_equal(s.candidates, 1);
+  d.push(0, 1);
+  d.step(6);
+  d.step(7);
+  assert_int_equal(d.stats().a_events, 2);
+  assert_int_equal(coil_set_mode(d.h, COIL_MODE_ACT), COIL_OK);
+  s = d.stats();
+  assert_int_equal(s.a_events, 3);
+  assert_int_equal(s.a_events_cut, 1);
+  assert_int_equal(s.ap_events, 3);
+  assert_int_equal(s.candidates, 2);
+  assert_int_equal(s.p_events, 2);
+  assert_int_equal(s.mi_runs, 0);
+}
+
+// ------------------------------------------------------------ demo 5
+
+// The perception-first flag is taken per occurrence, so a perception that
+// stays constant across a P-segment boundary inside the A-event yields
+// both flags.  Task 2 channels (0 rotation, 1 firing, 2 bearing with the
+// segment role, 3 affiliation with the event role); max_segments 2,
+// max_span 1.  Two identical episodes:
+//   t=1 enemy, bearing 1 (P-event) | t=2 R=1 | t=3 bearing 0 (P-segment)
+//   | t=4 R=0 | t=5 none, bearing 100 (P-event); again from t=6.
+// A-event [2,4): one A-segment (bearing is not an action), {R}=1 only.
+// P-event [1,4): p0 [1,3) (bearing 1, enemy), p1 [3,4) (bearing 0, enemy).
+// P-subevents and their flag against the A-subevent starting at 2:
+//   {bearing}: [p0] 1 PF; [p1] 0 AF (3 > 2); [p0 p1] (2*1 + 1*0)/3 PF
+//   {affiliation}: [p0] enemy PF; [p1] enemy AF; [p0 p1] enemy PF
+// Distinct (value, flag): 5 pairs, and the second episode makes 5
+// candidates -- among them (R=1 | enemy) twice, Motivation and
+// Expectation, although the enemy was in view before the turn began.  The
+// literal DESIGN.md reading (the flag of each subevent occurrence); see the
+// report of the tests' author.
+void test_demo_flag_per_occurrence(void**) {
+  coil_config cfg = base_config();
+  cfg.stm_capacity = 25;
+  cfg.mtm_min = 100;
+  cfg.max_segments_per_subevent = 2;
+  cfg.max_span_channels = 1;
+  Demo d;
+  d.create(cfg, task2_specs());
+  d.step(0);
+  for (int s = 1; s <= 6; s += 5) {
+    d.push(3, 2);
+    d.push(2, 1);
+    d.step(s);
+    d.push(0, 1);
+    d.step(s + 1);
+    d.push(2, 0);
+    d.step(s + 2);
+    d.push(0, 0);
+    d.step(s + 3);
+    d.push(3, 0);
+    d.push(2, 100);
+    d.step(s + 4);
+  }
+  const coil_stats st = d.stats();
+  assert_int_equal(st.a_events, 2);
+  assert_int_equal(st.p_events, 5);
+  assert_int_equal(st.ap_events, 2);
+  assert_int_equal(st.candidates, 5);
+}
+
 }  // namespace
 
 int main(void) {
@@ -447,6 +544,8 @@ int main(void) {
       cmocka_unit_test(test_demo_task1),
       cmocka_unit_test(test_demo_candidates_per_arrival),
       cmocka_unit_test(test_demo_same_a_event_recurs),
+      cmocka_unit_test(test_demo_cut_and_mode_switch),
+      cmocka_unit_test(test_demo_flag_per_occurrence),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
