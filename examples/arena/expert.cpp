@@ -1,6 +1,8 @@
 #include "expert.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace arena {
@@ -15,6 +17,43 @@ const char* tactic_name(Tactic t) {
       return "Mix";
   }
   return "?";
+}
+
+bool set_noise_param(NoiseModel& n, const std::string& name, const std::string& value,
+                     std::string* error) {
+  struct Field {
+    const char* name;
+    double NoiseModel::*field;
+    bool angle;
+  };
+  static const Field fields[] = {
+      {"reaction_mean", &NoiseModel::reaction_mean, false},
+      {"reaction_sd", &NoiseModel::reaction_sd, false},
+      {"aim_sd", &NoiseModel::aim_sd, true},
+      {"run_tolerance", &NoiseModel::run_tolerance, true},
+      {"p_pause_before_run", &NoiseModel::p_pause_before_run, false},
+      {"p_pause_after_pickup", &NoiseModel::p_pause_after_pickup, false},
+      {"p_hesitate_search", &NoiseModel::p_hesitate_search, false},
+      {"steer_start", &NoiseModel::steer_start, true},
+      {"steer_stop", &NoiseModel::steer_stop, true},
+      {"blip_rate", &NoiseModel::blip_rate, false},
+      {"p_pause_before_fire", &NoiseModel::p_pause_before_fire, false},
+      {"p_pause_after_kill", &NoiseModel::p_pause_after_kill, false},
+      {"fire_aim_fraction", &NoiseModel::fire_aim_fraction, false},
+  };
+  for (const Field& f : fields) {
+    if (name != f.name) continue;
+    char* end = nullptr;
+    double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v)) {
+      if (error) *error = "--noise " + name + ": '" + value + "' is not a number";
+      return false;
+    }
+    n.*(f.field) = f.angle ? deg(v) : v;
+    return true;
+  }
+  if (error) *error = "unknown noise parameter '" + name + "'";
+  return false;
 }
 
 int attended_vial(const Body& body, const VialField& field, const WorldParams& w) {

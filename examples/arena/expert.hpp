@@ -52,6 +52,11 @@ struct NoiseModel {
   double fire_aim_fraction = 0.7;  // fine-aim when off by more than this x the bot's angular radius
 };
 
+// For diagnosis only (--noise NAME=VALUE; angles in degrees): results are
+// stated with the defaults above.  false if unknown or not a number.
+bool set_noise_param(NoiseModel& n, const std::string& name, const std::string& value,
+                     std::string* error);
+
 // A percept that reaches the expert only after its reaction delay.
 template <class T>
 class Delayed {

@@ -91,7 +91,7 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
     }
     if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
         a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
-        a == "--world") {
+        a == "--world" || a == "--noise") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -153,6 +153,14 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
         return false;
       }
       if (!set_learner_param(o.cfg.learner, k, val, error)) return false;
+    } else if (a == "--noise") {
+      std::string k, val;
+      if (!split_kv(v, k, val)) {
+        if (error) *error = "--noise takes name=value";
+        return false;
+      }
+      if (!set_noise_param(o.cfg.noise, k, val, error)) return false;
+      o.info.noise_set.push_back(v);
     } else if (a == "--world") {
       std::string k, val;
       if (!split_kv(v, k, val)) {
@@ -183,6 +191,8 @@ void print_help(std::FILE* out) {
       "  --set NAME=VALUE    a learner parameter (coil_config field, or CHANNEL.weight,\n"
       "                      CHANNEL.scale); repeatable; --list-params lists them\n"
       "  --world NAME=VALUE  a world parameter (geometry, timing; angles in degrees)\n"
+      "  --noise NAME=VALUE  change the expert's noise model: for diagnosis only, never\n"
+      "                      for results (the tables then say so)\n"
       "  --json              print a JSON summary instead of the tables\n"
       "  --json-out FILE     also write the JSON summary to FILE\n"
       "  --svg FILE          draw one trial (the first, or --svg-trial K) to FILE\n"

@@ -30,6 +30,11 @@ void header(std::FILE* out, const RunInfo& info) {
     for (const auto& s : info.world_set) std::fprintf(out, " %s", s.c_str());
   }
   std::fprintf(out, "\n");
+  if (!info.noise_set.empty()) {
+    std::fprintf(out, "DIAGNOSIS ONLY, NOT A RESULT: the expert's noise model was changed:");
+    for (const auto& s : info.noise_set) std::fprintf(out, " %s", s.c_str());
+    std::fprintf(out, "\n");
+  }
 }
 
 template <class T>

@@ -17,6 +17,7 @@ struct RunInfo {
   std::vector<Tactic> tactics;
   std::vector<std::string> learner_set;  // --set arguments
   std::vector<std::string> world_set;    // --world arguments
+  std::vector<std::string> noise_set;    // --noise arguments (diagnosis only)
 };
 
 // Summaries shared by the text and JSON reports.
