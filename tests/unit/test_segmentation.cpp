@@ -298,6 +298,49 @@ void test_read_segments_merging(void**) {
   assert_true(a_short[0].start == 2.0 && a_short[0].end == 4.0);
 }
 
+// Task 2: a segment-role change (bearing) splits the P-segments of the
+// current P-event without starting a new one.
+//   t=0 rest | t=1 enemy (P-event) | t=2 bearing 1 | t=3 R=1 (A-event)
+//   | t=4 bearing 0 | t=5 R=0: A-event [3,5), one P-event [1,5) with
+//   P-segments [1,2) (100, enemy), [2,4) (1, enemy; the rotation record at
+//   3 merges in), [4,5) (0, enemy).
+void test_segment_role_splits_p_segments(void**) {
+  Channels ch(task2_specs());
+  SegDriver d(ch, 64, 0.0);
+  std::vector<PEventRange> pe(8);
+  std::vector<Segment> segs;
+  std::vector<std::vector<Label>> labels;
+  d.on_close = [&](const ClosedAEvent& a) {
+    pe.resize(overlapping_p_events(d.timeline(), a, pe.data(), 8));
+    if (pe.size() != 1) return;
+    segs = read(d.timeline(), ch, COIL_KIND_PERCEPTION, pe[0].first_seq, pe[0].last_seq,
+                pe[0].start, pe[0].end);
+    for (const Segment& s : segs) labels.emplace_back(s.labels, s.labels + ch.count());
+  };
+  d.tick(0);
+  d.set_value(3, 2);
+  d.tick(1);
+  d.set_value(2, 1);
+  d.tick(2);
+  d.set_value(0, 1);
+  d.tick(3);
+  d.set_value(2, 0);
+  d.tick(4);
+  d.set_value(0, 0);
+  assert_true(d.tick(5));
+  assert_int_equal(d.p_events, 2);
+  assert_int_equal(pe.size(), 1);
+  assert_true(pe[0].start == 1.0 && pe[0].end == 5.0);
+  assert_int_equal(segs.size(), 3);
+  assert_true(segs[0].start == 1.0 && segs[0].end == 2.0);
+  assert_true(segs[1].start == 2.0 && segs[1].end == 4.0);
+  assert_true(segs[2].start == 4.0 && segs[2].end == 5.0);
+  assert_int_equal(labels[0][2], kBNone);
+  assert_int_equal(labels[1][2], kBCw);
+  assert_int_equal(labels[2][2], kBAhead);
+  for (int i = 0; i < 3; ++i) assert_int_equal(labels[static_cast<std::size_t>(i)][3], 2);
+}
+
 // ------------------------------------------------------------ subevents
 
 // Rotation 1 over [0, 1), -1 over [1, 2), 1 over [2, 4); motion at rest.
@@ -522,6 +565,7 @@ int main(void) {
       cmocka_unit_test(test_p_event_roles),
       cmocka_unit_test(test_p_event_task1),
       cmocka_unit_test(test_read_segments_merging),
+      cmocka_unit_test(test_segment_role_splits_p_segments),
       cmocka_unit_test(test_runs_up_to_max_segments),
       cmocka_unit_test(test_spans_up_to_max_span),
       cmocka_unit_test(test_active_spans_only),
