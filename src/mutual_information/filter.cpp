@@ -313,17 +313,22 @@ SeedResult best_of_seed(const Mtm& mtm, const SideSpace& a, const SideSpace& p,
   return best;
 }
 
-void absorb(Mtm& mtm, const SideSpace& a, const SideSpace& p, std::uint32_t seed,
-            const NewItem& item) {
+// Marks the seed and every candidate inside both spheres absorbed; returns
+// how many were newly absorbed (the item's support).
+std::uint32_t absorb(Mtm& mtm, const SideSpace& a, const SideSpace& p, std::uint32_t seed,
+                     const NewItem& item) {
   const CandidateRef c = mtm.at(seed);
-  mtm.mark_absorbed(seed);
+  std::uint32_t absorbed = 0;
   for (std::uint32_t j = 0; j < mtm.size(); ++j) {
     const CandidateRef y = mtm.at(j);
     if (y.absorbed) continue;
-    if (candidate_distance_a(a, c, y) <= item.radius_a &&
-        candidate_distance_p(p, c, y) <= item.radius_p)
+    if (j == seed || (candidate_distance_a(a, c, y) <= item.radius_a &&
+                      candidate_distance_p(p, c, y) <= item.radius_p)) {
       mtm.mark_absorbed(j);
+      ++absorbed;
+    }
   }
+  return absorbed;
 }
 
 }  // namespace
@@ -384,9 +389,8 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
     const CandidateRef c = mtm.at(seed);
     if (c.absorbed) continue;
     NewItem& item = out[made++];
-    item =
-        NewItem{seed, best.radius_a, best.radius_p, best.score, best.support, c.perception_first};
-    absorb(mtm, a, p, seed, item);
+    item = NewItem{seed, best.radius_a, best.radius_p, best.score, 0, c.perception_first};
+    item.support = absorb(mtm, a, p, seed, item);
   }
   scratch.release(mark);
   return made;

@@ -35,7 +35,8 @@ struct NewItem {
   double radius_a;
   double radius_p;
   double score;            // mi_score of the chosen configuration
-  std::uint32_t support;   // n11: candidates inside both spheres
+  std::uint32_t support;   // candidates it absorbed (seed included), so that
+                           // supports add up over merges without double counting
   bool perception_first;   // the seed's flag: Motivation when true
 };
 

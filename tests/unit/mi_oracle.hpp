@@ -98,6 +98,7 @@ inline std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace
     }
     mtm.mark_absorbed(best.seed);
     for (std::uint32_t j : inside) mtm.mark_absorbed(j);
+    out[made - 1].support = static_cast<std::uint32_t>(inside.size());  // seed included
   }
   return made;
 }

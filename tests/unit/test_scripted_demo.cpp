@@ -141,25 +141,26 @@ coil_config base_config() {
 //     (0,99) n11=2 n1.=2 n.1=2 -> 2x2 table (2,0 / 0,2): I = 1 bit.
 //   Seed c4 (AF, alone in its flag): (0,0) n11=1 n1.=1 n.1=1 -> 0.8113.
 //   Items, best first (ties: the older seed): c3 (I 1, r_a 0, r_p 99,
-//   support n11 = 2, Motivation) absorbing c1 (d_a 0, d_p 99); c2 (0.8113,
+//   support 2: it absorbs itself and c1, d_a 0, d_p 99); c2 (0.8113,
 //   r 0/0, support 1, Motivation); c4 (0.8113, r 0/0, support 1,
 //   Expectation).  3 items.
 // Second run at t=28 (c5, c6 arrived), N = 6; only c5 and c6 seed.
 //   Seed c5: A-unit {c1, c3, c5}; P-radius 99 holds {c3, c5, c1}: table
-//     (3,0 / 0,3) -> I = 1 bit, support 3.
+//     (3,0 / 0,3) -> I = 1 bit; it absorbs only c5 (c1, c3 already are):
+//     support 1.
 //   Seed c6: A-unit = P-category = {c4, c6}: table (2,0 / 0,4) ->
-//     I = 1/3 log2 3 + 2/3 log2 1.5 = H(1/3) = 0.9183, support 2.
+//     I = 1/3 log2 3 + 2/3 log2 1.5 = H(1/3) = 0.9183; absorbs c6: support 1.
 //   c5's item lies inside item c3 (same kind, spans, distance 0): merged,
-//   support 2 + 3 = 5, I max(1, 1) = 1.  c6's inside item c4: merged,
-//   support 1 + 2 = 3, I max(0.8113, 0.9183) = 0.9183.
+//   support 2 + 1 = 3 (c1, c3, c5), I max(1, 1) = 1.  c6's inside item c4:
+//   merged, support 1 + 1 = 2 (c4, c6), I max(0.8113, 0.9183) = 0.9183.
 //   (None of the chosen P-radii holds every bearing label: from 100 the
 //   farthest is -1 at 101 > 99, so skip_universal_categories does not
 //   change this demo.)
 //
 // Final LTM (oldest first):
-//   0 Motivation  rotation 1 | bearing 100, r_a 0, r_p 99, I 1,      support 5
+//   0 Motivation  rotation 1 | bearing 100, r_a 0, r_p 99, I 1,      support 3
 //   1 Motivation  motion 1   | bearing 0,   r_a 0, r_p 0,  I 0.8113, support 1
-//   2 Expectation rotation 1 | bearing 0,   r_a 0, r_p 0,  I 0.9183, support 3
+//   2 Expectation rotation 1 | bearing 0,   r_a 0, r_p 0,  I 0.9183, support 2
 // and the policy: bearing 1 or 100 -> turn clockwise (item 0, whose
 // P-category [1, 199] holds both), bearing 0 -> move forward (item 1),
 // bearing -1 -> no decision.
@@ -286,13 +287,13 @@ void test_demo_task1(void**) {
   assert_int_equal(d.items(), 3);
   coil_item_info i0 = d.item(0, means, 3);
   check_item(i0, COIL_ITEM_MOTIVATION, 1u << R, 1u << B, means, 1.0, NAN, 100.0, 0.0, 99.0, 1.0,
-             5);
+             3);
   assert_true(i0.created_at == 24.0);
   coil_item_info i1 = d.item(1, means, 3);
   check_item(i1, COIL_ITEM_MOTIVATION, 1u << M, 1u << B, means, NAN, 1.0, 0.0, 0.0, 0.0, kI4, 1);
   coil_item_info i2 = d.item(2, means, 3);
   check_item(i2, COIL_ITEM_EXPECTATION, 1u << R, 1u << B, means, 1.0, NAN, 0.0, 0.0, 0.0, kH13,
-             3);
+             2);
 
   // The policy this gives (coil_query has no side effects).
   double act[2];
