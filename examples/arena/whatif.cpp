@@ -13,6 +13,8 @@ const char* rule_name(Rule r) {
       return "narrowest P-category first";
     case Rule::MostSupport:
       return "most support first";
+    case Rule::WidestSpanNarrowest:
+      return "widest span, then narrowest";
   }
   return "?";
 }
@@ -66,6 +68,11 @@ int span_size(std::uint64_t s) {
 }
 
 bool above(const ItemTrace& a, const ItemTrace& b, Rule rule) {
+  if (rule == Rule::WidestSpanNarrowest) {
+    int sa = span_size(a.info.p_span), sb = span_size(b.info.p_span);
+    if (sa != sb) return sa > sb;
+    if (a.info.radius_p != b.info.radius_p) return a.info.radius_p < b.info.radius_p;
+  }
   if (rule == Rule::NarrowestCategory && a.info.radius_p != b.info.radius_p) {
     return a.info.radius_p < b.info.radius_p;
   }
@@ -110,7 +117,8 @@ StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<Ch
         std::fabs(second->info.mutual_information - best->info.mutual_information) <=
             1e-9 * std::fmax(1.0, std::fabs(best->info.mutual_information)) &&
         (rule == Rule::HighestMI ||
-         (rule == Rule::NarrowestCategory && second->info.radius_p == best->info.radius_p) ||
+         ((rule == Rule::NarrowestCategory || rule == Rule::WidestSpanNarrowest) &&
+          second->info.radius_p == best->info.radius_p) ||
          (rule == Rule::MostSupport && second->info.support == best->info.support))) {
       d.tie = true;
       d.runner_up.decided = true;

@@ -18,11 +18,12 @@
 namespace arena {
 
 enum class Rule {
-  HighestMI = 0,          // libcoil's default: highest I (reproduces coil_query)
-  NarrowestCategory = 1,  // smallest P-radius first, then highest I
-  MostSupport = 2,        // most candidates behind the item first, then highest I
+  HighestMI = 0,            // libcoil's default: highest I (reproduces coil_query)
+  NarrowestCategory = 1,    // smallest P-radius first, then highest I
+  MostSupport = 2,          // most candidates behind the item first, then highest I
+  WidestSpanNarrowest = 3,  // widest P-span, then smallest P-radius, then highest I
 };
-constexpr int kRules = 3;
+constexpr int kRules = 4;
 const char* rule_name(Rule r);
 
 StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<ChannelSpec>& specs,
