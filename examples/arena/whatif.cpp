@@ -15,6 +15,8 @@ const char* rule_name(Rule r) {
       return "most support first";
     case Rule::WidestSpanNarrowest:
       return "widest span, then narrowest";
+    case Rule::SimplestAction:
+      return "simplest action, then as above";
   }
   return "?";
 }
@@ -68,7 +70,11 @@ int span_size(std::uint64_t s) {
 }
 
 bool above(const ItemTrace& a, const ItemTrace& b, Rule rule) {
-  if (rule == Rule::WidestSpanNarrowest) {
+  if (rule == Rule::SimplestAction) {
+    int aa = span_size(a.info.a_span), ab = span_size(b.info.a_span);
+    if (aa != ab) return aa < ab;
+  }
+  if (rule == Rule::WidestSpanNarrowest || rule == Rule::SimplestAction) {
     int sa = span_size(a.info.p_span), sb = span_size(b.info.p_span);
     if (sa != sb) return sa > sb;
     if (a.info.radius_p != b.info.radius_p) return a.info.radius_p < b.info.radius_p;
@@ -117,7 +123,8 @@ StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<Ch
         std::fabs(second->info.mutual_information - best->info.mutual_information) <=
             1e-9 * std::fmax(1.0, std::fabs(best->info.mutual_information)) &&
         (rule == Rule::HighestMI ||
-         ((rule == Rule::NarrowestCategory || rule == Rule::WidestSpanNarrowest) &&
+         ((rule == Rule::NarrowestCategory || rule == Rule::WidestSpanNarrowest ||
+           rule == Rule::SimplestAction) &&
           second->info.radius_p == best->info.radius_p) ||
          (rule == Rule::MostSupport && second->info.support == best->info.support))) {
       d.tie = true;

@@ -22,8 +22,9 @@ enum class Rule {
   NarrowestCategory = 1,    // smallest P-radius first, then highest I
   MostSupport = 2,          // most candidates behind the item first, then highest I
   WidestSpanNarrowest = 3,  // widest P-span, then smallest P-radius, then highest I
+  SimplestAction = 4,       // fewest channels in the A-span, then as WidestSpanNarrowest
 };
-constexpr int kRules = 4;
+constexpr int kRules = 5;
 const char* rule_name(Rule r);
 
 StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<ChannelSpec>& specs,
