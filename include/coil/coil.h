@@ -23,10 +23,19 @@
  * (version, status strings, init functions, feature helpers, estimate) are
  * safe from any thread.
  *
- * Ownership: the library never keeps a pointer the caller passed in; it
- * copies what it needs (names, labels) during coil_create.  Strings it
- * returns stay valid until the next call on the same instance (per-instance
- * strings) or forever (static strings), as each function says.
+ * Ownership: the library copies what it needs (names, labels, the config)
+ * during coil_create and keeps no pointer into the caller's structs or
+ * arrays.  The exceptions are the callbacks and their user pointers
+ * (config.allocator, config.log, config.log_user): they are called for the
+ * instance's whole life, up to and including coil_destroy, and must stay
+ * valid that long.  Output buffers are only written during the call that
+ * receives them.  Strings the library returns are static (version, status
+ * strings), per instance until coil_destroy (channel names), or valid until
+ * the next call on the same instance or thread (error sentences).
+ *
+ * Per function below, "Thread:" repeats which rule applies:
+ *   any      - safe from any thread at any time (touches no instance);
+ *   instance - the instance's thread only (see above).
  */
 #ifndef COIL_COIL_H
 #define COIL_COIL_H
@@ -158,14 +167,15 @@ enum {
  * align that alloc was given.  Both are called only from coil_create and
  * coil_destroy of the instance they were given to; a tick never allocates. */
 typedef struct coil_allocator {
-  void *(*alloc)(void *user, size_t size, size_t align);
-  void (*free)(void *user, void *ptr, size_t size, size_t align);
-  void *user;
+  void* (*alloc)(void* user, size_t size, size_t align);
+  void (*free)(void* user, void* ptr, size_t size, size_t align);
+  void* user;
 } coil_allocator;
 
-/* Called synchronously from the thread using the instance.  `message` is
+/* Called synchronously from the thread using the instance, from inside a
+ * libcoil call: it must not call back into the same instance.  `message` is
  * valid only during the call. */
-typedef void (*coil_log_fn)(void *user, int32_t level, const char *message);
+typedef void (*coil_log_fn)(void* user, int32_t level, const char* message);
 
 /* ------------------------------------------------------------------ */
 /* Configuration.  Fill with coil_config_init, then edit.              */
@@ -197,25 +207,25 @@ typedef struct coil_config {
   coil_allocator allocator;           /* all NULL: the C library's         */
   uint64_t memory_budget;             /* bytes; 0 = no limit               */
   coil_log_fn log;                    /* NULL: no logging                  */
-  void *log_user;
-  int32_t log_level;                  /* least level passed to log         */
-  int32_t reserved1;                  /* must be 0                         */
-  int32_t skip_universal_categories;  /* 1: the MI search never takes a
-                                         P-radius whose category holds every
-                                         perceptual state of its span (such
-                                         a "category" only tells the
-                                         perception-first flag apart);
-                                         0: the literal search (1)          */
-  int32_t reserved2;                  /* must be 0                         */
+  void* log_user;
+  int32_t log_level;                 /* least level passed to log         */
+  int32_t reserved1;                 /* must be 0                         */
+  int32_t skip_universal_categories; /* 1: the MI search never takes a
+                                        P-radius whose category holds every
+                                        perceptual state of its span (such
+                                        a "category" only tells the
+                                        perception-first flag apart);
+                                        0: the literal search (1)          */
+  int32_t reserved2;                 /* must be 0                         */
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit. */
 typedef struct coil_channel_def {
   uint32_t struct_size;
   int32_t kind;                   /* COIL_KIND_*                          */
-  const char *name;               /* UTF-8, unique, not empty             */
-  const double *labels;           /* label_count distinct finite labels   */
-  const char *const *label_names; /* NULL, or label_count UTF-8 names     */
+  const char* name;               /* UTF-8, unique, not empty             */
+  const double* labels;           /* label_count distinct finite labels   */
+  const char* const* label_names; /* NULL, or label_count UTF-8 names     */
   uint32_t label_count;           /* 1..255 (2.. for an action channel)   */
   int32_t role;                   /* perception only: COIL_ROLE_*         */
   double rest;                    /* action: the "not doing this" label;
@@ -240,7 +250,7 @@ typedef struct coil_decision {
   int32_t item_id;           /* the item used, or -1                     */
   int32_t item_kind;         /* COIL_ITEM_*, or -1                       */
   double mutual_information; /* the item's I, or 0                       */
-  double *actions;
+  double* actions;
   uint32_t actions_capacity;
   uint32_t action_count;
 } coil_decision;
@@ -253,20 +263,20 @@ typedef struct coil_decision {
  * rows are needed and the call returns COIL_ERR_BUFFER_TOO_SMALL. */
 typedef struct coil_policy_table {
   uint32_t struct_size;
-  uint32_t row_capacity;      /* in                                       */
-  uint32_t row_count;         /* out                                      */
-  uint32_t perception_count;  /* out: perception channels (columns)       */
-  uint32_t action_count;      /* out: action channels (columns)           */
+  uint32_t row_capacity;     /* in                                       */
+  uint32_t row_count;        /* out                                      */
+  uint32_t perception_count; /* out: perception channels (columns)       */
+  uint32_t action_count;     /* out: action channels (columns)           */
   uint32_t reserved0;
-  double *perception;         /* row_capacity x perception_count          */
-  double *actions;            /* row_capacity x action_count: the choice  */
-  int32_t *outcome;           /* COIL_OUTCOME_* of the choice             */
-  int32_t *item_id;           /* the item chosen, or -1                   */
-  double *mutual_information; /* its I                                    */
-  double *runner_up_actions;  /* the best matching item proposing another
+  double* perception;         /* row_capacity x perception_count          */
+  double* actions;            /* row_capacity x action_count: the choice  */
+  int32_t* outcome;           /* COIL_OUTCOME_* of the choice             */
+  int32_t* item_id;           /* the item chosen, or -1                   */
+  double* mutual_information; /* its I                                    */
+  double* runner_up_actions;  /* the best matching item proposing another
                                  action; rest labels if none              */
-  int32_t *runner_up_item_id; /* or -1                                    */
-  double *runner_up_mutual_information;
+  int32_t* runner_up_item_id; /* or -1                                    */
+  double* runner_up_mutual_information;
 } coil_policy_table;
 
 /* One long-term-memory item.  `means` is the caller's buffer with one
@@ -275,16 +285,16 @@ typedef struct coil_policy_table {
  * one, NaN outside the item's spans. */
 typedef struct coil_item_info {
   uint32_t struct_size;
-  uint32_t id;         /* stable while the item lives                       */
-  int32_t kind;        /* COIL_ITEM_*                                       */
-  uint32_t support;    /* candidates that built it (merges add up)          */
-  uint64_t a_span;     /* bit i set: channel i is in the A-span             */
-  uint64_t p_span;     /* bit i set: channel i is in the P-span             */
+  uint32_t id;      /* stable while the item lives                       */
+  int32_t kind;     /* COIL_ITEM_*                                       */
+  uint32_t support; /* candidates that built it (merges add up)          */
+  uint64_t a_span;  /* bit i set: channel i is in the A-span             */
+  uint64_t p_span;  /* bit i set: channel i is in the P-span             */
   double radius_a;
   double radius_p;
   double mutual_information;
-  double created_at;   /* timestamp of the step that made it               */
-  double *means;
+  double created_at; /* timestamp of the step that made it               */
+  double* means;
   uint32_t means_capacity;
   uint32_t means_count;
 } coil_item_info;
@@ -295,24 +305,24 @@ typedef struct coil_stats {
   uint32_t reserved0;
   uint64_t ticks;
   uint64_t a_events;
-  uint64_t a_events_cut;          /* closed by max length or a full timeline */
+  uint64_t a_events_cut; /* closed by max length or a full timeline */
   uint64_t p_events;
   uint64_t ap_events;
   uint64_t stm_evicted;
-  uint64_t candidates;            /* M-E candidates made                 */
-  uint64_t candidates_evicted;    /* dropped from a full MTM             */
-  uint64_t mi_runs;               /* mutual-information filter runs      */
-  uint64_t items;                 /* items made (merges not counted)     */
+  uint64_t candidates;         /* M-E candidates made                 */
+  uint64_t candidates_evicted; /* dropped from a full MTM             */
+  uint64_t mi_runs;            /* mutual-information filter runs      */
+  uint64_t items;              /* items made (merges not counted)     */
   uint64_t items_merged;
-  uint64_t items_evicted;         /* dropped from a full LTM             */
-  uint64_t timeline_evicted;      /* change records dropped              */
-  uint64_t subevents_dropped;     /* over max_subevents_per_event        */
-  uint64_t pairs_dropped;         /* over max_pairs_per_ap_event         */
-  uint64_t decisions;             /* act-mode decisions                  */
-  uint64_t arena_bytes;           /* bytes the instance holds            */
-  uint64_t arena_bytes_in_use;    /* of which in use now                 */
-  uint64_t arena_high_water;      /* most ever in use                    */
-  uint64_t allocator_calls;       /* calls to alloc since coil_create    */
+  uint64_t items_evicted;      /* dropped from a full LTM             */
+  uint64_t timeline_evicted;   /* change records dropped              */
+  uint64_t subevents_dropped;  /* over max_subevents_per_event        */
+  uint64_t pairs_dropped;      /* over max_pairs_per_ap_event         */
+  uint64_t decisions;          /* act-mode decisions                  */
+  uint64_t arena_bytes;        /* bytes the instance holds            */
+  uint64_t arena_bytes_in_use; /* of which in use now                 */
+  uint64_t arena_high_water;   /* most ever in use                    */
+  uint64_t allocator_calls;    /* calls to alloc since coil_create    */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */
@@ -330,122 +340,129 @@ typedef struct coil_t coil_t;
 /* Version and status. Safe from any thread; static strings.           */
 /* ------------------------------------------------------------------ */
 COIL_API uint32_t coil_version(void);           /* COIL_VERSION_NUMBER */
-COIL_API const char *coil_version_string(void); /* "1.0.0"             */
-COIL_API const char *coil_status_string(coil_status status);
+COIL_API const char* coil_version_string(void); /* "1.0.0"             */
+COIL_API const char* coil_status_string(coil_status status);
 
 /* The sentence saying what the last failed call on `coil` got wrong ("" if
  * none).  With coil == NULL: the last failure of a call that had no
  * instance (coil_create, init, helpers) on this thread.  Never NULL; valid
  * until the next call on the same instance (or thread, for NULL). */
-COIL_API const char *coil_last_error(const coil_t *coil);
+COIL_API const char* coil_last_error(const coil_t* coil);
 
 /* ------------------------------------------------------------------ */
 /* Set-up.                                                             */
 /* ------------------------------------------------------------------ */
 
 /* Fill every field with its default.  struct_size is the caller's
- * sizeof(coil_config); only that many bytes are written. */
-COIL_API coil_status coil_config_init(coil_config *config, uint32_t struct_size);
-COIL_API coil_status coil_channel_def_init(coil_channel_def *def, uint32_t struct_size);
+ * sizeof(coil_config); only that many bytes are written.  Thread: any. */
+COIL_API coil_status coil_config_init(coil_config* config, uint32_t struct_size);
+COIL_API coil_status coil_channel_def_init(coil_channel_def* def, uint32_t struct_size);
 
-/* Bytes coil_create would ask the allocator for (all of it, at once). */
-COIL_API coil_status coil_memory_estimate(const coil_config *config,
-                                          const coil_channel_def *channels,
-                                          uint32_t channel_count, uint64_t *out_bytes);
+/* Bytes coil_create would ask the allocator for (all of it, at once).
+ * Thread: any. */
+COIL_API coil_status coil_memory_estimate(const coil_config* config,
+                                          const coil_channel_def* channels, uint32_t channel_count,
+                                          uint64_t* out_bytes);
 
 /* Create an instance.  config may be NULL for defaults.  Channels are
  * numbered 0..channel_count-1 in the order given (at most 64; at least one
- * action and one perception channel).  On failure *out is NULL and
- * coil_last_error(NULL) says why. */
-COIL_API coil_status coil_create(const coil_config *config, const coil_channel_def *channels,
-                                 uint32_t channel_count, coil_t **out);
+ * action and one perception channel).  The one allocation an instance ever
+ * makes happens here.  On failure *out is NULL, nothing is left allocated,
+ * and coil_last_error(NULL) says why.  Thread: any (the new instance then
+ * belongs to the calling thread until handed over). */
+COIL_API coil_status coil_create(const coil_config* config, const coil_channel_def* channels,
+                                 uint32_t channel_count, coil_t** out);
 
-/* Free the instance and everything it holds.  NULL is accepted. */
-COIL_API coil_status coil_destroy(coil_t *coil);
+/* Free the instance and everything it holds.  NULL is accepted.  Every
+ * string the instance returned (channel names, error sentence) becomes
+ * invalid.  Thread: instance. */
+COIL_API coil_status coil_destroy(coil_t* coil);
 
 /* ------------------------------------------------------------------ */
-/* Channels.                                                           */
+/* Channels.  Thread: instance.                                        */
 /* ------------------------------------------------------------------ */
-COIL_API coil_status coil_channel_count(const coil_t *coil, uint32_t *out_count);
-COIL_API coil_status coil_channel_find(const coil_t *coil, const char *name,
-                                       uint32_t *out_index);
+COIL_API coil_status coil_channel_count(const coil_t* coil, uint32_t* out_count);
+COIL_API coil_status coil_channel_find(const coil_t* coil, const char* name, uint32_t* out_index);
 /* Kind (COIL_KIND_*) and label count of channel `index`. */
-COIL_API coil_status coil_channel_kind(const coil_t *coil, uint32_t index, int32_t *out_kind,
-                                       uint32_t *out_label_count);
+COIL_API coil_status coil_channel_kind(const coil_t* coil, uint32_t index, int32_t* out_kind,
+                                       uint32_t* out_label_count);
 /* The channel's name; valid while the instance lives. */
-COIL_API coil_status coil_channel_name(const coil_t *coil, uint32_t index,
-                                       const char **out_name);
+COIL_API coil_status coil_channel_name(const coil_t* coil, uint32_t index, const char** out_name);
 /* The channel's labels, in declaration order. */
-COIL_API coil_status coil_channel_labels(const coil_t *coil, uint32_t index, double *labels,
-                                         uint32_t capacity, uint32_t *out_count);
+COIL_API coil_status coil_channel_labels(const coil_t* coil, uint32_t index, double* labels,
+                                         uint32_t capacity, uint32_t* out_count);
 
 /* ------------------------------------------------------------------ */
-/* The tick.                                                           */
+/* The tick.  Thread: instance.  None of these allocate.               */
 /* ------------------------------------------------------------------ */
 
 /* Set channel `channel`'s value for the tick being built (sample and hold:
  * a channel not pushed keeps its last value).  A rejected value changes
  * nothing. */
-COIL_API coil_status coil_push_sensor(coil_t *coil, uint32_t channel, double value);
+COIL_API coil_status coil_push_sensor(coil_t* coil, uint32_t channel, double value);
 
 /* Close the tick that starts at `timestamp` (seconds, finite, larger than
  * the previous step's).  Observe mode: segmentation, co-occurrence,
  * recurrence and mutual-information filtering.  Act mode: writes the
  * decision for the imitator's perceptual state.  decision may be NULL. */
-COIL_API coil_status coil_step(coil_t *coil, double timestamp, coil_decision *decision);
+COIL_API coil_status coil_step(coil_t* coil, double timestamp, coil_decision* decision);
 
 /* Switch mode (COIL_MODE_*).  Leaving observe mode closes the open A-event
  * and files what it yields; entering it starts fresh events.  What was
  * learned is kept either way. */
-COIL_API coil_status coil_set_mode(coil_t *coil, int32_t mode);
-COIL_API coil_status coil_get_mode(const coil_t *coil, int32_t *out_mode);
+COIL_API coil_status coil_set_mode(coil_t* coil, int32_t mode);
+COIL_API coil_status coil_get_mode(const coil_t* coil, int32_t* out_mode);
 
 /* ------------------------------------------------------------------ */
-/* What was learned.  None of these change the instance.               */
+/* What was learned.  None of these change what the instance learned   */
+/* or its random stream.  Thread: instance (even though they take a    */
+/* const pointer: they use the instance's scratch memory and error     */
+/* sentence).                                                          */
 /* ------------------------------------------------------------------ */
 
 /* The act-mode decision for a perceptual state: one value per perception
  * channel, in declaration order (snapped like a push).  A random no-match
  * action is drawn from the seed and the state, so it is repeatable. */
-COIL_API coil_status coil_query(const coil_t *coil, const double *perception,
-                                uint32_t perception_count, coil_decision *decision);
+COIL_API coil_status coil_query(const coil_t* coil, const double* perception,
+                                uint32_t perception_count, coil_decision* decision);
 
-COIL_API coil_status coil_policy(const coil_t *coil, coil_policy_table *table);
+COIL_API coil_status coil_policy(const coil_t* coil, coil_policy_table* table);
 
-COIL_API coil_status coil_item_count(const coil_t *coil, uint32_t *out_count);
+COIL_API coil_status coil_item_count(const coil_t* coil, uint32_t* out_count);
 /* Item `index` (0 = oldest) of LTM. */
-COIL_API coil_status coil_item_get(const coil_t *coil, uint32_t index, coil_item_info *out);
+COIL_API coil_status coil_item_get(const coil_t* coil, uint32_t index, coil_item_info* out);
 
-COIL_API coil_status coil_stats_get(const coil_t *coil, coil_stats *out);
+COIL_API coil_status coil_stats_get(const coil_t* coil, coil_stats* out);
 
 /* ------------------------------------------------------------------ */
 /* Feature extraction (DESIGN.md step 1).  Angles in radians, measured  */
 /* anticlockwise (x right, y up); a clockwise turn is label 1.          */
+/* Thread: any (a failure sets this thread's coil_last_error(NULL)).    */
 /* ------------------------------------------------------------------ */
 
 /* angle wrapped into (-pi, pi]. */
-COIL_API coil_status coil_feature_wrap_angle(double angle, double *out);
+COIL_API coil_status coil_feature_wrap_angle(double angle, double* out);
 
 /* Turning direction between two headings `dt` seconds apart: 1 clockwise,
  * -1 anticlockwise, 0 when the turn rate is at most `dead_band` rad/s. */
 COIL_API coil_status coil_feature_turn(double heading_before, double heading_after, double dt,
-                                       double dead_band, double *out_label);
+                                       double dead_band, double* out_label);
 
 /* Motion relative to heading from a displacement over `dt` seconds: 0 when
  * the speed is at most `dead_band`, 1 when the displacement is within
  * `forward_half_angle` of `heading`, -1 otherwise ("other than forward"). */
 COIL_API coil_status coil_feature_motion(double dx, double dy, double dt, double heading,
                                          double dead_band, double forward_half_angle,
-                                         double *out_label);
+                                         double* out_label);
 
 /* The bearing class (COIL_BEARING_*) of the visible target nearest the
  * centre of view of an observer at (x, y) facing `heading`.  targets_xy
  * holds target_count (x, y) pairs.  out_target_index (may be NULL) gets the
  * chosen target's index, or -1 when none is visible. */
 COIL_API coil_status coil_feature_bearing(double x, double y, double heading,
-                                          const coil_view_cone *cone, const double *targets_xy,
-                                          uint32_t target_count, double *out_label,
-                                          int32_t *out_target_index);
+                                          const coil_view_cone* cone, const double* targets_xy,
+                                          uint32_t target_count, double* out_label,
+                                          int32_t* out_target_index);
 
 /* COIL_CDEF_END */
 

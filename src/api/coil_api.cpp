@@ -56,6 +56,37 @@ coil_status check_decision(ErrorText& error, const char* fn, const coil_decision
   return COIL_OK;
 }
 
+// Reads the caller's channel array with the caller's struct_size as the
+// stride, into full-size definitions (fields the caller's version lacks get
+// their defaults), so that coil_channel_def can grow.  `out` holds
+// kMaxChannels definitions.
+coil_status read_channels(const coil_channel_def* in, std::uint32_t count, coil_channel_def* out,
+                          ErrorText& error, const char* fn) {
+  if (count == 0 || in == nullptr || count > coil::kMaxChannels)
+    return coil::ChannelSet::validate(in, count, error);  // says what is wrong
+  const std::uint32_t stride = in[0].struct_size;
+  constexpr std::uint32_t min = COIL_V1_SIZE(coil_channel_def, weight);
+  if (stride < min)
+    return error.set(COIL_ERR_STRUCT_SIZE,
+                     "{}: channels[0].struct_size is {} (expected at least {}; fill it with "
+                     "coil_channel_def_init)",
+                     fn, stride, min);
+  const unsigned char* base = reinterpret_cast<const unsigned char*>(in);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    coil_channel_def d;
+    std::memset(&d, 0, sizeof d);
+    std::memcpy(&d, base + std::size_t(i) * stride, stride < sizeof d ? stride : sizeof d);
+    if (d.struct_size != stride)
+      return error.set(COIL_ERR_STRUCT_SIZE,
+                       "{}: channels[{}].struct_size is {} but channels[0].struct_size is {} "
+                       "(one array, one size)",
+                       fn, i, d.struct_size, stride);
+    d.struct_size = sizeof d;
+    out[i] = d;
+  }
+  return coil::ChannelSet::validate(out, count, error);
+}
+
 }  // namespace
 
 extern "C" {
@@ -153,9 +184,10 @@ COIL_API coil_status coil_memory_estimate(const coil_config* config,
     coil_config cfg;
     coil_status s = coil::read_config(config, &cfg, err, "coil_memory_estimate");
     if (s != COIL_OK) return s;
-    s = coil::ChannelSet::validate(channels, channel_count, err);
+    coil_channel_def defs[coil::kMaxChannels];
+    s = read_channels(channels, channel_count, defs, err, "coil_memory_estimate");
     if (s != COIL_OK) return s;
-    *out_bytes = Engine::block_bytes(cfg, channels, channel_count);
+    *out_bytes = Engine::block_bytes(cfg, defs, channel_count);
     return COIL_OK;
   });
 }
@@ -169,9 +201,10 @@ COIL_API coil_status coil_create(const coil_config* config, const coil_channel_d
     coil_config cfg;
     coil_status s = coil::read_config(config, &cfg, err, "coil_create");
     if (s != COIL_OK) return s;
-    s = coil::ChannelSet::validate(channels, channel_count, err);
+    coil_channel_def defs[coil::kMaxChannels];
+    s = read_channels(channels, channel_count, defs, err, "coil_create");
     if (s != COIL_OK) return s;
-    std::size_t bytes = Engine::block_bytes(cfg, channels, channel_count);
+    std::size_t bytes = Engine::block_bytes(cfg, defs, channel_count);
     if (cfg.memory_budget != 0 && bytes > cfg.memory_budget)
       return err.set(COIL_ERR_OUT_OF_MEMORY,
                      "coil_create: the instance needs {} bytes but config->memory_budget is {} "
@@ -193,7 +226,7 @@ COIL_API coil_status coil_create(const coil_config* config, const coil_channel_d
                      "coil_create: config->allocator.alloc returned memory not aligned to {} bytes",
                      kAlign);
     }
-    Engine* e = Engine::build(block, bytes, cfg, channels, channel_count);
+    Engine* e = Engine::build(block, bytes, cfg, defs, channel_count);
     if (e == nullptr) {
       cfg.allocator.free(cfg.allocator.user, block, bytes, kAlign);
       return err.set(COIL_ERR_INTERNAL, "coil_create: the memory layout did not fit (a bug)");
