@@ -162,7 +162,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       for (int i = 0; i < kTask1Classes; ++i) {
         p[static_cast<std::size_t>(i)] =
             reselect(items, learner.channels(), {kTask1Bearings[static_cast<std::size_t>(i)]},
-                     static_cast<Rule>(rule), fallback);
+                     static_cast<Rule>(rule), fallback, cfg.learner.config.conflict_rule);
         if (rule == 0 && !same_choice(p[static_cast<std::size_t>(i)].best,
                                       coil_p[static_cast<std::size_t>(i)].best)) {
           ++r.c.whatif_mismatches;
@@ -317,7 +317,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
           d = reselect(items, learner.channels(),
                        {kTask2Bearings[static_cast<std::size_t>(b)],
                         kTask2Affiliations[static_cast<std::size_t>(a)]},
-                       static_cast<Rule>(rule), fallback);
+                       static_cast<Rule>(rule), fallback, cfg.learner.config.conflict_rule);
           if (rule == 0 &&
               !same_choice(d.best,
                            coil_p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)].best)) {

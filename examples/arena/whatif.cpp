@@ -8,7 +8,7 @@ namespace arena {
 const char* rule_name(Rule r) {
   switch (r) {
     case Rule::HighestMI:
-      return "highest I (libcoil's rule)";
+      return "libcoil's own rule";
     case Rule::NarrowestCategory:
       return "narrowest P-category first";
     case Rule::MostSupport:
@@ -69,7 +69,11 @@ int span_size(std::uint64_t s) {
   return n;
 }
 
-bool above(const ItemTrace& a, const ItemTrace& b, Rule rule) {
+bool above(const ItemTrace& a, const ItemTrace& b, Rule rule, int conflict) {
+  if (rule == Rule::HighestMI && conflict == COIL_CONFLICT_MOST_SPECIFIC) {
+    int sa = span_size(a.info.p_span), sb = span_size(b.info.p_span);
+    if (sa != sb) return sa > sb;
+  }
   if (rule == Rule::SimplestAction) {
     int aa = span_size(a.info.a_span), ab = span_size(b.info.a_span);
     if (aa != ab) return aa < ab;
@@ -96,7 +100,8 @@ bool above(const ItemTrace& a, const ItemTrace& b, Rule rule) {
 }  // namespace
 
 StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<ChannelSpec>& specs,
-                       const std::vector<double>& perception, Rule rule, bool fallback) {
+                       const std::vector<double>& perception, Rule rule, bool fallback,
+                       int conflict_rule) {
   StateDecision d;
   for (int pass = 0; pass < 2; ++pass) {
     const int kind = pass == 0 ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
@@ -105,7 +110,7 @@ StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<Ch
     for (const ItemTrace& it : items) {
       if (it.info.kind != kind) continue;
       if (p_distance(it, specs, perception) > it.info.radius_p + 1e-12) continue;
-      if (!best || above(it, *best, rule)) best = &it;
+      if (!best || above(it, *best, rule, conflict_rule)) best = &it;
     }
     if (!best) continue;
     d.best.decided = true;
@@ -117,7 +122,7 @@ StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<Ch
       if (it.info.kind != kind) continue;
       if (p_distance(it, specs, perception) > it.info.radius_p + 1e-12) continue;
       if (action_of(it, specs) == d.best.actions) continue;
-      if (!second || above(it, *second, rule)) second = &it;
+      if (!second || above(it, *second, rule, conflict_rule)) second = &it;
     }
     if (second &&
         std::fabs(second->info.mutual_information - best->info.mutual_information) <=

@@ -28,6 +28,7 @@ constexpr int kRules = 5;
 const char* rule_name(Rule r);
 
 StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<ChannelSpec>& specs,
-                       const std::vector<double>& perception, Rule rule, bool fallback);
+                       const std::vector<double>& perception, Rule rule, bool fallback,
+                       int conflict_rule);
 
 }  // namespace arena
