@@ -1,5 +1,7 @@
 #include "features.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +17,27 @@ void check(coil_status s, const char* what) {
 }
 
 }  // namespace
+
+bool set_feature_param(FeatureParams& f, const std::string& name, const std::string& value,
+                       std::string* error) {
+  char* end = nullptr;
+  double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v) || v < 0) {
+    if (error) *error = "--features " + name + ": '" + value + "' is not a number >= 0";
+    return false;
+  }
+  if (name == "turn_dead_band") {
+    f.turn_dead_band = deg(v);
+  } else if (name == "motion_dead_band") {
+    f.motion_dead_band = v;
+  } else if (name == "forward_half_angle") {
+    f.forward_half_angle = deg(v);
+  } else {
+    if (error) *error = "unknown feature parameter '" + name + "'";
+    return false;
+  }
+  return true;
+}
 
 coil_view_cone make_cone(const WorldParams& w) {
   coil_view_cone cone{};

@@ -7,6 +7,7 @@
 // in the paper).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "coil/coil.h"
@@ -22,6 +23,11 @@ struct FeatureParams {
   double motion_dead_band = 0.5;        // m/s: slower is "not moving"
   double forward_half_angle = deg(45);  // displacement within this of the heading: forward
 };
+
+// Sets one FeatureParams field by name (angles in degrees, turn_dead_band
+// in degrees per second); false if unknown or not a number.
+bool set_feature_param(FeatureParams& f, const std::string& name, const std::string& value,
+                       std::string* error);
 
 // Affiliation labels of Task 2 (a nominal channel).
 enum : int { kAffNone = 0, kAffFriend = 1, kAffEnemy = 2 };

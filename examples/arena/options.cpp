@@ -91,7 +91,7 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
     }
     if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
         a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
-        a == "--world" || a == "--noise") {
+        a == "--world" || a == "--noise" || a == "--features") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -153,6 +153,14 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
         return false;
       }
       if (!set_learner_param(o.cfg.learner, k, val, error)) return false;
+    } else if (a == "--features") {
+      std::string k, val;
+      if (!split_kv(v, k, val)) {
+        if (error) *error = "--features takes name=value";
+        return false;
+      }
+      if (!set_feature_param(o.cfg.features, k, val, error)) return false;
+      o.info.world_set.push_back("features." + v);
     } else if (a == "--noise") {
       std::string k, val;
       if (!split_kv(v, k, val)) {
@@ -191,6 +199,8 @@ void print_help(std::FILE* out) {
       "  --set NAME=VALUE    a learner parameter (coil_config field, or CHANNEL.weight,\n"
       "                      CHANNEL.scale); repeatable; --list-params lists them\n"
       "  --world NAME=VALUE  a world parameter (geometry, timing; angles in degrees)\n"
+      "  --features NAME=VALUE  the imitator's feature extraction: turn_dead_band (deg/s,\n"
+      "                      10), motion_dead_band (m/s, 0.5), forward_half_angle (deg, 45)\n"
       "  --noise NAME=VALUE  change the expert's noise model: for diagnosis only, never\n"
       "                      for results (the tables then say so)\n"
       "  --json              print a JSON summary instead of the tables\n"

@@ -17,6 +17,8 @@ const char* rule_name(Rule r) {
       return "widest span, then narrowest";
     case Rule::SimplestAction:
       return "simplest action, then as above";
+    case Rule::NarrowestBySupport:
+      return "widest, narrowest, then support";
   }
   return "?";
 }
@@ -78,7 +80,8 @@ bool above(const ItemTrace& a, const ItemTrace& b, Rule rule, int conflict) {
     int aa = span_size(a.info.a_span), ab = span_size(b.info.a_span);
     if (aa != ab) return aa < ab;
   }
-  if (rule == Rule::WidestSpanNarrowest || rule == Rule::SimplestAction) {
+  if (rule == Rule::WidestSpanNarrowest || rule == Rule::SimplestAction ||
+      rule == Rule::NarrowestBySupport) {
     int sa = span_size(a.info.p_span), sb = span_size(b.info.p_span);
     if (sa != sb) return sa > sb;
     if (a.info.radius_p != b.info.radius_p) return a.info.radius_p < b.info.radius_p;
@@ -86,7 +89,8 @@ bool above(const ItemTrace& a, const ItemTrace& b, Rule rule, int conflict) {
   if (rule == Rule::NarrowestCategory && a.info.radius_p != b.info.radius_p) {
     return a.info.radius_p < b.info.radius_p;
   }
-  if (rule == Rule::MostSupport && a.info.support != b.info.support) {
+  if ((rule == Rule::MostSupport || rule == Rule::NarrowestBySupport) &&
+      a.info.support != b.info.support) {
     return a.info.support > b.info.support;
   }
   if (a.info.mutual_information != b.info.mutual_information) {
@@ -131,7 +135,9 @@ StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<Ch
          ((rule == Rule::NarrowestCategory || rule == Rule::WidestSpanNarrowest ||
            rule == Rule::SimplestAction) &&
           second->info.radius_p == best->info.radius_p) ||
-         (rule == Rule::MostSupport && second->info.support == best->info.support))) {
+         ((rule == Rule::MostSupport || rule == Rule::NarrowestBySupport) &&
+          second->info.support == best->info.support &&
+          (rule == Rule::MostSupport || second->info.radius_p == best->info.radius_p)))) {
       d.tie = true;
       d.runner_up.decided = true;
       d.runner_up.actions = action_of(*second, specs);

@@ -23,8 +23,9 @@ enum class Rule {
   MostSupport = 2,          // most candidates behind the item first, then highest I
   WidestSpanNarrowest = 3,  // widest P-span, then smallest P-radius, then highest I
   SimplestAction = 4,       // fewest channels in the A-span, then as WidestSpanNarrowest
+  NarrowestBySupport = 5,   // widest P-span, smallest P-radius, then most support, then I
 };
-constexpr int kRules = 5;
+constexpr int kRules = 6;
 const char* rule_name(Rule r);
 
 StateDecision reselect(const std::vector<ItemTrace>& items, const std::vector<ChannelSpec>& specs,
