@@ -62,6 +62,7 @@ const Field kFields[] = {
     ARENA_ENUM(conflict_rule, kConflict),
     ARENA_FIELD(memory_budget, U64),
     ARENA_FIELD(skip_universal_categories, I32),
+    ARENA_FIELD(item_prototype, I32),
 };
 
 #undef ARENA_FIELD

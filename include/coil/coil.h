@@ -134,6 +134,13 @@ enum {
   COIL_CONFLICT_MOST_SPECIFIC = 1 /* widest P-span first, then highest I   */
 };
 
+/* Where a new item's A-prototype comes from. */
+enum {
+  COIL_PROTOTYPE_SEED = 0,    /* the seed candidate's (the paper)          */
+  COIL_PROTOTYPE_CENTROID = 1 /* the mean of the candidates inside both of
+                                 its spheres; the radii are kept          */
+};
+
 /* Item kinds. */
 enum { COIL_ITEM_MOTIVATION = 0, COIL_ITEM_EXPECTATION = 1 };
 
@@ -217,6 +224,10 @@ typedef struct coil_config {
                                         perception-first flag apart);
                                         0: the literal search (1)          */
   int32_t reserved2;                 /* must be 0                         */
+  int32_t item_prototype;            /* COIL_PROTOTYPE_*: the A-prototype,
+                                        whose nearest labels are the
+                                        item's action                      */
+  int32_t reserved3;                 /* must be 0                         */
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit. */

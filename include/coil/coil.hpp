@@ -264,6 +264,8 @@ class Config {
   Config& skip_universal_categories(bool v) {
     return set(raw_.skip_universal_categories, v ? 1 : 0);
   }
+  // COIL_PROTOTYPE_SEED (the paper) or COIL_PROTOTYPE_CENTROID.
+  Config& item_prototype(int32_t v) { return set(raw_.item_prototype, v); }
   Config& allocator(const coil_allocator& v) { return set(raw_.allocator, v); }
   Config& memory_budget(uint64_t bytes) { return set(raw_.memory_budget, bytes); }
   // fn is called synchronously on the thread using the instance.

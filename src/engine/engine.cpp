@@ -36,7 +36,7 @@ std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, st
       s * (sizeof(Triple) + 1) +
       Stm::scratch_bytes(static_cast<std::uint32_t>(s), c.max_pairs_per_ap_event);
   // The mutual-information filter and the items it makes.
-  std::size_t filter = mi_filter_scratch_bytes(c.mtm_capacity) +
+  std::size_t filter = mi_filter_scratch_bytes(c.mtm_capacity) + a_dims * sizeof(double) +
                        std::size_t(items_per_filter_run(c)) * sizeof(NewItem);
   // A decision (act mode, query, policy rows).
   std::size_t act = select_scratch_bytes(c.ltm_capacity, action_channels) +

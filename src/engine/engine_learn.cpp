@@ -86,7 +86,8 @@ void Engine::filter_candidates(double now) {
   Arena::Mark mark = scratch_.mark();
   const std::uint32_t most = items_per_filter_run(config_);
   NewItem* made = scratch_.alloc_array<NewItem>(most);
-  if (made == nullptr) {
+  double* centroid = scratch_.alloc_array<double>(channels_.actions().dims);
+  if (made == nullptr || centroid == nullptr) {
     scratch_.release(mark);
     log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
     return;
@@ -98,7 +99,9 @@ void Engine::filter_candidates(double now) {
   for (std::uint32_t i = 0; i < n; ++i) {
     const NewItem& m = made[i];
     CandidateRef c = mtm_.at(m.seed);
-    Item item{0,          m.perception_first, c.a_span, c.p_span,  c.a, c.p,
+    const double* a = c.a;
+    if (config_.item_prototype == COIL_PROTOTYPE_CENTROID) a = centroid_a(c, m, centroid);
+    Item item{0,          m.perception_first, c.a_span, c.p_span,  a,  c.p,
               m.radius_a, m.radius_p,         m.score,  m.support, now};
     Ltm::Added added = ltm_.add(channels_.actions(), channels_.perceptions(), item);
     if (added == Ltm::Added::merged) {
@@ -119,6 +122,26 @@ void Engine::filter_candidates(double now) {
     }
   }
   scratch_.release(mark);
+}
+
+// The mean A-prototype of the candidates inside both spheres of a new item
+// (its seed's span and flag): the item's "most representative" action when
+// the seed sits at the edge of its cluster.
+const double* Engine::centroid_a(const CandidateRef& seed, const NewItem& item, double* out) const {
+  const SideSpace& as = channels_.actions();
+  const SideSpace& ps = channels_.perceptions();
+  std::memset(out, 0, sizeof(double) * as.dims);
+  std::uint32_t members = 0;
+  for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
+    const CandidateRef y = mtm_.at(j);
+    if (candidate_distance_a(as, seed, y) > item.radius_a ||
+        candidate_distance_p(ps, seed, y) > item.radius_p)
+      continue;
+    for (std::uint32_t d = 0; d < as.dims; ++d) out[d] += y.a[d];
+    ++members;
+  }
+  for (std::uint32_t d = 0; d < as.dims; ++d) out[d] /= members;  // the seed is a member
+  return out;
 }
 
 void Engine::log(std::int32_t level, const char* text) const {

@@ -34,12 +34,13 @@ void default_config(coil_config* c) {
   c->memory_budget = 0;
   c->log_level = COIL_LOG_INFO;
   c->skip_universal_categories = 1;
+  c->item_prototype = COIL_PROTOTYPE_SEED;
 }
 
 coil_status read_config(const coil_config* in, coil_config* out, ErrorText& error, const char* fn) {
   default_config(out);
   if (in == nullptr) return COIL_OK;
-  constexpr std::size_t kFirstVersion = offsetof(coil_config, reserved2) + sizeof(std::int32_t);
+  constexpr std::size_t kFirstVersion = offsetof(coil_config, reserved3) + sizeof(std::int32_t);
   if (in->struct_size < kFirstVersion)
     return error.set(COIL_ERR_STRUCT_SIZE,
                      "{}: config->struct_size is {} (expected at least {}; fill the config with "
@@ -92,9 +93,10 @@ coil_status read_config(const coil_config* in, coil_config* out, ErrorText& erro
   if ((s = one_of(out->mi_smoothing, COIL_SMOOTHING_SUPPORT, "mi_smoothing"))) return s;
   if ((s = one_of(out->mi_measure, COIL_MI_UNCERTAINTY, "mi_measure"))) return s;
   if ((s = one_of(out->conflict_rule, COIL_CONFLICT_MOST_SPECIFIC, "conflict_rule"))) return s;
-  if (out->reserved0 != 0 || out->reserved1 != 0 || out->reserved2 != 0)
+  if (out->reserved0 != 0 || out->reserved1 != 0 || out->reserved2 != 0 || out->reserved3 != 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,
-                     "{}: config->reserved0, reserved1 and reserved2 must be 0", fn);
+                     "{}: config->reserved0, reserved1, reserved2 and reserved3 must be 0", fn);
+  if ((s = one_of(out->item_prototype, COIL_PROTOTYPE_CENTROID, "item_prototype"))) return s;
   if ((s = one_of(out->skip_universal_categories, 1, "skip_universal_categories"))) return s;
   if ((out->allocator.alloc == nullptr) != (out->allocator.free == nullptr))
     return error.set(COIL_ERR_NULL_ARGUMENT,

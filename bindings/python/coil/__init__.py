@@ -31,7 +31,7 @@ from . import _capi
 __all__ = [
     "Action", "Bearing", "Coil", "CoilError", "Config", "ConflictRule", "Decision", "Item",
     "ItemKind", "Kind", "LogLevel", "MiMeasure", "Mode", "NoMatch", "Outcome", "Perception",
-    "PolicyRow", "Role", "Scale", "Smoothing", "Stats", "Status", "bearing", "motion", "turn",
+    "PolicyRow", "Prototype", "Role", "Scale", "Smoothing", "Stats", "Status", "bearing", "motion", "turn",
     "version", "version_string", "wrap_angle",
 ]
 
@@ -95,6 +95,11 @@ class MiMeasure(enum.IntEnum):
 class ConflictRule(enum.IntEnum):
     HIGHEST_MI = 0
     MOST_SPECIFIC = 1
+
+
+class Prototype(enum.IntEnum):
+    SEED = 0
+    CENTROID = 1
 
 
 class ItemKind(enum.IntEnum):

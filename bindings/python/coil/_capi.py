@@ -63,6 +63,8 @@ class coil_config(ctypes.Structure):
         ("reserved1", ctypes.c_int32),
         ("skip_universal_categories", ctypes.c_int32),
         ("reserved2", ctypes.c_int32),
+        ("item_prototype", ctypes.c_int32),
+        ("reserved3", ctypes.c_int32),
     ]
 
 

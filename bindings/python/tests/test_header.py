@@ -142,8 +142,11 @@ class HeaderAgreement(unittest.TestCase):
         # The callback types, compared on their full signature.
         fields = dict((n, t) for t, n in structs(self.block)["coil_allocator"])
         self.assertEqual(fields["alloc"], "fnptr(void*)(void*user, size_t size, size_t align)")
-        self.assertIn("typedef void (*coil_log_fn)(void *user, int32_t level, const char *message)",
-                      re.sub(r"\s+", " ", self.block))
+        # Compared with the spaces around '*' taken out, whatever the header's style.
+        def squeeze(text):
+            return re.sub(r"\s*\*\s*", "*", re.sub(r"\s+", " ", text))
+        self.assertIn(squeeze("typedef void (*coil_log_fn)(void *user, int32_t level, "
+                              "const char *message)"), squeeze(self.block))
 
     def test_enums(self):
         values = constants(self.block)
@@ -152,6 +155,7 @@ class HeaderAgreement(unittest.TestCase):
             (coil.Scale, "COIL_SCALE_"), (coil.Mode, "COIL_MODE_"),
             (coil.NoMatch, "COIL_NO_MATCH_"), (coil.Smoothing, "COIL_SMOOTHING_"),
             (coil.MiMeasure, "COIL_MI_"), (coil.ConflictRule, "COIL_CONFLICT_"),
+            (coil.Prototype, "COIL_PROTOTYPE_"),
             (coil.ItemKind, "COIL_ITEM_"), (coil.Outcome, "COIL_OUTCOME_"),
             (coil.LogLevel, "COIL_LOG_"), (coil.Bearing, "COIL_BEARING_"),
         ]
