@@ -24,6 +24,7 @@ const Named kConflict[] = {{"highest_mi", COIL_CONFLICT_HIGHEST_MI},
                            {"most_specific", COIL_CONFLICT_MOST_SPECIFIC}};
 const Named kNoMatch[] = {
     {"none", COIL_NO_MATCH_NONE}, {"hold", COIL_NO_MATCH_HOLD}, {"random", COIL_NO_MATCH_RANDOM}};
+const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED}, {"centroid", COIL_PROTOTYPE_CENTROID}};
 const Named kScales[] = {{"ordinal", COIL_SCALE_ORDINAL}, {"nominal", COIL_SCALE_NOMINAL}};
 
 struct Field {
@@ -62,7 +63,7 @@ const Field kFields[] = {
     ARENA_ENUM(conflict_rule, kConflict),
     ARENA_FIELD(memory_budget, U64),
     ARENA_FIELD(skip_universal_categories, I32),
-    ARENA_FIELD(item_prototype, I32),
+    ARENA_ENUM(item_prototype, kPrototypes),
 };
 
 #undef ARENA_FIELD

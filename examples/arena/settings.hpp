@@ -30,7 +30,8 @@ bool init_settings(LearnerSettings& s, std::string* error);
 // name is a coil_config field (stm_capacity, mi_threshold, kappa, mi_measure
 // ...) or CHANNEL.weight / CHANNEL.scale.  Enumerations take their names
 // (mi_measure=bits|uncertainty, mi_smoothing=global|support,
-// conflict_rule=highest_mi|most_specific, no_match_policy=none|hold|random)
+// conflict_rule=highest_mi|most_specific, no_match_policy=none|hold|random,
+// item_prototype=seed|centroid)
 // or numbers.
 bool set_learner_param(LearnerSettings& s, const std::string& name, const std::string& value,
                        std::string* error);
