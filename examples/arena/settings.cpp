@@ -21,10 +21,13 @@ struct Named {
 const Named kMeasures[] = {{"bits", COIL_MI_BITS}, {"uncertainty", COIL_MI_UNCERTAINTY}};
 const Named kSmoothing[] = {{"global", COIL_SMOOTHING_GLOBAL}, {"support", COIL_SMOOTHING_SUPPORT}};
 const Named kConflict[] = {{"highest_mi", COIL_CONFLICT_HIGHEST_MI},
-                           {"most_specific", COIL_CONFLICT_MOST_SPECIFIC}};
+                           {"most_specific", COIL_CONFLICT_MOST_SPECIFIC},
+                           {"narrowest", COIL_CONFLICT_NARROWEST}};
 const Named kNoMatch[] = {
     {"none", COIL_NO_MATCH_NONE}, {"hold", COIL_NO_MATCH_HOLD}, {"random", COIL_NO_MATCH_RANDOM}};
-const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED}, {"centroid", COIL_PROTOTYPE_CENTROID}};
+const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED},
+                             {"centroid", COIL_PROTOTYPE_CENTROID},
+                             {"majority", COIL_PROTOTYPE_MAJORITY}};
 const Named kScales[] = {{"ordinal", COIL_SCALE_ORDINAL}, {"nominal", COIL_SCALE_NOMINAL}};
 
 struct Field {

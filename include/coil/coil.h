@@ -131,14 +131,18 @@ enum {
 /* How act mode ranks the items that match a state. */
 enum {
   COIL_CONFLICT_HIGHEST_MI = 0,   /* highest I first (the paper)           */
-  COIL_CONFLICT_MOST_SPECIFIC = 1 /* widest P-span first, then highest I   */
+  COIL_CONFLICT_MOST_SPECIFIC = 1, /* widest P-span first, then highest I  */
+  COIL_CONFLICT_NARROWEST = 2      /* widest P-span, then smallest P-radius,
+                                      then highest I                      */
 };
 
 /* Where a new item's A-prototype comes from. */
 enum {
   COIL_PROTOTYPE_SEED = 0,    /* the seed candidate's (the paper)          */
-  COIL_PROTOTYPE_CENTROID = 1 /* the mean of the candidates inside both of
-                                 its spheres; the radii are kept          */
+  COIL_PROTOTYPE_CENTROID = 1, /* the mean of the candidates inside both
+                                  of its spheres; the radii are kept      */
+  COIL_PROTOTYPE_MAJORITY = 2   /* per channel, the label most of those
+                                  candidates are nearest to               */
 };
 
 /* Item kinds. */

@@ -88,7 +88,8 @@ enum class Smoothing : int32_t {
 enum class MiMeasure : int32_t { kBits = COIL_MI_BITS, kUncertainty = COIL_MI_UNCERTAINTY };
 enum class ConflictRule : int32_t {
   kHighestMi = COIL_CONFLICT_HIGHEST_MI,
-  kMostSpecific = COIL_CONFLICT_MOST_SPECIFIC
+  kMostSpecific = COIL_CONFLICT_MOST_SPECIFIC,
+  kNarrowest = COIL_CONFLICT_NARROWEST
 };
 enum class ItemKind : int32_t {
   kNone = -1,

@@ -30,7 +30,8 @@ struct Ranked {
   bool above(std::uint32_t x, std::uint32_t y) const {
     Item a = ltm->at(index[x]), b = ltm->at(index[y]);
     int sa = span_size(a.p_span), sb = span_size(b.p_span);
-    if (rule == COIL_CONFLICT_MOST_SPECIFIC && sa != sb) return sa > sb;
+    if (rule != COIL_CONFLICT_HIGHEST_MI && sa != sb) return sa > sb;
+    if (rule == COIL_CONFLICT_NARROWEST && a.radius_p != b.radius_p) return a.radius_p < b.radius_p;
     if (a.mi != b.mi) return a.mi > b.mi;
     if (votes[x] != votes[y]) return votes[x] > votes[y];
     if (sa != sb) return sa > sb;

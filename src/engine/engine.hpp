@@ -62,7 +62,7 @@ class Engine {
   void close_a_event(const ClosedAEvent& a);
   void filter_candidates(double now);
   void log(std::int32_t level, const char* text) const;
-  const double* centroid_a(const CandidateRef& seed, const NewItem& item, double* out) const;
+  const double* representative_a(const CandidateRef& seed, const NewItem& item, double* out) const;
 
   // Acting (engine_act.cpp).
   enum class Decided { matched, no_match, random, held };

@@ -86,8 +86,8 @@ void Engine::filter_candidates(double now) {
   Arena::Mark mark = scratch_.mark();
   const std::uint32_t most = items_per_filter_run(config_);
   NewItem* made = scratch_.alloc_array<NewItem>(most);
-  double* centroid = scratch_.alloc_array<double>(channels_.actions().dims);
-  if (made == nullptr || centroid == nullptr) {
+  double* representative = scratch_.alloc_array<double>(channels_.actions().dims);
+  if (made == nullptr || representative == nullptr) {
     scratch_.release(mark);
     log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
     return;
@@ -100,7 +100,7 @@ void Engine::filter_candidates(double now) {
     const NewItem& m = made[i];
     CandidateRef c = mtm_.at(m.seed);
     const double* a = c.a;
-    if (config_.item_prototype == COIL_PROTOTYPE_CENTROID) a = centroid_a(c, m, centroid);
+    if (config_.item_prototype != COIL_PROTOTYPE_SEED) a = representative_a(c, m, representative);
     Item item{0,          m.perception_first, c.a_span, c.p_span,  a,  c.p,
               m.radius_a, m.radius_p,         m.score,  m.support, now};
     Ltm::Added added = ltm_.add(channels_.actions(), channels_.perceptions(), item);
@@ -124,23 +124,43 @@ void Engine::filter_candidates(double now) {
   scratch_.release(mark);
 }
 
-// The mean A-prototype of the candidates inside both spheres of a new item
-// (its seed's span and flag): the item's "most representative" action when
-// the seed sits at the edge of its cluster.
-const double* Engine::centroid_a(const CandidateRef& seed, const NewItem& item, double* out) const {
+// A new item's A-prototype other than its seed's (config.item_prototype):
+// the mean of the candidates inside both of its spheres (its seed's span
+// and flag), or per channel the label most of them are nearest to.  Either
+// is the "most representative" action of the unit when the seed sits at
+// the edge of its cluster.
+const double* Engine::representative_a(const CandidateRef& seed, const NewItem& item,
+                                       double* out) const {
   const SideSpace& as = channels_.actions();
   const SideSpace& ps = channels_.perceptions();
+  auto inside = [&](const CandidateRef& y) {
+    return candidate_distance_a(as, seed, y) <= item.radius_a &&
+           candidate_distance_p(ps, seed, y) <= item.radius_p;
+  };
   std::memset(out, 0, sizeof(double) * as.dims);
-  std::uint32_t members = 0;
-  for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
-    const CandidateRef y = mtm_.at(j);
-    if (candidate_distance_a(as, seed, y) > item.radius_a ||
-        candidate_distance_p(ps, seed, y) > item.radius_p)
-      continue;
-    for (std::uint32_t d = 0; d < as.dims; ++d) out[d] += y.a[d];
-    ++members;
+  if (config_.item_prototype == COIL_PROTOTYPE_CENTROID) {
+    std::uint32_t members = 0;
+    for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
+      const CandidateRef y = mtm_.at(j);
+      if (!inside(y)) continue;
+      for (std::uint32_t d = 0; d < as.dims; ++d) out[d] += y.a[d];
+      ++members;
+    }
+    for (std::uint32_t d = 0; d < as.dims; ++d) out[d] /= members;  // the seed is a member
+    return out;
   }
-  for (std::uint32_t d = 0; d < as.dims; ++d) out[d] /= members;  // the seed is a member
+  for (Span s = seed.a_span; s != 0; s &= s - 1) {
+    const std::uint32_t k = static_cast<std::uint32_t>(__builtin_ctzll(s));
+    std::uint32_t votes[kMaxLabels] = {0};
+    for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
+      const CandidateRef y = mtm_.at(j);
+      if (inside(y)) ++votes[as.nearest_label(k, y.a)];
+    }
+    std::uint32_t best = as.nearest_label(k, seed.a);  // ties keep the seed's label
+    for (std::uint32_t l = 0; l < as.slots[k].label_count; ++l)
+      if (votes[l] > votes[best]) best = l;
+    as.set_pure(k, best, out);
+  }
   return out;
 }
 

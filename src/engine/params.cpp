@@ -92,11 +92,11 @@ coil_status read_config(const coil_config* in, coil_config* out, ErrorText& erro
     return s;
   if ((s = one_of(out->mi_smoothing, COIL_SMOOTHING_SUPPORT, "mi_smoothing"))) return s;
   if ((s = one_of(out->mi_measure, COIL_MI_UNCERTAINTY, "mi_measure"))) return s;
-  if ((s = one_of(out->conflict_rule, COIL_CONFLICT_MOST_SPECIFIC, "conflict_rule"))) return s;
+  if ((s = one_of(out->conflict_rule, COIL_CONFLICT_NARROWEST, "conflict_rule"))) return s;
   if (out->reserved0 != 0 || out->reserved1 != 0 || out->reserved2 != 0 || out->reserved3 != 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,
                      "{}: config->reserved0, reserved1, reserved2 and reserved3 must be 0", fn);
-  if ((s = one_of(out->item_prototype, COIL_PROTOTYPE_CENTROID, "item_prototype"))) return s;
+  if ((s = one_of(out->item_prototype, COIL_PROTOTYPE_MAJORITY, "item_prototype"))) return s;
   if ((s = one_of(out->skip_universal_categories, 1, "skip_universal_categories"))) return s;
   if ((out->allocator.alloc == nullptr) != (out->allocator.free == nullptr))
     return error.set(COIL_ERR_NULL_ARGUMENT,

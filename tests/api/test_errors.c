@@ -640,7 +640,7 @@ EDIT(subevents_zero, c->max_subevents_per_event = 0)
 EDIT(smoothing_2, c->mi_smoothing = 2)
 EDIT(measure_2, c->mi_measure = 2)
 EDIT(measure_minus1, c->mi_measure = -1)
-EDIT(conflict_2, c->conflict_rule = 2)
+EDIT(conflict_2, c->conflict_rule = 3)
 EDIT(reserved0_set, c->reserved0 = 1)
 EDIT(reserved1_set, c->reserved1 = -1)
 EDIT(only_alloc, c->allocator.alloc = dummy_alloc)
@@ -697,7 +697,7 @@ static void test_bad_config(void** state) {
       {"mi_smoothing 2", smoothing_2, COIL_ERR_INVALID_ARGUMENT, "config->mi_smoothing"},
       {"mi_measure 2", measure_2, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
       {"mi_measure -1", measure_minus1, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
-      {"conflict_rule 2", conflict_2, COIL_ERR_INVALID_ARGUMENT, "config->conflict_rule"},
+      {"conflict_rule 3", conflict_2, COIL_ERR_INVALID_ARGUMENT, "config->conflict_rule"},
       {"reserved0 1", reserved0_set, COIL_ERR_INVALID_ARGUMENT, "reserved0"},
       {"reserved1 -1", reserved1_set, COIL_ERR_INVALID_ARGUMENT, "reserved1"},
       {"allocator.alloc only", only_alloc, COIL_ERR_NULL_ARGUMENT, "config->allocator"},

@@ -95,11 +95,13 @@ class MiMeasure(enum.IntEnum):
 class ConflictRule(enum.IntEnum):
     HIGHEST_MI = 0
     MOST_SPECIFIC = 1
+    NARROWEST = 2
 
 
 class Prototype(enum.IntEnum):
     SEED = 0
     CENTROID = 1
+    MAJORITY = 2
 
 
 class ItemKind(enum.IntEnum):
