@@ -16,9 +16,9 @@ void default_config(coil_config* c) {
   c->t_p = 0.0;
   c->mtm_capacity = 512;
   c->mtm_min = 10;
-  c->mi_threshold = 0.1;
-  c->kappa = 10.0;
-  c->max_segments_per_subevent = 3;
+  c->mi_threshold = 0.05;
+  c->kappa = 1.0;
+  c->max_segments_per_subevent = 1;
   c->max_span_channels = 4;
   c->max_a_event_seconds = 10.0;
   c->expectation_fallback = 1;
@@ -29,8 +29,8 @@ void default_config(coil_config* c) {
   c->max_pairs_per_ap_event = 32;
   c->max_subevents_per_event = 128;
   c->mi_smoothing = COIL_SMOOTHING_GLOBAL;
-  c->mi_measure = COIL_MI_BITS;
-  c->conflict_rule = COIL_CONFLICT_HIGHEST_MI;
+  c->mi_measure = COIL_MI_UNCERTAINTY;
+  c->conflict_rule = COIL_CONFLICT_NARROWEST;
   c->memory_budget = 0;
   c->log_level = COIL_LOG_INFO;
   c->skip_universal_categories = 1;
