@@ -72,9 +72,12 @@ int span_size(std::uint64_t s) {
 }
 
 bool above(const ItemTrace& a, const ItemTrace& b, Rule rule, int conflict) {
-  if (rule == Rule::HighestMI && conflict == COIL_CONFLICT_MOST_SPECIFIC) {
+  if (rule == Rule::HighestMI && conflict != COIL_CONFLICT_HIGHEST_MI) {
     int sa = span_size(a.info.p_span), sb = span_size(b.info.p_span);
     if (sa != sb) return sa > sb;
+    if (conflict == COIL_CONFLICT_NARROWEST && a.info.radius_p != b.info.radius_p) {
+      return a.info.radius_p < b.info.radius_p;
+    }
   }
   if (rule == Rule::SimplestAction) {
     int aa = span_size(a.info.a_span), ab = span_size(b.info.a_span);
