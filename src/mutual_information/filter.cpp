@@ -4,29 +4,65 @@
 // (r_a, r_p) drawn from the distinct distances around c, the 2x2 table over
 // all N candidates: O(N^4).  This gets exactly the same answer with:
 //
-// - Grouping.  Candidates with identical prototypes (spans, flag and every
-//   coordinate equal) have identical distances to everything, so the search
-//   runs over the M distinct prototypes, each weighted by its multiplicity.
-//   A group seeds once, through its oldest non-absorbed member; its later
-//   members would give the same result with a later seed index, so they lose
-//   every tie and are absorbed together with the first one.
-// - One distance row per seed, over the groups of the seed's own flag only
-//   (every other group is at infinite distance on both sides and counts in
-//   n alone).  The radii are the distinct finite distances, found with a
-//   small hash and sorted (few of them); every group falls into one A-level
-//   and one P-level.  Sweeping the P-levels upward, each group enters the
-//   count of its A-level once; a prefix over the A-levels then gives n11
-//   for every r_a.  Per seed: O(M dims + L log L + L_p L_a).
+// - Classes and buckets.  A candidate's A-distance to another is finite
+//   only when both have the same flag and A-span, and then depends only on
+//   the two A-values; likewise on the P-side.  So each side's distinct
+//   values (flag, span, coordinates) become classes, weighted by how many
+//   candidates hold them, and the classes of one (flag, span) form a
+//   bucket: a seed's A-unit can only ever hold classes of its A-bucket, its
+//   P-category classes of its P-bucket, and a candidate counts in n11 only
+//   when it belongs to both (its AP-bucket).  Everything else counts in n
+//   alone and is never looked at.
+// - Groups.  Candidates with identical prototypes (same A-class and
+//   P-class) have identical distances to everything, so the search runs
+//   over the distinct prototypes, each weighted by its multiplicity.  A
+//   group seeds once, through its oldest non-absorbed member; its later
+//   members would give the same result with a later seed index, so they
+//   lose every tie and are absorbed together with the first one.
+// - Rows.  The radii on one side are the distinct finite distances from
+//   the seed's class to the classes of its bucket, sorted; each class falls
+//   into one level, and a prefix over the levels gives n1x (or nx1) of
+//   every radius.  A row depends on the seed's class only, and seeds run
+//   ordered by the class of one side (the one whose rows cost more), so
+//   that side's rows are computed once per class.
+// - The sweep.  Sweeping the P-levels upward, each group of the AP-bucket
+//   enters the count of its A-level once; a prefix over the A-levels then
+//   gives n11 for every r_a.  Per seed: O(|A-bucket| + |P-bucket| +
+//   |AP-bucket| + L_p L_a), and the inner loop stops as soon as no larger
+//   r_a can be positively associated.
 // - mi_score is pure, so a small direct-mapped memo of it by
 //   (n11, n1x, nx1) saves the logarithms of tables met again.
 // - Absorbed candidates keep counting in every table, so each seed's best
 //   configuration never changes while items are made: it is computed once,
 //   and the repetition becomes a greedy pass by (score desc, seed asc) that
-//   skips seeds absorbed meanwhile.
+//   skips seeds absorbed meanwhile.  Only seeds whose best clears the
+//   threshold can ever be chosen, so only those are ranked; a seed whose
+//   exact upper bound (below) cannot reach the threshold is not searched.
 //
 // Scores come from mi_score on the same integer counts and radii are the
 // same doubles the literal procedure compares with the same <=, so the
 // results are bit-identical to it (tests/unit/mi_oracle.hpp).
+//
+// The upper bound.  Write a = n1x/N, b = nx1/N, c = n11/N and Q for the
+// product of the observed margins.  The smoothed joint is
+// J = lambda P + (1 - lambda) Q, where P is the observed joint; J has the
+// same margins as P, so the score in bits is KL(J || Q), and KL is convex
+// in its first argument: KL(J || Q) <= lambda KL(P || Q) + (1 - lambda)
+// KL(Q || Q) = lambda I_raw, for lambda in [0, 1] (kappa >= 0).  Next,
+// I_raw <= h(c), h the binary entropy, for every positively associated
+// table (c > ab, the only ones that score): with b and c fixed,
+// dI/da = log2[(a - c)(1 - a) / (a (1 - a - b + c))] =
+// log2[P(p=0 | a=1) / P(p=0 | a=0)] < 0 under positive association, and
+// lowering a keeps c > ab, so I(a, b, c) <= I(c, b, c); by symmetry that is
+// at most I(c, c, c) = h(c).  A seed's n11 is at most the weight W of its
+// AP-bucket and h increases on [0, 1/2], so every table of the seed scores
+// at most lambda_max h(min(W/N, 1/2)) in bits, where lambda_max is lambda
+// at n11 = W for support smoothing (n11 / (n11 + kappa) grows with n11).
+// The uncertainty coefficient divides by min(h(a), h(b)) >= I_raw, so it
+// is at most lambda_max.  A seed is skipped only when that bound is below
+// the threshold by a margin far above the rounding of mi_score; its best
+// would then fail the threshold, and such seeds are never ranked anyway,
+// so the answer cannot change.
 #include "mutual_information/filter.hpp"
 
 #include <algorithm>
@@ -35,6 +71,8 @@
 #include <cstring>
 #include <limits>
 
+#include "coil/coil.h"
+
 namespace coil {
 
 namespace {
@@ -42,51 +80,81 @@ namespace {
 constexpr std::uint32_t kNone = 0xFFFFFFFFu;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The best configuration of one seed.
-struct SeedResult {
-  double score;
-  double radius_a;
-  double radius_p;
-  std::uint32_t support;
-  bool found;
-};
+// Far above the rounding error of mi_score (a few ulps of terms <= 1,
+// divided at worst by a margin entropy >= h(1/N)), far below any
+// threshold worth setting.
+constexpr double kBoundMargin = 1e-7;
 
-// A memo of mi_score by its integer arguments (n is fixed in one run): a
-// direct-mapped cache, so a miss only costs the score.  n11 = 0 marks an
-// empty slot, since only positively associated tables (n11 > 0) go in.
+// The score memo: direct-mapped, keyed by (n11, n1x, nx1) packed in 63
+// bits (so only while N < 2^21; larger MTMs score without it).  Key 0
+// marks an empty slot, since only tables with n11 > 0 go in.
 struct ScoreSlot {
-  std::uint32_t n11, n1x, nx1;
+  std::uint64_t key;
   double score;
 };
-constexpr std::size_t kScoreCacheMax = 4096;
+constexpr std::size_t kScoreCacheMax = 512;
+constexpr std::uint32_t kPackLimit = 1u << 21;
 
-// Everything run() carves, all sized by the candidate count n.
-struct Scratch {
-  std::size_t table_size = 0;
-  std::uint32_t* table = nullptr;       // hash slots: entry + 1, 0 = empty
-  std::uint64_t* group_hash = nullptr;  // per group
-  CandidateRef* rep = nullptr;          // per group: its first member
-  std::uint32_t* weight = nullptr;      // per group: its member count
-  std::uint32_t* seed = nullptr;        // per group: first non-absorbed member, or kNone
-  double* dist_a = nullptr;             // per group: distance from the seed
-  double* dist_p = nullptr;
-  std::uint32_t* level_a = nullptr;  // per group: its A-level, or kNone when infinite
-  std::uint32_t* level_p = nullptr;
-  double* values = nullptr;          // distinct distances, as first met
-  std::uint32_t* sorted = nullptr;   // their indices, ascending by value
-  std::uint32_t* rank = nullptr;     // per distinct distance: its level
-  double* radius_a = nullptr;        // per A-level: the radius
-  double* radius_p = nullptr;        // per P-level: the radius
-  std::uint32_t* cum_a = nullptr;    // per A-level: candidates inside the A-unit
-  std::uint32_t* count = nullptr;    // per A-level: of those, inside the P-category
-  std::uint32_t* p_start = nullptr;  // per P-level: first of its groups in order_p
-  std::uint32_t* order_p = nullptr;  // groups by P-level
-  SeedResult* result = nullptr;      // per group
-  std::uint32_t* ranked = nullptr;   // seeding groups, best first
+// A candidate's distance to another on one side, sorted by distance.
+struct Near {
+  double distance;
+  std::uint32_t cls;
+};
+
+// One side (A or P) of the candidates.
+struct Side {
+  std::uint32_t dims = 0;
+  std::uint32_t classes = 0, buckets = 0;
+  // Classes: the distinct (flag, span, coordinates) of this side.
+  const double** coords = nullptr;  // per class: a member's coordinates
+  Span* span = nullptr;
+  std::uint8_t* flag = nullptr;
+  std::uint32_t* weight = nullptr;   // per class: candidates holding it
+  std::uint32_t* bucket = nullptr;   // per class: its bucket (flag, span)
+  std::uint32_t* members = nullptr;  // classes by bucket
+  std::uint32_t* first = nullptr;    // per bucket: its first in members (buckets + 1)
+  // While grouping: hash slots (entry + 1, 0 = empty) of classes and buckets.
+  std::uint32_t* class_table = nullptr;
+  std::uint32_t* bucket_table = nullptr;
+  // The current row: distances from class `row` to the classes of its bucket.
+  std::uint32_t row = kNone;
+  std::uint32_t levels = 0;
+  std::uint32_t* level = nullptr;   // per class of the row's bucket: its level, kNone if infinite
+  double* radius = nullptr;         // per level
+  std::uint32_t* within = nullptr;  // per level: candidates within the radius
+};
+
+// Everything run() carves.
+struct Work {
+  std::uint32_t n = 0;
+  Side a, p;
+  std::uint32_t groups = 0, ap_buckets = 0;
+  std::uint32_t* group_a = nullptr;             // per group: its A-class
+  std::uint32_t* group_p = nullptr;             // per group: its P-class
+  std::uint32_t* weight = nullptr;              // per group: its member count
+  std::uint32_t* seed = nullptr;                // per group: first non-absorbed member, or kNone
+  std::uint32_t* ap = nullptr;                  // per group: its AP-bucket
+  std::uint32_t* ap_members = nullptr;          // groups by AP-bucket
+  std::uint32_t* ap_first = nullptr;            // per AP-bucket: its first in ap_members (+ 1)
+  std::uint32_t* order = nullptr;               // seeding groups, in search order, then ranked
+  double* score = nullptr;                      // per group: its seed's best score
+  std::uint32_t* group_of_candidate = nullptr;  // per candidate
+  std::uint8_t* absorbed = nullptr;             // per candidate: absorbed now
+  // While grouping: hash slots (entry + 1, 0 = empty).
+  std::size_t group_table_size = 0, table_size = 0;
+  std::uint32_t* group_table = nullptr;  // groups, by prototype
+  std::uint32_t* ap_table = nullptr;     // AP-buckets, by their buckets
+  // The search.
+  Near* nearest = nullptr;                // one row's distances
+  std::uint32_t* p_start = nullptr;       // per P-level: first of its groups in the sweep
+  std::uint32_t* sweep_level = nullptr;   // AP-groups by P-level: A-level
+  std::uint32_t* sweep_weight = nullptr;  // and weight
+  std::uint32_t* count = nullptr;         // per A-level: of those, inside the P-category
   std::size_t cache_size = 0;
   ScoreSlot* cache = nullptr;
+  std::size_t arrays = 0;  // carved, for the bound's padding
+  bool ok = true;
 };
-constexpr std::size_t kScratchArrays = 22;
 
 std::size_t table_size_for(std::uint32_t n) {
   std::size_t size = 1;
@@ -94,236 +162,431 @@ std::size_t table_size_for(std::uint32_t n) {
   return size;
 }
 
-// Carves the scratch for n candidates; false when a real arena ran out.
-bool carve(Arena& arena, std::uint32_t n, Scratch& s) {
-  s.table_size = table_size_for(n);
-  s.table = arena.alloc_array<std::uint32_t>(s.table_size);
-  s.group_hash = arena.alloc_array<std::uint64_t>(n);
-  s.rep = arena.alloc_array<CandidateRef>(n);
-  s.weight = arena.alloc_array<std::uint32_t>(n);
-  s.seed = arena.alloc_array<std::uint32_t>(n);
-  s.dist_a = arena.alloc_array<double>(n);
-  s.dist_p = arena.alloc_array<double>(n);
-  s.level_a = arena.alloc_array<std::uint32_t>(n);
-  s.level_p = arena.alloc_array<std::uint32_t>(n);
-  s.values = arena.alloc_array<double>(n);
-  s.sorted = arena.alloc_array<std::uint32_t>(n);
-  s.rank = arena.alloc_array<std::uint32_t>(n);
-  s.radius_a = arena.alloc_array<double>(n);
-  s.radius_p = arena.alloc_array<double>(n);
-  s.cum_a = arena.alloc_array<std::uint32_t>(n);
-  s.count = arena.alloc_array<std::uint32_t>(n);
-  s.p_start = arena.alloc_array<std::uint32_t>(std::size_t(n) + 1);
-  s.order_p = arena.alloc_array<std::uint32_t>(n);
-  s.result = arena.alloc_array<SeedResult>(n);
-  s.ranked = arena.alloc_array<std::uint32_t>(n);
-  s.cache_size = std::min(2 * table_size_for(n), kScoreCacheMax);
-  s.cache = arena.alloc_array<ScoreSlot>(s.cache_size);
-  return s.table && s.group_hash && s.rep && s.weight && s.seed && s.dist_a && s.dist_p &&
-         s.level_a && s.level_p && s.values && s.sorted && s.rank && s.radius_a && s.radius_p &&
-         s.cum_a && s.count && s.p_start && s.order_p && s.result && s.ranked && s.cache;
+template <class T>
+T* take(Arena& arena, Work& w, std::size_t count, bool zero = false) {
+  ++w.arrays;
+  T* p = zero ? arena.alloc_array<T>(count) : arena.alloc_array_uninit<T>(count);
+  if (p == nullptr) w.ok = false;
+  return p;
 }
 
-std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
-  h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-  h *= 0xBF58476D1CE4E5B9ull;
-  return h ^ (h >> 31);
+// What lives through the whole run.
+void carve_run(Arena& arena, std::uint32_t n, Work& w) {
+  for (Side* s : {&w.a, &w.p}) {
+    s->coords = take<const double*>(arena, w, n);
+    s->span = take<Span>(arena, w, n);
+    s->flag = take<std::uint8_t>(arena, w, n);
+    s->weight = take<std::uint32_t>(arena, w, n);
+    s->bucket = take<std::uint32_t>(arena, w, n);
+    s->members = take<std::uint32_t>(arena, w, n);
+    s->first = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
+  }
+  w.group_a = take<std::uint32_t>(arena, w, n);
+  w.group_p = take<std::uint32_t>(arena, w, n);
+  w.weight = take<std::uint32_t>(arena, w, n);
+  w.seed = take<std::uint32_t>(arena, w, n);
+  w.ap = take<std::uint32_t>(arena, w, n);
+  w.ap_members = take<std::uint32_t>(arena, w, n);
+  w.ap_first = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
+  w.order = take<std::uint32_t>(arena, w, n);
+  w.score = take<double>(arena, w, n);
+  w.group_of_candidate = take<std::uint32_t>(arena, w, n);
+  w.absorbed = take<std::uint8_t>(arena, w, n);
 }
 
-std::uint64_t hash_coords(std::uint64_t h, const double* x, std::uint32_t dims) {
+// The hash table of the first grouping pass, candidates into groups.
+void carve_groups(Arena& arena, std::uint32_t n, Work& w) {
+  w.group_table_size = table_size_for(n);
+  w.group_table = take<std::uint32_t>(arena, w, w.group_table_size, true);
+}
+
+// The hash tables of the second, groups into classes and buckets: sized by
+// the groups the first pass found.
+void carve_classes(Arena& arena, std::uint32_t groups, Work& w) {
+  w.table_size = table_size_for(groups);
+  w.a.class_table = take<std::uint32_t>(arena, w, w.table_size, true);
+  w.a.bucket_table = take<std::uint32_t>(arena, w, w.table_size, true);
+  w.p.class_table = take<std::uint32_t>(arena, w, w.table_size, true);
+  w.p.bucket_table = take<std::uint32_t>(arena, w, w.table_size, true);
+  w.ap_table = take<std::uint32_t>(arena, w, w.table_size, true);
+}
+
+// The search's working rows.
+void carve_search(Arena& arena, std::uint32_t n, Work& w) {
+  for (Side* s : {&w.a, &w.p}) {
+    s->level = take<std::uint32_t>(arena, w, n);
+    s->radius = take<double>(arena, w, n);
+    s->within = take<std::uint32_t>(arena, w, n);
+  }
+  w.nearest = take<Near>(arena, w, n);
+  w.p_start = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
+  w.sweep_level = take<std::uint32_t>(arena, w, n);
+  w.sweep_weight = take<std::uint32_t>(arena, w, n);
+  w.count = take<std::uint32_t>(arena, w, n);
+  w.cache = take<ScoreSlot>(arena, w, kScoreCacheMax);
+}
+
+// ---------------------------------------------------------------- grouping
+
+std::uint64_t finish(std::uint64_t h) {
+  h ^= h >> 33;
+  h *= 0xFF51AFD7ED558CCDull;
+  return h ^ (h >> 33);
+}
+
+std::uint64_t hash_key(bool flag, Span span) {
+  return span * 0x9E3779B97F4A7C15ull + (flag ? 0x632BE59BD9B4E019ull : 0);
+}
+
+// Hashes the raw bits of the coordinates (rotated, so that the sign and
+// exponent take part in the multiplications).
+std::uint64_t hash_bits(std::uint64_t h, const double* x, std::uint32_t dims) {
   for (std::uint32_t i = 0; i < dims; ++i) {
-    double v = x[i] == 0.0 ? 0.0 : x[i];  // -0 and +0 compare equal
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    h = mix(h, bits);
+    std::uint64_t b;
+    std::memcpy(&b, x + i, sizeof b);
+    h = (h ^ ((b >> 20) | (b << 44))) * 0xBF58476D1CE4E5B9ull;
   }
   return h;
 }
 
-std::uint64_t hash_prototype(const CandidateRef& x, std::uint32_t a_dims, std::uint32_t p_dims) {
-  std::uint64_t h = mix(mix(x.a_span, x.p_span), x.perception_first ? 1 : 0);
-  return hash_coords(hash_coords(h, x.a, a_dims), x.p, p_dims);
+bool same_bits(const double* x, const double* y, std::uint32_t dims) {
+  return std::memcmp(x, y, sizeof(double) * dims) == 0;
 }
 
-bool same_coords(const double* x, const double* y, std::uint32_t dims) {
-  for (std::uint32_t i = 0; i < dims; ++i)
-    if (!(x[i] == y[i])) return false;
-  return true;
-}
-
-// Identical prototypes have identical distances to every candidate.
-bool same_prototype(const CandidateRef& x, const CandidateRef& y, std::uint32_t a_dims,
-                    std::uint32_t p_dims) {
-  return x.a_span == y.a_span && x.p_span == y.p_span && x.perception_first == y.perception_first &&
-         same_coords(x.a, y.a, a_dims) && same_coords(x.p, y.p, p_dims);
-}
-
-// Groups the candidates by prototype, Expectation groups (perception
-// first = false) before Motivation groups; returns the number of groups and
-// sets `split` to the first Motivation group.  A seed only ever sees groups
-// of its own flag: all others are at infinite distance on both sides.
-std::uint32_t group_candidates(const Mtm& mtm, Scratch& s, std::uint32_t& split) {
-  const std::uint32_t n = mtm.size();
-  const std::size_t mask = s.table_size - 1;
-  std::uint32_t groups = 0;
-  split = 0;
-  for (std::uint32_t k = 0; k < 2 * n; ++k) {
-    if (k == n) split = groups;
-    const std::uint32_t j = k < n ? k : k - n;
-    const CandidateRef x = mtm.at(j);
-    if (x.perception_first != (k >= n)) continue;
-    const std::uint64_t h = hash_prototype(x, mtm.a_dims(), mtm.p_dims());
-    std::size_t slot = std::size_t(h) & mask;
-    std::uint32_t g = kNone;
-    while (s.table[slot] != 0) {
-      std::uint32_t other = s.table[slot] - 1;
-      if (s.group_hash[other] == h && same_prototype(x, s.rep[other], mtm.a_dims(), mtm.p_dims())) {
-        g = other;
-        break;
-      }
-      slot = (slot + 1) & mask;
-    }
-    if (g == kNone) {
-      g = groups++;
-      s.table[slot] = g + 1;
-      s.group_hash[g] = h;
-      s.rep[g] = x;
-      s.weight[g] = 0;
-      s.seed[g] = kNone;
-    }
-    ++s.weight[g];
-    if (s.seed[g] == kNone && !x.absorbed) s.seed[g] = j;
+// The group of candidate x, made when new: candidates whose flag, spans
+// and coordinate bits are identical.  Distances are computed from those
+// bits alone, so the members of a group have identical distances to
+// everything (and to each other 0, or NaN when no finite radius exists).
+// Values that compare equal with different bits (+0 and -0) only split a
+// group in two, which the search treats like any two groups at distance 0:
+// both seed with the same result, the older one wins, and absorbs the
+// other.  While grouping, the group's prototype is kept in the class
+// arrays, at the group's index.
+std::uint32_t group_of(Work& w, const CandidateRef& x) {
+  const std::uint32_t ad = w.a.dims, pd = w.p.dims;
+  const std::size_t mask = w.group_table_size - 1;
+  std::uint64_t h = hash_key(x.perception_first, x.a_span) ^ (x.p_span * 0xD6E8FEB86659FD93ull);
+  h = hash_bits(hash_bits(h, x.a, ad), x.p, pd);
+  std::size_t slot = std::size_t(finish(h)) & mask;
+  for (;;) {
+    const std::uint32_t e = w.group_table[slot];
+    if (e == 0) break;
+    const std::uint32_t g = e - 1;
+    if (w.a.span[g] == x.a_span && w.p.span[g] == x.p_span &&
+        (w.a.flag[g] != 0) == x.perception_first && same_bits(w.a.coords[g], x.a, ad) &&
+        same_bits(w.p.coords[g], x.p, pd))
+      return g;
+    slot = (slot + 1) & mask;
   }
-  return groups;
+  const std::uint32_t g = w.groups++;
+  w.group_table[slot] = g + 1;
+  for (Side* s : {&w.a, &w.p}) s->flag[g] = x.perception_first ? 1 : 0;
+  w.a.coords[g] = x.a;
+  w.a.span[g] = x.a_span;
+  w.p.coords[g] = x.p;
+  w.p.span[g] = x.p_span;
+  w.weight[g] = 0;
+  w.seed[g] = kNone;
+  return g;
 }
+
+// The bucket of (flag, span) on side s, made when new; `rep` is a class
+// of that bucket (bucket representatives live in s.first while grouping).
+std::uint32_t bucket_of(Side& s, std::size_t mask, std::uint32_t rep) {
+  const bool flag = s.flag[rep] != 0;
+  const Span span = s.span[rep];
+  std::size_t slot = std::size_t(finish(hash_key(flag, span))) & mask;
+  for (;;) {
+    const std::uint32_t e = s.bucket_table[slot];
+    if (e == 0) {
+      s.bucket_table[slot] = ++s.buckets;
+      s.first[s.buckets - 1] = rep;
+      return s.buckets - 1;
+    }
+    const std::uint32_t other = s.first[e - 1];
+    if (s.span[other] == span && (s.flag[other] != 0) == flag) return e - 1;
+    slot = (slot + 1) & mask;
+  }
+}
+
+// The class of group g's value on side s, made when new.  Groups are
+// visited in order and a class is never numbered above the group that
+// makes it, so the class arrays are compacted in place: entry g still
+// holds group g's value when it is read here.
+std::uint32_t class_of(Side& s, std::size_t mask, std::uint32_t g) {
+  const bool flag = s.flag[g] != 0;
+  const Span span = s.span[g];
+  const double* x = s.coords[g];
+  std::size_t slot = std::size_t(finish(hash_bits(hash_key(flag, span), x, s.dims))) & mask;
+  for (;;) {
+    const std::uint32_t e = s.class_table[slot];
+    if (e == 0) {
+      const std::uint32_t c = s.classes++;
+      s.class_table[slot] = c + 1;
+      s.coords[c] = x;
+      s.span[c] = span;
+      s.flag[c] = flag ? 1 : 0;
+      s.weight[c] = 0;
+      s.bucket[c] = bucket_of(s, mask, c);
+      return c;
+    }
+    const std::uint32_t c = e - 1;
+    if (s.span[c] == span && (s.flag[c] != 0) == flag && same_bits(s.coords[c], x, s.dims))
+      return c;
+    slot = (slot + 1) & mask;
+  }
+}
+
+// The AP-bucket of group g (by the buckets of its classes), made when new;
+// representatives live in w.ap_first while grouping.
+std::uint32_t ap_bucket_of(Work& w, std::size_t mask, std::uint32_t g) {
+  const std::uint32_t ba = w.a.bucket[w.group_a[g]], bp = w.p.bucket[w.group_p[g]];
+  std::size_t slot = std::size_t(finish((std::uint64_t(ba) << 32) | bp)) & mask;
+  for (;;) {
+    const std::uint32_t e = w.ap_table[slot];
+    if (e == 0) {
+      w.ap_table[slot] = ++w.ap_buckets;
+      w.ap_first[w.ap_buckets - 1] = g;
+      return w.ap_buckets - 1;
+    }
+    const std::uint32_t other = w.ap_first[e - 1];
+    if (w.a.bucket[w.group_a[other]] == ba && w.p.bucket[w.group_p[other]] == bp) return e - 1;
+    slot = (slot + 1) & mask;
+  }
+}
+
+// Lists items 0..count-1 by their key key[i] < keys (stable): out gets the
+// items, start[k] the first of key k (keys + 1 entries).
+void counting_sort(const std::uint32_t* key, std::uint32_t count, std::uint32_t keys,
+                   std::uint32_t* start, std::uint32_t* out) {
+  for (std::uint32_t k = 0; k <= keys; ++k) start[k] = 0;
+  for (std::uint32_t i = 0; i < count; ++i) ++start[key[i] + 1];
+  for (std::uint32_t k = 0; k < keys; ++k) start[k + 1] += start[k];
+  for (std::uint32_t i = 0; i < count; ++i) out[start[key[i]]++] = i;
+  // start[k] now holds the end of key k: shift back.
+  for (std::uint32_t k = keys; k-- > 1;) start[k] = start[k - 1];
+  if (keys > 0) start[0] = 0;
+}
+
+// First pass: the candidates into groups.
+void group_candidates(const Mtm& mtm, Work& w) {
+  for (std::uint32_t j = 0; j < w.n; ++j) {
+    const CandidateRef x = mtm.at(j);
+    const std::uint32_t g = group_of(w, x);
+    ++w.weight[g];
+    if (w.seed[g] == kNone && !x.absorbed) w.seed[g] = j;
+    w.group_of_candidate[j] = g;
+    w.absorbed[j] = x.absorbed ? 1 : 0;
+  }
+}
+
+// Second pass: the groups into classes, buckets and AP-buckets, and the
+// members of each listed.
+void classify_groups(Work& w) {
+  const std::size_t mask = w.table_size - 1;
+  for (std::uint32_t g = 0; g < w.groups; ++g) {
+    w.group_a[g] = class_of(w.a, mask, g);
+    w.group_p[g] = class_of(w.p, mask, g);
+    w.a.weight[w.group_a[g]] += w.weight[g];
+    w.p.weight[w.group_p[g]] += w.weight[g];
+    w.ap[g] = ap_bucket_of(w, mask, g);
+  }
+  // The representatives are no longer needed.
+  counting_sort(w.a.bucket, w.a.classes, w.a.buckets, w.a.first, w.a.members);
+  counting_sort(w.p.bucket, w.p.classes, w.p.buckets, w.p.first, w.p.members);
+  counting_sort(w.ap, w.groups, w.ap_buckets, w.ap_first, w.ap_members);
+}
+
+// ---------------------------------------------------------------- search
 
 // mi_score(n11, n1x, nx1, n), through the cache.
-double cached_score(Scratch& s, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
-                    std::uint32_t n, const MiParams& params) {
+double cached_score(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
+                    const MiParams& params) {
+  const std::uint32_t n = w.n;
   // Not positively associated: mi_score's answer, without a call.
   if (std::uint64_t(n11) * n <= std::uint64_t(n1x) * nx1) return -kInf;
-  const std::uint64_t key = mix(mix(n11, n1x), nx1);
-  ScoreSlot& slot = s.cache[std::size_t(key) & (s.cache_size - 1)];
-  if (slot.n11 == n11 && slot.n1x == n1x && slot.nx1 == nx1) return slot.score;
-  slot = ScoreSlot{n11, n1x, nx1, mi_score(n11, n1x, nx1, n, params)};
+  if (w.cache_size == 0) return mi_score(n11, n1x, nx1, n, params);
+  const std::uint64_t key =
+      std::uint64_t(n11) | std::uint64_t(n1x) << 21 | std::uint64_t(nx1) << 42;
+  ScoreSlot& slot = w.cache[std::size_t(finish(key)) & (w.cache_size - 1)];
+  if (slot.key == key) return slot.score;
+  slot = ScoreSlot{key, mi_score(n11, n1x, nx1, n, params)};
   return slot.score;
 }
 
-// The radii on one side: the distinct finite distances, ascending.  Sets
-// level[h] for every group (kNone when infinite) and radius[level]; returns
-// the number of levels.  Groups [begin, end) only; O(end - begin) with a
-// hash of the few distinct values.
-std::uint32_t assign_levels(const double* dist, std::uint32_t begin, std::uint32_t end, Scratch& s,
-                            std::uint32_t* level, double* radius) {
-  const std::size_t mask = table_size_for(end - begin) - 1;
-  std::memset(s.table, 0, (mask + 1) * sizeof(std::uint32_t));
-  std::uint32_t levels = 0;
-  for (std::uint32_t h = begin; h < end; ++h) {
-    const double d = dist[h];
+// Makes class c's row current on side s: its levels (the distinct finite
+// distances to the classes of its bucket, ascending), every class's level,
+// and the candidates within each radius.
+void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest) {
+  if (s.row == c) return;
+  s.row = c;
+  const std::uint32_t b = s.bucket[c];
+  const Span span = s.span[c];
+  const double* x = s.coords[c];
+  std::uint32_t m = 0;
+  for (std::uint32_t i = s.first[b]; i < s.first[b + 1]; ++i) {
+    const std::uint32_t other = s.members[i];
+    const double d = space.distance(span, x, s.coords[other]);
     if (!std::isfinite(d)) {
-      level[h] = kNone;
+      s.level[other] = kNone;
       continue;
     }
-    const double key = d == 0.0 ? 0.0 : d;
-    std::uint64_t bits;
-    std::memcpy(&bits, &key, sizeof bits);
-    std::size_t slot = std::size_t(mix(0, bits)) & mask;
-    for (;;) {
-      const std::uint32_t e = s.table[slot];
-      if (e == 0) {
-        s.values[levels] = d;
-        s.table[slot] = ++levels;
-        level[h] = levels - 1;
-        break;
-      }
-      if (s.values[e - 1] == d) {
-        level[h] = e - 1;
-        break;
-      }
-      slot = (slot + 1) & mask;
-    }
+    nearest[m++] = Near{d, other};
   }
-  const double* values = s.values;
-  for (std::uint32_t i = 0; i < levels; ++i) s.sorted[i] = i;
-  std::sort(s.sorted, s.sorted + levels,
-            [values](std::uint32_t x, std::uint32_t y) { return values[x] < values[y]; });
-  for (std::uint32_t i = 0; i < levels; ++i) {
-    s.rank[s.sorted[i]] = i;
-    radius[i] = values[s.sorted[i]];
+  std::sort(nearest, nearest + m,
+            [](const Near& u, const Near& v) { return u.distance < v.distance; });
+  std::uint32_t levels = 0, within = 0;
+  for (std::uint32_t i = 0; i < m; ++i) {
+    if (levels == 0 || nearest[i].distance != s.radius[levels - 1])
+      s.radius[levels++] = nearest[i].distance;
+    within += s.weight[nearest[i].cls];
+    s.within[levels - 1] = within;
+    s.level[nearest[i].cls] = levels - 1;
   }
-  for (std::uint32_t h = begin; h < end; ++h)
-    if (level[h] != kNone) level[h] = s.rank[level[h]];
-  return levels;
+  s.levels = levels;
 }
 
+// The bound of the header comment: no table of a seed whose AP-bucket
+// holds `most` candidates scores above it.  +infinity when kappa is
+// outside the proof's range.
+double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
+  if (!(params.kappa >= 0.0) || !std::isfinite(params.kappa)) return kInf;
+  const double lambda = params.smoothing == COIL_SMOOTHING_SUPPORT
+                            ? double(most) / (double(most) + params.kappa)
+                            : double(n) / (double(n) + params.kappa);
+  if (!(lambda >= 0.0 && lambda <= 1.0)) return kInf;
+  if (params.measure == COIL_MI_UNCERTAINTY) return lambda;
+  double c = double(most) / double(n);
+  if (c > 0.5) c = 0.5;
+  const double h = c > 0.0 ? -c * std::log2(c) - (1.0 - c) * std::log2(1.0 - c) : 0.0;
+  return lambda * h;
+}
+
+struct Best {
+  double score;
+  std::uint32_t level_a, level_p;
+};
+
 // The best (r_a, r_p) of the seed of group g, by (r_p asc, r_a asc) with
-// strict >, exactly as the literal loops would find it.  Groups [begin,
-// end) are those of the seed's flag; the others count in n only.
-SeedResult best_of_seed(const Mtm& mtm, const SideSpace& a, const SideSpace& p,
-                        const MiParams& params, Scratch& s, std::uint32_t begin, std::uint32_t end,
-                        std::uint32_t g) {
-  const std::uint32_t n = mtm.size();
-  const CandidateRef c = mtm.at(s.seed[g]);
-  for (std::uint32_t h = begin; h < end; ++h) {
-    s.dist_a[h] = candidate_distance_a(a, c, s.rep[h]);
-    s.dist_p[h] = candidate_distance_p(p, c, s.rep[h]);
-  }
-  const std::uint32_t levels_a = assign_levels(s.dist_a, begin, end, s, s.level_a, s.radius_a);
-  const std::uint32_t levels_p = assign_levels(s.dist_p, begin, end, s, s.level_p, s.radius_p);
+// strict >, exactly as the literal loops would find it.  Leaves the rows
+// of g's classes current.
+Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParams& params,
+                  std::uint32_t g) {
+  compute_row(w.a, a, w.group_a[g], w.nearest);
+  compute_row(w.p, p, w.group_p[g], w.nearest);
+  const Side& sa = w.a;
+  const Side& sp = w.p;
+  const std::uint32_t levels_a = sa.levels, levels_p = sp.levels;
+  Best best{-kInf, 0, 0};
+  if (levels_a == 0 || levels_p == 0) return best;
 
-  // n1x of every r_a, and the groups bucketed by P-level.
-  std::memset(s.cum_a, 0, levels_a * sizeof(std::uint32_t));
-  std::memset(s.count, 0, levels_a * sizeof(std::uint32_t));
-  std::memset(s.p_start, 0, (levels_p + 1) * sizeof(std::uint32_t));
-  for (std::uint32_t h = begin; h < end; ++h) {
-    if (s.level_a[h] != kNone) s.cum_a[s.level_a[h]] += s.weight[h];
-    if (s.level_p[h] != kNone) ++s.p_start[s.level_p[h] + 1];
+  // The groups inside both sides' buckets, by P-level.
+  std::uint32_t* start = w.p_start;
+  for (std::uint32_t k = 0; k <= levels_p; ++k) start[k] = 0;
+  const std::uint32_t bucket = w.ap[g];
+  const std::uint32_t begin = w.ap_first[bucket], end = w.ap_first[bucket + 1];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t h = w.ap_members[i];
+    const std::uint32_t la = sa.level[w.group_a[h]], lp = sp.level[w.group_p[h]];
+    if (la != kNone && lp != kNone) ++start[lp + 1];
   }
-  for (std::uint32_t k = 1; k < levels_a; ++k) s.cum_a[k] += s.cum_a[k - 1];
-  for (std::uint32_t k = 0; k < levels_p; ++k) {
-    s.p_start[k + 1] += s.p_start[k];
-    s.rank[k] = s.p_start[k];  // fill cursor
+  for (std::uint32_t k = 0; k < levels_p; ++k) start[k + 1] += start[k];
+  for (std::uint32_t i = begin; i < end; ++i) {
+    const std::uint32_t h = w.ap_members[i];
+    const std::uint32_t la = sa.level[w.group_a[h]], lp = sp.level[w.group_p[h]];
+    if (la == kNone || lp == kNone) continue;
+    const std::uint32_t at = start[lp]++;
+    w.sweep_level[at] = la;
+    w.sweep_weight[at] = w.weight[h];
   }
-  for (std::uint32_t h = begin; h < end; ++h)
-    if (s.level_p[h] != kNone) s.order_p[s.rank[s.level_p[h]]++] = h;
+  for (std::uint32_t k = levels_p; k-- > 1;) start[k] = start[k - 1];
+  start[0] = 0;
 
-  SeedResult best{-kInf, 0.0, 0.0, 0, false};
-  std::uint32_t nx1 = 0;
+  for (std::uint32_t k = 0; k < levels_a; ++k) w.count[k] = 0;
   std::uint32_t lowest = levels_a;  // counts below this A-level are zero
+  std::uint32_t inside = 0;         // candidates of the AP-bucket inside the P-category
+  const std::uint32_t n = w.n;
   // A P-category this wide holds every perceptual state of its span.
-  const double universal =
-      params.skip_universal_categories ? p.farthest_pure_distance(c.p_span, c.p) : kInf;
-  for (std::uint32_t kp = 0; kp < levels_p && s.radius_p[kp] < universal; ++kp) {
+  const std::uint32_t cp = w.group_p[g];
+  const double universal = params.skip_universal_categories
+                               ? p.farthest_pure_distance(sp.span[cp], sp.coords[cp])
+                               : kInf;
+  for (std::uint32_t kp = 0; kp < levels_p && sp.radius[kp] < universal; ++kp) {
     // Grow the P-category to the next radius.
-    for (std::uint32_t i = s.p_start[kp]; i < s.p_start[kp + 1]; ++i) {
-      const std::uint32_t h = s.order_p[i];
-      nx1 += s.weight[h];
-      const std::uint32_t level = s.level_a[h];
-      if (level == kNone) continue;
-      s.count[level] += s.weight[h];
+    for (std::uint32_t i = start[kp]; i < start[kp + 1]; ++i) {
+      const std::uint32_t level = w.sweep_level[i];
+      w.count[level] += w.sweep_weight[i];
+      inside += w.sweep_weight[i];
       if (level < lowest) lowest = level;
     }
+    const std::uint32_t nx1 = sp.within[kp];
     std::uint32_t n11 = 0;
     for (std::uint32_t k = lowest; k < levels_a; ++k) {
-      n11 += s.count[k];
-      const double score = cached_score(s, n11, s.cum_a[k], nx1, n, params);
-      if (score > best.score) best = SeedResult{score, s.radius_a[k], s.radius_p[kp], n11, true};
+      n11 += w.count[k];
+      const std::uint32_t n1x = sa.within[k];
+      // n11 <= inside from here on while n1x only grows: no larger r_a is
+      // positively associated (and mi_score would say -infinity).
+      if (std::uint64_t(inside) * n <= std::uint64_t(n1x) * nx1) break;
+      const double score = cached_score(w, n11, n1x, nx1, params);
+      if (score > best.score) best = Best{score, k, kp};
     }
   }
   return best;
 }
 
-// Marks the seed and every candidate inside both spheres absorbed; returns
-// how many were newly absorbed (the item's support).
-std::uint32_t absorb(Mtm& mtm, const SideSpace& a, const SideSpace& p, std::uint32_t seed,
-                     const NewItem& item) {
-  const CandidateRef c = mtm.at(seed);
+// Orders the seeding groups so that the side whose rows cost more is
+// computed once per class: by that side's class, then the other's.
+// Returns the number of seeding groups.
+std::uint32_t order_seeds(Work& w) {
+  std::uint32_t seeds = 0;
+  for (std::uint32_t g = 0; g < w.groups; ++g)
+    if (w.seed[g] != kNone) w.order[seeds++] = g;
+  if (seeds < 2) return seeds;
+  // Cost of the rows when seeds run by A-class (A-rows once per class,
+  // P-rows once per seed) and the other way round; distance cost ~ dims.
+  std::uint64_t a_once = 0, p_once = 0, a_each = 0, p_each = 0;
+  std::uint32_t* seen_a = w.a.level;  // free until the search starts
+  std::uint32_t* seen_p = w.p.level;
+  for (std::uint32_t c = 0; c < w.a.classes; ++c) seen_a[c] = 0;
+  for (std::uint32_t c = 0; c < w.p.classes; ++c) seen_p[c] = 0;
+  for (std::uint32_t i = 0; i < seeds; ++i) {
+    const std::uint32_t g = w.order[i];
+    const std::uint32_t ca = w.group_a[g], cp = w.group_p[g];
+    const std::uint32_t ba = w.a.bucket[ca], bp = w.p.bucket[cp];
+    const std::uint64_t row_a = std::uint64_t(w.a.first[ba + 1] - w.a.first[ba]) * (w.a.dims + 1);
+    const std::uint64_t row_p = std::uint64_t(w.p.first[bp + 1] - w.p.first[bp]) * (w.p.dims + 1);
+    a_each += row_a;
+    p_each += row_p;
+    if (!seen_a[ca]) a_once += row_a, seen_a[ca] = 1;
+    if (!seen_p[cp]) p_once += row_p, seen_p[cp] = 1;
+  }
+  const bool by_a = a_once + p_each <= p_once + a_each;
+  const std::uint32_t* outer = by_a ? w.group_a : w.group_p;
+  const std::uint32_t* inner = by_a ? w.group_p : w.group_a;
+  std::sort(w.order, w.order + seeds, [outer, inner](std::uint32_t x, std::uint32_t y) {
+    if (outer[x] != outer[y]) return outer[x] < outer[y];
+    return inner[x] < inner[y];
+  });
+  return seeds;
+}
+
+// Marks the seed of group g and every candidate inside both spheres of
+// `best` absorbed; returns how many were newly absorbed (the item's
+// support).  g's rows must be current.  A candidate is inside both spheres
+// exactly when it shares g's AP-bucket (otherwise one distance is
+// infinite) and its classes lie at levels <= the chosen ones: its
+// coordinates are its group's bits, so its distances are those of the row,
+// and d <= radius[k] holds exactly for the distances ranked <= k.
+std::uint32_t absorb(Mtm& mtm, Work& w, std::uint32_t g, const Best& best) {
+  const std::uint32_t seed = w.seed[g];
+  const std::uint32_t bucket = w.ap[g];
   std::uint32_t absorbed = 0;
-  for (std::uint32_t j = 0; j < mtm.size(); ++j) {
-    const CandidateRef y = mtm.at(j);
-    if (y.absorbed) continue;
-    if (j == seed || (candidate_distance_a(a, c, y) <= item.radius_a &&
-                      candidate_distance_p(p, c, y) <= item.radius_p)) {
+  for (std::uint32_t j = 0; j < w.n; ++j) {
+    if (w.absorbed[j]) continue;
+    const std::uint32_t h = w.group_of_candidate[j];
+    if (j == seed || (w.ap[h] == bucket && w.a.level[w.group_a[h]] <= best.level_a &&
+                      w.p.level[w.group_p[h]] <= best.level_p)) {
+      w.absorbed[j] = 1;
       mtm.mark_absorbed(j);
       ++absorbed;
     }
@@ -345,10 +608,16 @@ double candidate_distance_p(const SideSpace& p, const CandidateRef& x, const Can
 
 std::size_t mi_filter_scratch_bytes(std::uint32_t mtm_capacity) {
   Arena measure = Arena::measuring();
-  Scratch s;
-  carve(measure, mtm_capacity, s);
+  Work w;
+  carve_run(measure, mtm_capacity, w);
+  const Arena::Mark mark = measure.mark();
+  carve_groups(measure, mtm_capacity, w);
+  measure.release(mark);
+  carve_classes(measure, mtm_capacity, w);
+  measure.release(mark);
+  carve_search(measure, mtm_capacity, w);
   // The real arena may start anywhere: each array may need a full padding.
-  return measure.used() + kScratchArrays * alignof(std::max_align_t);
+  return measure.high_water() + w.arrays * alignof(std::max_align_t);
 }
 
 std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
@@ -357,40 +626,74 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
   const std::uint32_t n = mtm.size();
   if (n == 0 || out_capacity == 0 || out == nullptr) return 0;
   const Arena::Mark mark = scratch.mark();
-  Scratch s;
-  if (!carve(scratch, n, s)) {
+  Work w;
+  w.n = n;
+  w.a.dims = mtm.a_dims();
+  w.p.dims = mtm.p_dims();
+  carve_run(scratch, n, w);
+  const Arena::Mark grouping = scratch.mark();
+  carve_groups(scratch, n, w);
+  if (!w.ok) {
     scratch.release(mark);
     return 0;
   }
-
-  std::uint32_t split = 0;
-  const std::uint32_t groups = group_candidates(mtm, s, split);
-  std::uint32_t seeds = 0;
-  for (std::uint32_t g = 0; g < groups; ++g) {
-    if (s.seed[g] == kNone) continue;
-    const bool motivation = g >= split;
-    s.result[g] =
-        best_of_seed(mtm, a, p, params, s, motivation ? split : 0, motivation ? groups : split, g);
-    if (s.result[g].found) s.ranked[seeds++] = g;
+  group_candidates(mtm, w);
+  scratch.release(grouping);
+  carve_classes(scratch, w.groups, w);
+  if (!w.ok) {
+    scratch.release(mark);
+    return 0;
   }
-  const SeedResult* result = s.result;
-  const std::uint32_t* seed_of = s.seed;
-  std::sort(s.ranked, s.ranked + seeds, [result, seed_of](std::uint32_t x, std::uint32_t y) {
-    if (result[x].score != result[y].score) return result[x].score > result[y].score;
+  classify_groups(w);
+  scratch.release(grouping);
+  carve_search(scratch, n, w);
+  if (!w.ok) {
+    scratch.release(mark);
+    return 0;
+  }
+  if (n < kPackLimit) {
+    // Room for the tables a run is likely to meet, cleared.
+    w.cache_size = 16;
+    while (w.cache_size < kScoreCacheMax && w.cache_size < 4 * std::size_t(w.groups))
+      w.cache_size <<= 1;
+    std::memset(w.cache, 0, w.cache_size * sizeof(ScoreSlot));
+  }
+
+  // Every seed's best; only those that clear the threshold are ranked.
+  const std::uint32_t seeds = order_seeds(w);
+  std::uint32_t ranked = 0;
+  for (std::uint32_t i = 0; i < seeds; ++i) {
+    const std::uint32_t g = w.order[i];
+    std::uint32_t most = 0;  // candidates in g's AP-bucket
+    for (std::uint32_t k = w.ap_first[w.ap[g]]; k < w.ap_first[w.ap[g] + 1]; ++k)
+      most += w.weight[w.ap_members[k]];
+    if (seed_bound(most, n, params) + kBoundMargin < params.threshold) continue;
+    const double score = best_of_seed(w, a, p, params, g).score;
+    // found (> -infinity) and clearing the threshold
+    if (score > -kInf && score >= params.threshold) {
+      w.score[g] = score;
+      w.order[ranked++] = g;  // ranked <= i: overwrites only what was searched
+    }
+  }
+  const double* score = w.score;
+  const std::uint32_t* seed_of = w.seed;
+  std::sort(w.order, w.order + ranked, [score, seed_of](std::uint32_t x, std::uint32_t y) {
+    if (score[x] != score[y]) return score[x] > score[y];
     return seed_of[x] < seed_of[y];
   });
 
   std::uint32_t made = 0;
-  for (std::uint32_t r = 0; r < seeds && made < out_capacity; ++r) {
-    const std::uint32_t g = s.ranked[r];
-    const SeedResult& best = s.result[g];
-    if (!(best.score >= params.threshold)) break;  // nor will any later one
-    const std::uint32_t seed = s.seed[g];
-    const CandidateRef c = mtm.at(seed);
-    if (c.absorbed) continue;
+  for (std::uint32_t r = 0; r < ranked && made < out_capacity; ++r) {
+    const std::uint32_t g = w.order[r];
+    const std::uint32_t seed = w.seed[g];
+    if (w.absorbed[seed]) continue;
+    // Its radii: the same search again (rows and counts do not depend on
+    // what is absorbed), so the same configuration.
+    const Best best = best_of_seed(w, a, p, params, g);
     NewItem& item = out[made++];
-    item = NewItem{seed, best.radius_a, best.radius_p, best.score, 0, c.perception_first};
-    item.support = absorb(mtm, a, p, seed, item);
+    item = NewItem{seed, w.a.radius[best.level_a],   w.p.radius[best.level_p], best.score,
+                   0,    w.a.flag[w.group_a[g]] != 0};
+    item.support = absorb(mtm, w, g, best);
   }
   scratch.release(mark);
   return made;

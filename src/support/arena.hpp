@@ -28,6 +28,15 @@ class Arena {
 
   // Aligned bytes, zero-filled; nullptr when measuring or exhausted.
   void* alloc_bytes(std::size_t bytes, std::size_t align) {
+    void* p = alloc_bytes_uninit(bytes, align);
+    if (p != nullptr) std::memset(p, 0, bytes);
+    return p;
+  }
+
+  // Aligned bytes, not initialised: for scratch that is written before it
+  // is read (a per-step scratch arena would otherwise clear every buffer
+  // on every step).  nullptr when measuring or exhausted.
+  void* alloc_bytes_uninit(std::size_t bytes, std::size_t align) {
     std::size_t start = (used_ + align - 1) & ~(align - 1);
     if (bytes > SIZE_MAX - start) {
       exhausted_ = true;
@@ -45,9 +54,7 @@ class Arena {
     }
     used_ = end;
     if (used_ > high_water_) high_water_ = used_;
-    void* p = base_ + start;
-    std::memset(p, 0, bytes);
-    return p;
+    return base_ + start;
   }
 
   template <class T>
@@ -57,6 +64,17 @@ class Arena {
       return nullptr;
     }
     return static_cast<T*>(alloc_bytes(count * sizeof(T), alignof(T)));
+  }
+
+  // As alloc_array, without zero-filling (see alloc_bytes_uninit); for
+  // trivially constructible types.
+  template <class T>
+  T* alloc_array_uninit(std::size_t count) {
+    if (count > SIZE_MAX / sizeof(T)) {
+      exhausted_ = true;
+      return nullptr;
+    }
+    return static_cast<T*>(alloc_bytes_uninit(count * sizeof(T), alignof(T)));
   }
 
   using Mark = std::size_t;
