@@ -67,6 +67,7 @@ const Field kFields[] = {
     ARENA_FIELD(memory_budget, U64),
     ARENA_FIELD(skip_universal_categories, I32),
     ARENA_ENUM(item_prototype, kPrototypes),
+    ARENA_FIELD(min_a_subevent_seconds, F64),
 };
 
 #undef ARENA_FIELD
@@ -107,6 +108,11 @@ bool init_settings(LearnerSettings& s, std::string* error) {
   // Affiliation is a class without order (DESIGN.md "Metrics").
   s.channels["affiliation"].has_scale = true;
   s.channels["affiliation"].scale = COIL_SCALE_NOMINAL;
+  // So is bearing, whose "nothing visible" the paper had to encode as 100
+  // to push it away: on the ordinal scale r_p = 100 around "none" holds
+  // "ahead" and "clockwise" too (docs/ARENA.md).
+  s.channels["bearing"].has_scale = true;
+  s.channels["bearing"].scale = COIL_SCALE_NOMINAL;
   return true;
 }
 

@@ -232,6 +232,8 @@ typedef struct coil_config {
                                         whose nearest labels are the
                                         item's action                      */
   int32_t reserved3;                 /* must be 0                         */
+  double min_a_subevent_seconds;     /* A-subevents shorter than this make
+                                        no candidate (0: none dropped)     */
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit. */

@@ -135,7 +135,7 @@ COIL_API coil_status coil_config_init(coil_config* config, uint32_t struct_size)
   return guarded(err, "coil_config_init", [&]() -> coil_status {
     if (config == nullptr)
       return err.set(COIL_ERR_NULL_ARGUMENT, "coil_config_init: config is NULL");
-    constexpr std::uint32_t min = COIL_V1_SIZE(coil_config, reserved3);
+    constexpr std::uint32_t min = COIL_V1_SIZE(coil_config, min_a_subevent_seconds);
     if (struct_size < min)
       return err.set(COIL_ERR_STRUCT_SIZE,
                      "coil_config_init: struct_size is {} (expected sizeof(coil_config), at "

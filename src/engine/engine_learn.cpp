@@ -45,9 +45,10 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     return;
   }
 
-  const SubeventLimits a_limits{config_.max_segments_per_subevent, config_.max_span_channels, true};
-  const SubeventLimits p_limits{config_.max_segments_per_subevent, config_.max_span_channels,
-                                false};
+  const SubeventLimits a_limits{config_.max_segments_per_subevent, config_.max_span_channels, true,
+                                config_.min_a_subevent_seconds};
+  const SubeventLimits p_limits{config_.max_segments_per_subevent, config_.max_span_channels, false,
+                                0.0};
   std::uint32_t na = read_segments(timeline_, channels_, COIL_KIND_ACTION, a.first_seq, a.last_seq,
                                    a.start, a.end, a_segments, r);
   stats_.subevents_dropped += enumerate_subevents(channels_, COIL_KIND_ACTION, a_segments, na,

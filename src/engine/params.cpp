@@ -35,12 +35,13 @@ void default_config(coil_config* c) {
   c->log_level = COIL_LOG_INFO;
   c->skip_universal_categories = 1;
   c->item_prototype = COIL_PROTOTYPE_SEED;
+  c->min_a_subevent_seconds = 0.25;
 }
 
 coil_status read_config(const coil_config* in, coil_config* out, ErrorText& error, const char* fn) {
   default_config(out);
   if (in == nullptr) return COIL_OK;
-  constexpr std::size_t kFirstVersion = offsetof(coil_config, reserved3) + sizeof(std::int32_t);
+  constexpr std::size_t kFirstVersion = offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
   if (in->struct_size < kFirstVersion)
     return error.set(COIL_ERR_STRUCT_SIZE,
                      "{}: config->struct_size is {} (expected at least {}; fill the config with "
@@ -82,6 +83,7 @@ coil_status read_config(const coil_config* in, coil_config* out, ErrorText& erro
     return s;
   if ((s = count_at_least(out->max_span_channels, 1, 64, "max_span_channels"))) return s;
   if ((s = finite_at_least(out->max_a_event_seconds, 0.0, "max_a_event_seconds"))) return s;
+  if ((s = finite_at_least(out->min_a_subevent_seconds, 0.0, "min_a_subevent_seconds"))) return s;
   if ((s = one_of(out->expectation_fallback, 1, "expectation_fallback"))) return s;
   if ((s = one_of(out->no_match_policy, COIL_NO_MATCH_RANDOM, "no_match_policy"))) return s;
   if ((s = count_at_least(out->ltm_capacity, 1, kBig, "ltm_capacity"))) return s;

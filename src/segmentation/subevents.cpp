@@ -77,6 +77,7 @@ std::uint64_t enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
     for (std::uint32_t len = 1; len <= limits.max_segments && i + len <= segment_count; ++len) {
       const double start = segments[i].start;
       const double end = segments[i + len - 1].end;
+      if (end - start < limits.min_seconds) continue;
       double total = 0.0;
       for (std::uint32_t j = i; j < i + len; ++j) total += segments[j].end - segments[j].start;
       bool by_count = !(total > 0.0);  // a zero-length run: weigh segments alike

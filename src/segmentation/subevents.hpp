@@ -55,6 +55,7 @@ struct SubeventLimits {
   std::uint32_t max_segments;  // longest run of segments
   std::uint32_t max_span;      // most channels in one span
   bool active_spans_only;      // A-side: every spanned channel leaves rest
+  double min_seconds = 0.0;    // shorter runs make no subevent
 };
 
 // Reads the segments of one side over records first..last of `timeline`,

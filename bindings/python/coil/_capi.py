@@ -65,6 +65,7 @@ class coil_config(ctypes.Structure):
         ("reserved2", ctypes.c_int32),
         ("item_prototype", ctypes.c_int32),
         ("reserved3", ctypes.c_int32),
+        ("min_a_subevent_seconds", ctypes.c_double),
     ]
 
 
