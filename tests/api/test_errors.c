@@ -641,6 +641,9 @@ EDIT(smoothing_2, c->mi_smoothing = 2)
 EDIT(measure_2, c->mi_measure = 2)
 EDIT(measure_minus1, c->mi_measure = -1)
 EDIT(conflict_2, c->conflict_rule = 3)
+EDIT(prototype_3, c->item_prototype = 3)
+EDIT(min_sub_neg, c->min_a_subevent_seconds = -0.1)
+EDIT(min_sub_nan, c->min_a_subevent_seconds = NAN)
 EDIT(reserved0_set, c->reserved0 = 1)
 EDIT(reserved1_set, c->reserved1 = -1)
 EDIT(only_alloc, c->allocator.alloc = dummy_alloc)
@@ -698,6 +701,11 @@ static void test_bad_config(void** state) {
       {"mi_measure 2", measure_2, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
       {"mi_measure -1", measure_minus1, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
       {"conflict_rule 3", conflict_2, COIL_ERR_INVALID_ARGUMENT, "config->conflict_rule"},
+      {"item_prototype 3", prototype_3, COIL_ERR_INVALID_ARGUMENT, "config->item_prototype"},
+      {"min_a_subevent_seconds -0.1", min_sub_neg, COIL_ERR_INVALID_ARGUMENT,
+       "config->min_a_subevent_seconds"},
+      {"min_a_subevent_seconds NaN", min_sub_nan, COIL_ERR_INVALID_ARGUMENT,
+       "config->min_a_subevent_seconds"},
       {"reserved0 1", reserved0_set, COIL_ERR_INVALID_ARGUMENT, "reserved0"},
       {"reserved1 -1", reserved1_set, COIL_ERR_INVALID_ARGUMENT, "reserved1"},
       {"allocator.alloc only", only_alloc, COIL_ERR_NULL_ARGUMENT, "config->allocator"},

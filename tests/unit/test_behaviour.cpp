@@ -38,8 +38,7 @@ class LtmBox {
     int item, runner_up;
     std::vector<Label> actions, runner_up_actions;
   };
-  Choice select(const Value& state, bool fallback = true,
-                int rule = COIL_CONFLICT_HIGHEST_MI) {
+  Choice select(const Value& state, bool fallback = true, int rule = COIL_CONFLICT_HIGHEST_MI) {
     const std::uint32_t na = ch_.a().channel_count;
     Choice c{-2, -2, std::vector<Label>(na, 99), std::vector<Label>(na, 99)};
     Selection sel;
@@ -64,8 +63,14 @@ class LtmBox {
 // Common values.
 struct Vals {
   explicit Vals(const Channels& ch)
-      : cw(ch.a()), cw75(ch.a()), acw(ch.a()), fwd(ch.a()), b_cw(ch.p()), b_ahead(ch.p()),
-        b_cw_enemy(ch.p()), friend_(ch.p()) {
+      : cw(ch.a()),
+        cw75(ch.a()),
+        acw(ch.a()),
+        fwd(ch.a()),
+        b_cw(ch.p()),
+        b_ahead(ch.p()),
+        b_cw_enemy(ch.p()),
+        friend_(ch.p()) {
     cw.pure(kR, kPos);
     cw75.mean(kR, 0.75);
     acw.pure(kR, kNeg);
@@ -275,6 +280,36 @@ void test_select_most_specific(void**) {
   assert_int_equal(c.item, 0);
 }
 
+// COIL_CONFLICT_NARROWEST: the widest P-span first, then the smallest
+// P-radius, then I.  Two items of the same span {bearing, affiliation}: a
+// disjunctive one (radius 0.5 on two nominal channels: "clockwise OR
+// enemy") of high I, and the exact one (radius 0) of low I.  The exact one
+// wins; the paper's rule picks the disjunction.
+void test_select_narrowest(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  l.add(true, R, v.acw, B | AFF, v.b_cw_enemy, 0, 0.5, 0.9);
+  l.add(true, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0.0, 0.2);
+  auto s = state(ch, kBCw, kEnemy);
+  auto c = l.select(s, true, COIL_CONFLICT_HIGHEST_MI);
+  assert_int_equal(c.item, 0);
+  c = l.select(s, true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(c.item, 1);
+  assert_int_equal(c.actions[kR], kPos);
+  assert_int_equal(c.runner_up, 0);
+  // A state only the disjunction holds: it decides.
+  c = l.select(state(ch, kBCw, kFriend), true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(c.item, 0);
+  // A wider span still comes first: an item over one channel of radius 0
+  // loses to the two-channel one of radius 0.5.
+  LtmBox w(ch, 4);
+  w.add(true, R, v.cw, B, v.b_cw, 0, 0.0, 0.9);
+  w.add(true, R, v.acw, B | AFF, v.b_cw_enemy, 0, 0.5, 0.1);
+  c = w.select(s, true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(c.item, 1);
+}
+
 // No Motivation item matches: the Expectation items decide, unless the
 // fallback is off.
 void test_select_expectation_fallback(void**) {
@@ -380,6 +415,7 @@ int main(void) {
       cmocka_unit_test(test_select_tie_votes),
       cmocka_unit_test(test_select_tie_span_then_older),
       cmocka_unit_test(test_select_most_specific),
+      cmocka_unit_test(test_select_narrowest),
       cmocka_unit_test(test_select_expectation_fallback),
       cmocka_unit_test(test_select_runner_up),
       cmocka_unit_test(test_select_outside_span_rest),

@@ -211,11 +211,11 @@ void test_p_event_roles(void**) {
   d.tick(6.0);  // nothing: no record
   assert_int_equal(d.p_events, 3);
   assert_int_equal(d.p_event_times.size(), 3);
-  assert_true(d.p_event_times[0] == 0.0 && d.p_event_times[1] == 2.0 &&
-              d.p_event_times[2] == 5.0);
+  assert_true(d.p_event_times[0] == 0.0 && d.p_event_times[1] == 2.0 && d.p_event_times[2] == 5.0);
   assert_int_equal(d.timeline().last_seq(), 5);
   const bool expected[6] = {true, false, true, false, false, true};
-  for (std::uint64_t s = 0; s < 6; ++s) assert_int_equal(d.timeline().p_event_start(s), expected[s]);
+  for (std::uint64_t s = 0; s < 6; ++s)
+    assert_int_equal(d.timeline().p_event_start(s), expected[s]);
 }
 
 // Task 1: bearing has the event role, so every bearing change starts one.
@@ -342,6 +342,35 @@ void test_segment_role_splits_p_segments(void**) {
 }
 
 // ------------------------------------------------------------ subevents
+
+// min_a_subevent_seconds: runs shorter than the minimum make no subevent.
+// Rotation 1 over [0, 1), -1 over [1, 1.2), 1 over [1.2, 3.2).  Runs of up
+// to 2 segments: [0] 1 s, [1] 0.2 s, [2] 2 s, [0-1] 1.2 s, [1-2] 2.2 s.
+// A minimum of 0.5 s drops [1] only; of 1.5 s, [0], [1] and [0-1].
+void test_runs_shorter_than_minimum(void**) {
+  Channels ch(task1_specs());
+  auto cw = ch.rest_labels(), acw = ch.rest_labels();
+  cw[kRot] = kPos;
+  acw[kRot] = kNeg;
+  const std::vector<Segment> segs = {segment(0, 1, cw), segment(1, 1.2, acw),
+                                     segment(1.2, 3.2, cw)};
+  coil::SubeventLimits lim{2, 4, true};
+  Subevents all(64, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, all);
+  assert_int_equal(all.set().occurrence_count(), 5);
+  lim.min_seconds = 0.5;
+  Subevents half(64, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, half);
+  assert_int_equal(half.set().occurrence_count(), 4);
+  assert_int_equal(half.find(bit(kR), 1, 1.2), -1);
+  assert_true(half.find(bit(kR), 1, 3.2) >= 0);
+  lim.min_seconds = 1.5;
+  Subevents longer(64, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, longer);
+  assert_int_equal(longer.set().occurrence_count(), 2);
+  assert_true(longer.find(bit(kR), 1.2, 3.2) >= 0);
+  assert_true(longer.find(bit(kR), 1, 3.2) >= 0);
+}
 
 // Rotation 1 over [0, 1), -1 over [1, 2), 1 over [2, 4); motion at rest.
 // Runs of at most 2 segments: [0], [1], [2], [0-1], [1-2]: 5 occurrences,
@@ -530,9 +559,9 @@ void test_subevent_capacity(void**) {
   acw[kRot] = kNeg;
   Subevents s(3, ch.a().dims);
   // 5 occurrences (as in test_runs_up_to_max_segments), room for 3.
-  std::uint64_t dropped = enumerate(
-      ch, COIL_KIND_ACTION, {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)},
-      {2, 4, true}, s);
+  std::uint64_t dropped =
+      enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)},
+                {2, 4, true}, s);
   assert_int_equal(dropped, 2);
   assert_int_equal(s.set().occurrence_count(), 3);
 }
@@ -567,6 +596,7 @@ int main(void) {
       cmocka_unit_test(test_read_segments_merging),
       cmocka_unit_test(test_segment_role_splits_p_segments),
       cmocka_unit_test(test_runs_up_to_max_segments),
+      cmocka_unit_test(test_runs_shorter_than_minimum),
       cmocka_unit_test(test_spans_up_to_max_span),
       cmocka_unit_test(test_active_spans_only),
       cmocka_unit_test(test_time_weighted_values),
