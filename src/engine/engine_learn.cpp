@@ -27,16 +27,19 @@ void Engine::close_a_event(const ClosedAEvent& a) {
   const std::uint32_t r = config_.timeline_capacity, s = config_.max_subevents_per_event;
   const std::uint32_t dims = as.dims > ps.dims ? as.dims : ps.dims;
 
+  // Every buffer here is written before it is read (segments, P-events
+  // and triples up to the count returned; tmp, bits and recurred cleared by
+  // their users), so none is zero-filled.
   Arena::Mark mark = scratch_.mark();
-  Segment* a_segments = scratch_.alloc_array<Segment>(r);
-  Segment* p_segments = scratch_.alloc_array<Segment>(r);
-  PEventRange* p_events = scratch_.alloc_array<PEventRange>(r);
-  double* tmp = scratch_.alloc_array<double>(2 * std::size_t(dims));
+  Segment* a_segments = scratch_.alloc_array_uninit<Segment>(r);
+  Segment* p_segments = scratch_.alloc_array_uninit<Segment>(r);
+  PEventRange* p_events = scratch_.alloc_array_uninit<PEventRange>(r);
+  double* tmp = scratch_.alloc_array_uninit<double>(2 * std::size_t(dims));
   SubeventSet xa, xp;
   bool ok = xa.init(scratch_, s, as.dims) && xp.init(scratch_, s, ps.dims);
-  std::uint64_t* bits = scratch_.alloc_array<std::uint64_t>(coinciding_bitset_words(s, s));
-  Triple* triples = scratch_.alloc_array<Triple>(s);
-  std::uint8_t* recurred = scratch_.alloc_array<std::uint8_t>(s);
+  std::uint64_t* bits = scratch_.alloc_array_uninit<std::uint64_t>(coinciding_bitset_words(s, s));
+  Triple* triples = scratch_.alloc_array_uninit<Triple>(s);
+  std::uint8_t* recurred = scratch_.alloc_array_uninit<std::uint8_t>(s);
   if (!ok || !a_segments || !p_segments || !p_events || !tmp || !bits || !triples || !recurred) {
     // Cannot happen: scratch is sized from the capacities.  Never fail the
     // tick; drop the event and say so.
@@ -86,7 +89,7 @@ void Engine::filter_candidates(double now) {
   ++stats_.mi_runs;
   Arena::Mark mark = scratch_.mark();
   const std::uint32_t most = items_per_filter_run(config_);
-  NewItem* made = scratch_.alloc_array<NewItem>(most);
+  NewItem* made = scratch_.alloc_array_uninit<NewItem>(most);  // filled up to the count returned
   double* representative = scratch_.alloc_array<double>(channels_.actions().dims);
   if (made == nullptr || representative == nullptr) {
     scratch_.release(mark);

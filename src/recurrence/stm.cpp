@@ -40,10 +40,11 @@ void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const Recurre
   if (count_ == 0 || triple_count == 0) return;
   Arena::Mark mark = scratch.mark();
   // Only the values that appear in X's pairs need comparing.
-  std::int32_t* a_index = scratch.alloc_array<std::int32_t>(xa.value_count());
-  std::int32_t* p_index = scratch.alloc_array<std::int32_t>(xp.value_count());
-  std::uint32_t* a_used = scratch.alloc_array<std::uint32_t>(xa.value_count());
-  std::uint32_t* p_used = scratch.alloc_array<std::uint32_t>(xp.value_count());
+  // Written before read (only `rec` below relies on being zero-filled).
+  std::int32_t* a_index = scratch.alloc_array_uninit<std::int32_t>(xa.value_count());
+  std::int32_t* p_index = scratch.alloc_array_uninit<std::int32_t>(xp.value_count());
+  std::uint32_t* a_used = scratch.alloc_array_uninit<std::uint32_t>(xa.value_count());
+  std::uint32_t* p_used = scratch.alloc_array_uninit<std::uint32_t>(xp.value_count());
   for (std::uint32_t v = 0; v < xa.value_count(); ++v) a_index[v] = -1;
   for (std::uint32_t v = 0; v < xp.value_count(); ++v) p_index[v] = -1;
   std::uint32_t na = 0, np = 0;
@@ -58,9 +59,13 @@ void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const Recurre
     }
   }
   std::size_t rec_words = (std::size_t(na) * np + 63) / 64;
-  std::uint64_t* rec = scratch.alloc_array<std::uint64_t>(rec_words);
-  std::uint8_t* match_a = scratch.alloc_array<std::uint8_t>(std::size_t(na) * pair_capacity_);
-  std::uint8_t* match_p = scratch.alloc_array<std::uint8_t>(std::size_t(np) * pair_capacity_);
+  std::uint64_t* rec = scratch.alloc_array<std::uint64_t>(rec_words);  // zero: bits are or-ed in
+  // Row i: entry y's values 0..y.a_values-1 (or p_values), written for each
+  // entry before its pairs read them.
+  std::uint8_t* match_a =
+      scratch.alloc_array_uninit<std::uint8_t>(std::size_t(na) * pair_capacity_);
+  std::uint8_t* match_p =
+      scratch.alloc_array_uninit<std::uint8_t>(std::size_t(np) * pair_capacity_);
 
   for (std::uint32_t e = 0; e < count_; ++e) {
     std::uint32_t s = slot(e);
