@@ -84,6 +84,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // divided at worst by a margin entropy >= h(1/N)), far below any
 // threshold worth setting.
 constexpr double kBoundMargin = 1e-7;
+constexpr double kLn2 = 0.69314718055994530942;
 
 // The score memo: direct-mapped, keyed by (n11, n1x, nx1) packed in 63
 // bits (so only while N < 2^21; larger MTMs score without it).  Key 0
@@ -122,6 +123,7 @@ struct Side {
   std::uint32_t* level = nullptr;   // per class of the row's bucket: its level, kNone if infinite
   double* radius = nullptr;         // per level
   std::uint32_t* within = nullptr;  // per level: candidates within the radius
+  double universal = kInf;          // P-side rows: radius holding every pure state
 };
 
 // Everything run() carves.
@@ -152,7 +154,12 @@ struct Work {
   std::uint32_t* count = nullptr;         // per A-level: of those, inside the P-category
   std::size_t cache_size = 0;
   ScoreSlot* cache = nullptr;
-  std::size_t arrays = 0;  // carved, for the bound's padding
+  // The table bound (see table_may_reach): on when kappa is in its range.
+  bool prune = false;
+  bool uncertainty = false;
+  double lambda2 = 0.0;       // lambda^2 of global smoothing
+  double* entropy = nullptr;  // per count k: h(k / N), < 0 until computed
+  std::size_t arrays = 0;     // carved, for the bound's padding
   bool ok = true;
 };
 
@@ -224,6 +231,7 @@ void carve_search(Arena& arena, std::uint32_t n, Work& w) {
   w.sweep_weight = take<std::uint32_t>(arena, w, n);
   w.count = take<std::uint32_t>(arena, w, n);
   w.cache = take<ScoreSlot>(arena, w, kScoreCacheMax);
+  w.entropy = take<double>(arena, w, std::size_t(n) + 1);
 }
 
 // ---------------------------------------------------------------- grouping
@@ -417,9 +425,12 @@ double cached_score(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t
 // Makes class c's row current on side s: its levels (the distinct finite
 // distances to the classes of its bucket, ascending), every class's level,
 // and the candidates within each radius.
-void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest) {
+void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest,
+                 bool universal = false) {
   if (s.row == c) return;
   s.row = c;
+  // A P-category this wide holds every perceptual state of its span.
+  s.universal = universal ? space.farthest_pure_distance(s.span[c], s.coords[c]) : kInf;
   const std::uint32_t b = s.bucket[c];
   const Span span = s.span[c];
   const double* x = s.coords[c];
@@ -462,6 +473,47 @@ double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
   return lambda * h;
 }
 
+// h(k / N) as mi_score computes a margin's entropy.
+double margin_entropy(Work& w, std::uint32_t k) {
+  double& h = w.entropy[k];
+  if (h < 0.0) {
+    const double total = double(w.n);
+    const double p1 = double(k) / total, p0 = double(w.n - k) / total;
+    h = 0.0;
+    if (p1 > 0.0) h -= p1 * std::log2(p1);
+    if (p0 > 0.0) h -= p0 * std::log2(p0);
+  }
+  return h;
+}
+
+// False only when the positively associated table (n11, n1x, nx1) cannot
+// score `limit` / ln 2 or more, limit = (floor - margin) ln 2: a cheap test
+// before the logarithms.  The bound: KL(P || Q) <= ln(1 + chi^2(P || Q))
+// (Jensen: E_P[ln(P/Q)] <= ln E_P[P/Q] = ln sum P^2/Q), and the smoothed
+// joint J = lambda P + (1 - lambda) Q has chi^2(J || Q) = lambda^2
+// chi^2(P || Q), since J - Q = lambda (P - Q).  In a 2x2 table every cell
+// of P - Q is +-(c - ab), so chi^2 = phi^2 = (c - ab)^2 / (a(1-a)b(1-b)),
+// i.e. d^2 / (n1x (N - n1x) nx1 (N - nx1)) with d = n11 N - n1x nx1.  So
+// the score in bits is at most log2(1 + lambda^2 phi^2) <= lambda^2 phi^2
+// / ln 2, and the uncertainty coefficient at most that divided by
+// min(h(a), h(b)).
+bool table_may_reach(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1, double limit,
+                     const MiParams& params) {
+  const std::uint32_t n = w.n;
+  const double d = double(std::uint64_t(n11) * n - std::uint64_t(n1x) * nx1);
+  double lambda2 = w.lambda2;
+  if (params.smoothing == COIL_SMOOTHING_SUPPORT) {
+    const double lambda = double(n11) / (double(n11) + params.kappa);
+    lambda2 = lambda * lambda;
+  }
+  const double lhs = lambda2 * d * d;
+  double rhs = limit * (double(n1x) * double(n - n1x)) * (double(nx1) * double(n - nx1));
+  if (lhs >= rhs) return true;
+  if (!w.uncertainty) return false;
+  const double ha = margin_entropy(w, n1x), hp = margin_entropy(w, nx1);
+  return lhs >= rhs * (ha < hp ? ha : hp);
+}
+
 struct Best {
   double score;
   std::uint32_t level_a, level_p;
@@ -473,7 +525,7 @@ struct Best {
 Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParams& params,
                   std::uint32_t g) {
   compute_row(w.a, a, w.group_a[g], w.nearest);
-  compute_row(w.p, p, w.group_p[g], w.nearest);
+  compute_row(w.p, p, w.group_p[g], w.nearest, params.skip_universal_categories);
   const Side& sa = w.a;
   const Side& sp = w.p;
   const std::uint32_t levels_a = sa.levels, levels_p = sp.levels;
@@ -506,11 +558,11 @@ Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParam
   std::uint32_t lowest = levels_a;  // counts below this A-level are zero
   std::uint32_t inside = 0;         // candidates of the AP-bucket inside the P-category
   const std::uint32_t n = w.n;
-  // A P-category this wide holds every perceptual state of its span.
-  const std::uint32_t cp = w.group_p[g];
-  const double universal = params.skip_universal_categories
-                               ? p.farthest_pure_distance(sp.span[cp], sp.coords[cp])
-                               : kInf;
+  const double universal = sp.universal;
+  // The floor: what a table must reach to matter (the threshold, then the
+  // best so far), less the bound's margin, times ln 2.
+  double floor = params.threshold;
+  double limit = (floor - kBoundMargin) * kLn2;
   for (std::uint32_t kp = 0; kp < levels_p && sp.radius[kp] < universal; ++kp) {
     // Grow the P-category to the next radius.
     for (std::uint32_t i = start[kp]; i < start[kp + 1]; ++i) {
@@ -527,8 +579,18 @@ Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParam
       // n11 <= inside from here on while n1x only grows: no larger r_a is
       // positively associated (and mi_score would say -infinity).
       if (std::uint64_t(inside) * n <= std::uint64_t(n1x) * nx1) break;
+      if (std::uint64_t(n11) * n <= std::uint64_t(n1x) * nx1) continue;  // -infinity
+      // A table that cannot reach the floor cannot be the best (strict >),
+      // nor matter when the best stays below the threshold.
+      if (w.prune && !table_may_reach(w, n11, n1x, nx1, limit, params)) continue;
       const double score = cached_score(w, n11, n1x, nx1, params);
-      if (score > best.score) best = Best{score, k, kp};
+      if (score > best.score) {
+        best = Best{score, k, kp};
+        if (w.prune && score > floor) {
+          floor = score;
+          limit = (floor - kBoundMargin) * kLn2;
+        }
+      }
     }
   }
   return best;
@@ -658,6 +720,14 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
       w.cache_size <<= 1;
     std::memset(w.cache, 0, w.cache_size * sizeof(ScoreSlot));
   }
+
+  // The bounds hold for smoothing weights lambda in [0, 1], i.e. kappa >= 0.
+  w.prune = params.kappa >= 0.0 && std::isfinite(params.kappa) && !std::isnan(params.threshold);
+  w.uncertainty = params.measure == COIL_MI_UNCERTAINTY;
+  const double lambda = double(n) / (double(n) + params.kappa);
+  w.lambda2 = lambda * lambda;
+  if (w.prune && w.uncertainty)
+    for (std::uint32_t k = 0; k <= n; ++k) w.entropy[k] = -1.0;
 
   // Every seed's best; only those that clear the threshold are ranked.
   const std::uint32_t seeds = order_seeds(w);
