@@ -13,12 +13,13 @@
 //   P-category classes of its P-bucket, and a candidate counts in n11 only
 //   when it belongs to both (its AP-bucket).  Everything else counts in n
 //   alone and is never looked at.
-// - Groups.  Candidates with identical prototypes (same A-class and
-//   P-class) have identical distances to everything, so the search runs
-//   over the distinct prototypes, each weighted by its multiplicity.  A
-//   group seeds once, through its oldest non-absorbed member; its later
-//   members would give the same result with a later seed index, so they
-//   lose every tie and are absorbed together with the first one.
+// - Groups.  Candidates with identical prototypes (flag, spans and the
+//   bits of every coordinate) have identical distances to everything, so
+//   the search runs over the distinct prototypes, each weighted by its
+//   multiplicity.  A group seeds once, through its oldest non-absorbed
+//   member; its later members would give the same result with a later
+//   seed index, so they lose every tie and are absorbed together with the
+//   first one.
 // - Rows.  The radii on one side are the distinct finite distances from
 //   the seed's class to the classes of its bucket, sorted; each class falls
 //   into one level, and a prefix over the levels gives n1x (or nx1) of
@@ -31,7 +32,11 @@
 //   |AP-bucket| + L_p L_a), and the inner loop stops as soon as no larger
 //   r_a can be positively associated.
 // - mi_score is pure, so a small direct-mapped memo of it by
-//   (n11, n1x, nx1) saves the logarithms of tables met again.
+//   (n11, n1x, nx1) saves the logarithms of tables met again, and a cheap
+//   chi-square bound (table_may_reach) skips the tables that cannot reach
+//   the threshold or the seed's best so far.
+// - Indices and counts are 16-bit while N < 65535 (the default MTM holds
+//   512), which halves most of the scratch.
 // - Absorbed candidates keep counting in every table, so each seed's best
 //   configuration never changes while items are made: it is computed once,
 //   and the repetition becomes a greedy pass by (score desc, seed asc) that
@@ -43,7 +48,7 @@
 // same doubles the literal procedure compares with the same <=, so the
 // results are bit-identical to it (tests/unit/mi_oracle.hpp).
 //
-// The upper bound.  Write a = n1x/N, b = nx1/N, c = n11/N and Q for the
+// The seed bound.  Write a = n1x/N, b = nx1/N, c = n11/N and Q for the
 // product of the observed margins.  The smoothed joint is
 // J = lambda P + (1 - lambda) Q, where P is the observed joint; J has the
 // same margins as P, so the score in bits is KL(J || Q), and KL is convex
@@ -77,8 +82,19 @@ namespace coil {
 
 namespace {
 
-constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+constexpr std::uint32_t kNone = 0xFFFFFFFFu;  // no row is current
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The index type's "none": a level or seed that does not exist.  N stays
+// below it, so every count and index fits.
+template <class I>
+constexpr std::uint32_t kNoneOf = std::numeric_limits<I>::max();
+constexpr std::uint32_t kSmall = 0xFFFEu;  // the largest N with 16-bit indices
+
+template <class I>
+I narrow(std::uint32_t v) {
+  return static_cast<I>(v);
+}
 
 // Far above the rounding error of mi_score (a few ulps of terms <= 1,
 // divided at worst by a margin entropy >= h(1/N)), far below any
@@ -103,63 +119,65 @@ struct Near {
 };
 
 // One side (A or P) of the candidates.
+template <class I>
 struct Side {
   std::uint32_t dims = 0;
   std::uint32_t classes = 0, buckets = 0;
-  // Classes: the distinct (flag, span, coordinates) of this side.
+  // Classes: the distinct (flag, span, coordinate bits) of this side.
   const double** coords = nullptr;  // per class: a member's coordinates
   Span* span = nullptr;
   std::uint8_t* flag = nullptr;
-  std::uint32_t* weight = nullptr;   // per class: candidates holding it
-  std::uint32_t* bucket = nullptr;   // per class: its bucket (flag, span)
-  std::uint32_t* members = nullptr;  // classes by bucket
-  std::uint32_t* first = nullptr;    // per bucket: its first in members (buckets + 1)
+  I* weight = nullptr;   // per class: candidates holding it
+  I* bucket = nullptr;   // per class: its bucket (flag, span)
+  I* members = nullptr;  // classes by bucket
+  I* first = nullptr;    // per bucket: its first in members (buckets + 1)
   // While grouping: hash slots (entry + 1, 0 = empty) of classes and buckets.
   std::uint32_t* class_table = nullptr;
   std::uint32_t* bucket_table = nullptr;
   // The current row: distances from class `row` to the classes of its bucket.
   std::uint32_t row = kNone;
   std::uint32_t levels = 0;
-  std::uint32_t* level = nullptr;   // per class of the row's bucket: its level, kNone if infinite
-  double* radius = nullptr;         // per level
-  std::uint32_t* within = nullptr;  // per level: candidates within the radius
-  double universal = kInf;          // P-side rows: radius holding every pure state
+  I* level = nullptr;        // per class of the row's bucket: its level, none if infinite
+  double* radius = nullptr;  // per level
+  I* within = nullptr;       // per level: candidates within the radius
+  double universal = kInf;   // P-side rows: radius holding every pure state
 };
 
 // Everything run() carves.
+template <class I>
 struct Work {
   std::uint32_t n = 0;
-  Side a, p;
+  Side<I> a, p;
   std::uint32_t groups = 0, ap_buckets = 0;
-  std::uint32_t* group_a = nullptr;             // per group: its A-class
-  std::uint32_t* group_p = nullptr;             // per group: its P-class
-  std::uint32_t* weight = nullptr;              // per group: its member count
-  std::uint32_t* seed = nullptr;                // per group: first non-absorbed member, or kNone
-  std::uint32_t* ap = nullptr;                  // per group: its AP-bucket
-  std::uint32_t* ap_members = nullptr;          // groups by AP-bucket
-  std::uint32_t* ap_first = nullptr;            // per AP-bucket: its first in ap_members (+ 1)
-  std::uint32_t* order = nullptr;               // seeding groups, in search order, then ranked
-  double* score = nullptr;                      // per group: its seed's best score
-  std::uint32_t* group_of_candidate = nullptr;  // per candidate
-  std::uint8_t* absorbed = nullptr;             // per candidate: absorbed now
+  I* group_a = nullptr;              // per group: its A-class
+  I* group_p = nullptr;              // per group: its P-class
+  I* weight = nullptr;               // per group: its member count
+  I* seed = nullptr;                 // per group: first non-absorbed member, or none
+  I* ap = nullptr;                   // per group: its AP-bucket
+  I* ap_members = nullptr;           // groups by AP-bucket
+  I* ap_first = nullptr;             // per AP-bucket: its first in ap_members (+ 1)
+  I* order = nullptr;                // seeding groups, in search order, then ranked
+  double* score = nullptr;           // per group: its seed's best score
+  I* group_of_candidate = nullptr;   // per candidate
+  std::uint8_t* absorbed = nullptr;  // per candidate: absorbed now
   // While grouping: hash slots (entry + 1, 0 = empty).
   std::size_t group_table_size = 0, table_size = 0;
   std::uint32_t* group_table = nullptr;  // groups, by prototype
   std::uint32_t* ap_table = nullptr;     // AP-buckets, by their buckets
   // The search.
-  Near* nearest = nullptr;                // one row's distances
-  std::uint32_t* p_start = nullptr;       // per P-level: first of its groups in the sweep
-  std::uint32_t* sweep_level = nullptr;   // AP-groups by P-level: A-level
-  std::uint32_t* sweep_weight = nullptr;  // and weight
-  std::uint32_t* count = nullptr;         // per A-level: of those, inside the P-category
+  Near* nearest = nullptr;    // one row's distances
+  I* p_start = nullptr;       // per P-level: first of its groups in the sweep
+  I* sweep_level = nullptr;   // AP-groups by P-level: A-level
+  I* sweep_weight = nullptr;  // and weight
+  I* count = nullptr;         // per A-level: of those, inside the P-category
   std::size_t cache_size = 0;
   ScoreSlot* cache = nullptr;
   // The table bound (see table_may_reach): on when kappa is in its range.
   bool prune = false;
   bool uncertainty = false;
-  double lambda2 = 0.0;       // lambda^2 of global smoothing
-  double* entropy = nullptr;  // per count k: h(k / N), < 0 until computed
-  std::size_t arrays = 0;     // carved, for the bound's padding
+  double lambda2 = 0.0;      // lambda^2 of global smoothing
+  float* entropy = nullptr;  // per count k: h(k / N) rounded down, < 0 until computed
+  std::size_t arrays = 0;    // carved, for the bound's padding
   bool ok = true;
 };
 
@@ -169,8 +187,8 @@ std::size_t table_size_for(std::uint32_t n) {
   return size;
 }
 
-template <class T>
-T* take(Arena& arena, Work& w, std::size_t count, bool zero = false) {
+template <class T, class W>
+T* take(Arena& arena, W& w, std::size_t count, bool zero = false) {
   ++w.arrays;
   T* p = zero ? arena.alloc_array<T>(count) : arena.alloc_array_uninit<T>(count);
   if (p == nullptr) w.ok = false;
@@ -178,38 +196,41 @@ T* take(Arena& arena, Work& w, std::size_t count, bool zero = false) {
 }
 
 // What lives through the whole run.
-void carve_run(Arena& arena, std::uint32_t n, Work& w) {
-  for (Side* s : {&w.a, &w.p}) {
+template <class I>
+void carve_run(Arena& arena, std::uint32_t n, Work<I>& w) {
+  for (Side<I>* s : {&w.a, &w.p}) {
     s->coords = take<const double*>(arena, w, n);
     s->span = take<Span>(arena, w, n);
     s->flag = take<std::uint8_t>(arena, w, n);
-    s->weight = take<std::uint32_t>(arena, w, n);
-    s->bucket = take<std::uint32_t>(arena, w, n);
-    s->members = take<std::uint32_t>(arena, w, n);
-    s->first = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
+    s->weight = take<I>(arena, w, n);
+    s->bucket = take<I>(arena, w, n);
+    s->members = take<I>(arena, w, n);
+    s->first = take<I>(arena, w, std::size_t(n) + 1);
   }
-  w.group_a = take<std::uint32_t>(arena, w, n);
-  w.group_p = take<std::uint32_t>(arena, w, n);
-  w.weight = take<std::uint32_t>(arena, w, n);
-  w.seed = take<std::uint32_t>(arena, w, n);
-  w.ap = take<std::uint32_t>(arena, w, n);
-  w.ap_members = take<std::uint32_t>(arena, w, n);
-  w.ap_first = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
-  w.order = take<std::uint32_t>(arena, w, n);
+  w.group_a = take<I>(arena, w, n);
+  w.group_p = take<I>(arena, w, n);
+  w.weight = take<I>(arena, w, n);
+  w.seed = take<I>(arena, w, n);
+  w.ap = take<I>(arena, w, n);
+  w.ap_members = take<I>(arena, w, n);
+  w.ap_first = take<I>(arena, w, std::size_t(n) + 1);
+  w.order = take<I>(arena, w, n);
   w.score = take<double>(arena, w, n);
-  w.group_of_candidate = take<std::uint32_t>(arena, w, n);
+  w.group_of_candidate = take<I>(arena, w, n);
   w.absorbed = take<std::uint8_t>(arena, w, n);
 }
 
 // The hash table of the first grouping pass, candidates into groups.
-void carve_groups(Arena& arena, std::uint32_t n, Work& w) {
+template <class I>
+void carve_groups(Arena& arena, std::uint32_t n, Work<I>& w) {
   w.group_table_size = table_size_for(n);
   w.group_table = take<std::uint32_t>(arena, w, w.group_table_size, true);
 }
 
 // The hash tables of the second, groups into classes and buckets: sized by
 // the groups the first pass found.
-void carve_classes(Arena& arena, std::uint32_t groups, Work& w) {
+template <class I>
+void carve_classes(Arena& arena, std::uint32_t groups, Work<I>& w) {
   w.table_size = table_size_for(groups);
   w.a.class_table = take<std::uint32_t>(arena, w, w.table_size, true);
   w.a.bucket_table = take<std::uint32_t>(arena, w, w.table_size, true);
@@ -219,19 +240,35 @@ void carve_classes(Arena& arena, std::uint32_t groups, Work& w) {
 }
 
 // The search's working rows.
-void carve_search(Arena& arena, std::uint32_t n, Work& w) {
-  for (Side* s : {&w.a, &w.p}) {
-    s->level = take<std::uint32_t>(arena, w, n);
+template <class I>
+void carve_search(Arena& arena, std::uint32_t n, Work<I>& w) {
+  for (Side<I>* s : {&w.a, &w.p}) {
+    s->level = take<I>(arena, w, n);
     s->radius = take<double>(arena, w, n);
-    s->within = take<std::uint32_t>(arena, w, n);
+    s->within = take<I>(arena, w, n);
   }
   w.nearest = take<Near>(arena, w, n);
-  w.p_start = take<std::uint32_t>(arena, w, std::size_t(n) + 1);
-  w.sweep_level = take<std::uint32_t>(arena, w, n);
-  w.sweep_weight = take<std::uint32_t>(arena, w, n);
-  w.count = take<std::uint32_t>(arena, w, n);
+  w.p_start = take<I>(arena, w, std::size_t(n) + 1);
+  w.sweep_level = take<I>(arena, w, n);
+  w.sweep_weight = take<I>(arena, w, n);
+  w.count = take<I>(arena, w, n);
   w.cache = take<ScoreSlot>(arena, w, kScoreCacheMax);
-  w.entropy = take<double>(arena, w, std::size_t(n) + 1);
+  w.entropy = take<float>(arena, w, std::size_t(n) + 1);
+}
+
+template <class I>
+std::size_t scratch_bytes_for(std::uint32_t capacity) {
+  Arena measure = Arena::measuring();
+  Work<I> w;
+  carve_run(measure, capacity, w);
+  const Arena::Mark mark = measure.mark();
+  carve_groups(measure, capacity, w);
+  measure.release(mark);
+  carve_classes(measure, capacity, w);
+  measure.release(mark);
+  carve_search(measure, capacity, w);
+  // The real arena may start anywhere: each array may need a full padding.
+  return measure.high_water() + w.arrays * alignof(std::max_align_t);
 }
 
 // ---------------------------------------------------------------- grouping
@@ -270,7 +307,8 @@ bool same_bits(const double* x, const double* y, std::uint32_t dims) {
 // both seed with the same result, the older one wins, and absorbs the
 // other.  While grouping, the group's prototype is kept in the class
 // arrays, at the group's index.
-std::uint32_t group_of(Work& w, const CandidateRef& x) {
+template <class I>
+std::uint32_t group_of(Work<I>& w, const CandidateRef& x) {
   const std::uint32_t ad = w.a.dims, pd = w.p.dims;
   const std::size_t mask = w.group_table_size - 1;
   std::uint64_t h = hash_key(x.perception_first, x.a_span) ^ (x.p_span * 0xD6E8FEB86659FD93ull);
@@ -288,19 +326,20 @@ std::uint32_t group_of(Work& w, const CandidateRef& x) {
   }
   const std::uint32_t g = w.groups++;
   w.group_table[slot] = g + 1;
-  for (Side* s : {&w.a, &w.p}) s->flag[g] = x.perception_first ? 1 : 0;
+  for (Side<I>* s : {&w.a, &w.p}) s->flag[g] = x.perception_first ? 1 : 0;
   w.a.coords[g] = x.a;
   w.a.span[g] = x.a_span;
   w.p.coords[g] = x.p;
   w.p.span[g] = x.p_span;
   w.weight[g] = 0;
-  w.seed[g] = kNone;
+  w.seed[g] = narrow<I>(kNoneOf<I>);
   return g;
 }
 
 // The bucket of (flag, span) on side s, made when new; `rep` is a class
 // of that bucket (bucket representatives live in s.first while grouping).
-std::uint32_t bucket_of(Side& s, std::size_t mask, std::uint32_t rep) {
+template <class I>
+std::uint32_t bucket_of(Side<I>& s, std::size_t mask, std::uint32_t rep) {
   const bool flag = s.flag[rep] != 0;
   const Span span = s.span[rep];
   std::size_t slot = std::size_t(finish(hash_key(flag, span))) & mask;
@@ -308,7 +347,7 @@ std::uint32_t bucket_of(Side& s, std::size_t mask, std::uint32_t rep) {
     const std::uint32_t e = s.bucket_table[slot];
     if (e == 0) {
       s.bucket_table[slot] = ++s.buckets;
-      s.first[s.buckets - 1] = rep;
+      s.first[s.buckets - 1] = narrow<I>(rep);
       return s.buckets - 1;
     }
     const std::uint32_t other = s.first[e - 1];
@@ -321,7 +360,8 @@ std::uint32_t bucket_of(Side& s, std::size_t mask, std::uint32_t rep) {
 // visited in order and a class is never numbered above the group that
 // makes it, so the class arrays are compacted in place: entry g still
 // holds group g's value when it is read here.
-std::uint32_t class_of(Side& s, std::size_t mask, std::uint32_t g) {
+template <class I>
+std::uint32_t class_of(Side<I>& s, std::size_t mask, std::uint32_t g) {
   const bool flag = s.flag[g] != 0;
   const Span span = s.span[g];
   const double* x = s.coords[g];
@@ -335,7 +375,7 @@ std::uint32_t class_of(Side& s, std::size_t mask, std::uint32_t g) {
       s.span[c] = span;
       s.flag[c] = flag ? 1 : 0;
       s.weight[c] = 0;
-      s.bucket[c] = bucket_of(s, mask, c);
+      s.bucket[c] = narrow<I>(bucket_of(s, mask, c));
       return c;
     }
     const std::uint32_t c = e - 1;
@@ -347,14 +387,15 @@ std::uint32_t class_of(Side& s, std::size_t mask, std::uint32_t g) {
 
 // The AP-bucket of group g (by the buckets of its classes), made when new;
 // representatives live in w.ap_first while grouping.
-std::uint32_t ap_bucket_of(Work& w, std::size_t mask, std::uint32_t g) {
+template <class I>
+std::uint32_t ap_bucket_of(Work<I>& w, std::size_t mask, std::uint32_t g) {
   const std::uint32_t ba = w.a.bucket[w.group_a[g]], bp = w.p.bucket[w.group_p[g]];
   std::size_t slot = std::size_t(finish((std::uint64_t(ba) << 32) | bp)) & mask;
   for (;;) {
     const std::uint32_t e = w.ap_table[slot];
     if (e == 0) {
       w.ap_table[slot] = ++w.ap_buckets;
-      w.ap_first[w.ap_buckets - 1] = g;
+      w.ap_first[w.ap_buckets - 1] = narrow<I>(g);
       return w.ap_buckets - 1;
     }
     const std::uint32_t other = w.ap_first[e - 1];
@@ -365,39 +406,45 @@ std::uint32_t ap_bucket_of(Work& w, std::size_t mask, std::uint32_t g) {
 
 // Lists items 0..count-1 by their key key[i] < keys (stable): out gets the
 // items, start[k] the first of key k (keys + 1 entries).
-void counting_sort(const std::uint32_t* key, std::uint32_t count, std::uint32_t keys,
-                   std::uint32_t* start, std::uint32_t* out) {
+template <class I>
+void counting_sort(const I* key, std::uint32_t count, std::uint32_t keys, I* start, I* out) {
   for (std::uint32_t k = 0; k <= keys; ++k) start[k] = 0;
-  for (std::uint32_t i = 0; i < count; ++i) ++start[key[i] + 1];
-  for (std::uint32_t k = 0; k < keys; ++k) start[k + 1] += start[k];
-  for (std::uint32_t i = 0; i < count; ++i) out[start[key[i]]++] = i;
+  for (std::uint32_t i = 0; i < count; ++i) start[key[i] + 1] = narrow<I>(start[key[i] + 1] + 1u);
+  for (std::uint32_t k = 0; k < keys; ++k) start[k + 1] = narrow<I>(start[k + 1] + start[k]);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    out[start[key[i]]] = narrow<I>(i);
+    start[key[i]] = narrow<I>(start[key[i]] + 1u);
+  }
   // start[k] now holds the end of key k: shift back.
   for (std::uint32_t k = keys; k-- > 1;) start[k] = start[k - 1];
   if (keys > 0) start[0] = 0;
 }
 
 // First pass: the candidates into groups.
-void group_candidates(const Mtm& mtm, Work& w) {
+template <class I>
+void group_candidates(const Mtm& mtm, Work<I>& w) {
   for (std::uint32_t j = 0; j < w.n; ++j) {
     const CandidateRef x = mtm.at(j);
     const std::uint32_t g = group_of(w, x);
-    ++w.weight[g];
-    if (w.seed[g] == kNone && !x.absorbed) w.seed[g] = j;
-    w.group_of_candidate[j] = g;
+    w.weight[g] = narrow<I>(w.weight[g] + 1u);
+    if (w.seed[g] == kNoneOf<I> && !x.absorbed) w.seed[g] = narrow<I>(j);
+    w.group_of_candidate[j] = narrow<I>(g);
     w.absorbed[j] = x.absorbed ? 1 : 0;
   }
 }
 
 // Second pass: the groups into classes, buckets and AP-buckets, and the
 // members of each listed.
-void classify_groups(Work& w) {
+template <class I>
+void classify_groups(Work<I>& w) {
   const std::size_t mask = w.table_size - 1;
   for (std::uint32_t g = 0; g < w.groups; ++g) {
-    w.group_a[g] = class_of(w.a, mask, g);
-    w.group_p[g] = class_of(w.p, mask, g);
-    w.a.weight[w.group_a[g]] += w.weight[g];
-    w.p.weight[w.group_p[g]] += w.weight[g];
-    w.ap[g] = ap_bucket_of(w, mask, g);
+    const std::uint32_t ca = class_of(w.a, mask, g), cp = class_of(w.p, mask, g);
+    w.group_a[g] = narrow<I>(ca);
+    w.group_p[g] = narrow<I>(cp);
+    w.a.weight[ca] = narrow<I>(w.a.weight[ca] + w.weight[g]);
+    w.p.weight[cp] = narrow<I>(w.p.weight[cp] + w.weight[g]);
+    w.ap[g] = narrow<I>(ap_bucket_of(w, mask, g));
   }
   // The representatives are no longer needed.
   counting_sort(w.a.bucket, w.a.classes, w.a.buckets, w.a.first, w.a.members);
@@ -408,7 +455,8 @@ void classify_groups(Work& w) {
 // ---------------------------------------------------------------- search
 
 // mi_score(n11, n1x, nx1, n), through the cache.
-double cached_score(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
+template <class I>
+double cached_score(Work<I>& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
                     const MiParams& params) {
   const std::uint32_t n = w.n;
   // Not positively associated: mi_score's answer, without a call.
@@ -425,7 +473,8 @@ double cached_score(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t
 // Makes class c's row current on side s: its levels (the distinct finite
 // distances to the classes of its bucket, ascending), every class's level,
 // and the candidates within each radius.
-void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest,
+template <class I>
+void compute_row(Side<I>& s, const SideSpace& space, std::uint32_t c, Near* nearest,
                  bool universal = false) {
   if (s.row == c) return;
   s.row = c;
@@ -439,7 +488,7 @@ void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest
     const std::uint32_t other = s.members[i];
     const double d = space.distance(span, x, s.coords[other]);
     if (!std::isfinite(d)) {
-      s.level[other] = kNone;
+      s.level[other] = narrow<I>(kNoneOf<I>);
       continue;
     }
     nearest[m++] = Near{d, other};
@@ -451,8 +500,8 @@ void compute_row(Side& s, const SideSpace& space, std::uint32_t c, Near* nearest
     if (levels == 0 || nearest[i].distance != s.radius[levels - 1])
       s.radius[levels++] = nearest[i].distance;
     within += s.weight[nearest[i].cls];
-    s.within[levels - 1] = within;
-    s.level[nearest[i].cls] = levels - 1;
+    s.within[levels - 1] = narrow<I>(within);
+    s.level[nearest[i].cls] = narrow<I>(levels - 1);
   }
   s.levels = levels;
 }
@@ -473,17 +522,22 @@ double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
   return lambda * h;
 }
 
-// h(k / N) as mi_score computes a margin's entropy.
-double margin_entropy(Work& w, std::uint32_t k) {
-  double& h = w.entropy[k];
-  if (h < 0.0) {
+// h(k / N) as mi_score computes a margin's entropy, kept as a float
+// rounded down (a smaller entropy only weakens the bound it divides).
+template <class I>
+double margin_entropy(Work<I>& w, std::uint32_t k) {
+  float& kept = w.entropy[k];
+  if (kept < 0.0f) {
     const double total = double(w.n);
     const double p1 = double(k) / total, p0 = double(w.n - k) / total;
-    h = 0.0;
+    double h = 0.0;
     if (p1 > 0.0) h -= p1 * std::log2(p1);
     if (p0 > 0.0) h -= p0 * std::log2(p0);
+    float f = static_cast<float>(h);
+    if (double(f) > h) f = std::nextafter(f, 0.0f);
+    kept = f;
   }
-  return h;
+  return double(kept);
 }
 
 // False only when the positively associated table (n11, n1x, nx1) cannot
@@ -497,8 +551,9 @@ double margin_entropy(Work& w, std::uint32_t k) {
 // the score in bits is at most log2(1 + lambda^2 phi^2) <= lambda^2 phi^2
 // / ln 2, and the uncertainty coefficient at most that divided by
 // min(h(a), h(b)).
-bool table_may_reach(Work& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1, double limit,
-                     const MiParams& params) {
+template <class I>
+bool table_may_reach(Work<I>& w, std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1,
+                     double limit, const MiParams& params) {
   const std::uint32_t n = w.n;
   const double d = double(std::uint64_t(n11) * n - std::uint64_t(n1x) * nx1);
   double lambda2 = w.lambda2;
@@ -522,33 +577,36 @@ struct Best {
 // The best (r_a, r_p) of the seed of group g, by (r_p asc, r_a asc) with
 // strict >, exactly as the literal loops would find it.  Leaves the rows
 // of g's classes current.
-Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParams& params,
+template <class I>
+Best best_of_seed(Work<I>& w, const SideSpace& a, const SideSpace& p, const MiParams& params,
                   std::uint32_t g) {
+  constexpr std::uint32_t none = kNoneOf<I>;
   compute_row(w.a, a, w.group_a[g], w.nearest);
   compute_row(w.p, p, w.group_p[g], w.nearest, params.skip_universal_categories);
-  const Side& sa = w.a;
-  const Side& sp = w.p;
+  const Side<I>& sa = w.a;
+  const Side<I>& sp = w.p;
   const std::uint32_t levels_a = sa.levels, levels_p = sp.levels;
   Best best{-kInf, 0, 0};
   if (levels_a == 0 || levels_p == 0) return best;
 
   // The groups inside both sides' buckets, by P-level.
-  std::uint32_t* start = w.p_start;
+  I* start = w.p_start;
   for (std::uint32_t k = 0; k <= levels_p; ++k) start[k] = 0;
   const std::uint32_t bucket = w.ap[g];
   const std::uint32_t begin = w.ap_first[bucket], end = w.ap_first[bucket + 1];
   for (std::uint32_t i = begin; i < end; ++i) {
     const std::uint32_t h = w.ap_members[i];
     const std::uint32_t la = sa.level[w.group_a[h]], lp = sp.level[w.group_p[h]];
-    if (la != kNone && lp != kNone) ++start[lp + 1];
+    if (la != none && lp != none) start[lp + 1] = narrow<I>(start[lp + 1] + 1u);
   }
-  for (std::uint32_t k = 0; k < levels_p; ++k) start[k + 1] += start[k];
+  for (std::uint32_t k = 0; k < levels_p; ++k) start[k + 1] = narrow<I>(start[k + 1] + start[k]);
   for (std::uint32_t i = begin; i < end; ++i) {
     const std::uint32_t h = w.ap_members[i];
     const std::uint32_t la = sa.level[w.group_a[h]], lp = sp.level[w.group_p[h]];
-    if (la == kNone || lp == kNone) continue;
-    const std::uint32_t at = start[lp]++;
-    w.sweep_level[at] = la;
+    if (la == none || lp == none) continue;
+    const std::uint32_t at = start[lp];
+    start[lp] = narrow<I>(at + 1);
+    w.sweep_level[at] = narrow<I>(la);
     w.sweep_weight[at] = w.weight[h];
   }
   for (std::uint32_t k = levels_p; k-- > 1;) start[k] = start[k - 1];
@@ -567,7 +625,7 @@ Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParam
     // Grow the P-category to the next radius.
     for (std::uint32_t i = start[kp]; i < start[kp + 1]; ++i) {
       const std::uint32_t level = w.sweep_level[i];
-      w.count[level] += w.sweep_weight[i];
+      w.count[level] = narrow<I>(w.count[level] + w.sweep_weight[i]);
       inside += w.sweep_weight[i];
       if (level < lowest) lowest = level;
     }
@@ -599,16 +657,17 @@ Best best_of_seed(Work& w, const SideSpace& a, const SideSpace& p, const MiParam
 // Orders the seeding groups so that the side whose rows cost more is
 // computed once per class: by that side's class, then the other's.
 // Returns the number of seeding groups.
-std::uint32_t order_seeds(Work& w) {
+template <class I>
+std::uint32_t order_seeds(Work<I>& w) {
   std::uint32_t seeds = 0;
   for (std::uint32_t g = 0; g < w.groups; ++g)
-    if (w.seed[g] != kNone) w.order[seeds++] = g;
+    if (w.seed[g] != kNoneOf<I>) w.order[seeds++] = narrow<I>(g);
   if (seeds < 2) return seeds;
   // Cost of the rows when seeds run by A-class (A-rows once per class,
   // P-rows once per seed) and the other way round; distance cost ~ dims.
   std::uint64_t a_once = 0, p_once = 0, a_each = 0, p_each = 0;
-  std::uint32_t* seen_a = w.a.level;  // free until the search starts
-  std::uint32_t* seen_p = w.p.level;
+  I* seen_a = w.a.level;  // free until the search starts
+  I* seen_p = w.p.level;
   for (std::uint32_t c = 0; c < w.a.classes; ++c) seen_a[c] = 0;
   for (std::uint32_t c = 0; c < w.p.classes; ++c) seen_p[c] = 0;
   for (std::uint32_t i = 0; i < seeds; ++i) {
@@ -623,9 +682,9 @@ std::uint32_t order_seeds(Work& w) {
     if (!seen_p[cp]) p_once += row_p, seen_p[cp] = 1;
   }
   const bool by_a = a_once + p_each <= p_once + a_each;
-  const std::uint32_t* outer = by_a ? w.group_a : w.group_p;
-  const std::uint32_t* inner = by_a ? w.group_p : w.group_a;
-  std::sort(w.order, w.order + seeds, [outer, inner](std::uint32_t x, std::uint32_t y) {
+  const I* outer = by_a ? w.group_a : w.group_p;
+  const I* inner = by_a ? w.group_p : w.group_a;
+  std::sort(w.order, w.order + seeds, [outer, inner](I x, I y) {
     if (outer[x] != outer[y]) return outer[x] < outer[y];
     return inner[x] < inner[y];
   });
@@ -639,7 +698,8 @@ std::uint32_t order_seeds(Work& w) {
 // infinite) and its classes lie at levels <= the chosen ones: its
 // coordinates are its group's bits, so its distances are those of the row,
 // and d <= radius[k] holds exactly for the distances ranked <= k.
-std::uint32_t absorb(Mtm& mtm, Work& w, std::uint32_t g, const Best& best) {
+template <class I>
+std::uint32_t absorb(Mtm& mtm, Work<I>& w, std::uint32_t g, const Best& best) {
   const std::uint32_t seed = w.seed[g];
   const std::uint32_t bucket = w.ap[g];
   std::uint32_t absorbed = 0;
@@ -656,39 +716,12 @@ std::uint32_t absorb(Mtm& mtm, Work& w, std::uint32_t g, const Best& best) {
   return absorbed;
 }
 
-}  // namespace
-
-double candidate_distance_a(const SideSpace& a, const CandidateRef& x, const CandidateRef& y) {
-  if (x.a_span != y.a_span || x.perception_first != y.perception_first) return kInf;
-  return a.distance(x.a_span, x.a, y.a);
-}
-
-double candidate_distance_p(const SideSpace& p, const CandidateRef& x, const CandidateRef& y) {
-  if (x.p_span != y.p_span || x.perception_first != y.perception_first) return kInf;
-  return p.distance(x.p_span, x.p, y.p);
-}
-
-std::size_t mi_filter_scratch_bytes(std::uint32_t mtm_capacity) {
-  Arena measure = Arena::measuring();
-  Work w;
-  carve_run(measure, mtm_capacity, w);
-  const Arena::Mark mark = measure.mark();
-  carve_groups(measure, mtm_capacity, w);
-  measure.release(mark);
-  carve_classes(measure, mtm_capacity, w);
-  measure.release(mark);
-  carve_search(measure, mtm_capacity, w);
-  // The real arena may start anywhere: each array may need a full padding.
-  return measure.high_water() + w.arrays * alignof(std::max_align_t);
-}
-
-std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
-                            const MiParams& params, Arena& scratch, NewItem* out,
-                            std::uint32_t out_capacity) {
+template <class I>
+std::uint32_t run(Mtm& mtm, const SideSpace& a, const SideSpace& p, const MiParams& params,
+                  Arena& scratch, NewItem* out, std::uint32_t out_capacity) {
   const std::uint32_t n = mtm.size();
-  if (n == 0 || out_capacity == 0 || out == nullptr) return 0;
   const Arena::Mark mark = scratch.mark();
-  Work w;
+  Work<I> w;
   w.n = n;
   w.a.dims = mtm.a_dims();
   w.p.dims = mtm.p_dims();
@@ -727,7 +760,7 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
   const double lambda = double(n) / (double(n) + params.kappa);
   w.lambda2 = lambda * lambda;
   if (w.prune && w.uncertainty)
-    for (std::uint32_t k = 0; k <= n; ++k) w.entropy[k] = -1.0;
+    for (std::uint32_t k = 0; k <= n; ++k) w.entropy[k] = -1.0f;
 
   // Every seed's best; only those that clear the threshold are ranked.
   const std::uint32_t seeds = order_seeds(w);
@@ -742,12 +775,12 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
     // found (> -infinity) and clearing the threshold
     if (score > -kInf && score >= params.threshold) {
       w.score[g] = score;
-      w.order[ranked++] = g;  // ranked <= i: overwrites only what was searched
+      w.order[ranked++] = narrow<I>(g);  // ranked <= i: overwrites only what was searched
     }
   }
   const double* score = w.score;
-  const std::uint32_t* seed_of = w.seed;
-  std::sort(w.order, w.order + ranked, [score, seed_of](std::uint32_t x, std::uint32_t y) {
+  const I* seed_of = w.seed;
+  std::sort(w.order, w.order + ranked, [score, seed_of](I x, I y) {
     if (score[x] != score[y]) return score[x] > score[y];
     return seed_of[x] < seed_of[y];
   });
@@ -767,6 +800,34 @@ std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
   }
   scratch.release(mark);
   return made;
+}
+
+}  // namespace
+
+double candidate_distance_a(const SideSpace& a, const CandidateRef& x, const CandidateRef& y) {
+  if (x.a_span != y.a_span || x.perception_first != y.perception_first) return kInf;
+  return a.distance(x.a_span, x.a, y.a);
+}
+
+double candidate_distance_p(const SideSpace& p, const CandidateRef& x, const CandidateRef& y) {
+  if (x.p_span != y.p_span || x.perception_first != y.perception_first) return kInf;
+  return p.distance(x.p_span, x.p, y.p);
+}
+
+std::size_t mi_filter_scratch_bytes(std::uint32_t mtm_capacity) {
+  // A run takes 16-bit indices while N <= kSmall, 32-bit ones above.
+  if (mtm_capacity <= kSmall) return scratch_bytes_for<std::uint16_t>(mtm_capacity);
+  return std::max(scratch_bytes_for<std::uint16_t>(kSmall),
+                  scratch_bytes_for<std::uint32_t>(mtm_capacity));
+}
+
+std::uint32_t mi_filter_run(Mtm& mtm, const SideSpace& a, const SideSpace& p,
+                            const MiParams& params, Arena& scratch, NewItem* out,
+                            std::uint32_t out_capacity) {
+  const std::uint32_t n = mtm.size();
+  if (n == 0 || out_capacity == 0 || out == nullptr) return 0;
+  if (n <= kSmall) return run<std::uint16_t>(mtm, a, p, params, scratch, out, out_capacity);
+  return run<std::uint32_t>(mtm, a, p, params, scratch, out, out_capacity);
 }
 
 }  // namespace coil
