@@ -14,7 +14,7 @@ void default_config(coil_config* c) {
   c->stm_capacity = 25;
   c->t_a = 0.0;
   c->t_p = 0.0;
-  c->mtm_capacity = 512;
+  c->mtm_capacity = 384;
   c->mtm_min = 10;
   c->mi_threshold = 0.05;
   c->kappa = 1.0;
