@@ -4,6 +4,14 @@
 // next to a baseline measured in the same run (a call to coil_version()
 // through the same library), since these machines are shared and noisy.
 //
+// The closing tick is also measured with the paper's measure (bits,
+// kappa 10, threshold 0.1, three segments per subevent, no minimum
+// A-subevent: the former defaults), and with the Task 1 channels
+// (defaults).  Its
+// percentiles come in wall time (p50_us, p99_us) and in the thread's CPU
+// time (p50_cpu_us, p99_cpu_us), which another process on the machine
+// does not inflate.
+//
 //   build/bench/bench_tick --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
@@ -11,6 +19,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include "coil/coil.h"
@@ -30,9 +39,19 @@ const double kTri[] = {-1, 0, 1};
 const double kBearing[] = {-1, 0, 1, 100};
 const double kAffiliation[] = {0, 1, 2};
 
+// The paper's measure and the former defaults (see the header comment).
+void bits_settings(coil_config* cfg) {
+  cfg->mi_measure = COIL_MI_BITS;
+  cfg->kappa = 10.0;
+  cfg->mi_threshold = 0.1;
+  cfg->max_segments_per_subevent = 3;
+  cfg->min_a_subevent_seconds = 0.0;
+  cfg->conflict_rule = COIL_CONFLICT_HIGHEST_MI;
+}
+
 // Six channels: rotation, motion, firing (actions); bearing, affiliation,
 // distance band (perceptions).
-coil_t* six_channel_instance(CountingAllocator* counter) {
+coil_t* six_channel_instance(CountingAllocator* counter, bool bits = false) {
   coil_channel_def ch[6];
   for (auto& c : ch) coil_channel_def_init(&c, sizeof c);
   const char* names[6] = {"rotation", "motion", "firing", "bearing", "affiliation", "band"};
@@ -50,6 +69,7 @@ coil_t* six_channel_instance(CountingAllocator* counter) {
   cfg.allocator.alloc = CountingAllocator::alloc;
   cfg.allocator.free = CountingAllocator::release;
   cfg.allocator.user = counter;
+  if (bits) bits_settings(&cfg);
   coil_t* h = nullptr;
   if (coil_create(&cfg, ch, 6, &h) != COIL_OK) {
     std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
@@ -114,54 +134,151 @@ void BM_IdleTick_SixChannels(benchmark::State& state) {
 }
 BENCHMARK(BM_IdleTick_SixChannels);
 
+double thread_cpu_us() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e6 + double(ts.tv_nsec) / 1e3;
+}
+
+void percentiles(benchmark::State& state, std::vector<double>& v, const char* p50,
+                 const char* p99) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return;
+  state.counters[p50] = v[v.size() / 2];
+  state.counters[p99] = v[std::min(v.size() - 1, v.size() * 99 / 100)];
+}
+
 // Ticks that close an A-event, with STM full (25 AP-events) and MTM warm.
 // Each closing tick is timed on its own; p50/p99 are reported as counters
-// (microseconds), the iteration time is the mean.
-void BM_ClosingTick_Stm25(benchmark::State& state) {
-  CountingAllocator counter;
-  coil_t* h = six_channel_instance(&counter);
-  play(h, 40);
+// (microseconds), the iteration time is the mean.  `act` pushes the values
+// of the few (unmeasured) acting ticks before it, `rest` those of the tick
+// that returns to rest, for the closing tick number `k`.
+template <class Act, class Rest>
+void closing_ticks(benchmark::State& state, coil_t* h, CountingAllocator& counter, Act act,
+                   Rest rest) {
   coil_stats st{};
   st.struct_size = sizeof st;
-  coil_stats_get(h, &st);
-  std::vector<double> us;
+  std::vector<double> us, cpu;
   std::uint64_t before = counter.calls;
   std::size_t phase = 0;
   for (auto _ : state) {
     // Act for a few ticks (unmeasured), then the tick that returns to rest.
     state.PauseTiming();
-    const Phase& p = kEpisode[phase % 4];
-    push_phase(h, p);
+    act(phase);
     for (int k = 0; k < 3; ++k) coil_step(h, g_t, nullptr), g_t += 0.1;
-    push_phase(h, Phase{0, 0, 0, p.bearing, p.aff, p.band, 1});
+    rest(phase);
     state.ResumeTiming();
+    const double c0 = thread_cpu_us();
     auto t0 = std::chrono::steady_clock::now();
     coil_step(h, g_t, nullptr);
     auto t1 = std::chrono::steady_clock::now();
+    const double c1 = thread_cpu_us();
     g_t += 0.1;
     us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    cpu.push_back(c1 - c0);
     ++phase;
   }
-  std::sort(us.begin(), us.end());
-  if (!us.empty()) {
-    state.counters["p50_us"] = us[us.size() / 2];
-    state.counters["p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
-  }
+  percentiles(state, us, "p50_us", "p99_us");
+  percentiles(state, cpu, "p50_cpu_us", "p99_cpu_us");
   coil_stats_get(h, &st);
   state.counters["stm_full"] = st.ap_events >= 25 ? 1 : 0;
+  state.counters["mi_runs"] = static_cast<double>(st.mi_runs);
   state.counters["allocator_calls"] = static_cast<double>(counter.calls - before);
   coil_destroy(h);
 }
+
+void six_channel_closing(benchmark::State& state, bool bits) {
+  CountingAllocator counter;
+  coil_t* h = six_channel_instance(&counter, bits);
+  play(h, 40);
+  closing_ticks(
+      state, h, counter, [h](std::size_t k) { push_phase(h, kEpisode[k % 4]); },
+      [h](std::size_t k) {
+        const Phase& p = kEpisode[k % 4];
+        push_phase(h, Phase{0, 0, 0, p.bearing, p.aff, p.band, 1});
+      });
+}
+
+void BM_ClosingTick_Stm25(benchmark::State& state) { six_channel_closing(state, false); }
 BENCHMARK(BM_ClosingTick_Stm25)->Iterations(2000);
+
+void BM_ClosingTick_Stm25_Bits(benchmark::State& state) { six_channel_closing(state, true); }
+BENCHMARK(BM_ClosingTick_Stm25_Bits)->Iterations(2000);
+
+// Task 1's channels (tests/api/test_task1_demo.c): rotation and motion
+// {-1, 0, 1} (actions), bearing {-1, 0, 1, 100} nominal, event role, rest
+// 100 = nothing visible (perception).
+coil_t* task1_instance(CountingAllocator* counter) {
+  coil_channel_def ch[3];
+  for (auto& c : ch) coil_channel_def_init(&c, sizeof c);
+  ch[0].name = "rotation", ch[0].labels = kTri, ch[0].label_count = 3;
+  ch[1].name = "motion", ch[1].labels = kTri, ch[1].label_count = 3;
+  ch[2].name = "bearing", ch[2].kind = COIL_KIND_PERCEPTION, ch[2].labels = kBearing,
+  ch[2].label_count = 4, ch[2].rest = 100, ch[2].role = COIL_ROLE_SEGMENT,
+  ch[2].scale = COIL_SCALE_NOMINAL;
+  coil_config cfg;
+  coil_config_init(&cfg, sizeof cfg);
+  cfg.allocator.alloc = CountingAllocator::alloc;
+  cfg.allocator.free = CountingAllocator::release;
+  cfg.allocator.user = counter;
+  coil_t* h = nullptr;
+  if (coil_create(&cfg, ch, 3, &h) != COIL_OK) {
+    std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
+    std::abort();
+  }
+  return h;
+}
+
+// A search-and-collect episode: (rotation, motion, bearing, ticks).
+struct Task1Phase {
+  double rot, mot, bearing;
+  int ticks;
+};
+const Task1Phase kTask1Episode[] = {
+    {1, 0, 100, 9}, {1, 0, 1, 4},   {0, 1, 0, 9},  {0, 0, 100, 3}, {1, 0, 100, 12},
+    {0, 0, -1, 2},  {-1, 0, -1, 4}, {0, 1, 0, 10}, {1, 0, 100, 7}, {0, 0, 100, 3},
+    {0, 0, 1, 2},   {1, 0, 1, 3},   {0, 1, 0, 8},  {1, 0, 100, 5},
+};
+
+void push_task1(coil_t* h, double rot, double mot, double bearing) {
+  coil_push_sensor(h, 0, rot);
+  coil_push_sensor(h, 1, mot);
+  coil_push_sensor(h, 2, bearing);
+}
+
+void task1_closing(benchmark::State& state) {
+  CountingAllocator counter;
+  coil_t* h = task1_instance(&counter);
+  for (int e = 0; e < 40; ++e)  // warm-up: a few minutes of demonstration
+    for (const Task1Phase& p : kTask1Episode) {
+      push_task1(h, p.rot, p.mot, p.bearing);
+      for (int k = 0; k < p.ticks + (e % 3); ++k) coil_step(h, g_t, nullptr), g_t += 0.1;
+    }
+  constexpr std::size_t kPhases = sizeof kTask1Episode / sizeof kTask1Episode[0];
+  closing_ticks(
+      state, h, counter,
+      [h](std::size_t k) {
+        const Task1Phase& p = kTask1Episode[k % kPhases];
+        push_task1(h, p.rot == 0 && p.mot == 0 ? 1 : p.rot, p.mot, p.bearing);
+      },
+      [h](std::size_t k) { push_task1(h, 0, 0, kTask1Episode[k % kPhases].bearing); });
+}
+
+void BM_ClosingTick_Stm25_Task1(benchmark::State& state) { task1_closing(state); }
+BENCHMARK(BM_ClosingTick_Stm25_Task1)->Iterations(2000);
 
 // Default memory per instance, Task 1 and the six-channel set.
 void BM_DefaultMemory(benchmark::State& state) {
   CountingAllocator counter;
   coil_t* h = six_channel_instance(&counter);
-  coil_stats st{};
-  st.struct_size = sizeof st;
+  coil_t* t1 = task1_instance(&counter);
+  coil_stats st{}, st1{};
+  st.struct_size = st1.struct_size = sizeof st;
   for (auto _ : state) benchmark::DoNotOptimize(coil_stats_get(h, &st));
+  coil_stats_get(t1, &st1);
   state.counters["instance_KiB"] = static_cast<double>(st.arena_bytes) / 1024.0;
+  state.counters["task1_instance_KiB"] = static_cast<double>(st1.arena_bytes) / 1024.0;
+  coil_destroy(t1);
   coil_destroy(h);
 }
 BENCHMARK(BM_DefaultMemory);
