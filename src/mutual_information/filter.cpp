@@ -522,6 +522,20 @@ double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
   return lambda * h;
 }
 
+// False when seed_bound cannot fall below the threshold, without its
+// logarithms: h(c) >= 2c on [0, 1/2] (h is concave, h(0) = 0, h(1/2) = 1),
+// so in bits the bound is at least lambda 2 min(W/N, 1/2); the
+// uncertainty coefficient's bound is lambda itself.
+bool may_prune_seed(std::uint32_t most, std::uint32_t n, const MiParams& params) {
+  if (params.measure == COIL_MI_UNCERTAINTY) return true;
+  const double lambda = params.smoothing == COIL_SMOOTHING_SUPPORT
+                            ? double(most) / (double(most) + params.kappa)
+                            : double(n) / (double(n) + params.kappa);
+  double c = double(most) / double(n);
+  if (c > 0.5) c = 0.5;
+  return !(lambda * 2.0 * c * (1.0 - 1e-9) > params.threshold + kBoundMargin);
+}
+
 // h(k / N) as mi_score computes a margin's entropy, kept as a float
 // rounded down (a smaller entropy only weakens the bound it divides).
 template <class I>
@@ -654,17 +668,28 @@ Best best_of_seed(Work<I>& w, const SideSpace& a, const SideSpace& p, const MiPa
   return best;
 }
 
+// What one distance over `span` costs, roughly: an ordinal channel is one
+// subtraction, a nominal one a loop over its labels.
+std::uint64_t distance_cost(const SideSpace& space, Span span) {
+  std::uint64_t cost = 1;
+  for (Span s = span; s != 0; s &= s - 1) {
+    const ChannelSlot& c = space.slots[__builtin_ctzll(s)];
+    cost += c.scale == Scale::ordinal ? 2 : 6 + c.dims;
+  }
+  return cost;
+}
+
 // Orders the seeding groups so that the side whose rows cost more is
-// computed once per class: by that side's class, then the other's.
-// Returns the number of seeding groups.
+// computed once per class: by that side's class (stable, so by group
+// within a class).  Returns the number of seeding groups.
 template <class I>
-std::uint32_t order_seeds(Work<I>& w) {
+std::uint32_t order_seeds(Work<I>& w, const SideSpace& a, const SideSpace& p) {
   std::uint32_t seeds = 0;
   for (std::uint32_t g = 0; g < w.groups; ++g)
     if (w.seed[g] != kNoneOf<I>) w.order[seeds++] = narrow<I>(g);
   if (seeds < 2) return seeds;
   // Cost of the rows when seeds run by A-class (A-rows once per class,
-  // P-rows once per seed) and the other way round; distance cost ~ dims.
+  // P-rows once per seed) and the other way round.
   std::uint64_t a_once = 0, p_once = 0, a_each = 0, p_each = 0;
   I* seen_a = w.a.level;  // free until the search starts
   I* seen_p = w.p.level;
@@ -674,20 +699,26 @@ std::uint32_t order_seeds(Work<I>& w) {
     const std::uint32_t g = w.order[i];
     const std::uint32_t ca = w.group_a[g], cp = w.group_p[g];
     const std::uint32_t ba = w.a.bucket[ca], bp = w.p.bucket[cp];
-    const std::uint64_t row_a = std::uint64_t(w.a.first[ba + 1] - w.a.first[ba]) * (w.a.dims + 1);
-    const std::uint64_t row_p = std::uint64_t(w.p.first[bp + 1] - w.p.first[bp]) * (w.p.dims + 1);
+    const std::uint64_t row_a =
+        std::uint64_t(w.a.first[ba + 1] - w.a.first[ba]) * distance_cost(a, w.a.span[ca]);
+    const std::uint64_t row_p =
+        std::uint64_t(w.p.first[bp + 1] - w.p.first[bp]) * distance_cost(p, w.p.span[cp]);
     a_each += row_a;
     p_each += row_p;
     if (!seen_a[ca]) a_once += row_a, seen_a[ca] = 1;
     if (!seen_p[cp]) p_once += row_p, seen_p[cp] = 1;
   }
   const bool by_a = a_once + p_each <= p_once + a_each;
-  const I* outer = by_a ? w.group_a : w.group_p;
-  const I* inner = by_a ? w.group_p : w.group_a;
-  std::sort(w.order, w.order + seeds, [outer, inner](I x, I y) {
-    if (outer[x] != outer[y]) return outer[x] < outer[y];
-    return inner[x] < inner[y];
-  });
+  const Side<I>& outer = by_a ? w.a : w.p;
+  const I* outer_of = by_a ? w.group_a : w.group_p;
+  // Stable counting sort of the seeds by outer class, through the (still
+  // free) sweep arrays.
+  I* key = w.sweep_level;
+  I* sorted = w.sweep_weight;
+  for (std::uint32_t i = 0; i < seeds; ++i) key[i] = outer_of[w.order[i]];
+  counting_sort(key, seeds, outer.classes, w.p_start, sorted);
+  for (std::uint32_t i = 0; i < seeds; ++i) key[i] = w.order[sorted[i]];
+  for (std::uint32_t i = 0; i < seeds; ++i) w.order[i] = key[i];
   return seeds;
 }
 
@@ -763,14 +794,16 @@ std::uint32_t run(Mtm& mtm, const SideSpace& a, const SideSpace& p, const MiPara
     for (std::uint32_t k = 0; k <= n; ++k) w.entropy[k] = -1.0f;
 
   // Every seed's best; only those that clear the threshold are ranked.
-  const std::uint32_t seeds = order_seeds(w);
+  const std::uint32_t seeds = order_seeds(w, a, p);
   std::uint32_t ranked = 0;
   for (std::uint32_t i = 0; i < seeds; ++i) {
     const std::uint32_t g = w.order[i];
     std::uint32_t most = 0;  // candidates in g's AP-bucket
     for (std::uint32_t k = w.ap_first[w.ap[g]]; k < w.ap_first[w.ap[g] + 1]; ++k)
       most += w.weight[w.ap_members[k]];
-    if (seed_bound(most, n, params) + kBoundMargin < params.threshold) continue;
+    if (may_prune_seed(most, n, params) &&
+        seed_bound(most, n, params) + kBoundMargin < params.threshold)
+      continue;
     const double score = best_of_seed(w, a, p, params, g).score;
     // found (> -infinity) and clearing the threshold
     if (score > -kInf && score >= params.threshold) {
