@@ -141,6 +141,18 @@ struct Side {
   double* radius = nullptr;  // per level
   I* within = nullptr;       // per level: candidates within the radius
   double universal = kInf;   // P-side rows: radius holding every pure state
+  // Rows kept for reuse (the side seeds do not run by): per class, where
+  // its row starts in the pool (none: not kept), its levels and universal
+  // radius; the pool holds, from there, every bucket member's level (in
+  // members order) and, in parallel, each level's radius and count.
+  bool keeps = false;
+  std::uint32_t pool_used = 0, pool_size = 0;
+  I* kept_at = nullptr;
+  I* kept_levels = nullptr;
+  double* kept_universal = nullptr;
+  I* pool_level = nullptr;
+  double* pool_radius = nullptr;
+  I* pool_within = nullptr;
 };
 
 // Everything run() carves.
@@ -177,7 +189,14 @@ struct Work {
   bool uncertainty = false;
   double lambda2 = 0.0;      // lambda^2 of global smoothing
   float* entropy = nullptr;  // per count k: h(k / N) rounded down, < 0 until computed
-  std::size_t arrays = 0;    // carved, for the bound's padding
+  // The kept rows' storage, lent to one side (Side::keeps).
+  I* kept_at = nullptr;
+  I* kept_levels = nullptr;
+  double* kept_universal = nullptr;
+  I* pool_level = nullptr;
+  double* pool_radius = nullptr;
+  I* pool_within = nullptr;
+  std::size_t arrays = 0;  // carved, for the bound's padding
   bool ok = true;
 };
 
@@ -254,6 +273,13 @@ void carve_search(Arena& arena, std::uint32_t n, Work<I>& w) {
   w.count = take<I>(arena, w, n);
   w.cache = take<ScoreSlot>(arena, w, kScoreCacheMax);
   w.entropy = take<float>(arena, w, std::size_t(n) + 1);
+  // One side's rows are kept (the other's are computed once per class).
+  w.kept_at = take<I>(arena, w, n);
+  w.kept_levels = take<I>(arena, w, n);
+  w.kept_universal = take<double>(arena, w, n);
+  w.pool_level = take<I>(arena, w, n);
+  w.pool_radius = take<double>(arena, w, n);
+  w.pool_within = take<I>(arena, w, n);
 }
 
 template <class I>
@@ -478,9 +504,21 @@ void compute_row(Side<I>& s, const SideSpace& space, std::uint32_t c, Near* near
                  bool universal = false) {
   if (s.row == c) return;
   s.row = c;
+  const std::uint32_t b = s.bucket[c];
+  const std::uint32_t begin = s.first[b], size = s.first[b + 1] - begin;
+  if (s.keeps && s.kept_at[c] != kNoneOf<I>) {
+    const std::uint32_t at = s.kept_at[c];
+    for (std::uint32_t i = 0; i < size; ++i) s.level[s.members[begin + i]] = s.pool_level[at + i];
+    s.levels = s.kept_levels[c];
+    for (std::uint32_t k = 0; k < s.levels; ++k) {
+      s.radius[k] = s.pool_radius[at + k];
+      s.within[k] = s.pool_within[at + k];
+    }
+    s.universal = s.kept_universal[c];
+    return;
+  }
   // A P-category this wide holds every perceptual state of its span.
   s.universal = universal ? space.farthest_pure_distance(s.span[c], s.coords[c]) : kInf;
-  const std::uint32_t b = s.bucket[c];
   const Span span = s.span[c];
   const double* x = s.coords[c];
   std::uint32_t m = 0;
@@ -504,6 +542,19 @@ void compute_row(Side<I>& s, const SideSpace& space, std::uint32_t c, Near* near
     s.level[nearest[i].cls] = narrow<I>(levels - 1);
   }
   s.levels = levels;
+  if (s.keeps && size <= s.pool_size - s.pool_used) {
+    // Keep it: levels <= size, so the radii fit beside the members' levels.
+    const std::uint32_t at = s.pool_used;
+    s.pool_used += size;
+    for (std::uint32_t i = 0; i < size; ++i) s.pool_level[at + i] = s.level[s.members[begin + i]];
+    for (std::uint32_t k = 0; k < levels; ++k) {
+      s.pool_radius[at + k] = s.radius[k];
+      s.pool_within[at + k] = s.within[k];
+    }
+    s.kept_at[c] = narrow<I>(at);
+    s.kept_levels[c] = narrow<I>(levels);
+    s.kept_universal[c] = s.universal;
+  }
 }
 
 // The bound of the header comment: no table of a seed whose AP-bucket
@@ -709,6 +760,18 @@ std::uint32_t order_seeds(Work<I>& w, const SideSpace& a, const SideSpace& p) {
     if (!seen_p[cp]) p_once += row_p, seen_p[cp] = 1;
   }
   const bool by_a = a_once + p_each <= p_once + a_each;
+  // The other side's rows recur from seed to seed: keep them.
+  Side<I>& inner = by_a ? w.p : w.a;
+  inner.keeps = true;
+  inner.pool_used = 0;
+  inner.pool_size = w.n;
+  inner.kept_at = w.kept_at;
+  inner.kept_levels = w.kept_levels;
+  inner.kept_universal = w.kept_universal;
+  inner.pool_level = w.pool_level;
+  inner.pool_radius = w.pool_radius;
+  inner.pool_within = w.pool_within;
+  for (std::uint32_t c = 0; c < inner.classes; ++c) inner.kept_at[c] = narrow<I>(kNoneOf<I>);
   const Side<I>& outer = by_a ? w.a : w.p;
   const I* outer_of = by_a ? w.group_a : w.group_p;
   // Stable counting sort of the seeds by outer class, through the (still
