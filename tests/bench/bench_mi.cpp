@@ -3,7 +3,9 @@
 // one ordinal perception channel (bearing: -1, 0, 1, 100 = nothing
 // visible), values mostly pure labels with some time-weighted mixtures.
 //
-// Read the ratio off MiFilter/fast/N against MiFilter/oracle/N.  Every
+// Read the ratio off MiFilter/fast/N against MiFilter/oracle/N (the
+// paper's measure, bits) and MiFilterDefaults/* (the library's default
+// measure, the uncertainty coefficient).  Every
 // configuration is checked before it is timed: the program aborts when the
 // two answers differ in any item, radius, score bit or absorbed candidate.
 //
@@ -142,6 +144,18 @@ MiParams task1_params() {
   return p;
 }
 
+// The library's defaults (docs/PARAMETERS.md): the uncertainty
+// coefficient, kappa 1, threshold 0.05, universal P-categories skipped.
+MiParams default_params() {
+  MiParams p;
+  p.kappa = 1.0;
+  p.threshold = 0.05;
+  p.smoothing = COIL_SMOOTHING_GLOBAL;
+  p.measure = COIL_MI_UNCERTAINTY;
+  p.skip_universal_categories = true;
+  return p;
+}
+
 bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 
 // Runs both once and aborts unless they agree exactly; returns the items.
@@ -169,13 +183,15 @@ std::uint32_t check_agreement(Fixture& f) {
   return nx;
 }
 
-Fixture& fixture(std::uint32_t n) {
-  // One per size, checked once, kept for the process.
+Fixture& fixture(std::uint32_t n, bool defaults = false) {
+  // One per size and parameter set, checked once, kept for the process.
   static std::vector<std::pair<std::uint32_t, Fixture*>> made;
+  const std::uint32_t key = 2 * n + (defaults ? 1 : 0);
   for (auto& m : made)
-    if (m.first == n) return *m.second;
-  auto* f = new Fixture(task1_candidates(n, 0x7A5C1u + n), task1_params());
-  made.emplace_back(n, f);
+    if (m.first == key) return *m.second;
+  auto* f =
+      new Fixture(task1_candidates(n, 0x7A5C1u + n), defaults ? default_params() : task1_params());
+  made.emplace_back(key, f);
   return *f;
 }
 
@@ -184,8 +200,8 @@ void set_counters(benchmark::State& state, Fixture& f, std::uint32_t items) {
   state.counters["items"] = double(items);
 }
 
-void fast(benchmark::State& state, std::uint32_t n) {
-  Fixture& f = fixture(n);
+void fast(benchmark::State& state, std::uint32_t n, bool defaults = false) {
+  Fixture& f = fixture(n, defaults);
   const std::uint32_t items = check_agreement(f);
   NewItem out[64];
   for (auto _ : state) {
@@ -197,8 +213,8 @@ void fast(benchmark::State& state, std::uint32_t n) {
   set_counters(state, f, items);
 }
 
-void oracle_run(benchmark::State& state, std::uint32_t n) {
-  Fixture& f = fixture(n);
+void oracle_run(benchmark::State& state, std::uint32_t n, bool defaults = false) {
+  Fixture& f = fixture(n, defaults);
   const std::uint32_t items = check_agreement(f);
   NewItem out[64];
   for (auto _ : state) {
@@ -238,6 +254,14 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMicrosecond)
         ->Iterations(n >= 500 ? 1 : 3);
   }
+  // The same contents scored with the library's default measure.
+  benchmark::RegisterBenchmark("MiFilterDefaults/fast/500", [](benchmark::State& s) {
+    fast(s, 500, true);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("MiFilterDefaults/oracle/500",
+                               [](benchmark::State& s) { oracle_run(s, 500, true); })
+      ->Unit(benchmark::kMicrosecond)
+      ->Iterations(1);
   for (std::uint32_t n : {2000u, 10000u})
     benchmark::RegisterBenchmark(("MiFilterLarge/fast/" + std::to_string(n)).c_str(),
                                  [n](benchmark::State& s) { fast_large(s, n, false); })
