@@ -25,7 +25,9 @@
 //   into one level, and a prefix over the levels gives n1x (or nx1) of
 //   every radius.  A row depends on the seed's class only, and seeds run
 //   ordered by the class of one side (the one whose rows cost more), so
-//   that side's rows are computed once per class.
+//   that side's rows are computed once per class; the other side's rows
+//   are kept in a pool of N entries as they are met, so (while it lasts)
+//   they too are computed once.
 // - The sweep.  Sweeping the P-levels upward, each group of the AP-bucket
 //   enters the count of its A-level once; a prefix over the A-levels then
 //   gives n11 for every r_a.  Per seed: O(|A-bucket| + |P-bucket| +
@@ -36,7 +38,7 @@
 //   chi-square bound (table_may_reach) skips the tables that cannot reach
 //   the threshold or the seed's best so far.
 // - Indices and counts are 16-bit while N < 65535 (the default MTM holds
-//   512), which halves most of the scratch.
+//   a few hundred), which halves most of the scratch.
 // - Absorbed candidates keep counting in every table, so each seed's best
 //   configuration never changes while items are made: it is computed once,
 //   and the repetition becomes a greedy pass by (score desc, seed asc) that
