@@ -182,7 +182,6 @@ coil_status Engine::set_mode(std::int32_t mode) {
 
 void Engine::stats(coil_stats* out) const {
   coil_stats s = stats_;
-  s.items = stats_.items;
   s.arena_bytes = block_size_;
   std::size_t fixed = round_up(sizeof(Engine)) + main_used_;
   s.arena_bytes_in_use = fixed + scratch_.used();

@@ -84,7 +84,6 @@ class Engine {
   Label* held_ = nullptr;         // the tick being built, one label per channel
   Label* act_state_ = nullptr;    // perception labels of the last decision
   Label* act_actions_ = nullptr;  // its action labels
-  std::int32_t act_item_ = -1;    // its item (LTM index at the time), or -1
   std::int32_t act_item_id_ = -1;
   std::int32_t act_item_kind_ = -1;
   double act_mi_ = 0.0;

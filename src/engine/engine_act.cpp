@@ -63,7 +63,6 @@ void Engine::act_tick(coil_decision* decision) {
     std::memcpy(act_state_, state, ps.channel_count);
     std::memcpy(act_actions_, actions, channels_.actions().channel_count);
     act_outcome_ = outcome_of(static_cast<int>(d));
-    act_item_ = sel.item;
     if (sel.item >= 0) {
       Item it = ltm_.at(static_cast<std::uint32_t>(sel.item));
       act_item_id_ = static_cast<std::int32_t>(it.id);
