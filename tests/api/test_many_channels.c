@@ -9,7 +9,9 @@
  *    change every 0.3-1 s and the rest now and then (one of them flips
  *    about every 5 s).  60 s of demonstration, then act mode (every
  *    decision checked: outcome, item, labels, REPEATED exactly when the
- *    state did not change, the same answer as coil_query), queries, and
+ *    state did not change, the same answer as coil_query), queries (a
+ *    target on a side must be answered by turning toward it, with the
+ *    binary channels as they are and all at 0), and
  *    coil_policy (every row checked against coil_query) when it has at most
  *    4096 rows.  The counters must agree (ticks, decisions, A-events,
  *    AP-events, candidates and items made, the single allocation of
@@ -422,21 +424,34 @@ static void many_check_and_destroy(many* m, uint64_t observed, const char* title
   many_act(m, observed, 50);
 
   /* Queries: each target label with the binary channels as they are and
-   * all at 0. */
-  for (uint32_t t = 0; t < 3; ++t) {
-    for (int zero = 0; zero < 2; ++zero) {
-      double a[1], b[1], p[MC_MAX_PERCEPTIONS];
-      coil_decision d = decision_into(a, 1), e = decision_into(b, 1);
-      p[0] = kTarget3[t];
-      for (uint32_t c = 2; c < m->channels; ++c) p[c - 1] = zero ? 0.0 : kBinary[m->value[c]];
-      assert_ok(m->h, coil_query(m->h, p, m->perceptions, &d));
-      assert_decision_well_formed(&d, m->ch, m->channels, 1);
-      assert_true(d.outcome != COIL_OUTCOME_REPEATED);
-      assert_ok(m->h, coil_query(m->h, p, m->perceptions, &e)); /* no side effect */
-      assert_int_equal(e.outcome, d.outcome);
-      assert_int_equal(e.item_id, d.item_id);
-      assert_true(a[0] == b[0]);
+   * all at 0.  A target on a side must be answered by turning toward it
+   * (the binary channels never mattered to the expert). */
+  {
+    uint32_t right = 0;
+    for (uint32_t t = 0; t < 3; ++t) {
+      for (int zero = 0; zero < 2; ++zero) {
+        double a[1], b[1], p[MC_MAX_PERCEPTIONS];
+        coil_decision d = decision_into(a, 1), e = decision_into(b, 1);
+        p[0] = kTarget3[t];
+        for (uint32_t c = 2; c < m->channels; ++c) p[c - 1] = zero ? 0.0 : kBinary[m->value[c]];
+        assert_ok(m->h, coil_query(m->h, p, m->perceptions, &d));
+        assert_decision_well_formed(&d, m->ch, m->channels, 1);
+        assert_true(d.outcome != COIL_OUTCOME_REPEATED);
+        assert_ok(m->h, coil_query(m->h, p, m->perceptions, &e)); /* no side effect */
+        assert_int_equal(e.outcome, d.outcome);
+        assert_int_equal(e.item_id, d.item_id);
+        assert_true(a[0] == b[0]);
+        if (t == 0) continue;
+        if (a[0] == target_rotation(t))
+          ++right;
+        else
+          printf("    wrong: target %s, binary channels %s -> rotation %g (outcome %d, item %d)\n",
+                 t == 1 ? "left" : "right", zero ? "at 0" : "as they are", a[0], (int)d.outcome,
+                 d.item_id);
+      }
     }
+    printf("    target on a side answered by turning toward it: %u/4\n", right);
+    assert_int_equal(right, 4);
   }
   /* A query of the wrong length is refused. */
   {
