@@ -4,7 +4,8 @@
 
 # The simulation, the expert, the scorer and the peer: no libcoil calls.
 add_library(coil_arena_sim STATIC
-  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp peer.cpp svg.cpp progress.cpp)
+  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp scoring_across.cpp peer.cpp svg.cpp
+  progress.cpp distractors.cpp combinations.cpp)
 target_include_directories(coil_arena_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The report's types name coil_stats; the header is all it needs.
 target_include_directories(coil_arena_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
@@ -12,7 +13,8 @@ target_compile_options(coil_arena_sim PRIVATE ${COIL_WARNINGS})
 
 # The bots' use of libcoil: sensors (feature helpers), learner, trials.
 add_library(coil_arena_bots STATIC
-  features.cpp imitator.cpp settings.cpp whatif.cpp experiment.cpp report.cpp json.cpp options.cpp)
+  features.cpp imitator.cpp channel_layout.cpp settings.cpp whatif.cpp experiment.cpp report.cpp
+  json.cpp options.cpp)
 target_link_libraries(coil_arena_bots PUBLIC coil_arena_sim coil)
 target_compile_options(coil_arena_bots PRIVATE ${COIL_WARNINGS})
 
@@ -29,13 +31,25 @@ add_executable(arena_test_world tests/test_world.cpp)
 target_link_libraries(arena_test_world PRIVATE coil_arena_bots)
 target_compile_options(arena_test_world PRIVATE ${COIL_WARNINGS})
 
+add_executable(arena_test_distractors tests/test_distractors.cpp)
+target_link_libraries(arena_test_distractors PRIVATE coil_arena_bots)
+target_compile_options(arena_test_distractors PRIVATE ${COIL_WARNINGS})
+
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
+  add_test(NAME arena_distractors COMMAND arena_test_distractors)
   add_test(NAME arena_world COMMAND arena_test_world)
   # The same seed gives byte-identical output.
   add_test(NAME arena_deterministic
     COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  # So do the distractors (seeded from the trial seed) and the richer
+  # perception.
+  add_test(NAME arena_deterministic_distractors
+    COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_distractors
+            "-DEXTRA=--distractors;3;--perception;distance,line_of_fire"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
   # A short reproduction of both tables (two trials per tactic).
   add_test(NAME arena_reproduction

@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "combinations.hpp"
 #include "peer.hpp"
+#include "report.hpp"
 #include "task1.hpp"
 
 namespace arena {
@@ -23,6 +26,7 @@ enum Stream : std::uint64_t {
   kShots = 7,
   kShotsImitator = 8,
   kShotsExpertAct = 9,
+  kCombinations = 10,  // the sample of distractor combinations, when there are too many
 };
 
 Body random_start(const WorldParams& w, std::uint64_t seed, bool centre) {
@@ -75,6 +79,24 @@ bool same_choice(const Choice& a, const Choice& b) {
 void finish_common(TrialCommon& c, Learner& l) {
   for (const ItemTrace& it : l.items()) c.items.push_back(l.describe(it));
   c.stats = l.stats();
+  c.ties_checked = l.ties_checked();
+}
+
+Combinations combinations_of(const ChannelOptions& co, std::uint64_t seed) {
+  return distractor_combinations(co.distractors.count, co.distractors.labels, kMaxCombinations,
+                                 derive_seed(seed, kCombinations));
+}
+
+// "move 97.5%, other 2.5%": the acts a class got over the contexts.
+std::string act_shares(const std::array<double, 4>& share) {
+  std::string out;
+  for (int a = 0; a < 4; ++a) {
+    const double v = share[static_cast<std::size_t>(a)];
+    if (v <= 0.0) continue;
+    if (!out.empty()) out += ", ";
+    out += std::string(act1_name(static_cast<Act1>(a))) + " " + num(100.0 * v) + "%";
+  }
+  return out;
 }
 
 // A weapon that fires at its rate while the trigger is held.
@@ -112,7 +134,11 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Body imitator = follow_start(expert, w);
   Expert1 ex(tactic, cfg.noise, w, derive_seed(seed, kExpertDemo));
   ExpertObserver obs(w, cfg.features);
-  Learner learner(task1_channels(), cfg.learner);
+  const ChannelOptions& co = cfg.channels;
+  const PerceptionOptions& po = co.perception;
+  Distractors distractors(co.distractors, seed);
+  std::vector<double> dv;  // the distractors' labels at this tick
+  Learner learner(task1_layout(co), cfg.learner);
   Cloner peer;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) {
@@ -126,9 +152,15 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   for (int k = 0; k < demo_ticks; ++k) {
     const double t = k * sdt;
     Task1Labels l = obs.observe1(imitator, expert, field);
-    learner.observe(t, {l.rotation, l.motion, l.bearing});
-    if (record_paths) r.c.paths.ticks.push_back({t, l.rotation, l.motion, l.bearing});
-    peer.record({l.bearing}, {l.rotation, l.motion});
+    dv.clear();
+    distractors.sample(t, dv);
+    const std::vector<double> all = channels1(l, po, dv);
+    learner.observe(t, all);
+    if (record_paths) {
+      r.c.paths.ticks.push_back({t});
+      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
+    }
+    peer.record(perception1(l, po, dv), {l.rotation, l.motion});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());
       r.c.paths.imitator.push_back(imitator.pos());
@@ -145,38 +177,48 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   r.c.demo_seconds = demo_ticks * sdt;
   learner.set_mode(COIL_MODE_ACT);
 
-  // --- what was learned
-  std::array<StateDecision, kTask1Classes> coil_p, peer_p;
-  for (int i = 0; i < kTask1Classes; ++i) {
-    const double b = kTask1Bearings[static_cast<std::size_t>(i)];
-    coil_p[static_cast<std::size_t>(i)] = learner.decide({b});
-    peer_p[static_cast<std::size_t>(i)] = peer.decide({b});
+  // --- what was learned: the paper's scoring in every context
+  const Combinations combos = combinations_of(co, seed);
+  std::vector<std::vector<double>> bands = {{}};
+  std::vector<double> band_none;
+  if (po.distance) {
+    bands = {{kDistWithin2}, {kDistWithin5}, {kDistWithin10}, {kDistFar}};
+    band_none = {kDistNone};
   }
-  r.coil = score_task1(coil_p);
-  r.peer = score_task1(peer_p);
-  {
+  const std::vector<Context> contexts = make_contexts(bands, band_none, combos.values);
+  r.c.contexts = static_cast<int>(contexts.size());
+  r.c.sampled = combos.sampled;
+  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
+  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  r.coil = score_task1_across(coil_d, contexts);
+  r.peer = score_task1_across(peer_d, contexts);
+  if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
     for (int rule = 0; rule < kRules; ++rule) {
-      std::array<StateDecision, kTask1Classes> p;
-      for (int i = 0; i < kTask1Classes; ++i) {
-        p[static_cast<std::size_t>(i)] =
-            reselect(items, learner.channels(), {kTask1Bearings[static_cast<std::size_t>(i)]},
-                     static_cast<Rule>(rule), fallback, cfg.learner.config.conflict_rule);
-        if (rule == 0 && !same_choice(p[static_cast<std::size_t>(i)].best,
-                                      coil_p[static_cast<std::size_t>(i)].best)) {
-          ++r.c.whatif_mismatches;
-        }
-      }
-      r.whatif[static_cast<std::size_t>(rule)] = score_task1(p);
+      const Decider d = [&](const std::vector<double>& p) {
+        StateDecision x = reselect(items, learner.channels(), p, static_cast<Rule>(rule), fallback,
+                                   cfg.learner.config.conflict_rule);
+        if (rule == 0 && !same_choice(x.best, learner.decide(p).best)) ++r.c.whatif_mismatches;
+        return x;
+      };
+      r.whatif[static_cast<std::size_t>(rule)] = score_task1_across(d, contexts);
     }
   }
   for (int i = 0; i < kTask1Classes; ++i) {
-    const StateDecision& d = coil_p[static_cast<std::size_t>(i)];
-    std::string line = std::string(task1_class_name(i)) + ": " + choice_text(learner, d.best) +
-                       " -> " + act1_name(r.coil.learned[static_cast<std::size_t>(i)]);
-    if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
-    line += std::string("; peer: ") + act1_name(r.peer.learned[static_cast<std::size_t>(i)]);
+    const std::size_t k = static_cast<std::size_t>(i);
+    const StateDecision& d = r.coil.first[k];
+    std::string line;
+    if (r.c.contexts == 1) {
+      line = std::string(task1_class_name(i)) + ": " + choice_text(learner, d.best) + " -> " +
+             act1_name(r.coil.learned[k]);
+      if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
+      line += std::string("; peer: ") + act1_name(r.peer.learned[k]);
+    } else {
+      line = std::string(task1_class_name(i)) + ": " + act_shares(r.coil.act_share[k]) + " of " +
+             std::to_string(r.c.contexts) + " contexts (first: " + choice_text(learner, d.best) +
+             ")" + "; peer: " + act_shares(r.peer.act_share[k]);
+    }
     r.c.policy.push_back(line);
   }
   finish_common(r.c, learner);
@@ -191,8 +233,9 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     int got = 0;
     for (int k = 0; k < act_ticks; ++k) {
       const double t = (demo_ticks + k) * sdt;
-      double b = own_bearing1(bot, f2, w);
-      Choice c = learner.act(t, {b});
+      dv.clear();
+      distractors.sample(t, dv);
+      Choice c = learner.act(t, perception1(own_perception1(bot, f2, w), po, dv));
       Command cmd = execute(c, 1, w);
       if (record_paths) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
@@ -252,7 +295,17 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Expert2 ex(tactic, cfg.noise, w, derive_seed(seed, kExpertDemo));
   Rng shots(derive_seed(seed, kShots));
   ExpertObserver obs(w, cfg.features);
-  Learner learner(task2_channels(), cfg.learner);
+  const ChannelOptions& co = cfg.channels;
+  const PerceptionOptions& po = co.perception;
+  Distractors distractors(co.distractors, seed);
+  std::vector<double> dv;  // the distractors' labels at this tick
+  Learner learner(task2_layout(co), cfg.learner);
+  // With --perception line_of_fire, a second learner hears the same
+  // demonstration without that channel, for the acting comparison.
+  ChannelOptions co_plain = co;
+  co_plain.perception.line_of_fire = false;
+  std::unique_ptr<Learner> plain;
+  if (po.line_of_fire) plain = std::make_unique<Learner>(task2_layout(co_plain), cfg.learner);
   Cloner peer;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
@@ -263,10 +316,16 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   for (; k < cap_ticks && bots.enemies_alive() > 0; ++k) {
     const double t = k * sdt;
     Task2Labels l = obs.observe2(imitator, expert, trigger, bots);
-    learner.observe(t, {l.rotation, l.firing, l.bearing, l.affiliation});
-    if (record_paths)
-      r.c.paths.ticks.push_back({t, l.rotation, l.firing, l.bearing, l.affiliation});
-    peer.record({l.bearing, l.affiliation}, {l.rotation, l.firing});
+    dv.clear();
+    distractors.sample(t, dv);
+    const std::vector<double> all = channels2(l, po, dv);
+    learner.observe(t, all);
+    if (plain) plain->observe(t, channels2(l, co_plain.perception, dv));
+    if (record_paths) {
+      r.c.paths.ticks.push_back({t});
+      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
+    }
+    peer.record(perception2(l, po, dv), {l.rotation, l.firing});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());
       r.c.paths.imitator.push_back(imitator.pos());
@@ -293,39 +352,39 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const int demo_ticks = k;
   r.c.demo_seconds = demo_ticks * sdt;
   learner.set_mode(COIL_MODE_ACT);
+  if (plain) plain->set_mode(COIL_MODE_ACT);
 
-  // --- what was learned
-  Policy2 coil_p, peer_p;
-  for (int b = 0; b < kBearings; ++b) {
-    for (int a = 0; a < kAffiliations; ++a) {
-      std::vector<double> p = {kTask2Bearings[static_cast<std::size_t>(b)],
-                               kTask2Affiliations[static_cast<std::size_t>(a)]};
-      coil_p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = learner.decide(p);
-      peer_p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)] = peer.decide(p);
-    }
+  // --- what was learned: the paper's scoring in every context, the line
+  // of fire clear
+  const Combinations combos = combinations_of(co, seed);
+  const std::vector<std::vector<double>> clear = {po.line_of_fire ? std::vector<double>{0.0}
+                                                                  : std::vector<double>{}};
+  const std::vector<Context> contexts = make_contexts(clear, clear[0], combos.values);
+  r.c.contexts = static_cast<int>(contexts.size());
+  r.c.sampled = combos.sampled;
+  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
+  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  Policy2 coil_p;
+  r.coil = score_task2_across(coil_d, contexts, &coil_p);
+  r.peer = score_task2_across(peer_d, contexts);
+  if (po.line_of_fire) {
+    // Enemy ahead with a friend in the line of fire: the expert holds fire.
+    const std::vector<Context> in_line = make_contexts({{1.0}}, {0.0}, combos.values);
+    const std::vector<double> ks1 = {kTask2Bearings[1], kTask2Affiliations[2]};
+    r.line_fire_coil = firing_share(coil_d, ks1, in_line);
+    r.line_fire_peer = firing_share(peer_d, ks1, in_line);
   }
-  r.coil = score_task2(coil_p);
-  r.peer = score_task2(peer_p);
-  {
+  if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
     for (int rule = 0; rule < kRules; ++rule) {
-      Policy2 p;
-      for (int b = 0; b < kBearings; ++b) {
-        for (int a = 0; a < kAffiliations; ++a) {
-          auto& d = p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)];
-          d = reselect(items, learner.channels(),
-                       {kTask2Bearings[static_cast<std::size_t>(b)],
-                        kTask2Affiliations[static_cast<std::size_t>(a)]},
-                       static_cast<Rule>(rule), fallback, cfg.learner.config.conflict_rule);
-          if (rule == 0 &&
-              !same_choice(d.best,
-                           coil_p[static_cast<std::size_t>(b)][static_cast<std::size_t>(a)].best)) {
-            ++r.c.whatif_mismatches;
-          }
-        }
-      }
-      r.whatif[static_cast<std::size_t>(rule)] = score_task2(p);
+      const Decider d = [&](const std::vector<double>& p) {
+        StateDecision x = reselect(items, learner.channels(), p, static_cast<Rule>(rule), fallback,
+                                   cfg.learner.config.conflict_rule);
+        if (rule == 0 && !same_choice(x.best, learner.decide(p).best)) ++r.c.whatif_mismatches;
+        return x;
+      };
+      r.whatif[static_cast<std::size_t>(rule)] = score_task2_across(d, contexts);
     }
   }
   for (std::size_t kk = 0; kk < task2_classes().size(); ++kk) {
@@ -337,7 +396,12 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
                   r.peer.credit[kk]);
     std::string line = std::string(cl.name) + ": " + choice_text(learner, d.best);
     if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
-    r.c.policy.push_back(line + buf);
+    line += buf;
+    if (r.c.contexts > 1) {
+      line += " (the decision in the first of " + std::to_string(r.c.contexts) +
+              " contexts; credit over all)";
+    }
+    r.c.policy.push_back(line);
   }
   finish_common(r.c, learner);
   r.c.peer_states = peer.states();
@@ -345,30 +409,38 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   // --- acting: 60 s or until every enemy is down
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);
   const int act_ticks = ticks_for(w.act_seconds, w);
-  {
+  // The imitator alone; `dis` continues the distractors from the
+  // demonstration (a copy, so that both learners see the same values).
+  auto act_alone = [&](Learner& who, const PerceptionOptions& p, Distractors dis, Tally& tally,
+                       bool record) {
     BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
-    if (record_paths) record_bots(f2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
+    if (record) record_bots(f2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
     Body bot = start;
     Weapon g2;
     Rng spread(derive_seed(seed, kShotsImitator));
+    std::vector<double> dvs;
     int kk = 0;
     for (; kk < act_ticks && f2.enemies_alive() > 0; ++kk) {
       const double t = (demo_ticks + kk) * sdt;
-      Task2Labels l = own_perception2(bot, f2, w);
-      Choice c = learner.act(t, {l.bearing, l.affiliation});
+      dvs.clear();
+      dis.sample(t, dvs);
+      Choice c = who.act(t, perception2(own_perception2(bot, f2, w), p, dvs));
       Command cmd = execute(c, 2, w);
-      if (record_paths) r.c.paths.acting.push_back(bot.pos());
+      if (record) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
         const double tp = kk * sdt + j * pdt;
         bot.step(cmd, pdt, w);
         f2.step(pdt);
         if (g2.pull(tp, cmd.fire, w.fire_rate)) {
-          r.imitator_act.add(f2.shoot(bot, spread.normal(0.0, w.shot_spread)), f2);
+          tally.add(f2.shoot(bot, spread.normal(0.0, w.shot_spread)), f2);
         }
       }
     }
-    r.act_seconds_imitator = kk * sdt;
-  }
+    return kk * sdt;
+  };
+  if (plain)
+    act_alone(*plain, co_plain.perception, distractors, r.imitator_act_without_line, false);
+  r.act_seconds_imitator = act_alone(learner, po, distractors, r.imitator_act, record_paths);
   {
     BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
     Body bot = start;

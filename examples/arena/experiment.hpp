@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "channel_layout.hpp"
 #include "expert.hpp"
 #include "features.hpp"
 #include "imitator.hpp"
 #include "scoring.hpp"
+#include "scoring_across.hpp"
 #include "settings.hpp"
 #include "task2.hpp"
 #include "whatif.hpp"
@@ -24,6 +26,8 @@ struct ArenaConfig {
   NoiseModel noise;
   FeatureParams features;
   LearnerSettings learner;
+  ChannelOptions channels;  // --perception, --distractors
+  bool whatif = false;      // compute the --whatif re-selections
 };
 
 // What the SVG draws.
@@ -55,13 +59,19 @@ struct TrialCommon {
   // States where the arena's re-selection by libcoil's own rule disagreed
   // with coil_query (whatif.hpp; should stay 0).
   int whatif_mismatches = 0;
+  // What the scores are means over (scoring_across.hpp): the contexts (1
+  // without distractors or extra perception), whether the distractor
+  // combinations were a sample, and whether libcoil's ties could be split.
+  int contexts = 1;
+  bool sampled = false;
+  bool ties_checked = true;
   Paths paths;
 };
 
 struct Trial1 {
   TrialCommon c;
-  Score1 coil, peer;
-  std::array<Score1, kRules> whatif{};
+  Mean1 coil, peer;
+  std::array<Mean1, kRules> whatif{};
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
   double imitator_per_min = 0;  // the imitator alone, same world and time
@@ -74,6 +84,12 @@ struct Trial2 {
   Tally demo;  // the expert during the demonstration
   Tally expert_act, imitator_act;
   double act_seconds_expert = 0, act_seconds_imitator = 0;
+  // --perception line_of_fire: the share of contexts in which the decision
+  // for (enemy ahead, friend in the line of fire) fires, COIL and peer; and
+  // the same trial acted by a learner without the channel (same
+  // demonstration, same acting world), to see whether friend hits drop.
+  double line_fire_coil = 0, line_fire_peer = 0;
+  Tally imitator_act_without_line;
 };
 
 Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,

@@ -60,6 +60,36 @@ Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::
   return b;
 }
 
+double distance_band(double metres) {
+  if (metres <= 2.0) return kDistWithin2;
+  if (metres <= 5.0) return kDistWithin5;
+  if (metres <= 10.0) return kDistWithin10;
+  return kDistFar;
+}
+
+double friend_in_line(const Body& observer, const BotField& field, const std::vector<double>& xy,
+                      const std::vector<int>& index, int attended, const WorldParams& w) {
+  // The attended target's range, from the same positions.
+  double range = -1.0;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (index[i] == attended) range = distance(observer, xy[2 * i], xy[2 * i + 1]);
+  }
+  if (range < 0.0) return 0.0;  // nothing attended
+  const auto& ts = field.targets();
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (index[i] == attended || ts[static_cast<std::size_t>(index[i])].team != Team::Friend) {
+      continue;
+    }
+    const double tx = xy[2 * i], ty = xy[2 * i + 1];
+    const double d = distance(observer, tx, ty);
+    if (d >= range) continue;
+    // The expert's rule (expert.cpp): the friend's disc plus 0.15 m.
+    const double clearance = std::atan((w.bot_radius + 0.15) / std::fmax(d, w.bot_radius));
+    if (std::fabs(relative_angle(observer, tx, ty)) <= clearance) return 1.0;
+  }
+  return 0.0;
+}
+
 void ExpertObserver::motion_labels(const Body& expert, double& rotation, double* motion) {
   const double dt = w_->sensor_dt();
   if (!primed_) {
@@ -93,7 +123,12 @@ Task1Labels ExpertObserver::observe1(const Body& imitator, const Body& expert,
     xy_.push_back(vials[i].y);
     index_.push_back(static_cast<int>(i));
   }
-  l.bearing = bearing_of(expert, cone_, xy_, index_).label;
+  const Bearing b = bearing_of(expert, cone_, xy_, index_);
+  l.bearing = b.label;
+  if (b.target >= 0) {
+    const Vial& v = vials[static_cast<std::size_t>(b.target)];
+    l.distance = distance_band(distance(expert, v.x, v.y));
+  }
   return l;
 }
 
@@ -117,14 +152,22 @@ Task2Labels ExpertObserver::observe2(const Body& imitator, const Body& expert, b
     l.affiliation =
         ts[static_cast<std::size_t>(b.target)].team == Team::Enemy ? kAffEnemy : kAffFriend;
   }
+  l.friend_in_line = friend_in_line(expert, field, xy_, index_, b.target, *w_);
   return l;
 }
 
-double own_bearing1(const Body& self, const VialField& field, const WorldParams& w) {
+Task1Labels own_perception1(const Body& self, const VialField& field, const WorldParams& w) {
   std::vector<double> xy;
   std::vector<int> index;
   field.present(xy, index);
-  return bearing_of(self, make_cone(w), xy, index).label;
+  const Bearing b = bearing_of(self, make_cone(w), xy, index);
+  Task1Labels l;
+  l.bearing = b.label;
+  if (b.target >= 0) {
+    const Vial& v = field.vials()[static_cast<std::size_t>(b.target)];
+    l.distance = distance_band(distance(self, v.x, v.y));
+  }
+  return l;
 }
 
 Task2Labels own_perception2(const Body& self, const BotField& field, const WorldParams& w) {
@@ -139,6 +182,17 @@ Task2Labels own_perception2(const Body& self, const BotField& field, const World
                         ? kAffEnemy
                         : kAffFriend;
   }
+  // The imitator's own candidates: the targets in its own view cone (the
+  // bearing helper chose among them; the rest are out of sight).
+  std::vector<double> seen_xy;
+  std::vector<int> seen;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (!in_view(self, xy[2 * i], xy[2 * i + 1], w)) continue;
+    seen_xy.push_back(xy[2 * i]);
+    seen_xy.push_back(xy[2 * i + 1]);
+    seen.push_back(index[i]);
+  }
+  l.friend_in_line = friend_in_line(self, field, seen_xy, seen, b.target, w);
   return l;
 }
 

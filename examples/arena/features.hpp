@@ -45,12 +45,38 @@ coil_view_cone make_cone(const WorldParams& w);
 Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::vector<double>& xy,
                    const std::vector<int>& index);
 
-// Labels of the channels, in the order the learner declares them.
+// --perception distance (Task 1): the attended vial's distance from the
+// observer in bands, an ordinal channel whose labels are band indices, so
+// that one band's step weighs as much as a nominal mismatch and "nothing
+// visible" is one step past the farthest band (not a far-off 100, which
+// makes every category holding it near-universal; see docs/ARENA.md).
+enum : int {
+  kDistWithin2 = 0,   // at most 2 m
+  kDistWithin5 = 1,   // 2 to 5 m
+  kDistWithin10 = 2,  // 5 to 10 m
+  kDistFar = 3,       // beyond 10 m
+  kDistNone = 4       // nothing visible
+};
+double distance_band(double metres);
+
+// --perception line_of_fire (Task 2): 1 when a live friend the observer can
+// see, other than the attended target, is nearer than that target and its
+// disc (plus the expert's 0.15 m margin) covers the observer's heading;
+// 0 otherwise, and when nothing is attended.  `xy`/`index` are the visible
+// targets (positions from `xy`, teams from the field), `attended` an index
+// into the field or -1.
+double friend_in_line(const Body& observer, const BotField& field, const std::vector<double>& xy,
+                      const std::vector<int>& index, int attended, const WorldParams& w);
+
+// Labels of the channels, in the order the learner declares them (the
+// --perception ones only when that option is on).
 struct Task1Labels {
   double rotation = 0, motion = 0, bearing = COIL_BEARING_NONE;
+  double distance = kDistNone;
 };
 struct Task2Labels {
   double rotation = 0, firing = 0, bearing = COIL_BEARING_NONE, affiliation = kAffNone;
+  double friend_in_line = 0;
 };
 
 // What the imitator makes of the expert, one sensor cycle at a time.
@@ -73,8 +99,9 @@ class ExpertObserver {
   std::vector<int> index_;
 };
 
-// The imitator's own perception while it acts alone.
-double own_bearing1(const Body& self, const VialField& field, const WorldParams& w);
+// The imitator's own perception while it acts alone (rotation, motion and
+// firing are left 0).
+Task1Labels own_perception1(const Body& self, const VialField& field, const WorldParams& w);
 Task2Labels own_perception2(const Body& self, const BotField& field, const WorldParams& w);
 
 }  // namespace arena

@@ -136,6 +136,19 @@ Choice Learner::act(double t, const std::vector<double>& perception, int* outcom
 }
 
 void Learner::load_policy() {
+  policy_loaded_ = true;
+  // The table's size first: the product of the perception channels' label
+  // counts (coil_policy refuses more than 2^32 rows).
+  std::uint64_t want = 1;
+  for (uint32_t i : perception_idx_) {
+    want *= specs_[i].labels.size();
+    if (want > kMaxPolicyRows) break;
+  }
+  policy_rows_ok_ = want <= kMaxPolicyRows;
+  if (!policy_rows_ok_) {
+    rows_ = 0;
+    return;
+  }
   coil_policy_table t{};
   t.struct_size = sizeof t;
   coil_status s = coil_policy(h_, &t);
@@ -162,7 +175,21 @@ void Learner::load_policy() {
   t.runner_up_item_id = p_ru_item_.data();
   t.runner_up_mutual_information = p_ru_mi_.data();
   check(coil_policy(h_, &t), "coil_policy");
-  policy_loaded_ = true;
+}
+
+std::size_t Learner::row_of(const std::vector<double>& perception) const {
+  // Odometer order: the last perception channel varies fastest.
+  std::size_t row = 0;
+  for (std::size_t k = 0; k < perception_idx_.size(); ++k) {
+    const std::vector<double>& labels = specs_[perception_idx_[k]].labels;
+    std::size_t idx = labels.size();
+    for (std::size_t j = 0; j < labels.size(); ++j) {
+      if (labels[j] == perception[k]) idx = j;
+    }
+    if (idx == labels.size()) return rows_;  // not a declared label: no row
+    row = row * labels.size() + idx;
+  }
+  return row;
 }
 
 StateDecision Learner::decide(const std::vector<double>& perception) {
@@ -177,21 +204,23 @@ StateDecision Learner::decide(const std::vector<double>& perception) {
   out.best.decided = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED;
   out.best.actions.assign(actions_buf_.begin(), actions_buf_.end());
   const std::size_t np = perception_idx_.size(), na = action_idx_.size();
-  for (uint32_t r = 0; r < rows_; ++r) {
-    if (!same_actions(&p_perception_[r * np], perception.data(), np)) continue;
-    if (p_item_[r] != d.item_id || !same_actions(&p_actions_[r * na], actions_buf_.data(), na)) {
-      ++inconsistencies_;
+  if (rows_ == 0) return out;  // no table: too many states
+  const std::size_t r = row_of(perception);
+  if (r >= rows_) return out;  // an undeclared label
+  if (!same_actions(&p_perception_[r * np], perception.data(), np)) {
+    throw std::runtime_error("coil_policy's rows are not in the odometer order the arena expects");
+  }
+  if (p_item_[r] != d.item_id || !same_actions(&p_actions_[r * na], actions_buf_.data(), na)) {
+    ++inconsistencies_;
+  }
+  if (out.best.decided && p_ru_item_[r] >= 0) {
+    double a = p_mi_[r], b = p_ru_mi_[r];
+    if (std::fabs(a - b) <= 1e-9 * std::fmax(1.0, std::fabs(a))) {
+      out.tie = true;
+      out.runner_up.decided = true;
+      out.runner_up.actions.assign(p_ru_actions_.begin() + static_cast<long>(r * na),
+                                   p_ru_actions_.begin() + static_cast<long>((r + 1) * na));
     }
-    if (out.best.decided && p_ru_item_[r] >= 0) {
-      double a = p_mi_[r], b = p_ru_mi_[r];
-      if (std::fabs(a - b) <= 1e-9 * std::fmax(1.0, std::fabs(a))) {
-        out.tie = true;
-        out.runner_up.decided = true;
-        out.runner_up.actions.assign(p_ru_actions_.begin() + static_cast<long>(r * na),
-                                     p_ru_actions_.begin() + static_cast<long>((r + 1) * na));
-      }
-    }
-    break;
   }
   return out;
 }

@@ -51,8 +51,11 @@ class Learner {
   // Act mode: push the imitator's own perception, step, return the decision.
   Choice act(double t, const std::vector<double>& perception, int* outcome = nullptr);
   // What the learner would do in a perceptual state (coil_query), with the
-  // runner-up of coil_policy for the tie rule.
+  // runner-up of coil_policy for the tie rule.  coil_policy has a row per
+  // perceptual state; past kMaxPolicyRows (many distractors) it is not
+  // read, and ties are then not split (ties_checked() is false).
   StateDecision decide(const std::vector<double>& perception);
+  bool ties_checked() const { return policy_rows_ok_; }
 
   std::vector<ItemTrace> items() const;
   coil_stats stats() const;
@@ -69,12 +72,19 @@ class Learner {
   std::vector<ChannelSpec> specs_;
   std::vector<uint32_t> action_idx_, perception_idx_;
   std::vector<double> actions_buf_;
+  // The row of coil_policy's table holding `perception` (odometer order).
+  std::size_t row_of(const std::vector<double>& perception) const;
+
   bool policy_loaded_ = false;
+  bool policy_rows_ok_ = true;
   uint32_t rows_ = 0;
   std::vector<double> p_perception_, p_actions_, p_mi_, p_ru_actions_, p_ru_mi_;
   std::vector<int32_t> p_outcome_, p_item_, p_ru_item_;
   int inconsistencies_ = 0;
 };
+
+// The largest policy table Learner::decide reads for the tie rule.
+constexpr std::uint64_t kMaxPolicyRows = 1u << 18;
 
 // Moves the observing imitator toward its place behind and to one side of
 // the expert, facing the expert's heading, within its speed and turn limits.

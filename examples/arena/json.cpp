@@ -148,6 +148,22 @@ void learner2(JsonWriter& j, const char* key, const Sum2& s) {
   if (key) j.end_object();
 }
 
+// What the scores are means over; written only when they are means
+// (distractors or extra perception), so that a run with the paper's
+// channels writes what it always wrote.
+template <class T>
+void contexts_fields(JsonWriter& j, const std::vector<T>& trials) {
+  if (trials.empty() || trials.front().c.contexts <= 1) return;
+  bool sampled = false, ties = true;
+  for (const T& t : trials) {
+    sampled = sampled || t.c.sampled;
+    ties = ties && t.c.ties_checked;
+  }
+  j.field("contexts", trials.front().c.contexts);
+  j.field("contexts_sampled", std::string(sampled ? "yes" : "no"));
+  j.field("ties_split", std::string(ties ? "yes" : "no"));
+}
+
 std::string hex(std::uint64_t v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
@@ -167,6 +183,7 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
   all.finish();
   peer.finish();
   learner1(j, nullptr, all);
+  contexts_fields(j, trials);
   learner1(j, "peer", peer);
   j.begin_object("paper");
   j.field("mean_correct", 85.0);
@@ -232,6 +249,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   all.finish();
   peer.finish();
   learner2(j, nullptr, all);
+  contexts_fields(j, trials);
   learner2(j, "peer", peer);
   j.begin_object("paper");
   j.field("good", 21.5);
@@ -248,6 +266,17 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.field("expert_enemies_down", ee / n);
   j.field("imitator_friend_hits", fi / n);
   j.field("expert_friend_hits", fe / n);
+  if (info.channels.perception.line_of_fire) {
+    double plain = 0, lc = 0, lp = 0;
+    for (const Trial2& t : trials) {
+      plain += t.imitator_act_without_line.friend_hits;
+      lc += t.line_fire_coil;
+      lp += t.line_fire_peer;
+    }
+    j.field("imitator_friend_hits_without_friend_in_line", plain / n);
+    j.field("coil_fires_with_friend_in_line", lc);
+    j.field("peer_fires_with_friend_in_line", lp);
+  }
   j.end_object();
   j.begin_array("tactics");
   for (Tactic tac : info.tactics) {
@@ -313,6 +342,20 @@ void write_json(std::FILE* out, const RunInfo& info, const coil_config& config,
   j.begin_array("world_set");
   for (const std::string& s : info.world_set) j.value(s);
   j.end_array();
+  const ChannelOptions& co = info.channels;
+  if (co.distractors.count > 0) {
+    j.begin_object("distractors");
+    j.field("count", co.distractors.count);
+    j.field("labels", co.distractors.labels);
+    j.field("role", std::string(co.distractors.role == COIL_ROLE_SEGMENT ? "segment" : "event"));
+    j.end_object();
+  }
+  if (co.perception.distance || co.perception.line_of_fire) {
+    j.begin_array("perception");
+    if (co.perception.distance) j.value(std::string("distance"));
+    if (co.perception.line_of_fire) j.value(std::string("line_of_fire"));
+    j.end_array();
+  }
   if (t1) task1(j, info, *t1);
   if (t2) task2(j, info, *t2);
   j.end_object();

@@ -19,10 +19,9 @@ namespace {
 
 std::string title1(const Trial1& t) {
   return "Task 1, " + std::string(tactic_name(t.c.tactic)) + " trial " + std::to_string(t.c.index) +
-         ": COIL " + std::to_string(t.coil.percent) + "% (closest " +
-         table1_policy_name(t.coil.best_policy) + "), peer " + std::to_string(t.peer.percent) +
-         "%; vials/min acting: imitator " + num(t.imitator_per_min) + ", expert " +
-         num(t.expert_per_min);
+         ": COIL " + num(t.coil.percent) + "% (closest " + table1_policy_name(t.coil.best_policy) +
+         "), peer " + num(t.peer.percent) + "%; vials/min acting: imitator " +
+         num(t.imitator_per_min) + ", expert " + num(t.expert_per_min);
 }
 
 std::string title2(const Trial2& t) {

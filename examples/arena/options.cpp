@@ -1,5 +1,6 @@
 #include "options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -91,7 +92,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
     }
     if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
         a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
-        a == "--world" || a == "--noise" || a == "--features") {
+        a == "--world" || a == "--noise" || a == "--features" || a == "--distractors" ||
+        a == "--distractor-role" || a == "--distractor-labels" || a == "--perception") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -169,6 +171,43 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       }
       if (!set_noise_param(o.cfg.noise, k, val, error)) return false;
       o.info.noise_set.push_back(v);
+    } else if (a == "--distractors") {
+      if (!parse_int(v, 0, kMaxCoilChannels, &n)) {
+        if (error) *error = "--distractors is a count of channels, 0 or more";
+        return false;
+      }
+      o.cfg.channels.distractors.count = static_cast<int>(n);
+    } else if (a == "--distractor-labels") {
+      if (!parse_int(v, 2, 255, &n)) {
+        if (error) *error = "--distractor-labels is a count of labels from 2 to 255";
+        return false;
+      }
+      o.cfg.channels.distractors.labels = static_cast<int>(n);
+    } else if (a == "--distractor-role") {
+      if (v == "event") {
+        o.cfg.channels.distractors.role = COIL_ROLE_EVENT;
+      } else if (v == "segment") {
+        o.cfg.channels.distractors.role = COIL_ROLE_SEGMENT;
+      } else {
+        if (error) *error = "--distractor-role is event or segment";
+        return false;
+      }
+    } else if (a == "--perception") {
+      // A comma-separated list, or the option repeated.
+      std::size_t from = 0;
+      while (from <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', from), v.size());
+        const std::string name = v.substr(from, comma - from);
+        if (name == "distance") {
+          o.cfg.channels.perception.distance = true;
+        } else if (name == "line_of_fire") {
+          o.cfg.channels.perception.line_of_fire = true;
+        } else {
+          if (error) *error = "--perception takes distance and/or line_of_fire, not '" + name + "'";
+          return false;
+        }
+        from = comma + 1;
+      }
     } else if (a == "--world") {
       std::string k, val;
       if (!split_kv(v, k, val)) {
@@ -179,6 +218,22 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       o.info.world_set.push_back(v);
     }
   }
+  // coil_create takes at most 64 channels: the distractors must fit beside
+  // the channels of every task the run has.
+  for (int task = 1; task <= 2; ++task) {
+    if (o.task != 0 && o.task != task) continue;
+    const int most = max_distractors(task, o.cfg.channels.perception);
+    if (o.cfg.channels.distractors.count > most) {
+      if (error) {
+        *error = "--distractors " + std::to_string(o.cfg.channels.distractors.count) + ": Task " +
+                 std::to_string(task) + " then has more than " + std::to_string(kMaxCoilChannels) +
+                 " channels (at most " + std::to_string(most) + " distractors)";
+      }
+      return false;
+    }
+  }
+  o.cfg.whatif = o.whatif;
+  o.info.channels = o.cfg.channels;
   o.info.seed = o.seed;
   o.info.trials_per_tactic = o.trials;
   o.info.tactics = o.tactics;
@@ -203,6 +258,12 @@ void print_help(std::FILE* out) {
       "                      10), motion_dead_band (m/s, 0.5), forward_half_angle (deg, 45)\n"
       "  --noise NAME=VALUE  change the expert's noise model: for diagnosis only, never\n"
       "                      for results (the tables then say so)\n"
+      "  --distractors K     K irrelevant perception channels (distractor0..), each its own\n"
+      "                      random process; scores are then means over their values\n"
+      "  --distractor-labels N  labels per distractor (default 3: 0, 1, 2)\n"
+      "  --distractor-role R event (default, libcoil's default) or segment\n"
+      "  --perception P      richer perception, comma-separated: distance (Task 1, the\n"
+      "                      attended vial's band), line_of_fire (Task 2, friend_in_line)\n"
       "  --json              print a JSON summary instead of the tables\n"
       "  --json-out FILE     also write the JSON summary to FILE\n"
       "  --svg FILE          draw one trial (the first, or --svg-trial K) to FILE\n"

@@ -13,8 +13,6 @@ namespace {
 const int kPaper1[3][5] = {{5, 3, 2, 0, 0}, {4, 6, 0, 0, 0}, {5, 5, 0, 0, 0}};
 const double kPaper2[3][5] = {{6, 4, 0, 0, 72}, {7.5, 2, 0.5, 0, 71}, {8, 1, 1, 0, 65}};
 
-int bucket(int percent) { return (100 - percent) / 25; }
-
 void header(std::FILE* out, const RunInfo& info) {
   std::fprintf(out, "command: %s\n", info.command.c_str());
   std::fprintf(out, "seed %llu, %d trials per tactic", static_cast<unsigned long long>(info.seed),
@@ -35,6 +33,32 @@ void header(std::FILE* out, const RunInfo& info) {
     for (const auto& s : info.noise_set) std::fprintf(out, " %s", s.c_str());
     std::fprintf(out, "\n");
   }
+}
+
+// What the scores are means over, when they are (scoring_across.hpp);
+// nothing with the paper's channels alone.
+template <class T>
+void contexts_note(std::FILE* out, const RunInfo& info, const std::vector<T>& trials,
+                   const char* extra) {
+  const DistractorParams& d = info.channels.distractors;
+  if (d.count > 0) {
+    std::fprintf(out, "distractors: %d irrelevant channels, %d labels each, %s role\n", d.count,
+                 d.labels, d.role == COIL_ROLE_SEGMENT ? "segment" : "event");
+  }
+  if (*extra) std::fprintf(out, "perception: %s\n", extra);
+  if (trials.empty() || trials.front().c.contexts <= 1) return;
+  bool sampled = false, ties = true;
+  for (const T& t : trials) {
+    sampled = sampled || t.c.sampled;
+    ties = ties && t.c.ties_checked;
+  }
+  std::fprintf(out,
+               "each trial scored as the mean over %d contexts (%s), the paper's states in each; "
+               "counts are shares of contexts%s\n",
+               trials.front().c.contexts,
+               sampled ? "a seeded sample of the distractor combinations"
+                       : "every combination of the extra channels' values",
+               ties ? "" : "; libcoil's ties not split (policy table too large)");
 }
 
 template <class T>
@@ -60,11 +84,11 @@ std::string num(double v) {
   return s;
 }
 
-void Hist1::add(const Score1& s) {
-  ++count[bucket(s.percent)];
+void Hist1::add(const Mean1& s) {
+  for (int i = 0; i < 5; ++i) count[i] += s.bucket[static_cast<std::size_t>(i)];
   ++trials;
   mean += s.percent;
-  ++policy[s.best_policy];
+  for (int p = 0; p < 4; ++p) policy[p] += s.policy[static_cast<std::size_t>(p)];
 }
 void Hist1::finish() {
   if (trials > 0) mean /= trials;
@@ -86,6 +110,8 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
   std::fprintf(out,
                "\nTABLE II. Results for Task 1 (collect health vials), ours beside the paper's\n");
   header(out, info);
+  contexts_note(out, info, trials,
+                info.channels.perception.distance ? "distance (the attended vial's band)" : "");
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %7s   %-22s\n", "Tactic", "learner", "100", "75",
                "50", "25", "0", "mean", "paper: 100 75 50 25 0");
   Hist1 tc, tp;
@@ -107,29 +133,33 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
     hp.finish();
     const int* pp = kPaper1[tactic_index(t)];
     for (int i = 0; i < 5; ++i) paper_total[i] += pp[i];
-    std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%   %10d %2d %2d %2d %1d\n",
-                 tactic_name(t), "COIL", hc.count[0], hc.count[1], hc.count[2], hc.count[3],
-                 hc.count[4], num(hc.mean).c_str(), pp[0], pp[1], pp[2], pp[3], pp[4]);
-    std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%\n", "", "peer", hp.count[0], hp.count[1],
-                 hp.count[2], hp.count[3], hp.count[4], num(hp.mean).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n",
+                 tactic_name(t), "COIL", num(hc.count[0]).c_str(), num(hc.count[1]).c_str(),
+                 num(hc.count[2]).c_str(), num(hc.count[3]).c_str(), num(hc.count[4]).c_str(),
+                 num(hc.mean).c_str(), pp[0], pp[1], pp[2], pp[3], pp[4]);
+    std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "peer", num(hp.count[0]).c_str(),
+                 num(hp.count[1]).c_str(), num(hp.count[2]).c_str(), num(hp.count[3]).c_str(),
+                 num(hp.count[4]).c_str(), num(hp.mean).c_str());
   }
   tc.finish();
   tp.finish();
-  std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
-               tc.count[0], tc.count[1], tc.count[2], tc.count[3], tc.count[4],
-               num(tc.mean).c_str(), paper_total[0], paper_total[1], paper_total[2], paper_total[3],
-               paper_total[4]);
-  std::fprintf(out, "%-7s %-7s %5d %4d %4d %4d %4d %6s%%\n", "", "peer", tp.count[0], tp.count[1],
-               tp.count[2], tp.count[3], tp.count[4], num(tp.mean).c_str());
+  std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
+               num(tc.count[0]).c_str(), num(tc.count[1]).c_str(), num(tc.count[2]).c_str(),
+               num(tc.count[3]).c_str(), num(tc.count[4]).c_str(), num(tc.mean).c_str(),
+               paper_total[0], paper_total[1], paper_total[2], paper_total[3], paper_total[4]);
+  std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "peer", num(tp.count[0]).c_str(),
+               num(tp.count[1]).c_str(), num(tp.count[2]).c_str(), num(tp.count[3]).c_str(),
+               num(tp.count[4]).c_str(), num(tp.mean).c_str());
   std::fprintf(
       out,
       "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%% (paper's decision tree 100%%)\n",
       num(tc.mean).c_str(), num(tp.mean).c_str());
-  std::fprintf(out, "Fully correct: COIL %d/%d (paper 14/30); peer %d/%d\n", tc.count[0], tc.trials,
-               tp.count[0], tp.trials);
+  std::fprintf(out, "Fully correct: COIL %s/%d (paper 14/30); peer %s/%d\n",
+               num(tc.count[0]).c_str(), tc.trials, num(tp.count[0]).c_str(), tp.trials);
   std::fprintf(out,
-               "Closest Table I policy, COIL: O1 %d, O2 %d, NO1 %d, NO2 %d (paper 15, 11, 2, 1)\n",
-               tc.policy[0], tc.policy[1], tc.policy[2], tc.policy[3]);
+               "Closest Table I policy, COIL: O1 %s, O2 %s, NO1 %s, NO2 %s (paper 15, 11, 2, 1)\n",
+               num(tc.policy[0]).c_str(), num(tc.policy[1]).c_str(), num(tc.policy[2]).c_str(),
+               num(tc.policy[3]).c_str());
   const int n = tc.trials > 0 ? tc.trials : 1;
   std::fprintf(out,
                "Acting alone %s: vials per minute, imitator %s, expert %s (same worlds); "
@@ -147,12 +177,17 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                "\nTABLE III. Results for Task 2 (fire at enemies, spare friends), ours beside the "
                "paper's\n");
   header(out, info);
+  contexts_note(out, info, trials,
+                info.channels.perception.line_of_fire
+                    ? "friend_in_line (a friend in the line of fire, nearer than the target)"
+                    : "");
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %7s   %-27s\n", "Tactic", "learner", "G", "S", "T",
                "B", "mean", "paper: G   S   T   B  mean");
   Sum2 tc, tp;
   double paper_total[5] = {0, 0, 0, 0, 0};
   double demo_secs = 0;
-  Tally demo, ei, ee;
+  Tally demo, ei, ee, plain;
+  double line_coil = 0, line_peer = 0;
   for (Tactic t : info.tactics) {
     Sum2 c, p;
     for (const Trial2* x : of_tactic(trials, t)) {
@@ -171,6 +206,10 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
       ee.friend_hits += x->expert_act.friend_hits;
       ee.friends_down += x->expert_act.friends_down;
       ee.shots += x->expert_act.shots;
+      plain.friend_hits += x->imitator_act_without_line.friend_hits;
+      plain.enemies_down += x->imitator_act_without_line.enemies_down;
+      line_coil += x->line_fire_coil;
+      line_peer += x->line_fire_peer;
     }
     c.finish();
     p.finish();
@@ -210,6 +249,20 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                num(ei.friend_hits / dn).c_str(), num(ee.friend_hits / dn).c_str(),
                num(ei.friends_down / dn).c_str(), num(ee.friends_down / dn).c_str(),
                num(ei.shots / dn).c_str(), num(ee.shots / dn).c_str());
+  if (info.channels.perception.line_of_fire) {
+    const double with = ei.friend_hits / dn, without = plain.friend_hits / dn;
+    std::fprintf(out,
+                 "With friend_in_line the imitator hit friends %s times per trial, without it %s "
+                 "(same demonstrations and worlds; enemies down %s against %s): friend hits %s\n",
+                 num(with).c_str(), num(without).c_str(), num(ei.enemies_down / dn).c_str(),
+                 num(plain.enemies_down / dn).c_str(),
+                 with < without ? "drop" : (with > without ? "rise" : "are unchanged"));
+    std::fprintf(
+        out,
+        "Enemy ahead with a friend in the line of fire (the expert holds fire): COIL fires "
+        "in %s/%d, peer in %s/%d\n",
+        num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials);
+  }
   if (tp.g > tc.g) {
     std::fprintf(out,
                  "The peer (behaviour cloning) beats COIL on Task 2 in the key states: Good %s "
@@ -254,10 +307,11 @@ void trace_common(std::FILE* out, const TrialCommon& c) {
 void print_traces1(std::FILE* out, const std::vector<Trial1>& trials, bool all) {
   std::fprintf(out, "\nTask 1 traces (%s)\n", all ? "every trial" : "trials below 100%");
   for (const Trial1& t : trials) {
-    if (!all && t.coil.percent == 100) continue;
-    std::fprintf(out, "trial %s #%d seed %016llx: COIL %d%% (closest %s), peer %d%%\n",
+    if (!all && t.coil.percent >= 100.0) continue;
+    std::fprintf(out, "trial %s #%d seed %016llx: COIL %s%% (closest %s), peer %s%%\n",
                  tactic_name(t.c.tactic), t.c.index, static_cast<unsigned long long>(t.c.seed),
-                 t.coil.percent, table1_policy_name(t.coil.best_policy), t.peer.percent);
+                 num(t.coil.percent).c_str(), table1_policy_name(t.coil.best_policy),
+                 num(t.peer.percent).c_str());
     trace_common(out, t.c);
   }
 }
@@ -296,7 +350,7 @@ void print_whatif(std::FILE* out, const std::vector<Trial1>* t1, const std::vect
       Hist1 h;
       for (const Trial1& t : *t1) h.add(t.whatif[static_cast<std::size_t>(r)]);
       h.finish();
-      a = num(h.mean) + "%, " + std::to_string(h.count[0]) + "/" + std::to_string(h.trials);
+      a = num(h.mean) + "%, " + num(h.count[0]) + "/" + std::to_string(h.trials);
     }
     if (t2 && !t2->empty()) {
       Sum2 s2;

@@ -18,15 +18,19 @@ struct RunInfo {
   std::vector<std::string> learner_set;  // --set arguments
   std::vector<std::string> world_set;    // --world arguments
   std::vector<std::string> noise_set;    // --noise arguments (diagnosis only)
+  ChannelOptions channels;               // --distractors, --perception
 };
 
 // Summaries shared by the text and JSON reports.
+// With distractors (or extra perception) a trial counts in each column by
+// the share of its contexts there (scoring_across.hpp): counts are then
+// fractional.
 struct Hist1 {
-  int count[5] = {0, 0, 0, 0, 0};  // 100, 75, 50, 25, 0
+  double count[5] = {0, 0, 0, 0, 0};  // 100, 75, 50, 25, 0
   int trials = 0;
-  double mean = 0;               // % correct
-  int policy[4] = {0, 0, 0, 0};  // closest Table I policy
-  void add(const Score1& s);
+  double mean = 0;                  // % correct
+  double policy[4] = {0, 0, 0, 0};  // closest Table I policy
+  void add(const Mean1& s);
   void finish();
 };
 struct Sum2 {

@@ -68,12 +68,25 @@ const Field kFields[] = {
     ARENA_FIELD(skip_universal_categories, I32),
     ARENA_ENUM(item_prototype, kPrototypes),
     ARENA_FIELD(min_a_subevent_seconds, F64),
+    ARENA_FIELD(relevance_alpha, F64),
+    ARENA_FIELD(max_relevant_channels, U32),
 };
 
 #undef ARENA_FIELD
 #undef ARENA_ENUM
 
-const char* const kChannels[] = {"rotation", "motion", "bearing", "firing", "affiliation"};
+const char* const kChannels[] = {"rotation",    "motion",   "bearing",       "firing",
+                                 "affiliation", "distance", "friend_in_line"};
+
+// distractor0, distractor1 ... (--distractors K).
+bool is_distractor_name(const std::string& ch) {
+  const std::string prefix = "distractor";
+  if (ch.size() <= prefix.size() || ch.compare(0, prefix.size(), prefix) != 0) return false;
+  for (std::size_t i = prefix.size(); i < ch.size(); ++i) {
+    if (ch[i] < '0' || ch[i] > '9') return false;
+  }
+  return true;
+}
 
 bool parse_number(const std::string& v, double* out) {
   if (v.empty()) return false;
@@ -125,10 +138,12 @@ bool set_learner_param(LearnerSettings& s, const std::string& name, const std::s
   const std::size_t dot = name.find('.');
   if (dot != std::string::npos) {
     const std::string ch = name.substr(0, dot), field = name.substr(dot + 1);
-    bool known = false;
+    bool known = is_distractor_name(ch);
     for (const char* c : kChannels) known = known || ch == c;
     if (!known)
-      return fail("no channel '" + ch + "' (rotation, motion, bearing, firing, affiliation)");
+      return fail("no channel '" + ch +
+                  "' (rotation, motion, bearing, firing, affiliation, distance, friend_in_line, "
+                  "distractorN)");
     ChannelOverride& o = s.channels[ch];
     if (field == "weight") {
       double d = 0.0;

@@ -29,6 +29,7 @@ const Field kFields[] = {
     {"height", &WorldParams::height, nullptr, false},
     {"sensor_hz", &WorldParams::sensor_hz, nullptr, false},
     {"physics_substeps", nullptr, &WorldParams::physics_substeps, false},
+    {"physics_hz", &WorldParams::physics_hz, nullptr, false},
     {"bot_radius", &WorldParams::bot_radius, nullptr, false},
     {"view_half_angle", &WorldParams::view_half_angle, nullptr, true},
     {"ahead_half_angle", &WorldParams::ahead_half_angle, nullptr, true},
@@ -70,10 +71,18 @@ bool set_world_param(WorldParams& p, const std::string& name, const std::string&
     } else {
       p.*(f.d) = f.angle ? deg(v) : v;
     }
+    if (f.i == &WorldParams::physics_substeps) p.physics_substeps_set = true;
+    // The physics step stays 1/physics_hz at every sensor rate (as near as
+    // a whole number of steps per sensor cycle allows).
+    if (!p.physics_substeps_set && p.sensor_hz > 0 && p.physics_hz > 0 &&
+        (f.d == &WorldParams::sensor_hz || f.d == &WorldParams::physics_hz)) {
+      p.physics_substeps = static_cast<int>(std::fmax(1.0, std::round(p.physics_hz / p.sensor_hz)));
+    }
     bool ok = p.width > 2 * p.bot_radius && p.height > 2 * p.bot_radius && p.sensor_hz > 0 &&
-              p.physics_substeps >= 1 && p.view_half_angle > 0 && p.ahead_half_angle >= 0 &&
-              p.turn_rate > 0 && p.demo_seconds > 0 && p.act_seconds >= 0 && p.friends >= 0 &&
-              p.enemies >= 1 && p.hits_to_down >= 1 && p.fire_rate > 0;
+              p.physics_hz > 0 && p.physics_substeps >= 1 && p.view_half_angle > 0 &&
+              p.ahead_half_angle >= 0 && p.turn_rate > 0 && p.demo_seconds > 0 &&
+              p.act_seconds >= 0 && p.friends >= 0 && p.enemies >= 1 && p.hits_to_down >= 1 &&
+              p.fire_rate > 0;
     if (!ok && error) *error = "world parameter " + name + "=" + value + " is out of range";
     return ok;
   }

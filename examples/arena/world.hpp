@@ -22,10 +22,15 @@ double wrap(double angle);
 // model (expert.hpp).  Defaults are the ones in docs/ARENA.md; `--world
 // name=value` changes them.
 struct WorldParams {
-  double width = 20.0;                // m, cavern extent along x
-  double height = 14.0;               // m, along y
-  double sensor_hz = 10.0;            // sensor cycles per second
-  int physics_substeps = 10;          // fixed physics steps per sensor cycle
+  double width = 20.0;        // m, cavern extent along x
+  double height = 14.0;       // m, along y
+  double sensor_hz = 10.0;    // sensor cycles per second
+  int physics_substeps = 10;  // fixed physics steps per sensor cycle
+  // The physics rate physics_substeps follows when sensor_hz changes (unless
+  // physics_substeps was set itself), so that the world, the expert and the
+  // bots move the same way at every sensor rate; only the sampling changes.
+  double physics_hz = 100.0;
+  bool physics_substeps_set = false;
   double bot_radius = 0.4;            // m
   double view_half_angle = deg(45);   // view cone: 90 degrees wide
   double ahead_half_angle = deg(10);  // within this of the heading: "ahead"

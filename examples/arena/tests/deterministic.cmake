@@ -1,11 +1,12 @@
 # Runs coil-arena twice with the same seed, each in its own directory with
 # the same relative file names, and fails unless both outputs (tables,
 # traces, JSON and SVG) are byte-identical.  -DARENA=<exe> -DOUT=<dir>
+# [-DEXTRA=<more options, ;-separated>]
 foreach(run a b)
   file(MAKE_DIRECTORY ${OUT}/${run})
   execute_process(
     COMMAND ${ARENA} --trials 1 --seed 3 --no-progress --trace-all --json-out run.json
-            --svg run.svg
+            --svg run.svg ${EXTRA}
     WORKING_DIRECTORY ${OUT}/${run}
     OUTPUT_FILE ${OUT}/${run}/run.txt
     RESULT_VARIABLE rc)
