@@ -244,19 +244,23 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
   std::fprintf(out,
                "Acting alone (60 s or until every enemy is down), per trial: enemies down "
                "imitator %s, expert %s; friend hits imitator %s, expert %s; friends down "
-               "imitator %s, expert %s; shots imitator %s, expert %s\n",
+               "imitator %s, expert %s; shots imitator %s, expert %s",
                num(ei.enemies_down / dn).c_str(), num(ee.enemies_down / dn).c_str(),
                num(ei.friend_hits / dn).c_str(), num(ee.friend_hits / dn).c_str(),
                num(ei.friends_down / dn).c_str(), num(ee.friends_down / dn).c_str(),
                num(ei.shots / dn).c_str(), num(ee.shots / dn).c_str());
   if (info.channels.perception.line_of_fire) {
+    // The same demonstrations and acting worlds, a learner without the
+    // channel: do friend hits drop with it?
     const double with = ei.friend_hits / dn, without = plain.friend_hits / dn;
     std::fprintf(out,
-                 "With friend_in_line the imitator hit friends %s times per trial, without it %s "
-                 "(same demonstrations and worlds; enemies down %s against %s): friend hits %s\n",
-                 num(with).c_str(), num(without).c_str(), num(ei.enemies_down / dn).c_str(),
-                 num(plain.enemies_down / dn).c_str(),
-                 with < without ? "drop" : (with > without ? "rise" : "are unchanged"));
+                 "; without friend_in_line the imitator hit friends %s times (enemies down %s): "
+                 "with it friend hits %s",
+                 num(without).c_str(), num(plain.enemies_down / dn).c_str(),
+                 with < without ? "drop" : (with > without ? "rise" : "do not change"));
+  }
+  std::fprintf(out, "\n");
+  if (info.channels.perception.line_of_fire) {
     std::fprintf(
         out,
         "Enemy ahead with a friend in the line of fire (the expert holds fire): COIL fires "
