@@ -5,10 +5,24 @@ project(coil VERSION 1.0.0 LANGUAGES C CXX)
 # incompatible change to include/coil/coil.h; see docs/ABI.md.
 set(COIL_ABI_MAJOR 1)
 
-option(COIL_BUILD_TESTS "Build the CMocka test suite" ON)
-option(COIL_BUILD_BENCH "Build the Google Benchmark programs (not run as tests)" ON)
-option(COIL_BUILD_EXAMPLES "Build the examples" ON)
+# Tests, benchmarks and examples are built by default only when libcoil is
+# the top-level project; a consumer's add_subdirectory or FetchContent gets
+# the libraries alone (and needs neither CMocka nor Google Benchmark).
+# PROJECT_IS_TOP_LEVEL is CMake 3.21, hence the comparison.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(COIL_IS_TOP_LEVEL ON)
+else()
+  set(COIL_IS_TOP_LEVEL OFF)
+endif()
+option(COIL_BUILD_TESTS "Build the CMocka test suite" ${COIL_IS_TOP_LEVEL})
+option(COIL_BUILD_BENCH "Build the Google Benchmark programs (not run as tests; needs COIL_BUILD_TESTS)"
+  ${COIL_IS_TOP_LEVEL})
+option(COIL_BUILD_EXAMPLES "Build the examples" ${COIL_IS_TOP_LEVEL})
+option(COIL_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; docs/FUZZING.md)" OFF)
+option(COIL_WARNINGS_AS_ERRORS "Make compiler warnings in libcoil's own code errors (CI turns this on)"
+  OFF)
 option(COIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COIL_COVERAGE "Build with gcov instrumentation (--coverage; scripts/coverage.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,10 +38,30 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 
-set(COIL_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Werror)
+# COIL_WARNINGS, the shared library's link options, libcoil.a's link needs.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/CoilToolchain.cmake)
+
 if(COIL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(COIL_BUILD_FUZZ)
+  # Everything built here gets libFuzzer's coverage instrumentation and the
+  # sanitizers; only the fuzz targets link libFuzzer's main (tests/fuzz).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang" OR NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COIL_BUILD_FUZZ needs clang for C and C++ (libFuzzer): configure with "
+      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(COIL_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    message(FATAL_ERROR "COIL_COVERAGE needs gcc or clang (--coverage)")
+  endif()
+  add_compile_options(--coverage)
+  add_link_options(--coverage)
 endif()
 
 file(GLOB_RECURSE COIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
@@ -53,18 +87,20 @@ set_target_properties(coil PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${COIL_ABI_MAJOR}
   CXX_VISIBILITY_PRESET hidden
-  LINK_FLAGS "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/api/coil.map -Wl,--no-undefined")
-set_property(TARGET coil APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/api/coil.map)
+  LINKER_LANGUAGE CXX)
+target_link_options(coil PRIVATE ${COIL_SHARED_LINK_OPTIONS})
+set_property(TARGET coil APPEND PROPERTY LINK_DEPENDS ${COIL_VERSION_SCRIPT})
 
 add_library(coil_static STATIC $<TARGET_OBJECTS:coil_objects>)
 target_include_directories(coil_static PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(coil_static INTERFACE COIL_STATIC_DEFINE)
-set_target_properties(coil_static PROPERTIES OUTPUT_NAME coil)
-# The engine is C++: a C program linking the static library needs the C++
-# runtime and libm (fmt and Eigen are header-only, so nothing else).
-target_link_libraries(coil_static INTERFACE stdc++ m)
+# LINKER_LANGUAGE CXX: a consumer that has C++ enabled links with the C++
+# driver (exported as IMPORTED_LINK_INTERFACE_LANGUAGES); one that has not
+# still gets the C++ runtime from COIL_STATIC_LINK_LIBS (cmake/CoilToolchain.cmake).
+set_target_properties(coil_static PROPERTIES OUTPUT_NAME coil LINKER_LANGUAGE CXX)
+target_link_libraries(coil_static INTERFACE ${COIL_STATIC_LINK_LIBS})
 
 add_library(coil::coil ALIAS coil)
 add_library(coil::coil_static ALIAS coil_static)
@@ -129,6 +165,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc
 if(COIL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(COIL_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(COIL_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)

@@ -2,9 +2,12 @@
 # Install the Debian packages libcoil needs to build and test, and nothing
 # if they are all there already.  Debian 12 (bookworm) or later.
 #
-#   scripts/setup-debian.sh [--ci] [extra-package ...]
+#   scripts/setup-debian.sh [--ci] [--fuzz] [--coverage] [extra-package ...]
 #
 #   --ci             also what .ci/run needs (clang, for the clang build)
+#   --fuzz           clang with libFuzzer and the sanitizer runtimes
+#                    (tests/fuzz, docs/FUZZING.md)
+#   --coverage       gcovr (scripts/coverage.sh, docs/COVERAGE.md)
 #   extra-package    more packages (a .ci/steps/ script can ask for its own)
 #
 # Runs apt-get as root, or through sudo.  COIL_SKIP_SETUP=1 skips it all
@@ -24,6 +27,8 @@ packages=(
 for arg in "$@"; do
   case $arg in
     --ci) packages+=(clang) ;;
+    --fuzz) packages+=(clang libclang-rt-dev) ;;
+    --coverage) packages+=(gcovr) ;;
     -*) echo "setup-debian.sh: unknown option $arg" >&2; exit 2 ;;
     *) packages+=("$arg") ;;
   esac

@@ -1,5 +1,13 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+# CMocka is looked for only here, i.e. only with COIL_BUILD_TESTS.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(CMOCKA QUIET IMPORTED_TARGET cmocka)
+endif()
+if(NOT TARGET PkgConfig::CMOCKA)
+  message(FATAL_ERROR "libcoil's tests need CMocka, found through pkg-config (Debian: "
+    "libcmocka-dev and pkg-config; scripts/setup-debian.sh installs them).  Or configure "
+    "with -DCOIL_BUILD_TESTS=OFF to build the libraries alone.")
+endif()
 
 # Unit tests of one stage reach into src/ and link the static library;
 # tests of the public API use only include/ and link the shared library.

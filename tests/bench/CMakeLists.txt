@@ -2,7 +2,13 @@
 # here becomes its own executable linked with the static library, with src/
 # and tests/unit (for the oracles) on the include path; adding a benchmark
 # is adding a file.
-find_package(benchmark REQUIRED)
+# Google Benchmark is looked for only here, i.e. only with COIL_BUILD_TESTS
+# and COIL_BUILD_BENCH.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(FATAL_ERROR "libcoil's benchmarks need Google Benchmark (Debian: libbenchmark-dev; "
+    "scripts/setup-debian.sh installs it).  Or configure with -DCOIL_BUILD_BENCH=OFF.")
+endif()
 
 file(GLOB COIL_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${COIL_BENCHES})
