@@ -234,6 +234,16 @@ typedef struct coil_config {
   int32_t reserved3;                 /* must be 0                         */
   double min_a_subevent_seconds;     /* A-subevents shorter than this make
                                         no candidate (0: none dropped)     */
+  double relevance_alpha;            /* 0..1: items over a perception
+                                        channel decide only once the
+                                        demonstration shows the expert's
+                                        actions depend on it, at this
+                                        family-wise error rate; 1: every
+                                        channel (0.3)                      */
+  uint32_t max_relevant_channels;    /* 1..64: most perception channels
+                                        learning collects evidence on at
+                                        once, the strongest first (6)      */
+  uint32_t reserved4;                /* must be 0                         */
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit. */
@@ -340,6 +350,12 @@ typedef struct coil_stats {
   uint64_t arena_bytes_in_use; /* of which in use now                 */
   uint64_t arena_high_water;   /* most ever in use                    */
   uint64_t allocator_calls;    /* calls to alloc since coil_create    */
+  uint64_t relevant_channels;  /* perception channels learning uses now */
+  uint64_t relevant_capped;    /* channels that passed the relevance test
+                                  but were over max_relevant_channels, at
+                                  the last A-event                     */
+  uint64_t span_sizes_dropped; /* A- or P-sets that dropped every span of
+                                  some size to fit max_subevents_per_event */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */

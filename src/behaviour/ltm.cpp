@@ -8,16 +8,17 @@ bool Ltm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::
   capacity_ = capacity;
   a_dims_ = a_dims;
   p_dims_ = p_dims;
-  head_ = count_ = next_id_ = 0;
+  count_ = next_id_ = 0;
   items_ = arena.alloc_array<Item>(capacity);
+  order_ = arena.alloc_array<std::uint32_t>(capacity);
   a_ = arena.alloc_array<double>(std::size_t(capacity) * a_dims);
   p_ = arena.alloc_array<double>(std::size_t(capacity) * p_dims);
-  return arena.measuring_only() || (items_ && a_ && p_);
+  return arena.measuring_only() || (items_ && order_ && a_ && p_);
 }
 
 Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const Item& item) {
   for (std::uint32_t i = 0; i < count_; ++i) {
-    Item& e = items_[slot(i)];
+    Item& e = items_[order_[i]];
     if (e.motivation != item.motivation || e.a_span != item.a_span || e.p_span != item.p_span)
       continue;
     if (a_space.distance(e.a_span, e.a, item.a) > e.radius_a) continue;
@@ -29,11 +30,17 @@ Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const It
   Added result = Added::added;
   std::uint32_t s;
   if (count_ == capacity_) {
-    s = head_;
-    head_ = slot(1);
-    result = Added::added_evicting_oldest;
+    std::uint32_t least = 0;  // position in order_ of the least valuable item
+    for (std::uint32_t i = 1; i < count_; ++i)
+      if (value(items_[order_[i]]) < value(items_[order_[least]])) least = i;
+    if (!(value(item) > value(items_[order_[least]]))) return Added::refused;
+    s = order_[least];
+    std::memmove(order_ + least, order_ + least + 1, sizeof(std::uint32_t) * (count_ - least - 1));
+    order_[count_ - 1] = s;
+    result = Added::added_evicting;
   } else {
-    s = slot(count_);
+    s = count_;
+    order_[count_] = s;
     ++count_;
   }
   double* a = a_ + std::size_t(s) * a_dims_;
@@ -46,7 +53,5 @@ Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const It
   items_[s].id = next_id_++;
   return result;
 }
-
-Item Ltm::at(std::uint32_t i) const { return items_[slot(i)]; }
 
 }  // namespace coil

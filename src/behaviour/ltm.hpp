@@ -1,5 +1,8 @@
-// Long-term memory: the M-E items (DESIGN.md step 5, end), oldest first, in
-// a ring that drops its oldest item when full.
+// Long-term memory: the M-E items (DESIGN.md step 5, end), oldest first.
+// When full it keeps the items of most value: a new item takes the place
+// of the item with the least support x I (the oldest of equals), or is
+// refused when it is worth no more than that one.  Forgetting by age would
+// let a stream of chance items push out a well-supported one.
 #pragma once
 
 #include <cstdint>
@@ -26,9 +29,12 @@ struct Item {
 class Ltm {
  public:
   bool init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims);
-  void clear() { head_ = count_ = 0; }
+  void clear() { count_ = 0; }
 
-  enum class Added { added, merged, added_evicting_oldest };
+  enum class Added { added, merged, added_evicting, refused };
+
+  // What an item is worth when LTM must choose what to keep.
+  static double value(const Item& item) { return double(item.support) * item.mi; }
 
   // Files a new item, or merges it into an existing item of the same kind
   // whose A-unit and P-category contain its prototypes (support added, the
@@ -37,17 +43,13 @@ class Ltm {
 
   std::uint32_t size() const { return count_; }
   // i = 0 is the oldest item.
-  Item at(std::uint32_t i) const;
+  Item at(std::uint32_t i) const { return items_[order_[i]]; }
 
  private:
-  std::uint32_t slot(std::uint32_t i) const {
-    std::uint32_t s = head_ + i;
-    return s >= capacity_ ? s - capacity_ : s;
-  }
-
   std::uint32_t capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
-  std::uint32_t head_ = 0, count_ = 0, next_id_ = 0;
-  Item* items_ = nullptr;  // a and p point into the coordinate arrays
+  std::uint32_t count_ = 0, next_id_ = 0;
+  std::uint32_t* order_ = nullptr;  // slots, oldest item first
+  Item* items_ = nullptr;           // a and p point into the coordinate arrays
   double* a_ = nullptr;
   double* p_ = nullptr;
 };

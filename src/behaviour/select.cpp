@@ -61,6 +61,7 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
     for (std::uint32_t i = 0; i < ltm.size(); ++i) {
       Item it = ltm.at(i);
       if (it.motivation != motivation) continue;
+      if ((it.p_span & ~params.relevant) != 0) continue;
       if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
       index[m] = i;
       item_action(a_space, it, actions + std::size_t(m) * na);

@@ -16,6 +16,9 @@ namespace coil {
 struct SelectParams {
   bool expectation_fallback;
   int conflict_rule;  // COIL_CONFLICT_*
+  // Items whose P-span holds a channel outside this mask take no part: the
+  // demonstration has not shown that the expert's actions depend on it.
+  Span relevant = ~Span(0);
 };
 
 struct Selection {

@@ -5,16 +5,30 @@
 namespace coil {
 
 std::uint32_t overlapping_p_events(const Timeline& timeline, const ClosedAEvent& a,
-                                   PEventRange* out, std::uint32_t capacity) {
+                                   PEventRange* out, std::uint32_t capacity,
+                                   const ChannelSet* channels, Span event_mask) {
+  // Record seq starts a P-event: the first record after a reset always; a
+  // later one when an event channel changes there.
+  auto starts = [&](std::uint64_t seq) {
+    if (channels == nullptr || seq == timeline.first_seq()) return timeline.p_event_start(seq);
+    const Label* now = timeline.labels(seq);
+    const Label* before = timeline.labels(seq - 1);
+    for (Span m = event_mask; m != 0; m &= m - 1) {
+      std::uint32_t g = channels->global_index(COIL_KIND_PERCEPTION,
+                                               static_cast<std::uint32_t>(__builtin_ctzll(m)));
+      if (now[g] != before[g]) return true;
+    }
+    return false;
+  };
   // The P-event the A-event started in began at the latest P-event start at
   // or before the A-event's first record.
   std::uint64_t seq = a.first_seq;
-  while (!timeline.p_event_start(seq) && seq > timeline.first_seq()) --seq;
-  bool truncated = !timeline.p_event_start(seq);
+  while (!starts(seq) && seq > timeline.first_seq()) --seq;
+  bool truncated = !starts(seq);
   std::uint32_t n = 0;
   std::uint64_t begin = seq;
   for (std::uint64_t s = seq + 1; s <= a.last_seq + 1; ++s) {
-    bool boundary = s == a.last_seq + 1 || timeline.p_event_start(s);
+    bool boundary = s == a.last_seq + 1 || starts(s);
     if (!boundary) continue;
     if (n == capacity) break;
     double end = s == a.last_seq + 1 ? a.end : timeline.start(s);

@@ -22,9 +22,13 @@ struct PEventRange {
 };
 
 // The P-events overlapping `a`, in time order.  Returns how many (at most
-// `capacity`; the timeline bounds them).
+// `capacity`; the timeline bounds them).  Without `channels`, P-events
+// start where the timeline flagged them (every event-role channel); with
+// it, where a perception channel in `event_mask` changes, so that a
+// channel that takes no part in learning splits nothing.
 std::uint32_t overlapping_p_events(const Timeline& timeline, const ClosedAEvent& a,
-                                   PEventRange* out, std::uint32_t capacity);
+                                   PEventRange* out, std::uint32_t capacity,
+                                   const ChannelSet* channels = nullptr, Span event_mask = 0);
 
 // One distinct coinciding pair of an AP-event: value indices into its A-
 // and P-subevent sets, and whether the perception started first.

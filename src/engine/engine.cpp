@@ -36,8 +36,13 @@ std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, st
       s * (sizeof(Triple) + 1) +
       Stm::scratch_bytes(static_cast<std::uint32_t>(s), c.max_pairs_per_ap_event);
   // The mutual-information filter and the items it makes.
+  // The view of MTM's candidates over relevant channels that it runs on.
+  Arena view = Arena::measuring();
+  Mtm probe;
+  probe.init(view, c.mtm_capacity, a_dims, p_dims);
   std::size_t filter = mi_filter_scratch_bytes(c.mtm_capacity) + a_dims * sizeof(double) +
-                       std::size_t(items_per_filter_run(c)) * sizeof(NewItem);
+                       std::size_t(items_per_filter_run(c)) * sizeof(NewItem) + view.used() +
+                       std::size_t(c.mtm_capacity) * sizeof(std::uint32_t);
   // A decision (act mode, query, policy rows).
   std::size_t act = select_scratch_bytes(c.ltm_capacity, action_channels) +
                     2 * dims * sizeof(double) + 4 * std::size_t(kMaxChannels);
@@ -58,6 +63,9 @@ bool Engine::carve(Arena& arena, const coil_channel_def* defs, std::uint32_t cou
   ok = stm_.init(arena, config_.stm_capacity, config_.max_pairs_per_ap_event, a_dims, p_dims) && ok;
   ok = mtm_.init(arena, config_.mtm_capacity, a_dims, p_dims) && ok;
   ok = ltm_.init(arena, config_.ltm_capacity, a_dims, p_dims) && ok;
+  ok = relevance_.init(arena, channels_, defs, count, config_.relevance_alpha,
+                       config_.max_relevant_channels) &&
+       ok;
   held_ = arena.alloc_array<Label>(count);
   act_state_ = arena.alloc_array<Label>(count);
   act_actions_ = arena.alloc_array<Label>(count);

@@ -15,6 +15,7 @@
 #include "mutual_information/filter.hpp"
 #include "mutual_information/mtm.hpp"
 #include "recurrence/stm.hpp"
+#include "relevance/relevance.hpp"
 #include "segmentation/segmenter.hpp"
 #include "segmentation/timeline.hpp"
 #include "support/arena.hpp"
@@ -62,6 +63,14 @@ class Engine {
   void close_a_event(const ClosedAEvent& a);
   void filter_candidates(double now);
   void log(std::int32_t level, const char* text) const;
+  // Logs `text` at warning level the first time `cause` happens.
+  enum Cause : std::uint32_t {
+    kSubeventsDropped = 1,
+    kPairsDropped = 2,
+    kRelevantCapped = 4,
+    kItemsEvicted = 8
+  };
+  void warn_once(Cause cause, const char* text);
   const double* representative_a(const CandidateRef& seed, const NewItem& item, double* out) const;
 
   // Acting (engine_act.cpp).
@@ -78,6 +87,7 @@ class Engine {
   Stm stm_;
   Mtm mtm_;
   Ltm ltm_;
+  Relevance relevance_;
   mutable Arena scratch_;
   mutable ErrorText error_;
 
@@ -95,6 +105,7 @@ class Engine {
   double last_t_ = 0.0;
   double last_dt_ = 0.0;
   bool candidates_arrived_ = false;
+  std::uint32_t warned_ = 0;  // Cause bits already logged
   std::uint64_t rng_ = 0;
 
   coil_stats stats_{};

@@ -14,9 +14,20 @@ void Engine::observe_tick(double t) {
   bool closes = segmenter_.closes(t, held_, &closed);
   if (closes) close_a_event(closed);
   bool dropped = false;
+  const bool had_record = !timeline_.empty();
+  const std::uint64_t last = had_record ? timeline_.last_seq() : 0;
   if (segmenter_.advance(t, held_, closes, &dropped)) ++stats_.p_events;
   if (dropped) ++stats_.timeline_evicted;
+  // A new record closes the previous one: its labels held until now.
+  if (had_record && timeline_.last_seq() != last)
+    relevance_.observe(timeline_.labels(last), t - timeline_.start(last), held_);
   filter_candidates(t);
+}
+
+void Engine::warn_once(Cause cause, const char* text) {
+  if (warned_ & cause) return;
+  warned_ |= cause;
+  log(COIL_LOG_WARNING, text);
 }
 
 void Engine::close_a_event(const ClosedAEvent& a) {
@@ -48,24 +59,46 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     return;
   }
 
-  const SubeventLimits a_limits{config_.max_segments_per_subevent, config_.max_span_channels, true,
-                                config_.min_a_subevent_seconds};
-  const SubeventLimits p_limits{config_.max_segments_per_subevent, config_.max_span_channels, false,
-                                0.0};
+  // Only the perception channels the expert's actions depend on take part
+  // (relevance/relevance.hpp): they alone split P-events and segments and
+  // enter P-spans.
+  relevance_.update();
+  const Span relevant = relevance_.collected();
+  stats_.relevant_channels = static_cast<std::uint64_t>(span_size(relevant));
+  stats_.relevant_capped = relevance_.capped();
+  if (relevance_.capped() > 0)
+    warn_once(kRelevantCapped,
+              "more perception channels pass the relevance test than max_relevant_channels: "
+              "the weakest are left out (coil_stats.relevant_capped)");
+
+  SubeventLimits a_limits{config_.max_segments_per_subevent, config_.max_span_channels, true,
+                          config_.min_a_subevent_seconds};
+  a_limits.tick_seconds = last_dt_;
+  SubeventLimits p_limits{config_.max_segments_per_subevent, config_.max_span_channels, false, 0.0};
+  p_limits.allowed = relevant;
+  p_limits.window_start = a.start;
+  p_limits.window_end = a.end;
+  const std::uint64_t dropped_before = stats_.subevents_dropped,
+                      pairs_before = stats_.pairs_dropped;
+  auto count = [&](const SubeventCount& c) {
+    stats_.subevents_dropped += c.dropped;
+    if (c.dropped > 0) ++stats_.span_sizes_dropped;
+  };
   std::uint32_t na = read_segments(timeline_, channels_, COIL_KIND_ACTION, a.first_seq, a.last_seq,
                                    a.start, a.end, a_segments, r);
-  stats_.subevents_dropped += enumerate_subevents(channels_, COIL_KIND_ACTION, a_segments, na,
-                                                  a_limits, tmp, tmp + dims, xa);
+  count(enumerate_subevents(channels_, COIL_KIND_ACTION, a_segments, na, a_limits, tmp, tmp + dims,
+                            xa));
 
-  std::uint32_t np = overlapping_p_events(timeline_, a, p_events, r);
+  std::uint32_t np = overlapping_p_events(timeline_, a, p_events, r, &channels_,
+                                          relevant & channels_.event_role_mask());
   const RecurrenceParams rp{config_.t_a, config_.t_p};
   for (std::uint32_t e = 0; e < np; ++e) {
     const PEventRange& pe = p_events[e];
     std::uint32_t n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq,
-                                    pe.last_seq, pe.start, pe.end, p_segments, r);
+                                    pe.last_seq, pe.start, pe.end, p_segments, r, relevant);
     xp.clear();
-    stats_.subevents_dropped += enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n,
-                                                    p_limits, tmp, tmp + dims, xp);
+    count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, p_limits, tmp,
+                              tmp + dims, xp));
     std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped);
     stm_.find_recurrences(as, ps, rp, xa, xp, triples, nt, scratch_, recurred);
     for (std::uint32_t i = 0; i < nt; ++i) {
@@ -81,25 +114,54 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     ++stats_.ap_events;
   }
   scratch_.release(mark);
+  if (stats_.subevents_dropped != dropped_before)
+    warn_once(kSubeventsDropped,
+              "an event made more subevents than max_subevents_per_event: the largest spans were "
+              "dropped (coil_stats.subevents_dropped); raise the cap or lower max_span_channels");
+  if (stats_.pairs_dropped != pairs_before)
+    warn_once(kPairsDropped,
+              "an AP-event had more coinciding pairs than max_pairs_per_ap_event "
+              "(coil_stats.pairs_dropped); raise the cap or lower max_span_channels");
 }
 
 void Engine::filter_candidates(double now) {
   if (!candidates_arrived_ || mtm_.size() < config_.mtm_min) return;
   candidates_arrived_ = false;
-  ++stats_.mi_runs;
   Arena::Mark mark = scratch_.mark();
+  // Items are made only over relevant channels: the filter runs on the
+  // candidates whose P-span lies inside them.  The others stay in MTM as
+  // evidence in waiting (a channel may prove relevant later).
+  const Span relevant = relevance_.relevant();
+  Mtm view;
+  bool ok = view.init(scratch_, mtm_.size(), mtm_.a_dims(), mtm_.p_dims());
+  std::uint32_t* full_index = scratch_.alloc_array_uninit<std::uint32_t>(mtm_.size());
   const std::uint32_t most = items_per_filter_run(config_);
   NewItem* made = scratch_.alloc_array_uninit<NewItem>(most);  // filled up to the count returned
   double* representative = scratch_.alloc_array<double>(channels_.actions().dims);
-  if (made == nullptr || representative == nullptr) {
+  if (!ok || full_index == nullptr || made == nullptr || representative == nullptr) {
     scratch_.release(mark);
     log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
     return;
   }
+  for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
+    const CandidateRef c = mtm_.at(j);
+    if ((c.p_span & ~relevant) != 0) continue;
+    full_index[view.size()] = j;
+    view.push(c.a_span, c.a, c.p_span, c.p, c.perception_first);
+    if (c.absorbed) view.mark_absorbed(view.size() - 1);
+  }
+  if (view.size() < config_.mtm_min) {
+    scratch_.release(mark);
+    return;
+  }
+  ++stats_.mi_runs;
   const MiParams params{config_.kappa, config_.mi_threshold, config_.mi_smoothing,
                         config_.mi_measure, config_.skip_universal_categories != 0};
-  std::uint32_t n = mi_filter_run(mtm_, channels_.actions(), channels_.perceptions(), params,
+  std::uint32_t n = mi_filter_run(view, channels_.actions(), channels_.perceptions(), params,
                                   scratch_, made, most);
+  for (std::uint32_t j = 0; j < view.size(); ++j)
+    if (view.at(j).absorbed) mtm_.mark_absorbed(full_index[j]);
+  for (std::uint32_t i = 0; i < n; ++i) made[i].seed = full_index[made[i].seed];
   for (std::uint32_t i = 0; i < n; ++i) {
     const NewItem& m = made[i];
     CandidateRef c = mtm_.at(m.seed);
@@ -111,8 +173,13 @@ void Engine::filter_candidates(double now) {
     if (added == Ltm::Added::merged) {
       ++stats_.items_merged;
     } else {
-      ++stats_.items;
-      if (added == Ltm::Added::added_evicting_oldest) ++stats_.items_evicted;
+      if (added != Ltm::Added::refused) ++stats_.items;
+      if (added == Ltm::Added::added_evicting || added == Ltm::Added::refused) {
+        ++stats_.items_evicted;
+        warn_once(kItemsEvicted,
+                  "LTM is full: the item of least support x I was forgotten "
+                  "(coil_stats.items_evicted); raise ltm_capacity");
+      }
     }
     if (config_.log != nullptr && config_.log_level <= COIL_LOG_INFO) {
       char text[160];

@@ -36,12 +36,15 @@ void default_config(coil_config* c) {
   c->skip_universal_categories = 1;
   c->item_prototype = COIL_PROTOTYPE_SEED;
   c->min_a_subevent_seconds = 0.25;
+  c->relevance_alpha = 0.3;
+  c->max_relevant_channels = 6;
 }
 
 coil_status read_config(const coil_config* in, coil_config* out, ErrorText& error, const char* fn) {
   default_config(out);
   if (in == nullptr) return COIL_OK;
-  constexpr std::size_t kFirstVersion = offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
+  constexpr std::size_t kFirstVersion =
+      offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
   if (in->struct_size < kFirstVersion)
     return error.set(COIL_ERR_STRUCT_SIZE,
                      "{}: config->struct_size is {} (expected at least {}; fill the config with "
@@ -106,6 +109,13 @@ coil_status read_config(const coil_config* in, coil_config* out, ErrorText& erro
                      "neither)",
                      fn);
   if ((s = one_of(out->log_level, COIL_LOG_WARNING + 1, "log_level"))) return s;
+  if (!(out->relevance_alpha >= 0.0 && out->relevance_alpha <= 1.0))
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "{}: config->relevance_alpha is {} (expected 0..1; 1 lets every channel in)",
+                     fn, out->relevance_alpha);
+  if ((s = count_at_least(out->max_relevant_channels, 1, 64, "max_relevant_channels"))) return s;
+  if (out->reserved4 != 0)
+    return error.set(COIL_ERR_INVALID_ARGUMENT, "{}: config->reserved4 must be 0", fn);
   return COIL_OK;
 }
 

@@ -179,17 +179,35 @@ bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t 
     std::uint32_t k = action ? a++ : p++;
     char* name = copy_string(arena, d.name);
     double* labels = arena.alloc_array<double>(d.label_count);
+    double* positions = arena.alloc_array<double>(d.label_count);
     std::uint32_t dims = d.scale == COIL_SCALE_NOMINAL ? d.label_count : 1;
     std::uint32_t& side_dims = action ? a_dims : p_dims;
     std::uint32_t offset = side_dims;
     side_dims += dims;
     if (!action && d.role == COIL_ROLE_EVENT) event_mask |= Span(1) << k;
     if (arena.measuring_only()) continue;
-    if (!channels_ || !name || !labels) return false;
+    if (!channels_ || !name || !labels || !positions) return false;
     std::uint32_t rest = 0;
+    double lowest = d.labels[0], highest = d.labels[0];
     for (std::uint32_t m = 0; m < d.label_count; ++m) {
       labels[m] = d.labels[m];
       if (d.labels[m] == d.rest) rest = m;
+      if (d.labels[m] < lowest) lowest = d.labels[m];
+      if (d.labels[m] > highest) highest = d.labels[m];
+    }
+    // Halves, so that labels near +-DBL_MAX give a finite range.
+    const double half_range = highest / 2.0 - lowest / 2.0;
+    for (std::uint32_t m = 0; m < d.label_count; ++m) {
+      double at = 0.0;
+      if (d.label_count > 1) {
+        const double span = highest - lowest;
+        at = std::isfinite(span) && span > 0.0 ? (d.labels[m] - lowest) / span
+             : half_range > 0.0                ? (d.labels[m] / 2.0 - lowest / 2.0) / half_range
+                                               : 0.0;
+        if (at < 0.0) at = 0.0;
+        if (at > 1.0) at = 1.0;
+      }
+      positions[m] = at;
     }
     Channel& c = channels_[i];
     c.name = name;
@@ -204,6 +222,9 @@ bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t 
     s.weight = d.weight;
     s.label_count = d.label_count;
     s.labels = labels;
+    s.positions = positions;
+    s.lowest = lowest;
+    s.half_range = half_range;
     s.rest_index = rest;
     (action ? action_globals_ : perception_globals_)[k] = i;
   }

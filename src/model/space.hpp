@@ -31,6 +31,15 @@ struct ChannelSlot {
   std::uint32_t label_count = 0;
   const double* labels = nullptr;  // the declared labels
   std::uint32_t rest_index = 0;    // index of the rest (or initial) label
+  // Ordinal: each label's position on [0, 1], (label - lowest) / range, so
+  // that distances do not depend on the labels' units (metres or -1/0/1)
+  // and no label, however large, makes one infinite.
+  const double* positions = nullptr;
+  double lowest = 0.0;      // the lowest label
+  double half_range = 0.0;  // (highest - lowest) / 2, finite for any labels
+
+  // A position on [0, 1] back on the labels' scale.
+  double label_at(double position) const { return 2.0 * (lowest / 2.0 + position * half_range); }
 };
 
 // A-space or P-space.
@@ -80,7 +89,7 @@ struct SideSpace {
       double far = 0.0;
       for (std::uint32_t l = 0; l < c.label_count; ++l) {
         // Ordinal: |label - mean|; nominal: TV(one-hot l, f) = 1 - f_l.
-        double d = c.scale == Scale::ordinal ? std::fabs(c.labels[l] - x[c.offset])
+        double d = c.scale == Scale::ordinal ? std::fabs(c.positions[l] - x[c.offset])
                                              : 1.0 - x[c.offset + l];
         if (d > far) far = d;
       }
@@ -98,9 +107,9 @@ struct SideSpace {
     std::uint32_t best = s.rest_index;
     if (s.scale == Scale::ordinal) {
       double mean = x[s.offset];
-      double best_d = std::fabs(mean - s.labels[best]);
+      double best_d = std::fabs(mean - s.positions[best]);
       for (std::uint32_t i = 0; i < s.label_count; ++i) {
-        double d = std::fabs(mean - s.labels[i]);
+        double d = std::fabs(mean - s.positions[i]);
         if (d < best_d) {
           best_d = d;
           best = i;
@@ -123,7 +132,7 @@ struct SideSpace {
   void set_pure(std::uint32_t c, std::uint32_t label_index, double* x) const {
     const ChannelSlot& s = slots[c];
     if (s.scale == Scale::ordinal) {
-      x[s.offset] = s.labels[label_index];
+      x[s.offset] = s.positions[label_index];
     } else {
       for (std::uint32_t i = 0; i < s.dims; ++i) x[s.offset + i] = 0.0;
       x[s.offset + label_index] = 1.0;
@@ -134,7 +143,7 @@ struct SideSpace {
   // (ordinal) or the most frequent label (nominal).
   double summary(std::uint32_t c, const double* x) const {
     const ChannelSlot& s = slots[c];
-    if (s.scale == Scale::ordinal) return x[s.offset];
+    if (s.scale == Scale::ordinal) return s.label_at(x[s.offset]);
     return s.labels[nearest_label(c, x)];
   }
 };

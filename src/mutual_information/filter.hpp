@@ -34,10 +34,10 @@ struct NewItem {
   std::uint32_t seed;  // MTM index (0 = oldest) of the seed candidate
   double radius_a;
   double radius_p;
-  double score;            // mi_score of the chosen configuration
-  std::uint32_t support;   // candidates it absorbed (seed included), so that
-                           // supports add up over merges without double counting
-  bool perception_first;   // the seed's flag: Motivation when true
+  double score;           // mi_score of the chosen configuration
+  std::uint32_t support;  // candidates it absorbed (seed included), so that
+                          // supports add up over merges without double counting
+  bool perception_first;  // the seed's flag: Motivation when true
 };
 
 // Distance from candidate x to candidate y on each side: +infinity unless

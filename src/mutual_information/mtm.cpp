@@ -9,8 +9,7 @@ constexpr std::uint8_t kPerceptionFirst = 1;
 constexpr std::uint8_t kAbsorbed = 2;
 }  // namespace
 
-bool Mtm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims,
-               std::uint32_t p_dims) {
+bool Mtm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims) {
   capacity_ = capacity;
   a_dims_ = a_dims;
   p_dims_ = p_dims;
@@ -23,8 +22,7 @@ bool Mtm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims,
   return arena.measuring_only() || (a_span_ && p_span_ && a_ && p_ && flags_);
 }
 
-bool Mtm::push(Span a_span, const double* a, Span p_span, const double* p,
-               bool perception_first) {
+bool Mtm::push(Span a_span, const double* a, Span p_span, const double* p, bool perception_first) {
   bool evicted = false;
   std::uint32_t s;
   if (count_ == capacity_) {

@@ -35,6 +35,7 @@ class SubeventSet {
 
   std::uint32_t value_count() const { return values_; }
   std::uint32_t occurrence_count() const { return occurrences_; }
+  std::uint32_t capacity() const { return capacity_; }
   Span span(std::uint32_t v) const { return spans_[v]; }
   const double* coords(std::uint32_t v) const { return coords_ + std::size_t(v) * dims_; }
   const Occurrence& occurrence(std::uint32_t i) const { return occ_[i]; }
@@ -55,22 +56,51 @@ struct SubeventLimits {
   std::uint32_t max_segments;  // longest run of segments
   std::uint32_t max_span;      // most channels in one span
   bool active_spans_only;      // A-side: every spanned channel leaves rest
-  double min_seconds = 0.0;    // shorter runs make no subevent
+  // Runs shorter than min_seconds make no subevent.  A run sampled on k
+  // ticks of tick_seconds lasted between (k - 1) and (k + 1) ticks; it is
+  // kept when its measured length less half a tick reaches min_seconds, so
+  // that a one-tick blip at a slow rate does not pass for a held action.
+  double min_seconds = 0.0;
+  double tick_seconds = 0.0;
+  Span allowed = ~Span(0);  // channels a span may hold (the relevant ones)
+  // Only runs that overlap [window_start, window_end) make subevents: a
+  // P-subevent outside the A-event can never coincide with an A-subevent.
+  double window_start = -1e300;
+  double window_end = 1e300;
+};
+
+// What enumerate_subevents() made and dropped.  Caps drop whole span sizes
+// (every span of k channels, from every run), largest first, so what is
+// dropped never depends on the order or index of the channels.
+struct SubeventCount {
+  std::uint64_t dropped = 0;       // occurrences over the set's capacity
+  std::uint32_t largest_span = 0;  // the largest span size kept
 };
 
 // Reads the segments of one side over records first..last of `timeline`,
-// clipped to [start, end): runs of equal labels on that side's channels.
-// Returns the number written (at most `capacity`).
+// clipped to [start, end): runs of equal labels on that side's channels in
+// `mask` (a change of a channel outside it splits nothing).  Returns the
+// number written (at most `capacity`).
 std::uint32_t read_segments(const Timeline& timeline, const ChannelSet& channels, std::int32_t kind,
                             std::uint64_t first, std::uint64_t last, double start, double end,
-                            Segment* out, std::uint32_t capacity);
+                            Segment* out, std::uint32_t capacity, Span mask = ~Span(0));
 
-// Enumerates the subevents of one event from its segments into `out`.
-// `scratch_coords` holds side.dims doubles.  Returns the number of
-// occurrences that did not fit.
-std::uint64_t enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
+// Enumerates the subevents of one event from its segments into `out`: for
+// every run of at most max_segments segments that lasts min_seconds and
+// overlaps the window, every span of at most max_span channels among the
+// allowed (and, on the A-side, active) ones.  Spans are enumerated as
+// combinations of each size, never as subsets of the whole side, so the
+// work is bounded by what is kept.  `scratch_coords` and
+// `scratch_restricted` hold side.dims doubles each.
+SubeventCount enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
                                   const Segment* segments, std::uint32_t segment_count,
                                   const SubeventLimits& limits, double* scratch_coords,
                                   double* scratch_restricted, SubeventSet& out);
+
+// C(n, k), saturating at UINT64_MAX.
+std::uint64_t binomial(std::uint32_t n, std::uint32_t k);
+
+// Spans of 1..max_span channels among n: the most subevents one run makes.
+std::uint64_t spans_up_to(std::uint32_t n, std::uint32_t max_span);
 
 }  // namespace coil

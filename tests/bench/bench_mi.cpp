@@ -36,9 +36,10 @@ const double kTurn[] = {-1.0, 0.0, 1.0};
 const double kBearing[] = {-1.0, 0.0, 1.0, 100.0};
 
 struct Task1Spaces {
-  ChannelSlot a_slots[2] = {ChannelSlot{0, 1, Scale::ordinal, 1.0, 3, kTurn, 1},
-                            ChannelSlot{1, 1, Scale::ordinal, 1.0, 3, kTurn, 1}};
-  ChannelSlot p_slot = ChannelSlot{0, 1, Scale::ordinal, 1.0, 4, kBearing, 3};
+  // Positions in label units (lowest 0, half range 0.5: label_at is the identity).
+  ChannelSlot a_slots[2] = {ChannelSlot{0, 1, Scale::ordinal, 1.0, 3, kTurn, 1, kTurn, 0.0, 0.5},
+                            ChannelSlot{1, 1, Scale::ordinal, 1.0, 3, kTurn, 1, kTurn, 0.0, 0.5}};
+  ChannelSlot p_slot = ChannelSlot{0, 1, Scale::ordinal, 1.0, 4, kBearing, 3, kBearing, 0.0, 0.5};
   SideSpace a{2, 2, a_slots};
   SideSpace p{1, 1, &p_slot};
 };

@@ -315,7 +315,8 @@ inline std::uint64_t enumerate(const Channels& ch, std::int32_t kind,
   std::vector<double> a(side.dims + 1), b(side.dims + 1);
   return coil::enumerate_subevents(ch.set(), kind, segs.data(),
                                    static_cast<std::uint32_t>(segs.size()), limits, a.data(),
-                                   b.data(), out.set());
+                                   b.data(), out.set())
+      .dropped;
 }
 
 // A segment by hand: [start, end) with one label per channel (global

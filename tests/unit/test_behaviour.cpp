@@ -160,20 +160,28 @@ void test_ltm_no_merge_across_kind_or_span(void**) {
   assert_int_equal(l.ltm.at(0).support, 1);
 }
 
-// A full LTM drops its oldest item; ids go on.
+// A full LTM forgets the item of least support x I, or refuses a newcomer
+// worth no more than that; the survivors keep their age order; ids go on.
 void test_ltm_eviction(void**) {
   Channels ch(specs());
   Vals v(ch);
   LtmBox l(ch, 2);
-  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
-  assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
-  assert_true(l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.5) == Ltm::Added::added_evicting_oldest);
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5, 1) == Ltm::Added::added);  // 0.5
+  assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5, 3) == Ltm::Added::added);  // 1.5
+  // Worth 1.0: takes the place of the first (0.5), although it is newer.
+  assert_true(l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.5, 2) == Ltm::Added::added_evicting);
   assert_int_equal(l.ltm.size(), 2);
   assert_int_equal(l.ltm.at(0).id, 1);
   assert_int_equal(l.ltm.at(1).id, 2);
   assert_true(l.ltm.at(1).a[ch.a().slots[kM].offset] == 1.0);
-  // The evicted one is gone: its twin is new again.
-  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added_evicting_oldest);
+  // Worth 0.1, then exactly the least (1.0): refused, nothing changes.
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.1, 1) == Ltm::Added::refused);
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.25, 4) == Ltm::Added::refused);
+  assert_int_equal(l.ltm.at(0).id, 1);
+  assert_int_equal(l.ltm.at(1).id, 2);
+  // Worth more than the least: the evicted one's twin is new again.
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5, 4) == Ltm::Added::added_evicting);
+  assert_int_equal(l.ltm.at(0).id, 1);
   assert_int_equal(l.ltm.at(1).id, 3);
 }
 

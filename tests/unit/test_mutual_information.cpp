@@ -140,11 +140,12 @@ struct Spaces {
   SideSpace a, p;
 
   Spaces() {
-    a_slots[0] = ChannelSlot{0, 1, Scale::ordinal, 1.0, 3, kTurn, 1};
-    a_slots[1] = ChannelSlot{1, 1, Scale::ordinal, 2.0, 3, kTurn, 1};
-    a_slots[2] = ChannelSlot{2, 3, Scale::nominal, 1.0, 3, kKind, 0};
-    p_slots[0] = ChannelSlot{0, 1, Scale::ordinal, 1.0, 4, kBearing, 3};
-    p_slots[1] = ChannelSlot{1, 3, Scale::nominal, 0.5, 3, kKind, 0};
+    // Positions in label units (lowest 0, half range 0.5: label_at is the identity).
+    a_slots[0] = ChannelSlot{0, 1, Scale::ordinal, 1.0, 3, kTurn, 1, kTurn, 0.0, 0.5};
+    a_slots[1] = ChannelSlot{1, 1, Scale::ordinal, 2.0, 3, kTurn, 1, kTurn, 0.0, 0.5};
+    a_slots[2] = ChannelSlot{2, 3, Scale::nominal, 1.0, 3, kKind, 0, kKind, 0.0, 0.5};
+    p_slots[0] = ChannelSlot{0, 1, Scale::ordinal, 1.0, 4, kBearing, 3, kBearing, 0.0, 0.5};
+    p_slots[1] = ChannelSlot{1, 3, Scale::nominal, 0.5, 3, kKind, 0, kKind, 0.0, 0.5};
     a = SideSpace{3, 5, a_slots};
     p = SideSpace{2, 4, p_slots};
   }
