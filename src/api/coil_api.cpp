@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "coil/coil.h"
+#include "engine/bounds.hpp"
 #include "engine/engine.hpp"
 #include "engine/params.hpp"
 #include "model/channels.hpp"
@@ -187,6 +188,8 @@ COIL_API coil_status coil_memory_estimate(const coil_config* config,
     coil_channel_def defs[coil::kMaxChannels];
     s = read_channels(channels, channel_count, defs, err, "coil_memory_estimate");
     if (s != COIL_OK) return s;
+    s = coil::check_work_bound(cfg, defs, channel_count, err, "coil_memory_estimate");
+    if (s != COIL_OK) return s;
     *out_bytes = Engine::block_bytes(cfg, defs, channel_count);
     return COIL_OK;
   });
@@ -210,6 +213,8 @@ COIL_API coil_status coil_create(const coil_config* config, const coil_channel_d
                      "coil_create: the instance needs {} bytes but config->memory_budget is {} "
                      "(lower the capacities or raise the budget)",
                      bytes, cfg.memory_budget);
+    s = coil::check_work_bound(cfg, defs, channel_count, err, "coil_create");
+    if (s != COIL_OK) return s;
     if (cfg.allocator.alloc == nullptr) {
       cfg.allocator.alloc = default_alloc;
       cfg.allocator.free = default_free;

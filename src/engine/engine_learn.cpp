@@ -91,6 +91,7 @@ void Engine::close_a_event(const ClosedAEvent& a) {
 
   std::uint32_t np = overlapping_p_events(timeline_, a, p_events, r, &channels_,
                                           relevant & channels_.event_role_mask());
+  if (np > 0) p_limits.max_occurrences = s / np;
   const RecurrenceParams rp{config_.t_a, config_.t_p};
   for (std::uint32_t e = 0; e < np; ++e) {
     const PEventRange& pe = p_events[e];

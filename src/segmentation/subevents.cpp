@@ -177,7 +177,8 @@ SubeventCount enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
                    per_size[j] = add_saturating(per_size[j], binomial(k, j));
                });
   // Keep span sizes 1, 2, ... while all of each fits; drop the rest whole.
-  const std::uint64_t room = out.capacity() - out.occurrence_count();
+  std::uint64_t room = out.capacity() - out.occurrence_count();
+  if (room > limits.max_occurrences) room = limits.max_occurrences;
   std::uint64_t used = 0;
   std::uint32_t keep = 0;
   while (keep < max_span && per_size[keep + 1] <= room - used) {

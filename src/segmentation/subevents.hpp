@@ -67,6 +67,10 @@ struct SubeventLimits {
   // P-subevent outside the A-event can never coincide with an A-subevent.
   double window_start = -1e300;
   double window_end = 1e300;
+  // Occurrences this call may add at most (an A-event's P-events share the
+  // set's capacity equally, so that the work of one closing tick is bounded
+  // by max_subevents_per_event however many P-events it overlaps).
+  std::uint32_t max_occurrences = UINT32_MAX;
 };
 
 // What enumerate_subevents() made and dropped.  Caps drop whole span sizes

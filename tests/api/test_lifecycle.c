@@ -106,11 +106,27 @@ static void test_estimate_is_the_allocation(void** state) {
   config.max_subevents_per_event = 1;
   config.max_pairs_per_ap_event = 1;
   check_estimate(&config, t2, 4);
+  config.stm_capacity = 25;
+  config.timeline_capacity = 1024;
+  config.max_subevents_per_event = 256;
+  config.max_pairs_per_ap_event = 64;
+  check_estimate(&config, t1, T1_CHANNELS);
+  /* Past the bound on one tick's work (docs/DESIGN.md "Bounded cost"):
+   * rejected with a sentence that names the cap to lower. */
   config.stm_capacity = 100;
   config.timeline_capacity = 4096;
   config.max_subevents_per_event = 4096;
   config.max_pairs_per_ap_event = 1024;
-  check_estimate(&config, t1, T1_CHANNELS);
+  {
+    uint64_t estimate = 0;
+    coil_t* h = NULL;
+    assert_int_equal(coil_memory_estimate(&config, t1, T1_CHANNELS, &estimate),
+                     COIL_ERR_INVALID_ARGUMENT);
+    assert_non_null(strstr(coil_last_error(NULL), "stm_capacity"));
+    assert_int_equal(coil_create(&config, t1, T1_CHANNELS, &h), COIL_ERR_INVALID_ARGUMENT);
+    assert_null(h);
+    assert_non_null(strstr(coil_last_error(NULL), "lower config->"));
+  }
   /* Capacities change the estimate. */
   {
     uint64_t small = 0, large = 0;
