@@ -268,6 +268,8 @@ class Config {
   // COIL_PROTOTYPE_SEED (the paper) or COIL_PROTOTYPE_CENTROID.
   Config& item_prototype(int32_t v) { return set(raw_.item_prototype, v); }
   Config& min_a_subevent_seconds(double v) { return set(raw_.min_a_subevent_seconds, v); }
+  Config& relevance_alpha(double v) { return set(raw_.relevance_alpha, v); }
+  Config& max_relevant_channels(uint32_t v) { return set(raw_.max_relevant_channels, v); }
   Config& allocator(const coil_allocator& v) { return set(raw_.allocator, v); }
   Config& memory_budget(uint64_t bytes) { return set(raw_.memory_budget, bytes); }
   // fn is called synchronously on the thread using the instance.

@@ -66,6 +66,9 @@ class coil_config(ctypes.Structure):
         ("item_prototype", ctypes.c_int32),
         ("reserved3", ctypes.c_int32),
         ("min_a_subevent_seconds", ctypes.c_double),
+        ("relevance_alpha", ctypes.c_double),
+        ("max_relevant_channels", ctypes.c_uint32),
+        ("reserved4", ctypes.c_uint32),
     ]
 
 
@@ -142,7 +145,7 @@ class coil_stats(ctypes.Structure):
             "candidates", "candidates_evicted", "mi_runs", "items", "items_merged",
             "items_evicted", "timeline_evicted", "subevents_dropped", "pairs_dropped",
             "decisions", "arena_bytes", "arena_bytes_in_use", "arena_high_water",
-            "allocator_calls")
+            "allocator_calls", "relevant_channels", "relevant_capped", "span_sizes_dropped")
     ]
 
 
