@@ -88,7 +88,7 @@ struct ChannelSpec {
 
 inline ChannelSpec action(const char* name, std::vector<double> labels, double rest,
                           double weight = 1.0, std::int32_t scale = COIL_SCALE_ORDINAL) {
-  return ChannelSpec{name, COIL_KIND_ACTION, std::move(labels), rest, COIL_ROLE_EVENT, scale,
+  return ChannelSpec{name,  COIL_KIND_ACTION, std::move(labels), rest, COIL_ROLE_EVENT, scale,
                      weight};
 }
 
@@ -134,6 +134,7 @@ class Channels {
   const coil::SideSpace& a() const { return set_.actions(); }
   const coil::SideSpace& p() const { return set_.perceptions(); }
   std::uint32_t count() const { return set_.count(); }
+  const coil_channel_def* defs() const { return defs_.data(); }
 
   // The label index of `value` on global channel `channel`.
   Label index(std::uint32_t channel, double value) const {
@@ -184,9 +185,17 @@ class Value {
     side_->set_pure(k, l, x_.data());
     return *this;
   }
-  // Ordinal channel k with mean m.
+  // Ordinal channel k with mean position m on [0, 1] (the coordinate
+  // itself: 0 the lowest label, 1 the highest).
   Value& mean(std::uint32_t k, double m) {
     x_[side_->slots[k].offset] = m;
+    return *this;
+  }
+  // Ordinal channel k with mean m in label units, stored as its position
+  // (m - lowest) / (highest - lowest).
+  Value& label_mean(std::uint32_t k, double m) {
+    const coil::ChannelSlot& s = side_->slots[k];
+    x_[s.offset] = (m - s.lowest) / (2.0 * s.half_range);
     return *this;
   }
   // Nominal channel k with the given label fractions.
@@ -210,7 +219,8 @@ class Value {
 class SegDriver {
  public:
   SegDriver(const Channels& ch, std::uint32_t timeline_capacity, double max_a_event_seconds)
-      : ch_(ch), mem_(std::size_t(timeline_capacity) * (ch.count() + 16) + 4096),
+      : ch_(ch),
+        mem_(std::size_t(timeline_capacity) * (ch.count() + 16) + 4096),
         held_(ch.rest_labels()) {
     if (!timeline_.init(mem_.arena(), timeline_capacity, ch.count())) std::abort();
     seg_.configure(&ch.set(), &timeline_, max_a_event_seconds);
@@ -307,16 +317,23 @@ inline std::vector<coil::Segment> read(const coil::Timeline& tl, const Channels&
   return out;
 }
 
-// Every subevent of `segs` into `out`; returns how many did not fit.
-inline std::uint64_t enumerate(const Channels& ch, std::int32_t kind,
-                               const std::vector<coil::Segment>& segs,
-                               const coil::SubeventLimits& limits, Subevents& out) {
+// Every subevent of `segs` into `out`; returns what was dropped and the
+// largest span size kept.
+inline coil::SubeventCount enumerate_count(const Channels& ch, std::int32_t kind,
+                                           const std::vector<coil::Segment>& segs,
+                                           const coil::SubeventLimits& limits, Subevents& out) {
   const coil::SideSpace& side = ch.set().side(kind);
   std::vector<double> a(side.dims + 1), b(side.dims + 1);
   return coil::enumerate_subevents(ch.set(), kind, segs.data(),
                                    static_cast<std::uint32_t>(segs.size()), limits, a.data(),
-                                   b.data(), out.set())
-      .dropped;
+                                   b.data(), out.set());
+}
+
+// Every subevent of `segs` into `out`; returns how many did not fit.
+inline std::uint64_t enumerate(const Channels& ch, std::int32_t kind,
+                               const std::vector<coil::Segment>& segs,
+                               const coil::SubeventLimits& limits, Subevents& out) {
+  return enumerate_count(ch, kind, segs, limits, out).dropped;
 }
 
 // A segment by hand: [start, end) with one label per channel (global

@@ -10,6 +10,10 @@ namespace {
 
 // A-side: 0 rotation, 1 motion (-1/0/1, rest 0).  P-side: 0 bearing
 // (-1/0/1/100), 1 affiliation (nominal none / friend / enemy).
+// Ordinal coordinates are label positions on [0, 1] (rotation -1/0/1 at
+// 0/0.5/1; bearing -1/0/1/100 at 0, 1/101, 2/101, 1), so radii and
+// distances are in label units divided by the channel's range (2 for
+// rotation and motion, 101 for bearing).
 std::vector<ChannelSpec> specs() {
   return {action("rotation", {-1, 0, 1}, 0), action("motion", {-1, 0, 1}, 0),
           perception("bearing", {-1, 0, 1, 100}, 100),
@@ -72,7 +76,7 @@ struct Vals {
         b_cw_enemy(ch.p()),
         friend_(ch.p()) {
     cw.pure(kR, kPos);
-    cw75.mean(kR, 0.75);
+    cw75.label_mean(kR, 0.75);  // position 0.875
     acw.pure(kR, kNeg);
     fwd.pure(kM, kPos);
     b_cw.pure(kB, kBCw);
@@ -107,8 +111,9 @@ void test_ltm_add_copies(void**) {
   assert_true(it.motivation);
   assert_int_equal(it.a_span, R);
   assert_int_equal(it.p_span, B);
-  assert_true(it.a[ch.a().slots[kR].offset] == 1.0);
-  assert_true(it.p[ch.p().slots[kB].offset] == 1.0);
+  assert_true(it.a[ch.a().slots[kR].offset] == 1.0);          // label 1: position 1
+  assert_true(it.p[ch.p().slots[kB].offset] == 2.0 / 101.0);  // label 1: (1 - -1) / 101
+  assert_true(near(ch.p().summary(kB, it.p), 1.0));
   assert_true(it.mi == 0.5 && it.support == 2 && it.created_at == 7.0);
   assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
   assert_int_equal(l.ltm.at(1).id, 1);
@@ -116,20 +121,23 @@ void test_ltm_add_copies(void**) {
 
 // Same kind, same spans, the new prototypes inside the existing item's
 // A-unit and P-category (distance <= radius): support added, higher I
-// kept, the existing prototype and radii unchanged.
+// kept, the existing prototype and radii unchanged.  In labels:
 //   item: rotation 1 (r_a 0.5) | bearing 1 (r_p 0), I 0.4, support 2.
 //   + rotation 0.75 | bearing 1, I 0.3, support 3 -> merged: 5, I 0.4
 //   + rotation 0.5  | bearing 1, I 0.9, support 1 -> merged (d = 0.5): 6, 0.9
 //   + rotation 0.25 | bearing 1 -> outside the A-unit: a new item
 //   + rotation 1    | bearing 0 -> outside the P-category: a new item
+// In positions (rotation's range 2) r_a is 0.25 and the distances 0.125,
+// 0.25 (on the boundary: merged), 0.375.
 void test_ltm_merge(void**) {
   Channels ch(specs());
   Vals v(ch);
   LtmBox l(ch, 8);
   Value r50(ch.a()), r25(ch.a());
-  r50.mean(kR, 0.5);
-  r25.mean(kR, 0.25);
-  l.add(true, R, v.cw, B, v.b_cw, 0.5, 0.0, 0.4, 2);
+  r50.label_mean(kR, 0.5);
+  r25.label_mean(kR, 0.25);
+  assert_true(ch.a().distance(R, v.cw.data(), r50.data()) == 0.25);
+  l.add(true, R, v.cw, B, v.b_cw, 0.5 / 2.0, 0.0, 0.4, 2);
   assert_true(l.add(true, R, v.cw75, B, v.b_cw, 0.1, 0.0, 0.3, 3) == Ltm::Added::merged);
   assert_int_equal(l.ltm.size(), 1);
   assert_int_equal(l.ltm.at(0).support, 5);
@@ -138,7 +146,7 @@ void test_ltm_merge(void**) {
   Item it = l.ltm.at(0);
   assert_int_equal(it.support, 6);
   assert_true(it.mi == 0.9);
-  assert_true(it.a[0] == 1.0 && it.radius_a == 0.5 && it.radius_p == 0.0);
+  assert_true(it.a[0] == 1.0 && it.radius_a == 0.25 && it.radius_p == 0.0);
   assert_true(l.add(true, R, r25, B, v.b_cw, 0.0, 0.0, 0.9) == Ltm::Added::added);
   assert_true(l.add(true, R, v.cw, B, v.b_ahead, 0.0, 0.0, 0.9) == Ltm::Added::added);
   assert_int_equal(l.ltm.size(), 3);
@@ -166,7 +174,7 @@ void test_ltm_eviction(void**) {
   Channels ch(specs());
   Vals v(ch);
   LtmBox l(ch, 2);
-  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5, 1) == Ltm::Added::added);  // 0.5
+  assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5, 1) == Ltm::Added::added);   // 0.5
   assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5, 3) == Ltm::Added::added);  // 1.5
   // Worth 1.0: takes the place of the first (0.5), although it is newer.
   assert_true(l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.5, 2) == Ltm::Added::added_evicting);
@@ -227,7 +235,8 @@ void test_select_highest_mi(void**) {
 }
 
 // Equal I: more items voting for the same action win.  Items 1 (rotation
-// 1) and 2 (rotation 0.75) both propose "turn clockwise" (2 votes); item 0,
+// 1) and 2 (rotation 0.75 in labels, position 0.875, nearest label 1) both
+// propose "turn clockwise" (2 votes); item 0,
 // older, proposes anticlockwise (1 vote).  Of the two, the older.
 void test_select_tie_votes(void**) {
   Channels ch(specs());
@@ -368,7 +377,7 @@ void test_select_outside_span_rest(void**) {
   Vals v(ch);
   LtmBox l(ch, 4);
   Value a(ch.a());
-  a.mean(kR, 0.75).mean(kM, -1.0);  // motion not in the span
+  a.label_mean(kR, 0.75).label_mean(kM, -1.0);  // motion not in the span
   l.add(true, R, a, B, v.b_cw, 0, 0, 0.5);
   auto c = l.select(state(ch, kBCw));
   assert_int_equal(c.item, 0);
@@ -379,24 +388,29 @@ void test_select_outside_span_rest(void**) {
   assert_true(out[kR] == kPos && out[kM] == kRest);
   // With both channels spanned, both are decided.
   Value b(ch.a());
-  b.mean(kR, -0.6).mean(kM, 0.9);
+  b.label_mean(kR, -0.6).label_mean(kM, 0.9);
   Item it{0, true, R | M, B, b.data(), v.b_cw.data(), 0, 0, 0.5, 1, 0};
   item_action(ch.a(), it, out);
   assert_true(out[kR] == kNeg && out[kM] == kPos);
 }
 
 // The P-category contains the state when the distance over the item's
-// P-span is at most r_p; channels outside the span do not count.
+// P-span is at most r_p; channels outside the span do not count.  Bearing
+// radii and distances are the label figures over its range 101.
 void test_select_p_category(void**) {
   Channels ch(specs());
   Vals v(ch);
   {
     LtmBox l(ch, 4);
-    l.add(true, R, v.cw, B, v.b_cw, 0, 1.0, 0.5);  // bearing 1, r_p 1
+    l.add(true, R, v.cw, B, v.b_cw, 0, 1.0 / 101.0, 0.5);  // bearing 1, r_p 1 (/ 101)
     assert_int_equal(l.select(state(ch, kBCw, kEnemy)).item, 0);
-    assert_int_equal(l.select(state(ch, kBAhead)).item, 0);  // d = 1
-    assert_int_equal(l.select(state(ch, kBAcw)).item, -1);   // d = 2
-    assert_int_equal(l.select(state(ch, kBNone)).item, -1);  // d = 99
+    assert_int_equal(l.select(state(ch, kBAhead)).item, 0);  // d = 1 (/ 101): on the boundary
+    assert_int_equal(l.select(state(ch, kBAcw)).item, -1);   // d = 2 (/ 101)
+    assert_int_equal(l.select(state(ch, kBNone)).item, -1);  // d = 99 (/ 101)
+    LtmBox wider(ch, 4);
+    wider.add(true, R, v.cw, B, v.b_cw, 0, 99.0 / 101.0, 0.5);  // r_p 99 (/ 101)
+    assert_int_equal(wider.select(state(ch, kBNone)).item, 0);
+    assert_int_equal(wider.select(state(ch, kBAcw)).item, 0);
   }
   {
     LtmBox l(ch, 4);
@@ -407,6 +421,53 @@ void test_select_p_category(void**) {
     wide.add(true, R, v.cw, AFF, v.friend_, 0, 1.0, 0.5);  // every affiliation
     assert_int_equal(wide.select(state(ch, kBNone, kEnemy)).item, 0);
   }
+}
+
+// SelectParams::relevant: an item whose P-span holds a channel outside the
+// relevant mask takes no part, however well it matches; the default mask
+// (every channel) is the paper's rule.
+//   item 0: bearing 1 -> turn clockwise, I 0.9
+//   item 1: affiliation enemy -> turn anticlockwise, I 0.5
+//   item 2: {bearing, affiliation} -> move forward, I 0.3
+// State bearing 1, enemy: every item matches.
+void test_select_relevant_mask(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 4);
+  Value enemy(ch.p());
+  enemy.pure(kAff, kEnemy);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9);
+  l.add(true, R, v.acw, AFF, enemy, 0, 0, 0.5);
+  l.add(true, M, v.fwd, B | AFF, v.b_cw_enemy, 0, 0, 0.3);
+  const Value s = state(ch, kBCw, kEnemy);
+  auto choose = [&](Span relevant, std::vector<Label>* actions) {
+    const std::uint32_t na = ch.a().channel_count;
+    actions->assign(na, 99);
+    std::vector<Label> runner(na, 99);
+    Memory scratch(select_scratch_bytes(4, na) + 4096);
+    Selection sel;
+    sel.actions = actions->data();
+    sel.runner_up_actions = runner.data();
+    SelectParams params{true, COIL_CONFLICT_HIGHEST_MI};
+    params.relevant = relevant;
+    select_action(l.ltm, ch.a(), ch.p(), s.data(), params, scratch.arena(), &sel);
+    return std::make_pair(sel.item, sel.runner_up);
+  };
+  std::vector<Label> act;
+  auto c = choose(~Span(0), &act);
+  assert_int_equal(c.first, 0);
+  assert_int_equal(c.second, 1);
+  assert_int_equal(act[kR], kPos);
+  c = choose(AFF, &act);  // bearing not (yet) relevant: items 0 and 2 out
+  assert_int_equal(c.first, 1);
+  assert_int_equal(c.second, -1);
+  assert_int_equal(act[kR], kNeg);
+  c = choose(B, &act);  // affiliation not relevant: items 1 and 2 out
+  assert_int_equal(c.first, 0);
+  assert_int_equal(c.second, -1);
+  c = choose(0, &act);  // nothing relevant: no decision, rest
+  assert_int_equal(c.first, -1);
+  assert_true(act[kR] == kRest && act[kM] == kRest);
 }
 
 }  // namespace
@@ -428,6 +489,7 @@ int main(void) {
       cmocka_unit_test(test_select_runner_up),
       cmocka_unit_test(test_select_outside_span_rest),
       cmocka_unit_test(test_select_p_category),
+      cmocka_unit_test(test_select_relevant_mask),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

@@ -132,6 +132,8 @@ coil_config base_config() {
 //
 // Step 5, mutual information.  Distances are +inf across spans or flags.
 // First run at t=24 (MTM reaches mtm_min = 4), N = 4: c1..c4.
+// (Bearing radii are given in labels; the engine's are these over
+// bearing's range 101: 1 -> 1/101, 99 -> 99/101, 100 -> 100/101.)
 //   Seed c1: A-unit r_a 0 = {c1, c3}; P-radii 0 {c1}, 1 {c1,c2},
 //     99 {c1,c2,c3}:  (0,0) n11=1 n1.=2 n.1=1 -> 0.3113 bits; (0,1) not
 //     positively associated (1*4 = 2*2); (0,99) n11=2, n.1=3 -> 0.3113.
@@ -155,7 +157,7 @@ coil_config base_config() {
 //   merged, support 1 + 1 = 2 (c4, c6), I max(0.8113, 0.9183) = 0.9183.
 //   (None of the chosen P-radii holds every bearing label: from 100 the
 //   farthest is -1 at 101 > 99, so skip_universal_categories does not
-//   change this demo.)
+//   change this demo: in positions, 1 > 99/101.)
 //
 // Final LTM (oldest first):
 //   0 Motivation  rotation 1 | bearing 100, r_a 0, r_p 99, I 1,      support 3
@@ -164,8 +166,18 @@ coil_config base_config() {
 // and the policy: bearing 1 or 100 -> turn clockwise (item 0, whose
 // P-category [1, 199] holds both), bearing 0 -> move forward (item 1),
 // bearing -1 -> no decision.
+//
+// Relevance: the demo runs at the default relevance_alpha (0.3) and at 1
+// (every channel, the paper's rule, no gate) with the same result: by the
+// first MI run bearing has already shown itself relevant to rotation and
+// motion, so the gate changes nothing here.
 constexpr double kI4 = 0.8112781244591328;   // 1/4 log2 4 + 3/4 log2(4/3)
 constexpr double kH13 = 0.9182958340544896;  // H(1/3)
+// Radii are on label positions (DESIGN.md "Metrics"): the hand-worked
+// bearing radius 99 (label units) is 99 / 101 over bearing's range 101
+// (-1 .. 100); the other radii are 0 either way.  Means are reported in
+// label units.
+constexpr double kR99 = 99.0 / 101.0;
 
 void check_item(const coil_item_info& it, int kind, std::uint64_t a_span, std::uint64_t p_span,
                 const double* means, double m_rot, double m_mot, double m_bear, double r_a,
@@ -179,16 +191,17 @@ void check_item(const coil_item_info& it, int kind, std::uint64_t a_span, std::u
     if (std::isnan(want[c]))
       assert_true(std::isnan(means[c]));
     else
-      assert_true(means[c] == want[c]);
+      assert_true(near(means[c], want[c]));
   }
-  assert_true(it.radius_a == r_a);
-  assert_true(it.radius_p == r_p);
+  assert_true(near(it.radius_a, r_a));
+  assert_true(near(it.radius_p, r_p));
   assert_true(near(it.mutual_information, mi));
   assert_int_equal(it.support, support);
 }
 
-void test_demo_task1(void**) {
+void demo_task1(double relevance_alpha) {
   coil_config cfg = base_config();
+  cfg.relevance_alpha = relevance_alpha;
   cfg.stm_capacity = 3;
   cfg.t_a = 0.0;
   cfg.t_p = 0.0;
@@ -211,11 +224,10 @@ void test_demo_task1(void**) {
     double value;
   };
   const Change script[] = {
-      {1, B, 1},   {2, R, 1},   {3, R, 0},   {4, B, 100},  {5, B, 1},   {6, R, 1},
-      {7, R, 0},   {8, B, 100}, {9, B, 0},   {10, M, 1},   {11, M, 0},  {12, B, 100},
-      {13, B, 0},  {14, M, 1},  {16, M, 0},  {17, B, 100}, {18, R, 1},  {19, B, 0},
-      {20, R, 0},  {21, B, 100}, {22, R, 1}, {23, B, 0},   {24, R, 0},  {25, B, 100},
-      {26, R, 1},  {27, B, 0},  {28, R, 0},
+      {1, B, 1},   {2, R, 1},    {3, R, 0},    {4, B, 100}, {5, B, 1},    {6, R, 1},    {7, R, 0},
+      {8, B, 100}, {9, B, 0},    {10, M, 1},   {11, M, 0},  {12, B, 100}, {13, B, 0},   {14, M, 1},
+      {16, M, 0},  {17, B, 100}, {18, R, 1},   {19, B, 0},  {20, R, 0},   {21, B, 100}, {22, R, 1},
+      {23, B, 0},  {24, R, 0},   {25, B, 100}, {26, R, 1},  {27, B, 0},   {28, R, 0},
   };
   std::size_t next = 0;
   const std::size_t n_changes = sizeof script / sizeof script[0];
@@ -256,7 +268,7 @@ void test_demo_task1(void**) {
         assert_int_equal(s.items_merged, 0);
         assert_int_equal(d.items(), 3);
         check_item(d.item(0, means, 3), COIL_ITEM_MOTIVATION, 1u << R, 1u << B, means, 1.0, NAN,
-                   100.0, 0.0, 99.0, 1.0, 2);
+                   100.0, 0.0, kR99, 1.0, 2);
         check_item(d.item(1, means, 3), COIL_ITEM_MOTIVATION, 1u << M, 1u << B, means, NAN, 1.0,
                    0.0, 0.0, 0.0, kI4, 1);
         check_item(d.item(2, means, 3), COIL_ITEM_EXPECTATION, 1u << R, 1u << B, means, 1.0, NAN,
@@ -286,14 +298,12 @@ void test_demo_task1(void**) {
 
   assert_int_equal(d.items(), 3);
   coil_item_info i0 = d.item(0, means, 3);
-  check_item(i0, COIL_ITEM_MOTIVATION, 1u << R, 1u << B, means, 1.0, NAN, 100.0, 0.0, 99.0, 1.0,
-             3);
+  check_item(i0, COIL_ITEM_MOTIVATION, 1u << R, 1u << B, means, 1.0, NAN, 100.0, 0.0, kR99, 1.0, 3);
   assert_true(i0.created_at == 24.0);
   coil_item_info i1 = d.item(1, means, 3);
   check_item(i1, COIL_ITEM_MOTIVATION, 1u << M, 1u << B, means, NAN, 1.0, 0.0, 0.0, 0.0, kI4, 1);
   coil_item_info i2 = d.item(2, means, 3);
-  check_item(i2, COIL_ITEM_EXPECTATION, 1u << R, 1u << B, means, 1.0, NAN, 0.0, 0.0, 0.0, kH13,
-             2);
+  check_item(i2, COIL_ITEM_EXPECTATION, 1u << R, 1u << B, means, 1.0, NAN, 0.0, 0.0, 0.0, kH13, 2);
 
   // The policy this gives (coil_query has no side effects).
   double act[2];
@@ -313,6 +323,14 @@ void test_demo_task1(void**) {
   assert_int_equal(q.item_id, -1);
   assert_true(act[0] == 0.0 && act[1] == 0.0);
   assert_int_equal(d.stats().decisions, 0);
+  assert_int_equal(d.stats().relevant_channels, 1);
+  assert_int_equal(d.stats().relevant_capped, 0);
+  assert_int_equal(d.stats().span_sizes_dropped, 0);
+}
+
+void test_demo_task1(void**) {
+  demo_task1(0.3);  // the default gate
+  demo_task1(1.0);  // no gate: the paper
 }
 
 // ------------------------------------------------------------ demo 2

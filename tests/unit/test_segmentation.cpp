@@ -341,6 +341,70 @@ void test_segment_role_splits_p_segments(void**) {
   for (int i = 0; i < 3; ++i) assert_int_equal(labels[static_cast<std::size_t>(i)][3], 2);
 }
 
+// P-events and segments over a mask of perception channels: a change of a
+// channel outside the mask splits nothing.  Two event-role channels,
+// target and noise (0/1, starting at 0), one action:
+//   t:       0   1   2   3   4
+//   R        0   0   1   1   0    -> A-event [2, 4), seq 2..3
+//   target   0   1   1   1   1
+//   noise    0   0   0   1   1
+// Unmasked (the timeline's flags): P-events [1, 3) and [3, 4).
+// Mask {target}: one P-event [1, 4) (noise at 3 starts none).
+// Mask {noise}: [0, 3) (the first record always starts one) and [3, 4).
+// Mask {}: one P-event [0, 4).
+// read_segments over records 1..3, [1, 4): unmasked [1, 3), [3, 4);
+// mask {target}: one segment [1, 4).
+void test_p_events_and_segments_masked(void**) {
+  Channels ch({action("rotation", {-1, 0, 1}, 0), perception("target", {0, 1}, 0),
+               perception("noise", {0, 1}, 0)});
+  SegDriver d(ch, 64, 0.0);
+  std::vector<PEventRange> all(8), target(8), noise(8), none(8);
+  std::vector<Segment> segs, segs_target;
+  d.on_close = [&](const ClosedAEvent& a) {
+    assert_int_equal(a.first_seq, 2);
+    assert_int_equal(a.last_seq, 3);
+    all.resize(overlapping_p_events(d.timeline(), a, all.data(), 8));
+    target.resize(overlapping_p_events(d.timeline(), a, target.data(), 8, &ch.set(), bit(0)));
+    noise.resize(overlapping_p_events(d.timeline(), a, noise.data(), 8, &ch.set(), bit(1)));
+    none.resize(overlapping_p_events(d.timeline(), a, none.data(), 8, &ch.set(), 0));
+    segs.resize(8);
+    segs.resize(read_segments(d.timeline(), ch.set(), COIL_KIND_PERCEPTION, 1, a.last_seq, 1.0,
+                              a.end, segs.data(), 8));
+    segs_target.resize(8);
+    segs_target.resize(read_segments(d.timeline(), ch.set(), COIL_KIND_PERCEPTION, 1, a.last_seq,
+                                     1.0, a.end, segs_target.data(), 8, bit(0)));
+  };
+  d.tick(0);
+  d.set(1, 1);
+  d.tick(1);
+  d.set(0, kPos);
+  d.tick(2);
+  d.set(2, 1);
+  d.tick(3);
+  d.set(0, kRest);
+  assert_true(d.tick(4));
+  assert_int_equal(d.closed.size(), 1);
+
+  assert_int_equal(all.size(), 2);
+  assert_true(all[0].start == 1.0 && all[0].end == 3.0);
+  assert_true(all[1].start == 3.0 && all[1].end == 4.0);
+  assert_int_equal(target.size(), 1);
+  assert_true(target[0].start == 1.0 && target[0].end == 4.0);
+  assert_int_equal(target[0].first_seq, 1);
+  assert_int_equal(target[0].last_seq, 3);
+  assert_int_equal(noise.size(), 2);
+  assert_true(noise[0].start == 0.0 && noise[0].end == 3.0);
+  assert_true(noise[1].start == 3.0 && noise[1].end == 4.0);
+  assert_int_equal(none.size(), 1);
+  assert_true(none[0].start == 0.0 && none[0].end == 4.0);
+
+  assert_int_equal(segs.size(), 2);
+  assert_true(segs[0].start == 1.0 && segs[0].end == 3.0);
+  assert_true(segs[1].start == 3.0 && segs[1].end == 4.0);
+  assert_int_equal(segs_target.size(), 1);
+  assert_true(segs_target[0].start == 1.0 && segs_target[0].end == 4.0);
+}
+
 // ------------------------------------------------------------ subevents
 
 // min_a_subevent_seconds: runs shorter than the minimum make no subevent.
@@ -374,10 +438,13 @@ void test_runs_shorter_than_minimum(void**) {
 
 // Rotation 1 over [0, 1), -1 over [1, 2), 1 over [2, 4); motion at rest.
 // Runs of at most 2 segments: [0], [1], [2], [0-1], [1-2]: 5 occurrences,
-// all spanning rotation only (motion never leaves rest).  Values:
-//   [0] and [2]: 1 (one value), [1]: -1, [0-1]: (1 - 1) / 2 = 0,
-//   [1-2]: (1 (-1) + 2 (1)) / 3 = 1/3.
-// Up to 3 segments adds [0-2]: (1 - 1 + 2) / 4 = 0.5.  Up to 1: 3 runs.
+// all spanning rotation only (motion never leaves rest).  Values in labels
+// (coordinates are positions, label -1 -> 0, 0 -> 0.5, 1 -> 1):
+//   [0] and [2]: 1 (one value; position 1), [1]: -1 (position 0),
+//   [0-1]: (1 - 1) / 2 = 0 (position (1 + 0) / 2 = 0.5),
+//   [1-2]: (1 (-1) + 2 (1)) / 3 = 1/3 (position (0 + 2) / 3 = 2/3).
+// Up to 3 segments adds [0-2]: (1 - 1 + 2) / 4 = 0.5 (position 3/4).
+// Up to 1: 3 runs.
 void test_runs_up_to_max_segments(void**) {
   Channels ch(task1_specs());
   const SideSpace& as = ch.a();
@@ -399,15 +466,20 @@ void test_runs_up_to_max_segments(void**) {
   };
   assert_int_equal(value_at(two, 0, 1), value_at(two, 2, 4));
   assert_true(two.set().coords(value_at(two, 0, 1))[o] == 1.0);
-  assert_true(two.set().coords(value_at(two, 1, 2))[o] == -1.0);
-  assert_true(two.set().coords(value_at(two, 0, 2))[o] == 0.0);
-  assert_true(near(two.set().coords(value_at(two, 1, 4))[o], 1.0 / 3.0));
+  assert_true(two.set().coords(value_at(two, 1, 2))[o] == 0.0);
+  assert_true(two.set().coords(value_at(two, 0, 2))[o] == 0.5);
+  assert_true(near(two.set().coords(value_at(two, 1, 4))[o], 2.0 / 3.0));
+  // The same means read back in labels.
+  assert_true(as.summary(kR, two.set().coords(value_at(two, 1, 2))) == -1.0);
+  assert_true(as.summary(kR, two.set().coords(value_at(two, 0, 2))) == 0.0);
+  assert_true(near(as.summary(kR, two.set().coords(value_at(two, 1, 4))), 1.0 / 3.0));
   assert_int_equal(two.find(bit(kR), 0, 4), -1);
 
   Subevents three(64, as.dims);
   enumerate(ch, COIL_KIND_ACTION, segs, {3, 4, true}, three);
   assert_int_equal(three.set().occurrence_count(), 6);
-  assert_true(three.set().coords(value_at(three, 0, 4))[o] == 0.5);
+  assert_true(three.set().coords(value_at(three, 0, 4))[o] == 0.75);
+  assert_true(as.summary(kR, three.set().coords(value_at(three, 0, 4))) == 0.5);
 
   Subevents one(64, as.dims);
   enumerate(ch, COIL_KIND_ACTION, segs, {1, 4, true}, one);
@@ -469,27 +541,33 @@ void test_active_spans_only(void**) {
   assert_int_equal(act.find(R, 2, 3), -1);      // rotation at rest in s2
   assert_true(act.find(R, 0, 1) >= 0);
   assert_true(act.find(M, 2, 3) >= 0);
-  // Motion over [0, 2) is active (in s1): its mean 0.5; rotation over
-  // [0, 3) is (1 + 1 + 0) / 3.
+  // Motion over [0, 2) is active (in s1): its mean 0.5 in labels, position
+  // (0.5 + 1) / 2 = 0.75; rotation over [0, 3) is (1 + 1 + 0) / 3 = 2/3 in
+  // labels, position (1 + 1 + 0.5) / 3 = 5/6.
   int i = act.find(M, 0, 2);
   assert_true(i >= 0);
   assert_true(act.set().coords(act.set().occurrence(std::uint32_t(i)).value)[as.slots[kM].offset] ==
+              0.75);
+  assert_true(as.summary(kM, act.set().coords(act.set().occurrence(std::uint32_t(i)).value)) ==
               0.5);
   i = act.find(R, 0, 3);
   assert_true(i >= 0);
-  assert_true(near(act.set().coords(act.set().occurrence(std::uint32_t(i)).value)[0], 2.0 / 3.0));
+  assert_true(near(act.set().coords(act.set().occurrence(std::uint32_t(i)).value)[0], 5.0 / 6.0));
+  assert_true(near(as.summary(kR, act.set().coords(act.set().occurrence(std::uint32_t(i)).value)),
+                   2.0 / 3.0));
 
   Subevents all(64, as.dims);
   enumerate(ch, COIL_KIND_ACTION, segs, {3, 4, false}, all);
   assert_int_equal(all.set().occurrence_count(), 18);
   i = all.find(M, 0, 1);
-  assert_true(i >= 0);  // "not moving"
+  assert_true(i >= 0);  // "not moving": label 0, position 0.5
   assert_true(all.set().coords(all.set().occurrence(std::uint32_t(i)).value)[as.slots[kM].offset] ==
-              0.0);
+              0.5);
 }
 
 // Values are weighted by time, not by segment count: rotation 1 for 1 s
-// then -1 for 3 s has mean (1 - 3) / 4 = -0.5 (by count it would be 0).
+// then -1 for 3 s has mean (1 - 3) / 4 = -0.5 in labels (by count it
+// would be 0); in positions (1 * 1 + 3 * 0) / 4 = 0.25 (by count 0.5).
 // Nominal: affiliation none 1 s, friend 1 s, enemy 2 s -> (1/4, 1/4, 1/2).
 void test_time_weighted_values(void**) {
   Channels ch(task1_specs());
@@ -500,7 +578,9 @@ void test_time_weighted_values(void**) {
   enumerate(ch, COIL_KIND_ACTION, {segment(10, 11, cw), segment(11, 14, acw)}, {3, 4, true}, s);
   int i = s.find(bit(kR), 10, 14);
   assert_true(i >= 0);
-  assert_true(s.set().coords(s.set().occurrence(std::uint32_t(i)).value)[0] == -0.5);
+  assert_true(s.set().coords(s.set().occurrence(std::uint32_t(i)).value)[0] == 0.25);
+  assert_true(ch.a().summary(kR, s.set().coords(s.set().occurrence(std::uint32_t(i)).value)) ==
+              -0.5);
 
   Channels ch2(task2_specs());
   auto a = ch2.rest_labels(), b = ch2.rest_labels(), c = ch2.rest_labels();
@@ -531,7 +611,7 @@ void test_pure_values_exact(void**) {
   int i = s.find(bit(kR), 0.0, 0.3), j = s.find(bit(kR), 0.0, 0.1), k = s.find(bit(kR), 0.1, 0.3);
   assert_true(i >= 0 && j >= 0 && k >= 0);
   const std::uint32_t vi = s.set().occurrence(std::uint32_t(i)).value;
-  assert_true(s.set().coords(vi)[0] == 1.0);
+  assert_true(s.set().coords(vi)[0] == 1.0);  // label 1: position 1
   assert_int_equal(vi, s.set().occurrence(std::uint32_t(j)).value);
   assert_int_equal(vi, s.set().occurrence(std::uint32_t(k)).value);
 
@@ -551,19 +631,246 @@ void test_pure_values_exact(void**) {
   assert_true(x[o] == 0.0 && x[o + 1] == 0.0 && x[o + 2] == 1.0);
 }
 
-// A full set adds nothing more and the enumeration counts what it dropped.
+// A set without room for every occurrence drops whole span sizes, largest
+// first: sizes 1, 2, ... are kept while all the occurrences of each fit in
+// the room left, and every occurrence of the larger sizes is dropped and
+// counted.  What is kept never depends on the order of enumeration.
+//
+// The segments of test_active_spans_only: s0 R; s1 R, M; s2 M (active).
+// Runs (max 3 segments) and their active channels k, with C(k, 1) and
+// C(k, 2) occurrences:
+//   [0] {R} 1, 0;  [1] {R, M} 2, 1;  [2] {M} 1, 0;
+//   [0-1], [1-2], [0-2] {R, M} 2, 1 each
+// Size 1: 1 + 2 + 1 + 3 * 2 = 10 occurrences; size 2: 1 + 3 = 4; total 14.
+//   capacity 14: all kept, nothing dropped; largest_span is max_span (4):
+//     no size was dropped (sizes 3 and 4 make no occurrence here);
+//   capacity 12: size 1 (10) fits, size 2 (4) does not fit the 2 left:
+//     10 kept, 4 dropped, no {R, M} at all (dropping in enumeration order
+//     would have kept the first two pairs and dropped 2);
+//   capacity 9: not even size 1 fits: nothing kept, all 14 dropped;
+//   capacity 13 with 3 occurrences already in it: room 10, size 1 fits
+//     exactly, size 2 dropped: 13 occurrences, 4 dropped.
 void test_subevent_capacity(void**) {
+  Channels ch(task1_specs());
+  const SideSpace& as = ch.a();
+  auto l0 = ch.rest_labels(), l1 = ch.rest_labels(), l2 = ch.rest_labels();
+  l0[kRot] = kPos;
+  l1[kRot] = kPos;
+  l1[kMot] = kPos;
+  l2[kMot] = kPos;
+  const std::vector<Segment> segs = {segment(0, 1, l0), segment(1, 2, l1), segment(2, 3, l2)};
+  const Span R = bit(kR), M = bit(kM);
+  const coil::SubeventLimits lim{3, 4, true};
+
+  Subevents full(14, as.dims);
+  coil::SubeventCount c = enumerate_count(ch, COIL_KIND_ACTION, segs, lim, full);
+  assert_int_equal(c.dropped, 0);
+  assert_int_equal(c.largest_span, 4);
+  assert_int_equal(full.set().occurrence_count(), 14);
+  assert_int_equal(full.count_span(R) + full.count_span(M), 10);
+  assert_int_equal(full.count_span(R | M), 4);
+
+  Subevents some(12, as.dims);
+  c = enumerate_count(ch, COIL_KIND_ACTION, segs, lim, some);
+  assert_int_equal(c.dropped, 4);
+  assert_int_equal(c.largest_span, 1);
+  assert_int_equal(some.set().occurrence_count(), 10);
+  assert_int_equal(some.count_span(R), 5);  // [0], [1], [0-1], [1-2], [0-2]
+  assert_int_equal(some.count_span(M), 5);  // [1], [2], [0-1], [1-2], [0-2]
+  assert_int_equal(some.count_span(R | M), 0);
+
+  Subevents none(9, as.dims);
+  c = enumerate_count(ch, COIL_KIND_ACTION, segs, lim, none);
+  assert_int_equal(c.dropped, 14);
+  assert_int_equal(c.largest_span, 0);
+  assert_int_equal(none.set().occurrence_count(), 0);
+
+  Subevents used(13, as.dims);
+  Value v(as);
+  v.pure(kR, kNeg);
+  for (int k = 0; k < 3; ++k) used.add(R, v, 10 + k, 11 + k);
+  c = enumerate_count(ch, COIL_KIND_ACTION, segs, lim, used);
+  assert_int_equal(c.dropped, 4);
+  assert_int_equal(c.largest_span, 1);
+  assert_int_equal(used.set().occurrence_count(), 13);
+  assert_int_equal(used.count_span(R | M), 0);
+
+  // The same rule against a per-call limit below the room (an A-event's
+  // P-events share the set): 12 allowed of 64 is capacity 12 above.
+  coil::SubeventLimits capped = lim;
+  capped.max_occurrences = 12;
+  Subevents big(64, as.dims);
+  c = enumerate_count(ch, COIL_KIND_ACTION, segs, capped, big);
+  assert_int_equal(c.dropped, 4);
+  assert_int_equal(c.largest_span, 1);
+  assert_int_equal(big.set().occurrence_count(), 10);
+
+  // The old 5-occurrence case (rotation only, size 1 alone) in room for 3:
+  // its one size does not fit, so all 5 are dropped.
+  auto cw = ch.rest_labels(), acw = ch.rest_labels();
+  cw[kRot] = kPos;
+  acw[kRot] = kNeg;
+  Subevents s(3, as.dims);
+  assert_int_equal(
+      enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)},
+                {2, 4, true}, s),
+      5);
+  assert_int_equal(s.set().occurrence_count(), 0);
+}
+
+// binomial() and spans_up_to(): C(n, k) exactly, 0 for k > n, saturating
+// at UINT64_MAX; spans_up_to(n, m) = C(n, 1) + ... + C(n, min(m, n)).
+void test_binomial_and_spans(void**) {
+  assert_int_equal(coil::binomial(0, 0), 1);
+  assert_int_equal(coil::binomial(5, 0), 1);
+  assert_int_equal(coil::binomial(5, 1), 5);
+  assert_int_equal(coil::binomial(5, 2), 10);
+  assert_int_equal(coil::binomial(5, 3), 10);
+  assert_int_equal(coil::binomial(5, 5), 1);
+  assert_int_equal(coil::binomial(3, 4), 0);
+  assert_int_equal(coil::binomial(10, 4), 210);
+  assert_true(coil::binomial(50, 25) == 126410606437752ull);
+  assert_true(coil::binomial(60, 30) == 118264581564861424ull);
+  assert_true(coil::binomial(60, 59) == 60);
+  // Near 2^64 it may saturate a little early, but never under-counts:
+  // C(64, 32) = 1832624140942590534 is exact or UINT64_MAX.
+  const std::uint64_t c6432 = coil::binomial(64, 32);
+  assert_true(c6432 == 1832624140942590534ull || c6432 == UINT64_MAX);
+  assert_true(coil::binomial(200, 100) == UINT64_MAX);  // ~9e58: saturated
+  // 2 channels up to span 4: {R}, {M}, {R, M}.
+  assert_int_equal(coil::spans_up_to(2, 4), 3);
+  assert_int_equal(coil::spans_up_to(4, 2), 4 + 6);
+  assert_int_equal(coil::spans_up_to(5, 3), 5 + 10 + 10);
+  assert_int_equal(coil::spans_up_to(5, 5), 31);  // 2^5 - 1
+  assert_int_equal(coil::spans_up_to(6, 0), 0);
+  assert_int_equal(coil::spans_up_to(0, 3), 0);
+  assert_true(coil::spans_up_to(64, 64) == UINT64_MAX);  // 2^64 - 1, saturated
+  // The per-run count matches what enumerate_subevents makes: one segment
+  // with 4 active channels, max_span 2 -> 10 occurrences.
+  Channels ch({action("a", {0, 1}, 0), action("b", {0, 1}, 0), action("c", {0, 1}, 0),
+               action("d", {0, 1}, 0), perception("p", {0, 1}, 0)});
+  auto on = ch.rest_labels();
+  for (std::uint32_t k = 0; k < 4; ++k) on[k] = 1;
+  Subevents s(64, ch.a().dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, on)}, {1, 2, true}, s), 0);
+  assert_int_equal(s.set().occurrence_count(), coil::spans_up_to(4, 2));
+  // Every span is a combination of the channels, each exactly once.
+  for (unsigned a = 0; a < 4; ++a) {
+    assert_int_equal(s.count_span(bit(a)), 1);
+    for (unsigned b = a + 1; b < 4; ++b) assert_int_equal(s.count_span(bit(a) | bit(b)), 1);
+  }
+}
+
+// Only runs overlapping [window_start, window_end) make subevents, and
+// spans hold only channels of `allowed`.  P-side, Task 2 channels (bearing
+// segment role, affiliation event role); three segments:
+//   p0 [0, 2) bearing 1; p1 [2, 3) bearing 0; p2 [3, 5) bearing -1
+// (affiliation none throughout).  Runs of 1 segment, max_span 2, so each
+// run makes {B}, {Aff}, {B, Aff}: 9 occurrences in all.
+//   window [2, 3): only p1 overlaps (p0 ends at 2 and p2 starts at 3:
+//     half-open intervals do not overlap): 3 occurrences;
+//   window [2.5, 4): p1 and p2: 6;
+//   window [5, 6): none.
+//   allowed = {B}: 3 runs x {B}: 3; allowed = {} : none.
+void test_window_and_allowed(void**) {
+  Channels ch(task2_specs());
+  const SideSpace& ps = ch.p();
+  auto a = ch.rest_labels(), b = ch.rest_labels(), c = ch.rest_labels();
+  a[2] = ch.index(2, 1);
+  b[2] = ch.index(2, 0);
+  c[2] = ch.index(2, -1);
+  const std::vector<Segment> segs = {segment(0, 2, a), segment(2, 3, b), segment(3, 5, c)};
+  coil::SubeventLimits lim{1, 2, false};
+  Subevents all(64, ps.dims);
+  enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, all);
+  assert_int_equal(all.set().occurrence_count(), 9);
+
+  lim.window_start = 2;
+  lim.window_end = 3;
+  Subevents mid(64, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, mid), 0);
+  assert_int_equal(mid.set().occurrence_count(), 3);
+  assert_true(mid.find(bit(0), 2, 3) >= 0);
+  assert_int_equal(mid.find(bit(0), 0, 2), -1);
+  assert_int_equal(mid.find(bit(0), 3, 5), -1);
+
+  lim.window_start = 2.5;
+  lim.window_end = 4;
+  Subevents late(64, ps.dims);
+  enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, late);
+  assert_int_equal(late.set().occurrence_count(), 6);
+  assert_int_equal(late.find(bit(0), 0, 2), -1);
+  assert_true(late.find(bit(0), 3, 5) >= 0);
+
+  lim.window_start = 5;
+  lim.window_end = 6;
+  Subevents after(64, ps.dims);
+  enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, after);
+  assert_int_equal(after.set().occurrence_count(), 0);
+
+  // Exclusion by the window is not a drop: the room left is not counted.
+  lim.window_start = 2;
+  lim.window_end = 3;
+  Subevents tight(3, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, tight), 0);
+  assert_int_equal(tight.set().occurrence_count(), 3);
+
+  coil::SubeventLimits only_b{1, 2, false};
+  only_b.allowed = bit(0);
+  Subevents sb(64, ps.dims);
+  enumerate(ch, COIL_KIND_PERCEPTION, segs, only_b, sb);
+  assert_int_equal(sb.set().occurrence_count(), 3);
+  assert_int_equal(sb.count_span(bit(0)), 3);
+  only_b.allowed = 0;
+  Subevents s0(64, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, only_b, s0), 0);
+  assert_int_equal(s0.set().occurrence_count(), 0);
+}
+
+// The minimum A-subevent length compares the run's length less half a
+// tick, with a relative tolerance of 1e-9.  Rotation 1 over [0, 1), -1
+// over [1, 1.5), 1 over [1.5, 3.5); runs of one segment (1, 0.5, 2 s).
+//   tick 0, minimum 0.9: [0] and [2] kept (1 >= 0.9), [1] dropped.
+//   tick 0.5, minimum 0.9: lengths less 0.25 are 0.75, 0.25, 1.75: only [2].
+//   tick 0.5, minimum 0.75: [0] exactly at the minimum: kept with [2].
+// Tolerance: [0.1, 0.3) measures 0.3 - 0.1 = 0.19999999999999998 < 0.2 in
+// doubles; with minimum 0.2 and tick 0 it is kept (the old strict compare
+// dropped it), while a run truly shorter (0.19) is not.
+void test_min_seconds_half_tick(void**) {
   Channels ch(task1_specs());
   auto cw = ch.rest_labels(), acw = ch.rest_labels();
   cw[kRot] = kPos;
   acw[kRot] = kNeg;
-  Subevents s(3, ch.a().dims);
-  // 5 occurrences (as in test_runs_up_to_max_segments), room for 3.
-  std::uint64_t dropped =
-      enumerate(ch, COIL_KIND_ACTION, {segment(0, 1, cw), segment(1, 2, acw), segment(2, 4, cw)},
-                {2, 4, true}, s);
-  assert_int_equal(dropped, 2);
-  assert_int_equal(s.set().occurrence_count(), 3);
+  const std::vector<Segment> segs = {segment(0, 1, cw), segment(1, 1.5, acw),
+                                     segment(1.5, 3.5, cw)};
+  coil::SubeventLimits lim{1, 4, true};
+  lim.min_seconds = 0.9;
+  Subevents t0(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, t0);
+  assert_int_equal(t0.set().occurrence_count(), 2);
+  assert_int_equal(t0.find(bit(kR), 1, 1.5), -1);
+
+  lim.tick_seconds = 0.5;
+  Subevents t5(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, t5);
+  assert_int_equal(t5.set().occurrence_count(), 1);
+  assert_true(t5.find(bit(kR), 1.5, 3.5) >= 0);
+
+  lim.min_seconds = 0.75;
+  Subevents edge(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, segs, lim, edge);
+  assert_int_equal(edge.set().occurrence_count(), 2);
+  assert_true(edge.find(bit(kR), 0, 1) >= 0);
+
+  assert_true(0.3 - 0.1 < 0.2);  // the premise
+  coil::SubeventLimits tol{1, 4, true};
+  tol.min_seconds = 0.2;
+  Subevents fp(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, {segment(0.1, 0.3, cw)}, tol, fp);
+  assert_int_equal(fp.set().occurrence_count(), 1);
+  Subevents shorter(16, ch.a().dims);
+  enumerate(ch, COIL_KIND_ACTION, {segment(0.1, 0.29, cw)}, tol, shorter);
+  assert_int_equal(shorter.set().occurrence_count(), 0);
 }
 
 // SubeventSet::add: equal (span, coordinates) share a value; the same
@@ -595,6 +902,7 @@ int main(void) {
       cmocka_unit_test(test_p_event_task1),
       cmocka_unit_test(test_read_segments_merging),
       cmocka_unit_test(test_segment_role_splits_p_segments),
+      cmocka_unit_test(test_p_events_and_segments_masked),
       cmocka_unit_test(test_runs_up_to_max_segments),
       cmocka_unit_test(test_runs_shorter_than_minimum),
       cmocka_unit_test(test_spans_up_to_max_span),
@@ -602,6 +910,9 @@ int main(void) {
       cmocka_unit_test(test_time_weighted_values),
       cmocka_unit_test(test_pure_values_exact),
       cmocka_unit_test(test_subevent_capacity),
+      cmocka_unit_test(test_binomial_and_spans),
+      cmocka_unit_test(test_window_and_allowed),
+      cmocka_unit_test(test_min_seconds_half_tick),
       cmocka_unit_test(test_subevent_set_values),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
