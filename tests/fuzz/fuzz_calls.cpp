@@ -421,8 +421,11 @@ bool create(Run& r, AllocMode mode) {
   uint64_t bytes = 0;
   coil_status es = FUZZ_CALL(nullptr, coil_memory_estimate(r.config_arg, defs, s.channel_count,
                                                            &bytes));
-  FUZZ_REQUIRE((es == COIL_OK) == valid, "coil_memory_estimate returned %d for a %s setup: %s",
-               (int)es, valid ? "valid" : "invalid", coil_last_error(nullptr));
+  // A setup whose every field is in range may still be refused as a whole
+  // (COIL_ERR_INVALID_ARGUMENT: one tick's worst-case work over the bound).
+  FUZZ_REQUIRE(valid ? (es == COIL_OK || es == COIL_ERR_INVALID_ARGUMENT) : es != COIL_OK,
+               "coil_memory_estimate returned %d for a %s setup: %s", (int)es,
+               valid ? "valid" : "invalid", coil_last_error(nullptr));
   r.estimate_ok = es == COIL_OK;
   r.estimate = bytes;
   bool refuse_budget = false;
@@ -448,8 +451,8 @@ bool create(Run& r, AllocMode mode) {
     FUZZ_REQUIRE(h == nullptr, "coil_create failed with %d but *out is not NULL", (int)cs);
     r.heap.require_empty("after a failed coil_create");
     if (es != COIL_OK) {
-      FUZZ_REQUIRE(cs == es, "coil_create returned %d, coil_memory_estimate %d", (int)cs,
-                   (int)es);
+      FUZZ_REQUIRE(same_refusal(es, cs, r.config_arg && r.config.memory_budget != 0),
+                   "coil_create returned %d, coil_memory_estimate %d", (int)cs, (int)es);
       FUZZ_REQUIRE(r.heap.alloc_calls == calls_before,
                    "coil_create called the allocator for an invalid setup");
     } else if (refuse_budget) {
@@ -464,7 +467,7 @@ bool create(Run& r, AllocMode mode) {
     }
     return false;
   }
-  FUZZ_REQUIRE(valid && es == COIL_OK && !refuse_budget,
+  FUZZ_REQUIRE(es == COIL_OK && !refuse_budget,
                "coil_create succeeded for an invalid setup (estimate %d)", (int)es);
   FUZZ_REQUIRE(h != nullptr, "coil_create returned COIL_OK and a NULL instance");
   FUZZ_REQUIRE(!hooked || r.heap.mode == Heap::kWorks,

@@ -264,8 +264,9 @@ void run(Input& in) {
   coil_t* h = reinterpret_cast<coil_t*>(&heap);
   coil_status cs = FUZZ_CALL(nullptr, coil_create(config_arg, defs, count, &h));
   if (es != COIL_OK) {
-    FUZZ_REQUIRE(cs == es, "coil_create returned %d where coil_memory_estimate returned %d",
-                 (int)cs, (int)es);
+    FUZZ_REQUIRE(same_refusal(es, cs, config_arg && config.memory_budget != 0),
+                 "coil_create returned %d where coil_memory_estimate returned %d", (int)cs,
+                 (int)es);
     FUZZ_REQUIRE(heap.alloc_calls == 0, "coil_create called the allocator for a refused setup");
   } else {
     FUZZ_REQUIRE(bytes > 0, "coil_memory_estimate: 0 bytes");
