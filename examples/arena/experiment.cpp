@@ -367,6 +367,17 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Policy2 coil_p;
   r.coil = score_task2_across(coil_d, contexts, &coil_p);
   r.peer = score_task2_across(peer_d, contexts);
+  // coil_query against coil_policy in the five states that cannot occur
+  // too (Learner::decide counts disagreements), in the first context.
+  for (double b : kTask2Bearings) {
+    for (double a : kTask2Affiliations) {
+      std::vector<double> p = {b, a};
+      const std::vector<double>& tail =
+          b == COIL_BEARING_NONE ? contexts.front().none : contexts.front().visible;
+      p.insert(p.end(), tail.begin(), tail.end());
+      learner.decide(p);
+    }
+  }
   if (po.line_of_fire) {
     // Enemy ahead with a friend in the line of fire: the expert holds fire.
     const std::vector<Context> in_line = make_contexts({{1.0}}, {0.0}, combos.values);
@@ -379,12 +390,24 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
     for (int rule = 0; rule < kRules; ++rule) {
       const Decider d = [&](const std::vector<double>& p) {
-        StateDecision x = reselect(items, learner.channels(), p, static_cast<Rule>(rule), fallback,
-                                   cfg.learner.config.conflict_rule);
-        if (rule == 0 && !same_choice(x.best, learner.decide(p).best)) ++r.c.whatif_mismatches;
-        return x;
+        return reselect(items, learner.channels(), p, static_cast<Rule>(rule), fallback,
+                        cfg.learner.config.conflict_rule);
       };
       r.whatif[static_cast<std::size_t>(rule)] = score_task2_across(d, contexts);
+    }
+    // libcoil's own rule re-selected against coil_query in every state,
+    // the five that cannot occur included.
+    for (const Context& c : contexts) {
+      for (double b : kTask2Bearings) {
+        for (double a : kTask2Affiliations) {
+          std::vector<double> p = {b, a};
+          const std::vector<double>& tail = b == COIL_BEARING_NONE ? c.none : c.visible;
+          p.insert(p.end(), tail.begin(), tail.end());
+          const StateDecision x = reselect(items, learner.channels(), p, Rule::HighestMI, fallback,
+                                           cfg.learner.config.conflict_rule);
+          if (!same_choice(x.best, learner.decide(p).best)) ++r.c.whatif_mismatches;
+        }
+      }
     }
   }
   for (std::size_t kk = 0; kk < task2_classes().size(); ++kk) {
