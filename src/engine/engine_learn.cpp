@@ -64,7 +64,7 @@ void Engine::close_a_event(const ClosedAEvent& a) {
   // enter P-spans.
   relevance_.update();
   const Span relevant = relevance_.collected();
-  stats_.relevant_channels = static_cast<std::uint64_t>(span_size(relevant));
+  stats_.relevant_channels = static_cast<std::uint64_t>(span_size(relevance_.relevant()));
   stats_.relevant_capped = relevance_.capped();
   if (relevance_.capped() > 0)
     warn_once(kRelevantCapped,

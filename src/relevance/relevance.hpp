@@ -34,8 +34,8 @@ namespace coil {
 
 class Relevance {
  public:
-  // alpha in [0, 1]: 1 admits every channel that was ever observed to
-  // vary, the paper's behaviour (no gate); max_relevant >= 1.
+  // alpha in [0, 1]: 1 makes every collected channel relevant, constant
+  // ones included (no gate, the paper's behaviour); max_relevant >= 1.
   // `defs` size the tables (while the arena measures, `channels` is empty).
   bool init(Arena& arena, const ChannelSet& channels, const coil_channel_def* defs,
             std::uint32_t count, double alpha, std::uint32_t max_relevant);
