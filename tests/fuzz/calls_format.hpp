@@ -8,7 +8,7 @@
 //                     else 2^(b % 28) bytes
 //   config   kConfigBytes bytes (kFlagConfig): one byte per field, mapped by
 //                     decode_config to a valid value; the last is an oddity
-//                     byte (>= kOdd: one field made invalid)
+//                     byte (>= kConfigOdd: one field made invalid)
 //   count    1 byte   channels: 2 + b % 7, or b - 0xF0 (0..15) for b >= 0xF0
 //   channel  kChannelBytes bytes each: flags, label set, rest, weight, oddity
 //   ops      1 opcode byte (% kOpCount) and its operands, to the end
@@ -30,9 +30,10 @@ enum : std::uint8_t {
 };
 enum AllocMode : std::uint8_t { kAllocLibc = 0, kAllocCounting = 1, kAllocFails = 2, kAllocMisaligns = 3 };
 
-constexpr unsigned kConfigBytes = 25;
+constexpr unsigned kConfigBytes = 27;
 constexpr unsigned kChannelBytes = 5;
-constexpr std::uint8_t kOdd = 240;  // oddity bytes >= kOdd make an invalid field
+constexpr std::uint8_t kOdd = 236;       // channel oddity bytes >= kOdd: an invalid field
+constexpr std::uint8_t kConfigOdd = 232;  // config oddity bytes >= kConfigOdd: the same
 
 // Channel byte 0 (flags).
 enum : std::uint8_t {

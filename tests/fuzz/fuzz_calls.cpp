@@ -115,10 +115,13 @@ void decode_config(Input& in, Setup& s) {
   c.skip_universal_categories = in.u8() & 1;
   c.item_prototype = static_cast<int32_t>(in.u8() % 3);
   c.min_a_subevent_seconds = kMinSub[in.u8() % 8];
+  static const double kAlpha[] = {0.3, 1.0, 0.0, 0.05, 0.5, 1e-6, 0.99, 0.3};
+  c.relevance_alpha = kAlpha[in.u8() % 8];
+  c.max_relevant_channels = in.pick(1, 8);
   uint8_t odd = in.u8();  // byte kConfigBytes
-  if (odd < kOdd) return;
+  if (odd < kConfigOdd) return;
   s.config_valid = false;
-  switch (odd - kOdd) {
+  switch (odd - kConfigOdd) {
     case 0: c.struct_size = 8; break;
     case 1: c.reserved0 = 1; break;
     case 2: c.t_a = NAN; break;
@@ -134,6 +137,18 @@ void decode_config(Input& in, Setup& s) {
     case 12: c.reserved3 = 7; break;
     case 13: c.item_prototype = 3; break;
     case 14: c.max_subevents_per_event = 0; break;
+    case 15: c.relevance_alpha = 1.5; break;
+    case 16: c.relevance_alpha = NAN; break;
+    case 17: c.max_relevant_channels = 0; break;
+    case 18: c.max_relevant_channels = 65; break;
+    case 19: c.reserved4 = 1; break;
+    case 20: c.struct_size = offsetof(coil_config, min_a_subevent_seconds); break;
+    case 21:
+      // The first version's size: the fields after it take their defaults.
+      c.struct_size = offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
+      c.relevance_alpha = NAN;  // not read
+      s.config_valid = true;
+      break;
     default:
       // Valid after all, but as large as the ranges allow: coil_create must
       // refuse it through the budget or the allocator, not crash.
@@ -206,6 +221,10 @@ void decode_channels(Input& in, Setup& s) {
           d.label_count = 256;
           break;
         case 14: d.scale = 5; break;
+        case 15: d.weight = INFINITY; break;
+        case 16: d.role = 2; break;  // invalid for a perception channel only
+        case 17: d.struct_size = 4; break;
+        case 18: c.labels[count - 1] = INFINITY; break;
         default:
           if (d.label_names) {
             c.label_names[0] = nullptr;
@@ -216,6 +235,7 @@ void decode_channels(Input& in, Setup& s) {
       }
     }
     bool action = d.kind == COIL_KIND_ACTION;
+    if (odd == kOdd + 16 && action) c.valid = true;  // an action's role is not read
     if (action && count < 2 && c.valid) c.valid = false;
     if (!c.valid) s.channels_valid = false;
     if (d.kind == COIL_KIND_ACTION) s.actions++;
@@ -917,13 +937,22 @@ void op_stats(Input& in, Run& r) {
   uint8_t b = in.u8();
   coil_stats st[2];
   std::memset(st, 0xAB, sizeof st);
-  uint32_t size = b < 200 ? sizeof(coil_stats) : b < 230 ? offsetof(coil_stats, allocator_calls) : 0;
+  // The first version's size (up to allocator_calls) is an older caller's:
+  // it gets that much, and nothing past it is written.
+  const uint32_t v1 = offsetof(coil_stats, allocator_calls) + sizeof(uint64_t);
+  uint32_t size = b < 180 ? sizeof(coil_stats)
+                  : b < 210 ? v1
+                  : b < 235 ? offsetof(coil_stats, allocator_calls)
+                            : 0;
   st[0].struct_size = size;
   Snapshot before = snapshot(r.h);
   coil_status s = FUZZ_CALL(r.h, coil_stats_get(r.h, &st[0]));
   require_unchanged(r.h, before, "coil_stats_get");
-  FUZZ_REQUIRE((s == COIL_OK) == (size == sizeof(coil_stats)),
-               "coil_stats_get with struct_size %u returned %d", size, (int)s);
+  FUZZ_REQUIRE((s == COIL_OK) == (size >= v1), "coil_stats_get with struct_size %u returned %d",
+               size, (int)s);
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&st[0]);
+  for (size_t i = size; s == COIL_OK && i < sizeof st[0]; ++i)
+    FUZZ_REQUIRE(bytes[i] == 0xAB, "coil_stats_get with struct_size %u wrote byte %zu", size, i);
   if (s != COIL_OK) {
     FUZZ_REQUIRE(s == COIL_ERR_STRUCT_SIZE, "coil_stats_get: %d", (int)s);
     return;

@@ -75,7 +75,7 @@ void check_init(Input& in, Init init, uint32_t v1, const char* call) {
 void edit_config(Input& in, coil_config& c) {
   unsigned edits = in.u8() % 8;
   for (unsigned e = 0; e < edits; ++e) {
-    switch (in.u8() % 29) {
+    switch (in.u8() % 32) {
       case 0: c.stm_capacity = u32_value(in); break;
       case 1: c.t_a = f64_value(in); break;
       case 2: c.t_p = f64_value(in); break;
@@ -104,7 +104,10 @@ void edit_config(Input& in, coil_config& c) {
       case 25: c.reserved2 = i32_value(in); break;
       case 26: c.item_prototype = i32_value(in); break;
       case 27: c.reserved3 = i32_value(in); break;
-      default: c.min_a_subevent_seconds = f64_value(in); break;
+      case 28: c.min_a_subevent_seconds = f64_value(in); break;
+      case 29: c.relevance_alpha = f64_value(in); break;
+      case 30: c.max_relevant_channels = u32_value(in); break;
+      default: c.reserved4 = static_cast<uint32_t>(i32_value(in)); break;
     }
   }
 }
@@ -227,6 +230,7 @@ void run(Input& in) {
   uint8_t shape = in.u8();
   edit_config(in, config);
   if ((shape & 0x03) == 0x03) config.struct_size = u32_value(in);
+  if ((shape & 0x03) == 0x02) config.struct_size = kConfigV1;  // an older caller
   Heap heap;
   bool hooked = !(shape & 0x04);
   if (hooked) config.allocator = heap.hooks();

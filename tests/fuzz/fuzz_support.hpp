@@ -219,7 +219,8 @@ inline bool same_counters(const coil_stats& a, const coil_stats& b) {
          a.items_evicted == b.items_evicted && a.timeline_evicted == b.timeline_evicted &&
          a.subevents_dropped == b.subevents_dropped && a.pairs_dropped == b.pairs_dropped &&
          a.decisions == b.decisions && a.arena_bytes == b.arena_bytes &&
-         a.allocator_calls == b.allocator_calls;
+         a.allocator_calls == b.allocator_calls && a.relevant_channels == b.relevant_channels &&
+         a.relevant_capped == b.relevant_capped && a.span_sizes_dropped == b.span_sizes_dropped;
 }
 
 // No counter went down from a to b.
@@ -232,7 +233,7 @@ inline bool counters_grew(const coil_stats& a, const coil_stats& b) {
          b.items_evicted >= a.items_evicted && b.timeline_evicted >= a.timeline_evicted &&
          b.subevents_dropped >= a.subevents_dropped && b.pairs_dropped >= a.pairs_dropped &&
          b.decisions >= a.decisions && a.arena_bytes == b.arena_bytes &&
-         a.allocator_calls == b.allocator_calls;
+         a.allocator_calls == b.allocator_calls && b.span_sizes_dropped >= a.span_sizes_dropped;
 }
 
 // What a call may not change: the counters, the LTM size and the mode.

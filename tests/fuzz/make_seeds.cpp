@@ -65,6 +65,8 @@ void config_bytes(Seed& s, uint8_t odd = 0) {
   s.b(24).b(0).b(0).b(191).b(9).b(2).b(2).b(0).b(3).b(3).b(1).b(0).b(7);
   // ltm timeline pairs subevents smoothing measure conflict log skip proto min_sub
   s.b(63).b(127).b(31).b(127).b(0).b(1).b(2).b(0).b(1).b(0).b(2);
+  // relevance_alpha (0.3) max_relevant_channels (6), then the oddity byte
+  s.b(0).b(5);
   s.b(odd);
 }
 
@@ -120,6 +122,16 @@ int main(int argc, char** argv) {
     task2_channels(s);
     learn_and_act(s, 4);
     ok &= write(calls, "task2-random-no-match", s);
+  }
+  for (unsigned proto = 1; proto <= 2; ++proto) {  // COIL_PROTOTYPE_CENTROID, _MAJORITY
+    Seed s;
+    s.b(kFlagConfig);
+    config_bytes(s);
+    s.bytes[1 + 22] = static_cast<uint8_t>(proto);  // item_prototype
+    s.bytes[1 + 24] = 1;                            // relevance_alpha 1: every channel
+    task2_channels(s);
+    learn_and_act(s, 4);
+    ok &= write(calls, proto == 1 ? "task2-prototype-centroid" : "task2-prototype-majority", s);
   }
   {  // A failing allocator, then re-created with a working one.
     Seed s;
@@ -191,7 +203,7 @@ int main(int argc, char** argv) {
     s.op(kOpBurst).b(255).b(11);
     for (unsigned i : {0u, 1u, 200u, 230u, 245u})
       for (unsigned m : {0u, 100u, 101u, 200u, 230u}) s.op(kOpItem).b(i).b(m);
-    for (unsigned st : {0u, 210u, 240u}) s.op(kOpStats).b(st);
+    for (unsigned st : {0u, 190u, 220u, 240u}) s.op(kOpStats).b(st);
     s.op(kOpEstimate);
     for (unsigned k = 0; k < 17; ++k) s.op(kOpNullHandle).b(k);
     ok &= write(calls, "introspection-null-handles", s);
@@ -210,7 +222,7 @@ int main(int argc, char** argv) {
     ok &= write(calls, "feature-helpers", s);
   }
   {  // Odd channel sets: one channel, no perception, bad names and labels.
-    for (unsigned odd = 0; odd < 16; ++odd) {
+    for (unsigned odd = 0; odd < 256u - kOdd; ++odd) {
       Seed s;
       s.b(0);
       s.b(2 - 2);
@@ -232,10 +244,10 @@ int main(int argc, char** argv) {
     ok &= write(calls, "labels-extreme", huge);
   }
   {  // Odd configs.
-    for (unsigned odd = 0; odd < 16; ++odd) {
+    for (unsigned odd = 0; odd < 256u - kConfigOdd; ++odd) {
       Seed s;
       s.b(kFlagConfig);
-      config_bytes(s, static_cast<uint8_t>(kOdd + odd));
+      config_bytes(s, static_cast<uint8_t>(kConfigOdd + odd));
       task1_channels(s);
       s.op(kOpBurst).b(20).b(1);
       ok &= write(calls, "config-odd-" + std::to_string(odd), s);
