@@ -23,6 +23,7 @@ option(COIL_WARNINGS_AS_ERRORS "Make compiler warnings in libcoil's own code err
   OFF)
 option(COIL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(COIL_COVERAGE "Build with gcov instrumentation (--coverage; scripts/coverage.sh)" OFF)
+option(COIL_INSTALL "Add libcoil's install rules (headers, libraries, coil.pc, CMake package)" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,8 +37,14 @@ endif()
 
 include(GNUInstallDirs)
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(fmt REQUIRED)
+# Header-only use, privately; a parent project that already has the
+# targets (its own add_subdirectory of Eigen or fmt) is not asked for them again.
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+if(NOT TARGET fmt::fmt-header-only)
+  find_package(fmt REQUIRED)
+endif()
 
 # COIL_WARNINGS, the shared library's link options, libcoil.a's link needs.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/CoilToolchain.cmake)
@@ -110,58 +117,60 @@ add_library(coil::coil_static ALIAS coil_static)
 # Headers (the whole include/coil directory: coil.h, and coil.hpp when it
 # exists), libcoil.so.<ABI major> with its symlinks, libcoil.a, coil.pc and
 # the CMake package coil (targets coil::coil and coil::coil_static).
-include(CMakePackageConfigHelpers)
-set(COIL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/coil CACHE STRING
-  "Where the CMake package files go, relative to the prefix")
-set(COIL_INSTALL_PKGCONFIGDIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig CACHE STRING
-  "Where coil.pc goes, relative to the prefix")
+if(COIL_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(COIL_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/coil CACHE STRING
+    "Where the CMake package files go, relative to the prefix")
+  set(COIL_INSTALL_PKGCONFIGDIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig CACHE STRING
+    "Where coil.pc goes, relative to the prefix")
 
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/coil
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-  COMPONENT coil_development
-  FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
-install(TARGETS coil coil_static EXPORT coilTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_runtime
-    NAMELINK_COMPONENT coil_development
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_development
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT coil_runtime)
-install(EXPORT coilTargets
-  NAMESPACE coil::
-  DESTINATION ${COIL_INSTALL_CMAKEDIR}
-  COMPONENT coil_development)
-configure_package_config_file(
-  ${CMAKE_CURRENT_SOURCE_DIR}/cmake/coilConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
-  INSTALL_DESTINATION ${COIL_INSTALL_CMAKEDIR})
-write_basic_package_version_file(
-  ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
-  VERSION ${PROJECT_VERSION}
-  COMPATIBILITY SameMajorVersion)
-install(FILES
-  ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
-  ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
-  DESTINATION ${COIL_INSTALL_CMAKEDIR}
-  COMPONENT coil_development)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/coil
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    COMPONENT coil_development
+    FILES_MATCHING PATTERN "*.h" PATTERN "*.hpp")
+  install(TARGETS coil coil_static EXPORT coilTargets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_runtime
+      NAMELINK_COMPONENT coil_development
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT coil_development
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT coil_runtime)
+  install(EXPORT coilTargets
+    NAMESPACE coil::
+    DESTINATION ${COIL_INSTALL_CMAKEDIR}
+    COMPONENT coil_development)
+  configure_package_config_file(
+    ${CMAKE_CURRENT_SOURCE_DIR}/cmake/coilConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
+    INSTALL_DESTINATION ${COIL_INSTALL_CMAKEDIR})
+  write_basic_package_version_file(
+    ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
+    VERSION ${PROJECT_VERSION}
+    COMPATIBILITY SameMajorVersion)
+  install(FILES
+    ${CMAKE_CURRENT_BINARY_DIR}/coilConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/coilConfigVersion.cmake
+    DESTINATION ${COIL_INSTALL_CMAKEDIR}
+    COMPONENT coil_development)
 
-# coil.pc is written at install time, so that its prefix is the one installed
-# to (`cmake --install build --prefix <dir>` included).  Configuring leaves
-# the prefix as @CMAKE_INSTALL_PREFIX@ for the install step to fill in.
-set(COIL_PC_PREFIX "@CMAKE_INSTALL_PREFIX@")
-foreach(dir LIBDIR INCLUDEDIR)
-  if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
-    set(COIL_PC_${dir} "${CMAKE_INSTALL_${dir}}")
-  else()
-    set(COIL_PC_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
-  endif()
-endforeach()
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pkgconfig/coil.pc.in
-  ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install @ONLY)
-install(CODE "configure_file(\"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install\"
-  \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc\" @ONLY)"
-  COMPONENT coil_development)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc
-  DESTINATION ${COIL_INSTALL_PKGCONFIGDIR}
-  COMPONENT coil_development)
+  # coil.pc is written at install time, so that its prefix is the one installed
+  # to (`cmake --install build --prefix <dir>` included).  Configuring leaves
+  # the prefix as @CMAKE_INSTALL_PREFIX@ for the install step to fill in.
+  set(COIL_PC_PREFIX "@CMAKE_INSTALL_PREFIX@")
+  foreach(dir LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${dir}}")
+      set(COIL_PC_${dir} "${CMAKE_INSTALL_${dir}}")
+    else()
+      set(COIL_PC_${dir} "\${prefix}/${CMAKE_INSTALL_${dir}}")
+    endif()
+  endforeach()
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/pkgconfig/coil.pc.in
+    ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install @ONLY)
+  install(CODE "configure_file(\"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc.at-install\"
+    \"${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc\" @ONLY)"
+    COMPONENT coil_development)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pkgconfig/coil.pc
+    DESTINATION ${COIL_INSTALL_PKGCONFIGDIR}
+    COMPONENT coil_development)
+endif()
 
 if(COIL_BUILD_TESTS)
   enable_testing()

@@ -60,11 +60,13 @@ tests_status=0
 out=$build/coverage
 rm -rf "$out"
 mkdir -p "$out/html"
+# The .gcda files are searched for in this build only (by default gcovr
+# searches the whole root, and so every other coverage build under build/).
 gcovr_args=(--root "$root" --filter "$root/src/" --object-directory "$build"
   --gcov-executable "$gcov" --exclude-unreachable-branches --exclude-throw-branches)
 gcovr "${gcovr_args[@]}" --json-summary-pretty --json-summary "$out/summary.json" \
-  --txt "$out/coverage.txt" --html-details "$out/html/index.html" >/dev/null
-gcovr "${gcovr_args[@]}" --branches --txt "$out/branches.txt" >/dev/null
+  --txt "$out/coverage.txt" --html-details "$out/html/index.html" "$build" >/dev/null
+gcovr "${gcovr_args[@]}" --branches --txt "$out/branches.txt" "$build" >/dev/null
 
 # The figures, from gcovr's summary.
 read -r line_pct line_cov line_total branch_pct branch_cov branch_total < <(python3 - "$out/summary.json" <<'PY'
