@@ -373,7 +373,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     for (double a : kTask2Affiliations) {
       std::vector<double> p = {b, a};
       const std::vector<double>& tail =
-          b == COIL_BEARING_NONE ? contexts.front().none : contexts.front().visible;
+          b == double(COIL_BEARING_NONE) ? contexts.front().none : contexts.front().visible;
       p.insert(p.end(), tail.begin(), tail.end());
       learner.decide(p);
     }
@@ -401,7 +401,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       for (double b : kTask2Bearings) {
         for (double a : kTask2Affiliations) {
           std::vector<double> p = {b, a};
-          const std::vector<double>& tail = b == COIL_BEARING_NONE ? c.none : c.visible;
+          const std::vector<double>& tail = b == double(COIL_BEARING_NONE) ? c.none : c.visible;
           p.insert(p.end(), tail.begin(), tail.end());
           const StateDecision x = reselect(items, learner.channels(), p, Rule::HighestMI, fallback,
                                            cfg.learner.config.conflict_rule);

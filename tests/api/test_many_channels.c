@@ -250,7 +250,7 @@ static const double kBinary[] = {0, 1};
 typedef struct many {
   uint32_t perceptions, channels;
   coil_channel_def ch[64];
-  char names[64][8];
+  char names[64][16];
   uint32_t value[64]; /* label index per channel (index 0: the action) */
   counting_allocator counter;
   coil_t* h;
@@ -271,7 +271,7 @@ static void many_create(many* m, uint32_t perceptions) {
   m->ch[1] = channel_def(COIL_KIND_PERCEPTION, "target", kTarget3, 3, 0.0);
   m->ch[1].scale = COIL_SCALE_NOMINAL;
   for (uint32_t c = 2; c < m->channels; ++c) {
-    snprintf(m->names[c], sizeof m->names[c], "p%u", c - 1);
+    snprintf(m->names[c], sizeof m->names[c], "p%u", (unsigned)((c - 1) % 100u));
     m->ch[c] = channel_def(COIL_KIND_PERCEPTION, m->names[c], kBinary, 2, 0.0);
   }
   assert_ok(NULL, coil_config_init(&cfg, (uint32_t)sizeof cfg));
