@@ -128,41 +128,52 @@ void Engine::close_a_event(const ClosedAEvent& a) {
 void Engine::filter_candidates(double now) {
   if (!candidates_arrived_ || mtm_.size() < config_.mtm_min) return;
   candidates_arrived_ = false;
-  Arena::Mark mark = scratch_.mark();
   // Items are made only over relevant channels: the filter runs on the
   // candidates whose P-span lies inside them.  The others stay in MTM as
   // evidence in waiting (a channel may prove relevant later).
   const Span relevant = relevance_.relevant();
-  Mtm view;
-  bool ok = view.init(scratch_, mtm_.size(), mtm_.a_dims(), mtm_.p_dims());
-  std::uint32_t* full_index = scratch_.alloc_array_uninit<std::uint32_t>(mtm_.size());
+  auto inside = [relevant](const CandidateRef& c) { return (c.p_span & ~relevant) == 0; };
+  std::uint32_t included = 0;
+  for (std::uint32_t j = 0; j < mtm_.size(); ++j) included += inside(mtm_.at(j));
+  if (included < config_.mtm_min) return;
+  Arena::Mark mark = scratch_.mark();
   const std::uint32_t most = items_per_filter_run(config_);
   NewItem* made = scratch_.alloc_array_uninit<NewItem>(most);  // filled up to the count returned
   double* representative = scratch_.alloc_array<double>(channels_.actions().dims);
-  if (!ok || full_index == nullptr || made == nullptr || representative == nullptr) {
+  // When some candidates are left out, the filter runs on a scratch copy of
+  // the others, and its seeds and absorptions are mapped back.
+  Mtm view;
+  std::uint32_t* full_index = nullptr;
+  const bool copy = included < mtm_.size();
+  bool ok = made != nullptr && representative != nullptr;
+  if (copy) {
+    ok = view.init(scratch_, included, mtm_.a_dims(), mtm_.p_dims()) && ok;
+    full_index = scratch_.alloc_array_uninit<std::uint32_t>(included);
+    ok = ok && full_index != nullptr;
+  }
+  if (!ok) {
     scratch_.release(mark);
     log(COIL_LOG_WARNING, "scratch arena too small: mutual-information filtering skipped");
     return;
   }
-  for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
-    const CandidateRef c = mtm_.at(j);
-    if ((c.p_span & ~relevant) != 0) continue;
-    full_index[view.size()] = j;
-    view.push(c.a_span, c.a, c.p_span, c.p, c.perception_first);
-    if (c.absorbed) view.mark_absorbed(view.size() - 1);
-  }
-  if (view.size() < config_.mtm_min) {
-    scratch_.release(mark);
-    return;
-  }
+  if (copy)
+    for (std::uint32_t j = 0; j < mtm_.size(); ++j) {
+      const CandidateRef c = mtm_.at(j);
+      if (!inside(c)) continue;
+      full_index[view.size()] = j;
+      view.push(c.a_span, c.a, c.p_span, c.p, c.perception_first);
+      if (c.absorbed) view.mark_absorbed(view.size() - 1);
+    }
   ++stats_.mi_runs;
   const MiParams params{config_.kappa, config_.mi_threshold, config_.mi_smoothing,
                         config_.mi_measure, config_.skip_universal_categories != 0};
-  std::uint32_t n = mi_filter_run(view, channels_.actions(), channels_.perceptions(), params,
-                                  scratch_, made, most);
-  for (std::uint32_t j = 0; j < view.size(); ++j)
-    if (view.at(j).absorbed) mtm_.mark_absorbed(full_index[j]);
-  for (std::uint32_t i = 0; i < n; ++i) made[i].seed = full_index[made[i].seed];
+  std::uint32_t n = mi_filter_run(copy ? view : mtm_, channels_.actions(), channels_.perceptions(),
+                                  params, scratch_, made, most);
+  if (copy) {
+    for (std::uint32_t j = 0; j < view.size(); ++j)
+      if (view.at(j).absorbed) mtm_.mark_absorbed(full_index[j]);
+    for (std::uint32_t i = 0; i < n; ++i) made[i].seed = full_index[made[i].seed];
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
     const NewItem& m = made[i];
     CandidateRef c = mtm_.at(m.seed);

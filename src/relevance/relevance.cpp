@@ -76,12 +76,6 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   return arena.measuring_only() || (pair_offset_ && seconds_ && runs_ && score_ && scratch_margin_);
 }
 
-void Relevance::clear() {
-  // Called on a fresh instance only; the arrays are zero from the arena.
-  relevant_ = 0;
-  capped_ = 0;
-}
-
 void Relevance::observe(const Label* held, double seconds, const Label* next) {
   if (!(seconds > 0.0)) return;
   const SideSpace& ps = channels_->perceptions();

@@ -44,8 +44,6 @@ class Relevance {
   // per-update work are linear in it).
   static std::size_t cells(const coil_channel_def* defs, std::uint32_t count);
 
-  void clear();
-
   // The labels `held` were in force for `seconds`, and were followed by
   // `next` (a change of some channel).  Called once per change record.
   void observe(const Label* held, double seconds, const Label* next);
