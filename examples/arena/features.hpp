@@ -50,13 +50,13 @@ Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::
 // that one band's step weighs as much as a nominal mismatch and "nothing
 // visible" is one step past the farthest band (not a far-off 100, which
 // makes every category holding it near-universal; see docs/ARENA.md).
-enum : int {
-  kDistWithin2 = 0,   // at most 2 m
-  kDistWithin5 = 1,   // 2 to 5 m
-  kDistWithin10 = 2,  // 5 to 10 m
-  kDistFar = 3,       // beyond 10 m
-  kDistNone = 4       // nothing visible
-};
+// Labels are doubles, as every coil label is, so the bands are double
+// constants rather than an enum (clang's -Wenum-float-conversion).
+constexpr double kDistWithin2 = 0;   // at most 2 m
+constexpr double kDistWithin5 = 1;   // 2 to 5 m
+constexpr double kDistWithin10 = 2;  // 5 to 10 m
+constexpr double kDistFar = 3;       // beyond 10 m
+constexpr double kDistNone = 4;      // nothing visible
 double distance_band(double metres);
 
 // --perception line_of_fire (Task 2): 1 when a live friend the observer can
