@@ -18,7 +18,7 @@
 --            else /usr/local/include, /usr/include.
 --
 -- Errors are raised as coil.Error tables {status, name, message, func}
--- (message is coil_last_error); tostring() gives one line.  Channel and
+-- (message is coil_error_get); tostring() gives one line.  Channel and
 -- item indices are 1-based here (C's are 0-based).  As in C, one learner
 -- belongs to one thread (Lua state) at a time; distinct ones are
 -- independent.
@@ -126,8 +126,8 @@ end
 M.STATUS.OK = M.constants.COIL_OK
 M.STATUS_NAME[M.STATUS.OK] = "OK"
 
-function M.version() return tonumber(lib.coil_version()) end
-function M.version_string() return ffi.string(lib.coil_version_string()) end
+function M.version() return tonumber(lib.coil_version_get()) end
+function M.version_string() return ffi.string(lib.coil_version_get_string()) end
 if math.floor(M.version() / 10000) ~= M.ABI_MAJOR then
   error(("coil: %s is libcoil %s; this module needs ABI %d"):format(libname, M.version_string(),
         M.ABI_MAJOR), 0)
@@ -151,7 +151,7 @@ local function raise(status, handle, func)
   local e = setmetatable({
     status = status,
     name = M.STATUS_NAME[status] or tostring(status),
-    message = ffi.string(lib.coil_last_error(handle)),
+    message = ffi.string(lib.coil_error_get(handle)),
     func = func,
   }, Error)
   error(e, 3)
@@ -334,10 +334,11 @@ function Coil:_describe()
   for i = 0, n[0] - 1 do
     local kind, count, name = ffi.new("int32_t[1]"), ffi.new("uint32_t[1]"),
                               ffi.new("const char*[1]")
-    check(lib.coil_channel_kind(h, i, kind, count), h, "coil_channel_kind")
-    check(lib.coil_channel_name(h, i, name), h, "coil_channel_name")
+    check(lib.coil_channel_get_kind(h, i, kind), h, "coil_channel_get_kind")
+    check(lib.coil_channel_get_label_count(h, i, count), h, "coil_channel_get_label_count")
+    check(lib.coil_channel_get_name(h, i, name), h, "coil_channel_get_name")
     local labels = ffi.new("double[?]", math.max(count[0], 1))
-    check(lib.coil_channel_labels(h, i, labels, count[0], count), h, "coil_channel_labels")
+    check(lib.coil_channel_get_labels(h, i, labels, count[0], count), h, "coil_channel_get_labels")
     local info = { index = i + 1, name = ffi.string(name[0]), kind = tonumber(kind[0]),
                    labels = {} }
     for j = 0, count[0] - 1 do info.labels[j + 1] = labels[j] end
@@ -371,7 +372,7 @@ function Coil:is_closed() return self._h == nil end
 --- The raw coil_t* (still owned by the learner).
 function Coil:handle() return self:_handle() end
 
-function Coil:last_error() return ffi.string(lib.coil_last_error(self:_handle())) end
+function Coil:last_error() return ffi.string(lib.coil_error_get(self:_handle())) end
 
 --- 1-based index of a channel name.
 function Coil:channel_index(name)
@@ -393,7 +394,7 @@ end
 --- Set a channel (name or 1-based index) for the tick being built.
 function Coil:push(channel, value)
   local h = self:_handle()
-  check(lib.coil_push_sensor(h, c_index(self, channel), value), h, "coil_push_sensor")
+  check(lib.coil_channel_push(h, c_index(self, channel), value), h, "coil_channel_push")
 end
 
 function Coil:_prepare()
@@ -430,13 +431,13 @@ end
 
 function Coil:set_mode(mode)
   local h = self:_handle()
-  check(lib.coil_set_mode(h, mode), h, "coil_set_mode")
+  check(lib.coil_mode_set(h, mode), h, "coil_mode_set")
 end
 
 function Coil:mode()
   local h = self:_handle()
   local out = ffi.new("int32_t[1]")
-  check(lib.coil_get_mode(h, out), h, "coil_get_mode")
+  check(lib.coil_mode_get(h, out), h, "coil_mode_get")
   return tonumber(out[0])
 end
 
@@ -464,8 +465,8 @@ function Coil:policy()
   local h = self:_handle()
   local t = ffi.new("coil_policy_table")
   t.struct_size = ffi.sizeof(t)
-  local status = lib.coil_policy(h, t)
-  if status ~= 0 and status ~= M.STATUS.BUFFER_TOO_SMALL then check(status, h, "coil_policy") end
+  local status = lib.coil_policy_get(h, t)
+  if status ~= 0 and status ~= M.STATUS.BUFFER_TOO_SMALL then check(status, h, "coil_policy_get") end
   local rows, pc, ac = tonumber(t.row_count), tonumber(t.perception_count),
                        tonumber(t.action_count)
   local function doubles(n) return ffi.new("double[?]", math.max(n, 1)) end
@@ -477,7 +478,7 @@ function Coil:policy()
   t.perception, t.actions, t.runner_up_actions = perception, actions, runner
   t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
   t.outcome, t.item_id, t.runner_up_item_id = outcome, item, runner_item
-  if rows > 0 then check(lib.coil_policy(h, t), h, "coil_policy") end
+  if rows > 0 then check(lib.coil_policy_get(h, t), h, "coil_policy_get") end
   local out = {}
   for r = 0, tonumber(t.row_count) - 1 do
     local row = { perception = {}, actions = {}, runner_up_actions = {},
@@ -580,13 +581,13 @@ function M.wrap_angle(angle)
 end
 
 function M.turn(before, after, dt, dead_band)
-  check(lib.coil_feature_turn(before, after, dt, dead_band, out1), nil, "coil_feature_turn")
+  check(lib.coil_feature_classify_turn(before, after, dt, dead_band, out1), nil, "coil_feature_classify_turn")
   return out1[0]
 end
 
 function M.motion(dx, dy, dt, heading, dead_band, forward_half_angle)
-  check(lib.coil_feature_motion(dx, dy, dt, heading, dead_band, forward_half_angle, out1), nil,
-        "coil_feature_motion")
+  check(lib.coil_feature_classify_motion(dx, dy, dt, heading, dead_band, forward_half_angle, out1), nil,
+        "coil_feature_classify_motion")
   return out1[0]
 end
 
@@ -601,8 +602,8 @@ function M.bearing(x, y, heading, targets, cone)
   local xy = ffi.new("double[?]", math.max(2 * #targets, 1))
   for i, t in ipairs(targets) do xy[2 * i - 2], xy[2 * i - 1] = t[1], t[2] end
   local label, index = ffi.new("double[1]"), ffi.new("int32_t[1]")
-  check(lib.coil_feature_bearing(x, y, heading, c, xy, #targets, label, index), nil,
-        "coil_feature_bearing")
+  check(lib.coil_feature_classify_bearing(x, y, heading, c, xy, #targets, label, index), nil,
+        "coil_feature_classify_bearing")
   local i = tonumber(index[0])
   return label[0], i >= 0 and i + 1 or nil
 end

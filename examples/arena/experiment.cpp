@@ -367,7 +367,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Policy2 coil_p;
   r.coil = score_task2_across(coil_d, contexts, &coil_p);
   r.peer = score_task2_across(peer_d, contexts);
-  // coil_query against coil_policy in the five states that cannot occur
+  // coil_query against coil_policy_get in the five states that cannot occur
   // too (Learner::decide counts disagreements), in the first context.
   for (double b : kTask2Bearings) {
     for (double a : kTask2Affiliations) {

@@ -12,8 +12,8 @@ namespace {
 
 void check(coil_status s, const char* what) {
   if (s == COIL_OK) return;
-  throw std::runtime_error(std::string(what) + ": " + coil_status_string(s) + ": " +
-                           coil_last_error(nullptr));
+  throw std::runtime_error(std::string(what) + ": " + coil_status_get_string(s) + ": " +
+                           coil_error_get(nullptr));
 }
 
 }  // namespace
@@ -52,10 +52,10 @@ Bearing bearing_of(const Body& observer, const coil_view_cone& cone, const std::
                    const std::vector<int>& index) {
   Bearing b;
   int32_t chosen = -1;
-  check(coil_feature_bearing(observer.x, observer.y, observer.heading, &cone,
-                             xy.empty() ? nullptr : xy.data(), static_cast<uint32_t>(index.size()),
-                             &b.label, &chosen),
-        "coil_feature_bearing");
+  check(coil_feature_classify_bearing(observer.x, observer.y, observer.heading, &cone,
+                                      xy.empty() ? nullptr : xy.data(),
+                                      static_cast<uint32_t>(index.size()), &b.label, &chosen),
+        "coil_feature_classify_bearing");
   b.target = chosen >= 0 ? index[static_cast<std::size_t>(chosen)] : -1;
   return b;
 }
@@ -99,12 +99,12 @@ void ExpertObserver::motion_labels(const Body& expert, double& rotation, double*
     if (motion) *motion = 0.0;
     return;
   }
-  check(coil_feature_turn(last_.heading, expert.heading, dt, f_.turn_dead_band, &rotation),
-        "coil_feature_turn");
+  check(coil_feature_classify_turn(last_.heading, expert.heading, dt, f_.turn_dead_band, &rotation),
+        "coil_feature_classify_turn");
   if (motion) {
-    check(coil_feature_motion(expert.x - last_.x, expert.y - last_.y, dt, expert.heading,
-                              f_.motion_dead_band, f_.forward_half_angle, motion),
-          "coil_feature_motion");
+    check(coil_feature_classify_motion(expert.x - last_.x, expert.y - last_.y, dt, expert.heading,
+                                       f_.motion_dead_band, f_.forward_half_angle, motion),
+          "coil_feature_classify_motion");
   }
   last_ = expert;
 }

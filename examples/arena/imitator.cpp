@@ -61,8 +61,8 @@ std::vector<ChannelSpec> task2_channels() {
 
 void Learner::check(coil_status s, const char* what) const {
   if (s == COIL_OK) return;
-  throw std::runtime_error(std::string(what) + ": " + coil_status_string(s) + ": " +
-                           coil_last_error(h_));
+  throw std::runtime_error(std::string(what) + ": " + coil_status_get_string(s) + ": " +
+                           coil_error_get(h_));
 }
 
 Learner::Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings& settings)
@@ -79,7 +79,7 @@ Learner::Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings
     const ChannelSpec& c = specs_[i];
     coil_channel_def& d = defs[i];
     if (coil_channel_def_init(&d, sizeof d) != COIL_OK) {
-      throw std::runtime_error(std::string("coil_channel_def_init: ") + coil_last_error(nullptr));
+      throw std::runtime_error(std::string("coil_channel_def_init: ") + coil_error_get(nullptr));
     }
     d.kind = c.kind;
     d.name = c.name.c_str();
@@ -98,8 +98,8 @@ Learner::Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings
   coil_status s =
       coil_create(&settings.config, defs.data(), static_cast<uint32_t>(defs.size()), &h_);
   if (s != COIL_OK) {
-    throw std::runtime_error(std::string("coil_create: ") + coil_status_string(s) + ": " +
-                             coil_last_error(nullptr));
+    throw std::runtime_error(std::string("coil_create: ") + coil_status_get_string(s) + ": " +
+                             coil_error_get(nullptr));
   }
   actions_buf_.assign(action_idx_.size(), 0.0);
 }
@@ -108,20 +108,20 @@ Learner::~Learner() { coil_destroy(h_); }
 
 void Learner::observe(double t, const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) {
-    check(coil_push_sensor(h_, static_cast<uint32_t>(i), values[i]), "coil_push_sensor");
+    check(coil_channel_push(h_, static_cast<uint32_t>(i), values[i]), "coil_channel_push");
   }
   check(coil_step(h_, t, nullptr), "coil_step");
   policy_loaded_ = false;
 }
 
 void Learner::set_mode(int mode) {
-  check(coil_set_mode(h_, mode), "coil_set_mode");
+  check(coil_mode_set(h_, mode), "coil_mode_set");
   policy_loaded_ = false;
 }
 
 Choice Learner::act(double t, const std::vector<double>& perception, int* outcome) {
   for (std::size_t i = 0; i < perception.size(); ++i) {
-    check(coil_push_sensor(h_, perception_idx_[i], perception[i]), "coil_push_sensor");
+    check(coil_channel_push(h_, perception_idx_[i], perception[i]), "coil_channel_push");
   }
   coil_decision d{};
   d.struct_size = sizeof d;
@@ -138,7 +138,7 @@ Choice Learner::act(double t, const std::vector<double>& perception, int* outcom
 void Learner::load_policy() {
   policy_loaded_ = true;
   // The table's size first: the product of the perception channels' label
-  // counts (coil_policy refuses more than 2^32 rows).
+  // counts (coil_policy_get refuses more than 2^32 rows).
   std::uint64_t want = 1;
   for (uint32_t i : perception_idx_) {
     want *= specs_[i].labels.size();
@@ -151,8 +151,8 @@ void Learner::load_policy() {
   }
   coil_policy_table t{};
   t.struct_size = sizeof t;
-  coil_status s = coil_policy(h_, &t);
-  if (s != COIL_ERR_BUFFER_TOO_SMALL && s != COIL_OK) check(s, "coil_policy");
+  coil_status s = coil_policy_get(h_, &t);
+  if (s != COIL_ERR_BUFFER_TOO_SMALL && s != COIL_OK) check(s, "coil_policy_get");
   rows_ = t.row_count;
   const std::size_t np = perception_idx_.size(), na = action_idx_.size();
   p_perception_.assign(rows_ * np, 0.0);
@@ -174,7 +174,7 @@ void Learner::load_policy() {
   t.runner_up_actions = p_ru_actions_.data();
   t.runner_up_item_id = p_ru_item_.data();
   t.runner_up_mutual_information = p_ru_mi_.data();
-  check(coil_policy(h_, &t), "coil_policy");
+  check(coil_policy_get(h_, &t), "coil_policy_get");
 }
 
 std::size_t Learner::row_of(const std::vector<double>& perception) const {
@@ -208,7 +208,8 @@ StateDecision Learner::decide(const std::vector<double>& perception) {
   const std::size_t r = row_of(perception);
   if (r >= rows_) return out;  // an undeclared label
   if (!same_actions(&p_perception_[r * np], perception.data(), np)) {
-    throw std::runtime_error("coil_policy's rows are not in the odometer order the arena expects");
+    throw std::runtime_error(
+        "coil_policy_get's rows are not in the odometer order the arena expects");
   }
   if (p_item_[r] != d.item_id || !same_actions(&p_actions_[r * na], actions_buf_.data(), na)) {
     ++inconsistencies_;

@@ -51,7 +51,7 @@ class Learner {
   // Act mode: push the imitator's own perception, step, return the decision.
   Choice act(double t, const std::vector<double>& perception, int* outcome = nullptr);
   // What the learner would do in a perceptual state (coil_query), with the
-  // runner-up of coil_policy for the tie rule.  coil_policy has a row per
+  // runner-up of coil_policy_get for the tie rule.  coil_policy_get has a row per
   // perceptual state; past kMaxPolicyRows (many distractors) it is not
   // read, and ties are then not split (ties_checked() is false).
   StateDecision decide(const std::vector<double>& perception);
@@ -60,7 +60,7 @@ class Learner {
   std::vector<ItemTrace> items() const;
   coil_stats stats() const;
   std::string describe(const ItemTrace& item) const;
-  // States where coil_query and coil_policy disagreed (should stay 0).
+  // States where coil_query and coil_policy_get disagreed (should stay 0).
   int inconsistencies() const { return inconsistencies_; }
   const std::vector<ChannelSpec>& channels() const { return specs_; }
 
@@ -72,7 +72,7 @@ class Learner {
   std::vector<ChannelSpec> specs_;
   std::vector<uint32_t> action_idx_, perception_idx_;
   std::vector<double> actions_buf_;
-  // The row of coil_policy's table holding `perception` (odometer order).
+  // The row of coil_policy_get's table holding `perception` (odometer order).
   std::size_t row_of(const std::vector<double>& perception) const;
 
   bool policy_loaded_ = false;

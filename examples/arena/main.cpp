@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
       write_json(stdout, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
     } else {
       std::fprintf(stdout, "coil-arena: libcoil %s, the arena of docs/ARENA.md\n",
-                   coil_version_string());
+                   coil_version_get_string());
       if (do1) print_task1(stdout, o.info, t1);
       if (do2) print_task2(stdout, o.info, t2);
       if (o.whatif) print_whatif(stdout, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);

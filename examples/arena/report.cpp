@@ -299,7 +299,7 @@ void trace_common(std::FILE* out, const TrialCommon& c) {
                static_cast<unsigned long long>(c.stats.items),
                static_cast<unsigned long long>(c.stats.items_merged), c.peer_states);
   if (c.inconsistencies) {
-    std::fprintf(out, "  WARNING: coil_query and coil_policy disagreed in %d states\n",
+    std::fprintf(out, "  WARNING: coil_query and coil_policy_get disagreed in %d states\n",
                  c.inconsistencies);
   }
   for (const std::string& p : c.policy) std::fprintf(out, "  policy  %s\n", p.c_str());

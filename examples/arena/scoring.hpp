@@ -1,5 +1,5 @@
 // Scoring exactly as the paper (§VI), on any learned policy: COIL's, as
-// coil_query and coil_policy report it, or the peer's.  Definitions in
+// coil_query and coil_policy_get report it, or the peer's.  Definitions in
 // docs/ARENA.md, "Scoring".
 #pragma once
 

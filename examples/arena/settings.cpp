@@ -18,7 +18,7 @@ struct Named {
   int value;
 };
 
-const Named kMeasures[] = {{"bits", COIL_MI_BITS}, {"uncertainty", COIL_MI_UNCERTAINTY}};
+const Named kMeasures[] = {{"bits", COIL_MI_BITS}, {"normalised_min", COIL_MI_NORMALISED_MIN}};
 const Named kSmoothing[] = {{"global", COIL_SMOOTHING_GLOBAL}, {"support", COIL_SMOOTHING_SUPPORT}};
 const Named kConflict[] = {{"highest_mi", COIL_CONFLICT_HIGHEST_MI},
                            {"most_specific", COIL_CONFLICT_MOST_SPECIFIC},
@@ -112,7 +112,7 @@ bool lookup(const Named* names, std::size_t n, const std::string& v, int* out) {
 bool init_settings(LearnerSettings& s, std::string* error) {
   coil_status st = coil_config_init(&s.config, sizeof s.config);
   if (st != COIL_OK) {
-    if (error) *error = std::string("coil_config_init: ") + coil_last_error(nullptr);
+    if (error) *error = std::string("coil_config_init: ") + coil_error_get(nullptr);
     return false;
   }
   // The paper sets firing far from not firing (§VI-B).

@@ -29,7 +29,7 @@ struct LearnerSettings {
 bool init_settings(LearnerSettings& s, std::string* error);
 // name is a coil_config field (stm_capacity, mi_threshold, kappa, mi_measure
 // ...) or CHANNEL.weight / CHANNEL.scale.  Enumerations take their names
-// (mi_measure=bits|uncertainty, mi_smoothing=global|support,
+// (mi_measure=bits|normalised_min, mi_smoothing=global|support,
 // conflict_rule=highest_mi|most_specific, no_match_policy=none|hold|random,
 // item_prototype=seed|centroid)
 // or numbers.

@@ -2,10 +2,10 @@
 #include <coil/coil.h>
 #include <stdio.h>
 
-#define CHECK(call)                                            \
-  if ((call) != COIL_OK) {                                     \
-    fprintf(stderr, "%s: %s\n", #call, coil_last_error(coil)); \
-    return 1;                                                  \
+#define CHECK(call)                                           \
+  if ((call) != COIL_OK) {                                    \
+    fprintf(stderr, "%s: %s\n", #call, coil_error_get(coil)); \
+    return 1;                                                 \
   }
 
 static const char* const kOutcome[] = {"none", "matched", "repeated", "no match", "random", "held"};
@@ -35,12 +35,12 @@ int main(int argc, char** argv) {
   double t, v[3];
   while (demo && fgets(line, sizeof line, demo)) {
     if (sscanf(line, "%lf %lf %lf %lf", &t, &v[0], &v[1], &v[2]) != 4) continue; /* # */
-    for (uint32_t c = 0; c < 3; ++c) CHECK(coil_push_sensor(coil, c, v[c]));
+    for (uint32_t c = 0; c < 3; ++c) CHECK(coil_channel_push(coil, c, v[c]));
     CHECK(coil_step(coil, t, NULL));
   }
   if (demo == NULL) return perror("demonstration"), 1;
   fclose(demo);
-  CHECK(coil_set_mode(coil, COIL_MODE_ACT));
+  CHECK(coil_mode_set(coil, COIL_MODE_ACT));
   double perception[4], actions[4 * 2], mi[4];
   int32_t outcome[4], item[4];
   coil_policy_table table = {.struct_size = sizeof table,
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
                              .outcome = outcome,
                              .item_id = item,
                              .mutual_information = mi};
-  CHECK(coil_policy(coil, &table));
+  CHECK(coil_policy_get(coil, &table));
   for (uint32_t r = 0; r < table.row_count; ++r)
     printf("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)\n", perception[r],
            actions[2 * r], actions[2 * r + 1], kOutcome[outcome[r]], item[r], mi[r]);

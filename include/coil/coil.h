@@ -8,6 +8,14 @@
  * In act mode it chooses actions from what it learned.  The algorithm is
  * specified in docs/DESIGN.md.
  *
+ * Names (docs/API.md): every function is coil_<object>_<verb>, the object
+ * first, then what is done to it: coil_config_init, coil_channel_push,
+ * coil_mode_set, coil_item_find, coil_stats_get.  A read of one property is
+ * the verb get with the property after it (coil_channel_get_name).  The
+ * instance itself is the object of coil_create, coil_destroy, coil_step and
+ * coil_query, whose object part is the library's name alone.  Types are
+ * coil_<noun> (coil_t for the instance), constants COIL_<GROUP>_<NAME>.
+ *
  * ABI rules (see docs/ABI.md):
  *  - every struct passed in starts with `uint32_t struct_size`; the library
  *    reads only the fields that size covers, and fields are only appended;
@@ -122,15 +130,19 @@ enum {
   COIL_SMOOTHING_SUPPORT = 1 /* lambda = n11 / (n11 + kappa)                */
 };
 
-/* What the mutual-information filter maximises. */
+/* What the mutual-information filter maximises (and the unit of
+ * mi_threshold and of every reported mutual_information). */
 enum {
-  COIL_MI_BITS = 0,       /* mutual information in bits (the paper)        */
-  COIL_MI_UNCERTAINTY = 1 /* I / min(H(A), H(P)), the uncertainty coefficient */
+  COIL_MI_BITS = 0,          /* I(A; P) in bits (the paper)                 */
+  COIL_MI_NORMALISED_MIN = 1 /* I(A; P) / min(H(A), H(P)): I normalised by
+                                the smaller entropy, in [0, 1].  Not
+                                Theil's uncertainty coefficient, which
+                                divides by one chosen entropy            */
 };
 
 /* How act mode ranks the items that match a state. */
 enum {
-  COIL_CONFLICT_HIGHEST_MI = 0,   /* highest I first (the paper)           */
+  COIL_CONFLICT_HIGHEST_MI = 0,    /* highest I first (the paper)           */
   COIL_CONFLICT_MOST_SPECIFIC = 1, /* widest P-span first, then highest I  */
   COIL_CONFLICT_NARROWEST = 2      /* widest P-span, then smallest P-radius,
                                       then highest I                      */
@@ -138,11 +150,11 @@ enum {
 
 /* Where a new item's A-prototype comes from. */
 enum {
-  COIL_PROTOTYPE_SEED = 0,    /* the seed candidate's (the paper)          */
+  COIL_PROTOTYPE_SEED = 0,     /* the seed candidate's (the paper)          */
   COIL_PROTOTYPE_CENTROID = 1, /* the mean of the candidates inside both
                                   of its spheres; the radii are kept      */
-  COIL_PROTOTYPE_MAJORITY = 2   /* per channel, the label most of those
-                                  candidates are nearest to               */
+  COIL_PROTOTYPE_MAJORITY = 2  /* per channel, the label most of those
+                                 candidates are nearest to               */
 };
 
 /* Item kinds. */
@@ -372,15 +384,15 @@ typedef struct coil_t coil_t;
 /* ------------------------------------------------------------------ */
 /* Version and status. Safe from any thread; static strings.           */
 /* ------------------------------------------------------------------ */
-COIL_API uint32_t coil_version(void);           /* COIL_VERSION_NUMBER */
-COIL_API const char* coil_version_string(void); /* "1.0.0"             */
-COIL_API const char* coil_status_string(coil_status status);
+COIL_API uint32_t coil_version_get(void);           /* COIL_VERSION_NUMBER */
+COIL_API const char* coil_version_get_string(void); /* "1.0.0"             */
+COIL_API const char* coil_status_get_string(coil_status status);
 
 /* The sentence saying what the last failed call on `coil` got wrong ("" if
  * none).  With coil == NULL: the last failure of a call that had no
  * instance (coil_create, init, helpers) on this thread.  Never NULL; valid
  * until the next call on the same instance (or thread, for NULL). */
-COIL_API const char* coil_last_error(const coil_t* coil);
+COIL_API const char* coil_error_get(const coil_t* coil);
 
 /* ------------------------------------------------------------------ */
 /* Set-up.                                                             */
@@ -401,7 +413,7 @@ COIL_API coil_status coil_memory_estimate(const coil_config* config,
  * numbered 0..channel_count-1 in the order given (at most 64; at least one
  * action and one perception channel).  The one allocation an instance ever
  * makes happens here.  On failure *out is NULL, nothing is left allocated,
- * and coil_last_error(NULL) says why.  Thread: any (the new instance then
+ * and coil_error_get(NULL) says why.  Thread: any (the new instance then
  * belongs to the calling thread until handed over). */
 COIL_API coil_status coil_create(const coil_config* config, const coil_channel_def* channels,
                                  uint32_t channel_count, coil_t** out);
@@ -416,14 +428,17 @@ COIL_API coil_status coil_destroy(coil_t* coil);
 /* ------------------------------------------------------------------ */
 COIL_API coil_status coil_channel_count(const coil_t* coil, uint32_t* out_count);
 COIL_API coil_status coil_channel_find(const coil_t* coil, const char* name, uint32_t* out_index);
-/* Kind (COIL_KIND_*) and label count of channel `index`. */
-COIL_API coil_status coil_channel_kind(const coil_t* coil, uint32_t index, int32_t* out_kind,
-                                       uint32_t* out_label_count);
+/* Kind (COIL_KIND_*) of channel `index`. */
+COIL_API coil_status coil_channel_get_kind(const coil_t* coil, uint32_t index, int32_t* out_kind);
+/* Number of labels of channel `index`. */
+COIL_API coil_status coil_channel_get_label_count(const coil_t* coil, uint32_t index,
+                                                  uint32_t* out_count);
 /* The channel's name; valid while the instance lives. */
-COIL_API coil_status coil_channel_name(const coil_t* coil, uint32_t index, const char** out_name);
+COIL_API coil_status coil_channel_get_name(const coil_t* coil, uint32_t index,
+                                           const char** out_name);
 /* The channel's labels, in declaration order. */
-COIL_API coil_status coil_channel_labels(const coil_t* coil, uint32_t index, double* labels,
-                                         uint32_t capacity, uint32_t* out_count);
+COIL_API coil_status coil_channel_get_labels(const coil_t* coil, uint32_t index, double* labels,
+                                             uint32_t capacity, uint32_t* out_count);
 
 /* ------------------------------------------------------------------ */
 /* The tick.  Thread: instance.  None of these allocate.               */
@@ -432,7 +447,7 @@ COIL_API coil_status coil_channel_labels(const coil_t* coil, uint32_t index, dou
 /* Set channel `channel`'s value for the tick being built (sample and hold:
  * a channel not pushed keeps its last value).  A rejected value changes
  * nothing. */
-COIL_API coil_status coil_push_sensor(coil_t* coil, uint32_t channel, double value);
+COIL_API coil_status coil_channel_push(coil_t* coil, uint32_t channel, double value);
 
 /* Close the tick that starts at `timestamp` (seconds, finite, larger than
  * the previous step's).  Observe mode: segmentation, co-occurrence,
@@ -443,8 +458,8 @@ COIL_API coil_status coil_step(coil_t* coil, double timestamp, coil_decision* de
 /* Switch mode (COIL_MODE_*).  Leaving observe mode closes the open A-event
  * and files what it yields; entering it starts fresh events.  What was
  * learned is kept either way. */
-COIL_API coil_status coil_set_mode(coil_t* coil, int32_t mode);
-COIL_API coil_status coil_get_mode(const coil_t* coil, int32_t* out_mode);
+COIL_API coil_status coil_mode_set(coil_t* coil, int32_t mode);
+COIL_API coil_status coil_mode_get(const coil_t* coil, int32_t* out_mode);
 
 /* ------------------------------------------------------------------ */
 /* What was learned.  None of these change what the instance learned   */
@@ -459,7 +474,7 @@ COIL_API coil_status coil_get_mode(const coil_t* coil, int32_t* out_mode);
 COIL_API coil_status coil_query(const coil_t* coil, const double* perception,
                                 uint32_t perception_count, coil_decision* decision);
 
-COIL_API coil_status coil_policy(const coil_t* coil, coil_policy_table* table);
+COIL_API coil_status coil_policy_get(const coil_t* coil, coil_policy_table* table);
 
 COIL_API coil_status coil_item_count(const coil_t* coil, uint32_t* out_count);
 /* Item `index` (0 = oldest) of LTM. */
@@ -470,7 +485,7 @@ COIL_API coil_status coil_stats_get(const coil_t* coil, coil_stats* out);
 /* ------------------------------------------------------------------ */
 /* Feature extraction (DESIGN.md step 1).  Angles in radians, measured  */
 /* anticlockwise (x right, y up); a clockwise turn is label 1.          */
-/* Thread: any (a failure sets this thread's coil_last_error(NULL)).    */
+/* Thread: any (a failure sets this thread's coil_error_get(NULL)).    */
 /* ------------------------------------------------------------------ */
 
 /* angle wrapped into (-pi, pi]. */
@@ -478,24 +493,24 @@ COIL_API coil_status coil_feature_wrap_angle(double angle, double* out);
 
 /* Turning direction between two headings `dt` seconds apart: 1 clockwise,
  * -1 anticlockwise, 0 when the turn rate is at most `dead_band` rad/s. */
-COIL_API coil_status coil_feature_turn(double heading_before, double heading_after, double dt,
-                                       double dead_band, double* out_label);
+COIL_API coil_status coil_feature_classify_turn(double heading_before, double heading_after,
+                                                double dt, double dead_band, double* out_label);
 
 /* Motion relative to heading from a displacement over `dt` seconds: 0 when
  * the speed is at most `dead_band`, 1 when the displacement is within
  * `forward_half_angle` of `heading`, -1 otherwise ("other than forward"). */
-COIL_API coil_status coil_feature_motion(double dx, double dy, double dt, double heading,
-                                         double dead_band, double forward_half_angle,
-                                         double* out_label);
+COIL_API coil_status coil_feature_classify_motion(double dx, double dy, double dt, double heading,
+                                                  double dead_band, double forward_half_angle,
+                                                  double* out_label);
 
 /* The bearing class (COIL_BEARING_*) of the visible target nearest the
  * centre of view of an observer at (x, y) facing `heading`.  targets_xy
  * holds target_count (x, y) pairs.  out_target_index (may be NULL) gets the
  * chosen target's index, or -1 when none is visible. */
-COIL_API coil_status coil_feature_bearing(double x, double y, double heading,
-                                          const coil_view_cone* cone, const double* targets_xy,
-                                          uint32_t target_count, double* out_label,
-                                          int32_t* out_target_index);
+COIL_API coil_status coil_feature_classify_bearing(double x, double y, double heading,
+                                                   const coil_view_cone* cone,
+                                                   const double* targets_xy, uint32_t target_count,
+                                                   double* out_label, int32_t* out_target_index);
 
 /* COIL_CDEF_END */
 

@@ -8,7 +8,7 @@
  *
  * Errors.  Every fallible call returns Result<T> (or Status = Result<void>),
  * which holds either a value or an Error {code, message}; the message is the
- * instance's coil_last_error() sentence, copied.  The facade never throws by
+ * instance's coil_error_get() sentence, copied.  The facade never throws by
  * itself.  Result::value() on an error throws coil::Exception when the
  * including code has exceptions enabled, and calls std::abort() when it is
  * compiled with -fno-exceptions (test ok() first there).  Define
@@ -85,7 +85,7 @@ enum class Smoothing : int32_t {
   kGlobal = COIL_SMOOTHING_GLOBAL,
   kSupport = COIL_SMOOTHING_SUPPORT
 };
-enum class MiMeasure : int32_t { kBits = COIL_MI_BITS, kUncertainty = COIL_MI_UNCERTAINTY };
+enum class MiMeasure : int32_t { kBits = COIL_MI_BITS, kNormalisedMin = COIL_MI_NORMALISED_MIN };
 enum class ConflictRule : int32_t {
   kHighestMi = COIL_CONFLICT_HIGHEST_MI,
   kMostSpecific = COIL_CONFLICT_MOST_SPECIFIC,
@@ -117,13 +117,13 @@ enum class Bearing : int32_t {
 };
 
 // Static strings; safe from any thread.
-inline uint32_t version() { return coil_version(); }
-inline const char* version_string() { return coil_version_string(); }
-inline const char* status_string(coil_status code) { return coil_status_string(code); }
+inline uint32_t version() { return coil_version_get(); }
+inline const char* version_string() { return coil_version_get_string(); }
+inline const char* status_string(coil_status code) { return coil_status_get_string(code); }
 // True when the library loaded at run time has the ABI major this header
 // was written for.
 inline bool header_matches_library() {
-  return coil_version() / 10000u == static_cast<uint32_t>(COIL_VERSION_MAJOR);
+  return coil_version_get() / 10000u == static_cast<uint32_t>(COIL_VERSION_MAJOR);
 }
 
 // ------------------------------------------------------------------
@@ -131,9 +131,9 @@ inline bool header_matches_library() {
 // ------------------------------------------------------------------
 struct Error {
   coil_status code = COIL_OK;
-  std::string message;  // coil_last_error() at the time of the failure
+  std::string message;  // coil_error_get() at the time of the failure
   StatusCode status() const { return static_cast<StatusCode>(code); }
-  const char* name() const { return coil_status_string(code); }
+  const char* name() const { return coil_status_get_string(code); }
 };
 
 #if COIL_HPP_EXCEPTIONS
@@ -220,7 +220,7 @@ namespace detail {
 inline Error make_error(coil_status code, const coil_t* coil) {
   Error error;
   error.code = code;
-  error.message = coil_last_error(coil);
+  error.message = coil_error_get(coil);
   return error;
 }
 inline Status check(coil_status code, const coil_t* coil) {
@@ -507,7 +507,7 @@ class Engine {
   }
   explicit operator bool() const { return coil_ != nullptr; }
   // The sentence of the last failed call on this instance ("" if none).
-  const char* last_error() const { return coil_last_error(coil_); }
+  const char* last_error() const { return coil_error_get(coil_); }
 
   // Channels.
   uint32_t channel_count() const { return channels_; }
@@ -523,11 +523,12 @@ class Engine {
     int32_t kind = 0;
     uint32_t count = 0;
     const char* name = nullptr;
-    coil_status s = coil_channel_kind(coil_, index, &kind, &count);
-    if (s == COIL_OK) s = coil_channel_name(coil_, index, &name);
+    coil_status s = coil_channel_get_kind(coil_, index, &kind);
+    if (s == COIL_OK) s = coil_channel_get_label_count(coil_, index, &count);
+    if (s == COIL_OK) s = coil_channel_get_name(coil_, index, &name);
     if (s == COIL_OK) {
       info.labels.resize(count);
-      s = coil_channel_labels(coil_, index, info.labels.data(), count, &count);
+      s = coil_channel_get_labels(coil_, index, info.labels.data(), count, &count);
     }
     if (s != COIL_OK) return detail::make_error(s, coil_);
     info.name = name;
@@ -538,7 +539,7 @@ class Engine {
 
   // The tick.
   Status push(uint32_t channel, double value) {
-    return detail::check(coil_push_sensor(coil_, channel, value), coil_);
+    return detail::check(coil_channel_push(coil_, channel, value), coil_);
   }
   // Closes the tick; `out` may be nullptr.  Reuses out->actions' storage.
   Status step(double timestamp, Decision* out) {
@@ -553,11 +554,11 @@ class Engine {
     return d;
   }
   Status set_mode(Mode mode) {
-    return detail::check(coil_set_mode(coil_, static_cast<int32_t>(mode)), coil_);
+    return detail::check(coil_mode_set(coil_, static_cast<int32_t>(mode)), coil_);
   }
   Result<Mode> mode() const {
     int32_t m = 0;
-    coil_status s = coil_get_mode(coil_, &m);
+    coil_status s = coil_mode_get(coil_, &m);
     if (s != COIL_OK) return detail::make_error(s, coil_);
     return static_cast<Mode>(m);
   }
@@ -576,7 +577,7 @@ class Engine {
   Result<PolicyTable> policy() const {
     coil_policy_table t{};
     t.struct_size = static_cast<uint32_t>(sizeof t);
-    coil_status s = coil_policy(coil_, &t);  // capacity 0: asks for the size
+    coil_status s = coil_policy_get(coil_, &t);  // capacity 0: asks for the size
     if (s != COIL_OK && s != COIL_ERR_BUFFER_TOO_SMALL) return detail::make_error(s, coil_);
     const uint32_t rows = t.row_count;
     const uint32_t pc = t.perception_count;
@@ -594,7 +595,7 @@ class Engine {
     t.runner_up_item_id = runner_item.data();
     t.runner_up_mutual_information = runner_mi.data();
     if (rows > 0) {
-      s = coil_policy(coil_, &t);
+      s = coil_policy_get(coil_, &t);
       if (s != COIL_OK) return detail::make_error(s, coil_);
     }
     PolicyTable table;
@@ -671,8 +672,7 @@ class Engine {
     if (coil_ == nullptr || coil_channel_count(coil_, &channels_) != COIL_OK) return;
     for (uint32_t i = 0; i < channels_; ++i) {
       int32_t kind = -1;
-      uint32_t labels = 0;
-      if (coil_channel_kind(coil_, i, &kind, &labels) == COIL_OK && kind == COIL_KIND_ACTION) {
+      if (coil_channel_get_kind(coil_, i, &kind) == COIL_OK && kind == COIL_KIND_ACTION) {
         ++actions_;
       }
     }
@@ -713,14 +713,15 @@ inline Result<double> wrap_angle(double angle) {
 inline Result<double> turn(double heading_before, double heading_after, double dt,
                            double dead_band) {
   double out = 0.0;
-  coil_status s = coil_feature_turn(heading_before, heading_after, dt, dead_band, &out);
+  coil_status s = coil_feature_classify_turn(heading_before, heading_after, dt, dead_band, &out);
   if (s != COIL_OK) return detail::make_error(s, nullptr);
   return out;
 }
 inline Result<double> motion(double dx, double dy, double dt, double heading, double dead_band,
                              double forward_half_angle) {
   double out = 0.0;
-  coil_status s = coil_feature_motion(dx, dy, dt, heading, dead_band, forward_half_angle, &out);
+  coil_status s =
+      coil_feature_classify_motion(dx, dy, dt, heading, dead_band, forward_half_angle, &out);
   if (s != COIL_OK) return detail::make_error(s, nullptr);
   return out;
 }
@@ -729,7 +730,7 @@ inline Result<BearingResult> bearing(double x, double y, double heading, const V
                                      const std::vector<double>& targets_xy) {
   BearingResult out;
   coil_view_cone c = cone.raw();
-  coil_status s = coil_feature_bearing(
+  coil_status s = coil_feature_classify_bearing(
       x, y, heading, &c, targets_xy.empty() ? nullptr : targets_xy.data(),
       static_cast<uint32_t>(targets_xy.size() / 2), &out.label, &out.target_index);
   if (s != COIL_OK) return detail::make_error(s, nullptr);

@@ -92,11 +92,11 @@ coil_status read_channels(const coil_channel_def* in, std::uint32_t count, coil_
 
 extern "C" {
 
-COIL_API uint32_t coil_version(void) { return COIL_VERSION_NUMBER; }
+COIL_API uint32_t coil_version_get(void) { return COIL_VERSION_NUMBER; }
 
-COIL_API const char* coil_version_string(void) { return "1.0.0"; }
+COIL_API const char* coil_version_get_string(void) { return "1.0.0"; }
 
-COIL_API const char* coil_status_string(coil_status status) {
+COIL_API const char* coil_status_get_string(coil_status status) {
   switch (status) {
     case COIL_OK:
       return "ok";
@@ -127,7 +127,7 @@ COIL_API const char* coil_status_string(coil_status status) {
   }
 }
 
-COIL_API const char* coil_last_error(const coil_t* h) {
+COIL_API const char* coil_error_get(const coil_t* h) {
   return h ? engine_of(h)->error().c_str() : coil::thread_error().c_str();
 }
 
@@ -294,44 +294,53 @@ coil_status check_channel(const Engine* e, std::uint32_t index, const char* fn) 
 }
 }  // namespace
 
-COIL_API coil_status coil_channel_kind(const coil_t* h, uint32_t index, int32_t* out_kind,
-                                       uint32_t* out_label_count) {
-  COIL_NEED_HANDLE(h, "coil_channel_kind");
+COIL_API coil_status coil_channel_get_kind(const coil_t* h, uint32_t index, int32_t* out_kind) {
+  COIL_NEED_HANDLE(h, "coil_channel_get_kind");
   const Engine* e = engine_of(h);
-  if (coil_status s = check_channel(e, index, "coil_channel_kind")) return s;
-  if (out_kind == nullptr && out_label_count == nullptr)
-    return e->error().set(COIL_ERR_NULL_ARGUMENT,
-                          "coil_channel_kind: out_kind and out_label_count are both NULL");
-  if (out_kind) *out_kind = e->channels().at(index).kind;
-  if (out_label_count) *out_label_count = e->channels().slot(index).label_count;
+  if (coil_status s = check_channel(e, index, "coil_channel_get_kind")) return s;
+  if (out_kind == nullptr)
+    return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_channel_get_kind: out_kind is NULL");
+  *out_kind = e->channels().at(index).kind;
   return COIL_OK;
 }
 
-COIL_API coil_status coil_channel_name(const coil_t* h, uint32_t index, const char** out_name) {
-  COIL_NEED_HANDLE(h, "coil_channel_name");
+COIL_API coil_status coil_channel_get_label_count(const coil_t* h, uint32_t index,
+                                                  uint32_t* out_count) {
+  COIL_NEED_HANDLE(h, "coil_channel_get_label_count");
   const Engine* e = engine_of(h);
-  if (coil_status s = check_channel(e, index, "coil_channel_name")) return s;
+  if (coil_status s = check_channel(e, index, "coil_channel_get_label_count")) return s;
+  if (out_count == nullptr)
+    return e->error().set(COIL_ERR_NULL_ARGUMENT,
+                          "coil_channel_get_label_count: out_count is NULL");
+  *out_count = e->channels().slot(index).label_count;
+  return COIL_OK;
+}
+
+COIL_API coil_status coil_channel_get_name(const coil_t* h, uint32_t index, const char** out_name) {
+  COIL_NEED_HANDLE(h, "coil_channel_get_name");
+  const Engine* e = engine_of(h);
+  if (coil_status s = check_channel(e, index, "coil_channel_get_name")) return s;
   if (out_name == nullptr)
-    return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_channel_name: out_name is NULL");
+    return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_channel_get_name: out_name is NULL");
   *out_name = e->channels().at(index).name;
   return COIL_OK;
 }
 
-COIL_API coil_status coil_channel_labels(const coil_t* h, uint32_t index, double* labels,
-                                         uint32_t capacity, uint32_t* out_count) {
-  COIL_NEED_HANDLE(h, "coil_channel_labels");
+COIL_API coil_status coil_channel_get_labels(const coil_t* h, uint32_t index, double* labels,
+                                             uint32_t capacity, uint32_t* out_count) {
+  COIL_NEED_HANDLE(h, "coil_channel_get_labels");
   const Engine* e = engine_of(h);
-  if (coil_status s = check_channel(e, index, "coil_channel_labels")) return s;
+  if (coil_status s = check_channel(e, index, "coil_channel_get_labels")) return s;
   if (out_count == nullptr)
-    return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_channel_labels: out_count is NULL");
+    return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_channel_get_labels: out_count is NULL");
   const coil::ChannelSlot& slot = e->channels().slot(index);
   *out_count = slot.label_count;
   if (labels == nullptr && capacity != 0)
     return e->error().set(COIL_ERR_NULL_ARGUMENT,
-                          "coil_channel_labels: labels is NULL but capacity is {}", capacity);
+                          "coil_channel_get_labels: labels is NULL but capacity is {}", capacity);
   if (capacity < slot.label_count)
     return e->error().set(COIL_ERR_BUFFER_TOO_SMALL,
-                          "coil_channel_labels: capacity is {} but channel {} has {} labels",
+                          "coil_channel_get_labels: capacity is {} but channel {} has {} labels",
                           capacity, index, slot.label_count);
   std::memcpy(labels, slot.labels, sizeof(double) * slot.label_count);
   return COIL_OK;
@@ -339,10 +348,10 @@ COIL_API coil_status coil_channel_labels(const coil_t* h, uint32_t index, double
 
 // --- The tick -----------------------------------------------------------
 
-COIL_API coil_status coil_push_sensor(coil_t* h, uint32_t channel, double value) {
-  COIL_NEED_HANDLE(h, "coil_push_sensor");
+COIL_API coil_status coil_channel_push(coil_t* h, uint32_t channel, double value) {
+  COIL_NEED_HANDLE(h, "coil_channel_push");
   Engine* e = engine_of(h);
-  return guarded(e->error(), "coil_push_sensor", [&] { return e->push(channel, value); });
+  return guarded(e->error(), "coil_channel_push", [&] { return e->push(channel, value); });
 }
 
 COIL_API coil_status coil_step(coil_t* h, double timestamp, coil_decision* decision) {
@@ -358,16 +367,16 @@ COIL_API coil_status coil_step(coil_t* h, double timestamp, coil_decision* decis
   });
 }
 
-COIL_API coil_status coil_set_mode(coil_t* h, int32_t mode) {
-  COIL_NEED_HANDLE(h, "coil_set_mode");
+COIL_API coil_status coil_mode_set(coil_t* h, int32_t mode) {
+  COIL_NEED_HANDLE(h, "coil_mode_set");
   Engine* e = engine_of(h);
-  return guarded(e->error(), "coil_set_mode", [&] { return e->set_mode(mode); });
+  return guarded(e->error(), "coil_mode_set", [&] { return e->set_mode(mode); });
 }
 
-COIL_API coil_status coil_get_mode(const coil_t* h, int32_t* out_mode) {
-  COIL_NEED_HANDLE(h, "coil_get_mode");
+COIL_API coil_status coil_mode_get(const coil_t* h, int32_t* out_mode) {
+  COIL_NEED_HANDLE(h, "coil_mode_get");
   if (out_mode == nullptr)
-    return engine_of(h)->error().set(COIL_ERR_NULL_ARGUMENT, "coil_get_mode: out_mode is NULL");
+    return engine_of(h)->error().set(COIL_ERR_NULL_ARGUMENT, "coil_mode_get: out_mode is NULL");
   *out_mode = engine_of(h)->mode();
   return COIL_OK;
 }
@@ -390,16 +399,16 @@ COIL_API coil_status coil_query(const coil_t* h, const double* perception,
   });
 }
 
-COIL_API coil_status coil_policy(const coil_t* h, coil_policy_table* table) {
-  COIL_NEED_HANDLE(h, "coil_policy");
+COIL_API coil_status coil_policy_get(const coil_t* h, coil_policy_table* table) {
+  COIL_NEED_HANDLE(h, "coil_policy_get");
   const Engine* e = engine_of(h);
-  return guarded(e->error(), "coil_policy", [&]() -> coil_status {
+  return guarded(e->error(), "coil_policy_get", [&]() -> coil_status {
     if (table == nullptr)
-      return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_policy: table is NULL");
+      return e->error().set(COIL_ERR_NULL_ARGUMENT, "coil_policy_get: table is NULL");
     constexpr std::uint32_t min = COIL_V1_SIZE(coil_policy_table, runner_up_mutual_information);
     if (table->struct_size < min)
       return e->error().set(COIL_ERR_STRUCT_SIZE,
-                            "coil_policy: table->struct_size is {} (expected at least {})",
+                            "coil_policy_get: table->struct_size is {} (expected at least {})",
                             table->struct_size, min);
     return e->policy(table);
   });

@@ -126,15 +126,15 @@ Engine* Engine::build(void* block, std::size_t bytes, const coil_config& config,
 coil_status Engine::push(std::uint32_t channel, double value) {
   if (channel >= channels_.count())
     return error_.set(COIL_ERR_UNKNOWN_CHANNEL,
-                      "coil_push_sensor: channel is {} but only {} channels are declared (0..{})",
+                      "coil_channel_push: channel is {} but only {} channels are declared (0..{})",
                       channel, channels_.count(), channels_.count() - 1);
   if (!std::isfinite(value))
-    return error_.set(COIL_ERR_BAD_VALUE, "coil_push_sensor: value for channel {} (\"{}\") is {}",
+    return error_.set(COIL_ERR_BAD_VALUE, "coil_channel_push: value for channel {} (\"{}\") is {}",
                       channel, channels_.at(channel).name, value);
   std::uint32_t index = 0;
   if (!channels_.label_index(channel, value, &index))
     return error_.set(COIL_ERR_BAD_VALUE,
-                      "coil_push_sensor: value {} is not a declared label of channel {} (\"{}\"), "
+                      "coil_channel_push: value {} is not a declared label of channel {} (\"{}\"), "
                       "which does not snap",
                       value, channel, channels_.at(channel).name);
   held_[channel] = static_cast<Label>(index);
@@ -164,7 +164,7 @@ coil_status Engine::step(double t, coil_decision* decision) {
 coil_status Engine::set_mode(std::int32_t mode) {
   if (mode != COIL_MODE_OBSERVE && mode != COIL_MODE_ACT)
     return error_.set(COIL_ERR_INVALID_ARGUMENT,
-                      "coil_set_mode: mode is {} (expected COIL_MODE_OBSERVE or COIL_MODE_ACT)",
+                      "coil_mode_set: mode is {} (expected COIL_MODE_OBSERVE or COIL_MODE_ACT)",
                       mode);
   if (mode == mode_) return COIL_OK;
   if (mode_ == COIL_MODE_OBSERVE && segmenter_.a_open() && has_time_) {

@@ -145,7 +145,7 @@ coil_status Engine::policy(coil_policy_table* t) const {
     rows *= ps.slots[k].label_count;
     if (rows > 0xFFFFFFFFull)
       return error_.set(COIL_ERR_OUT_OF_RANGE,
-                        "coil_policy: the perception channels have more than 2^32 label "
+                        "coil_policy_get: the perception channels have more than 2^32 label "
                         "combinations");
   }
   t->row_count = static_cast<std::uint32_t>(rows);
@@ -153,7 +153,7 @@ coil_status Engine::policy(coil_policy_table* t) const {
   t->action_count = as.channel_count;
   if (t->row_capacity < rows)
     return error_.set(COIL_ERR_BUFFER_TOO_SMALL,
-                      "coil_policy: table->row_capacity is {} but the policy has {} rows",
+                      "coil_policy_get: table->row_capacity is {} but the policy has {} rows",
                       t->row_capacity, rows);
   Label state[kMaxChannels] = {0};
   Label best[kMaxChannels], second[kMaxChannels];

@@ -29,7 +29,7 @@ void default_config(coil_config* c) {
   c->max_pairs_per_ap_event = 32;
   c->max_subevents_per_event = 128;
   c->mi_smoothing = COIL_SMOOTHING_GLOBAL;
-  c->mi_measure = COIL_MI_UNCERTAINTY;
+  c->mi_measure = COIL_MI_NORMALISED_MIN;
   c->conflict_rule = COIL_CONFLICT_NARROWEST;
   c->memory_budget = 0;
   c->log_level = COIL_LOG_INFO;
@@ -96,7 +96,7 @@ coil_status read_config(const coil_config* in, coil_config* out, ErrorText& erro
   if ((s = count_at_least(out->max_subevents_per_event, 1, 1u << 16, "max_subevents_per_event")))
     return s;
   if ((s = one_of(out->mi_smoothing, COIL_SMOOTHING_SUPPORT, "mi_smoothing"))) return s;
-  if ((s = one_of(out->mi_measure, COIL_MI_UNCERTAINTY, "mi_measure"))) return s;
+  if ((s = one_of(out->mi_measure, COIL_MI_NORMALISED_MIN, "mi_measure"))) return s;
   if ((s = one_of(out->conflict_rule, COIL_CONFLICT_NARROWEST, "conflict_rule"))) return s;
   if (out->reserved0 != 0 || out->reserved1 != 0 || out->reserved2 != 0 || out->reserved3 != 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,

@@ -146,10 +146,10 @@ COIL_API coil_status coil_feature_wrap_angle(double angle, double* out) {
   });
 }
 
-COIL_API coil_status coil_feature_turn(double heading_before, double heading_after, double dt,
-                                       double dead_band, double* out_label) {
-  return guarded("coil_feature_turn", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_turn";
+COIL_API coil_status coil_feature_classify_turn(double heading_before, double heading_after,
+                                                double dt, double dead_band, double* out_label) {
+  return guarded("coil_feature_classify_turn", [&]() -> coil_status {
+    constexpr const char* fn = "coil_feature_classify_turn";
     if (out_label == nullptr) return null_argument(fn, "out_label");
     if (coil_status s = check_finite(fn, "heading_before", heading_before); s != COIL_OK) return s;
     if (coil_status s = check_finite(fn, "heading_after", heading_after); s != COIL_OK) return s;
@@ -160,11 +160,11 @@ COIL_API coil_status coil_feature_turn(double heading_before, double heading_aft
   });
 }
 
-COIL_API coil_status coil_feature_motion(double dx, double dy, double dt, double heading,
-                                         double dead_band, double forward_half_angle,
-                                         double* out_label) {
-  return guarded("coil_feature_motion", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_motion";
+COIL_API coil_status coil_feature_classify_motion(double dx, double dy, double dt, double heading,
+                                                  double dead_band, double forward_half_angle,
+                                                  double* out_label) {
+  return guarded("coil_feature_classify_motion", [&]() -> coil_status {
+    constexpr const char* fn = "coil_feature_classify_motion";
     if (out_label == nullptr) return null_argument(fn, "out_label");
     if (coil_status s = check_finite(fn, "dx", dx); s != COIL_OK) return s;
     if (coil_status s = check_finite(fn, "dy", dy); s != COIL_OK) return s;
@@ -179,12 +179,12 @@ COIL_API coil_status coil_feature_motion(double dx, double dy, double dt, double
   });
 }
 
-COIL_API coil_status coil_feature_bearing(double x, double y, double heading,
-                                          const coil_view_cone* cone, const double* targets_xy,
-                                          uint32_t target_count, double* out_label,
-                                          int32_t* out_target_index) {
-  return guarded("coil_feature_bearing", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_bearing";
+COIL_API coil_status coil_feature_classify_bearing(double x, double y, double heading,
+                                                   const coil_view_cone* cone,
+                                                   const double* targets_xy, uint32_t target_count,
+                                                   double* out_label, int32_t* out_target_index) {
+  return guarded("coil_feature_classify_bearing", [&]() -> coil_status {
+    constexpr const char* fn = "coil_feature_classify_bearing";
     if (out_label == nullptr) return null_argument(fn, "out_label");
     if (cone == nullptr) {
       return thread_error().set(COIL_ERR_NULL_ARGUMENT,

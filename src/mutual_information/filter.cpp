@@ -568,7 +568,7 @@ double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
                             ? double(most) / (double(most) + params.kappa)
                             : double(n) / (double(n) + params.kappa);
   if (!(lambda >= 0.0 && lambda <= 1.0)) return kInf;
-  if (params.measure == COIL_MI_UNCERTAINTY) return lambda;
+  if (params.measure == COIL_MI_NORMALISED_MIN) return lambda;
   double c = double(most) / double(n);
   if (c > 0.5) c = 0.5;
   const double h = c > 0.0 ? -c * std::log2(c) - (1.0 - c) * std::log2(1.0 - c) : 0.0;
@@ -580,7 +580,7 @@ double seed_bound(std::uint32_t most, std::uint32_t n, const MiParams& params) {
 // so in bits the bound is at least lambda 2 min(W/N, 1/2); the
 // uncertainty coefficient's bound is lambda itself.
 bool may_prune_seed(std::uint32_t most, std::uint32_t n, const MiParams& params) {
-  if (params.measure == COIL_MI_UNCERTAINTY) return true;
+  if (params.measure == COIL_MI_NORMALISED_MIN) return true;
   const double lambda = params.smoothing == COIL_SMOOTHING_SUPPORT
                             ? double(most) / (double(most) + params.kappa)
                             : double(n) / (double(n) + params.kappa);
@@ -852,7 +852,7 @@ std::uint32_t run(Mtm& mtm, const SideSpace& a, const SideSpace& p, const MiPara
 
   // The bounds hold for smoothing weights lambda in [0, 1], i.e. kappa >= 0.
   w.prune = params.kappa >= 0.0 && std::isfinite(params.kappa) && !std::isnan(params.threshold);
-  w.uncertainty = params.measure == COIL_MI_UNCERTAINTY;
+  w.uncertainty = params.measure == COIL_MI_NORMALISED_MIN;
   const double lambda = double(n) / (double(n) + params.kappa);
   w.lambda2 = lambda * lambda;
   if (w.prune && w.uncertainty)

@@ -59,7 +59,7 @@ double mi_score(std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1, std::ui
   const double j00 = lambda * (double(n00) / total) + mu * q00;
 
   const double info = mi_term(j11, q11) + mi_term(j10, q10) + mi_term(j01, q01) + mi_term(j00, q00);
-  if (params.measure != COIL_MI_UNCERTAINTY) return info;
+  if (params.measure != COIL_MI_NORMALISED_MIN) return info;
 
   const double ha = entropy2(pa1, pa0);
   const double hp = entropy2(pp1, pp0);

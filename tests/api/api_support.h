@@ -17,13 +17,13 @@
 /* Error sentences.                                                    */
 /* ------------------------------------------------------------------ */
 
-/* coil_last_error(h) is not empty and contains `word`. */
+/* coil_error_get(h) is not empty and contains `word`. */
 #define assert_error_names(h, word) assert_error_names_at((h), (word), __FILE__, __LINE__)
 static inline void assert_error_names_at(const coil_t* h, const char* word, const char* file,
                                          int line) {
-  const char* text = coil_last_error(h);
+  const char* text = coil_error_get(h);
   if (text == NULL) {
-    print_error("%s:%d: coil_last_error returned NULL\n", file, line);
+    print_error("%s:%d: coil_error_get returned NULL\n", file, line);
     fail();
   }
   if (text[0] == '\0' || strstr(text, word) == NULL) {
@@ -33,27 +33,26 @@ static inline void assert_error_names_at(const coil_t* h, const char* word, cons
 }
 
 /* The call returned `status` and its sentence names `word`. */
-#define assert_fails(h, call, status, word)                                 \
-  do {                                                                      \
-    coil_status fails_s_ = (call);                                          \
-    if (fails_s_ != (status)) {                                             \
-      print_error("%s:%d: %s returned %d (%s), expected %d; error: %s\n", \
-                  __FILE__, __LINE__, #call, (int)fails_s_,                 \
-                  coil_status_string(fails_s_), (int)(status),              \
-                  coil_last_error(h));                                      \
-      fail();                                                               \
-    }                                                                       \
-    assert_error_names_at((h), (word), __FILE__, __LINE__);                 \
+#define assert_fails(h, call, status, word)                                                   \
+  do {                                                                                        \
+    coil_status fails_s_ = (call);                                                            \
+    if (fails_s_ != (status)) {                                                               \
+      print_error("%s:%d: %s returned %d (%s), expected %d; error: %s\n", __FILE__, __LINE__, \
+                  #call, (int)fails_s_, coil_status_get_string(fails_s_), (int)(status),      \
+                  coil_error_get(h));                                                         \
+      fail();                                                                                 \
+    }                                                                                         \
+    assert_error_names_at((h), (word), __FILE__, __LINE__);                                   \
   } while (0)
 
-#define assert_ok(h, call)                                                            \
-  do {                                                                                \
-    coil_status ok_s_ = (call);                                                       \
-    if (ok_s_ != COIL_OK) {                                                           \
-      print_error("%s:%d: %s returned %d (%s): %s\n", __FILE__, __LINE__, #call,     \
-                  (int)ok_s_, coil_status_string(ok_s_), coil_last_error(h));         \
-      fail();                                                                         \
-    }                                                                                 \
+#define assert_ok(h, call)                                                                   \
+  do {                                                                                       \
+    coil_status ok_s_ = (call);                                                              \
+    if (ok_s_ != COIL_OK) {                                                                  \
+      print_error("%s:%d: %s returned %d (%s): %s\n", __FILE__, __LINE__, #call, (int)ok_s_, \
+                  coil_status_get_string(ok_s_), coil_error_get(h));                         \
+      fail();                                                                                \
+    }                                                                                        \
   } while (0)
 
 /* ------------------------------------------------------------------ */
@@ -143,7 +142,7 @@ static inline void demo_record_row(demo_recording* r, const double v[T1_CHANNELS
 /* Feed tick `k` of a recording (push every channel, then step at k / 10). */
 static inline void demo_play_tick(coil_t* h, const demo_recording* r, size_t k) {
   for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
-    assert_ok(h, coil_push_sensor(h, ch, r->rows[k][ch]));
+    assert_ok(h, coil_channel_push(h, ch, r->rows[k][ch]));
   assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
 }
 
@@ -168,7 +167,7 @@ static inline void demo_hold(coil_t* h, demo_clock* c, double rotation, double m
   for (uint32_t k = 0; k < ticks; ++k) {
     for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
       if (k == 0 || c->noise != NULL)
-        assert_ok(h, coil_push_sensor(h, ch, c->noise ? c->noise(ch, v[ch], c->tick) : v[ch]));
+        assert_ok(h, coil_channel_push(h, ch, c->noise ? c->noise(ch, v[ch], c->tick) : v[ch]));
     if (c->before_step) c->before_step(h, c);
     assert_ok(h, coil_step(h, demo_now(c), NULL));
     c->tick++;
@@ -235,7 +234,7 @@ static inline void snapshot_take(const coil_t* h, snapshot* s) {
   memset(s, 0, sizeof *s);
   memset(&t, 0, sizeof t);
   t.struct_size = (uint32_t)sizeof t;
-  assert_int_equal(coil_policy(h, &t), COIL_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(coil_policy_get(h, &t), COIL_ERR_BUFFER_TOO_SMALL);
   s->rows = t.row_count;
   s->perceptions = t.perception_count;
   s->actions = t.action_count;
@@ -257,7 +256,7 @@ static inline void snapshot_take(const coil_t* h, snapshot* s) {
   t.runner_up_actions = s->runner_up;
   t.runner_up_item_id = s->runner_up_id;
   t.runner_up_mutual_information = s->runner_up_mi;
-  assert_ok(h, coil_policy(h, &t));
+  assert_ok(h, coil_policy_get(h, &t));
   assert_int_equal(t.row_count, s->rows);
 
   assert_ok(h, coil_channel_count(h, &s->channels));
@@ -356,7 +355,7 @@ static inline void print_items(const coil_t* h, const char* title) {
            it.radius_a, it.radius_p, it.created_at);
     for (uint32_t c = 0; c < it.means_count; ++c) {
       const char* name = "?";
-      (void)coil_channel_name(h, c, &name);
+      (void)coil_channel_get_name(h, c, &name);
       if (isnan(means[c]))
         printf(" %s=-", name);
       else

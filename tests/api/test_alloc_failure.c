@@ -304,7 +304,7 @@ static void every_read(const coil_t* h) {
   t.runner_up_actions = ru;
   t.runner_up_item_id = ruid;
   t.runner_up_mutual_information = rumi;
-  assert_ok(h, coil_policy(h, &t));
+  assert_ok(h, coil_policy_get(h, &t));
   assert_ok(h, coil_item_count(h, &n));
   for (uint32_t i = 0; i < n; ++i) {
     coil_item_info info;
@@ -317,10 +317,11 @@ static void every_read(const coil_t* h) {
   (void)stats_of(h);
   assert_ok(h, coil_channel_count(h, &n));
   assert_ok(h, coil_channel_find(h, "bearing", &index));
-  assert_ok(h, coil_channel_kind(h, 0, &kind, &n));
-  assert_ok(h, coil_channel_name(h, 1, &name));
-  assert_ok(h, coil_channel_labels(h, 2, labels, 4, &n));
-  assert_ok(h, coil_get_mode(h, &mode));
+  assert_ok(h, coil_channel_get_kind(h, 0, &kind));
+  assert_ok(h, coil_channel_get_label_count(h, 0, &n));
+  assert_ok(h, coil_channel_get_name(h, 1, &name));
+  assert_ok(h, coil_channel_get_labels(h, 2, labels, 4, &n));
+  assert_ok(h, coil_mode_get(h, &mode));
   /* Failures write sentences; that must not allocate either. */
   assert_int_equal(coil_item_get(h, 999, NULL), COIL_ERR_NULL_ARGUMENT);
   assert_int_equal(coil_channel_find(h, "no such channel, with a long name to format", &index),
@@ -335,8 +336,8 @@ static void every_read(const coil_t* h) {
     assert_int_equal(coil_query(h, &p, 1, &d), COIL_ERR_BAD_VALUE);
   }
   assert_int_equal(coil_channel_count(NULL, &n), COIL_ERR_NULL_ARGUMENT);
-  (void)coil_last_error(h);
-  (void)coil_last_error(NULL);
+  (void)coil_error_get(h);
+  (void)coil_error_get(NULL);
 }
 
 static void act_ticks(coil_t* h, demo_clock* clock, int count) {
@@ -348,7 +349,7 @@ static void act_ticks(coil_t* h, demo_clock* clock, int count) {
   d.actions = a;
   d.actions_capacity = 2;
   for (int i = 0; i < count; ++i) {
-    assert_ok(h, coil_push_sensor(h, T1_BEARING, bearings[(i / 3) % 6]));
+    assert_ok(h, coil_channel_push(h, T1_BEARING, bearings[(i / 3) % 6]));
     assert_ok(h, coil_step(h, demo_now(clock), &d));
     clock->tick++;
   }
@@ -381,16 +382,16 @@ static void zero_allocations(int32_t no_match_policy, int32_t mi_measure) {
   malloc_count_start();
   demo_run(h, &clock, 22, 60.0);
   every_read(h);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   act_ticks(h, &clock, 60);
   every_read(h);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_OBSERVE));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
   demo_run(h, &clock, 23, 30.0);
   /* Leave observe mode in the middle of an A-event: it is closed and filed. */
   demo_hold(h, &clock, 1, 0, 1, 5);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   act_ticks(h, &clock, 30);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_OBSERVE));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
   demo_run(h, &clock, 24, 30.0);
   every_read(h);
   mallocs = malloc_count_stop();
@@ -429,7 +430,7 @@ static void zero_allocations(int32_t no_match_policy, int32_t mi_measure) {
 static void test_no_allocation_after_warm_up(void** state) {
   (void)state;
   zero_allocations(COIL_NO_MATCH_NONE, COIL_MI_BITS);
-  zero_allocations(COIL_NO_MATCH_RANDOM, COIL_MI_UNCERTAINTY);
+  zero_allocations(COIL_NO_MATCH_RANDOM, COIL_MI_NORMALISED_MIN);
   zero_allocations(COIL_NO_MATCH_HOLD, COIL_MI_BITS);
 }
 
@@ -526,8 +527,8 @@ static void test_two_allocators(void** state) {
   /* Work on A does not touch B's allocator, nor B's on A's. */
   demo_run(a, &clock, 41, 20.0);
   for (int i = 0; i < 50; ++i) {
-    assert_ok(b, coil_push_sensor(b, 0, (i / 5) % 2 ? 1.0 : 0.0));
-    assert_ok(b, coil_push_sensor(b, 2, (double)((i / 7) % 3)));
+    assert_ok(b, coil_channel_push(b, 0, (i / 5) % 2 ? 1.0 : 0.0));
+    assert_ok(b, coil_channel_push(b, 2, (double)((i / 7) % 3)));
     assert_ok(b, coil_step(b, (double)i, NULL));
   }
   assert_int_equal(ca.calls + cb.calls, 2);

@@ -14,19 +14,19 @@ static int g_sentinel_storage;
 #define SENTINEL ((coil_t*)(void*)&g_sentinel_storage)
 
 /* ------------------------------------------------------------------ */
-/* Version, status strings, coil_last_error.                           */
+/* Version, status strings, coil_error_get.                           */
 /* ------------------------------------------------------------------ */
 
 static void test_version(void** state) {
   char expected[32];
   (void)state;
-  assert_int_equal(coil_version(), COIL_VERSION_NUMBER);
+  assert_int_equal(coil_version_get(), COIL_VERSION_NUMBER);
   assert_int_equal(COIL_VERSION_NUMBER,
                    COIL_VERSION_MAJOR * 10000 + COIL_VERSION_MINOR * 100 + COIL_VERSION_PATCH);
   snprintf(expected, sizeof expected, "%d.%d.%d", COIL_VERSION_MAJOR, COIL_VERSION_MINOR,
            COIL_VERSION_PATCH);
-  assert_non_null(coil_version_string());
-  assert_string_equal(coil_version_string(), expected);
+  assert_non_null(coil_version_get_string());
+  assert_string_equal(coil_version_get_string(), expected);
 }
 
 static void test_status_strings(void** state) {
@@ -48,21 +48,21 @@ static void test_status_strings(void** state) {
   assert_int_equal(COIL_OK, 0);
   for (size_t i = 1; i < n; ++i) assert_int_equal(all[i], -(int)i);
   for (size_t i = 0; i < n; ++i) {
-    const char* s = coil_status_string(all[i]);
+    const char* s = coil_status_get_string(all[i]);
     assert_non_null(s);
     assert_true(strlen(s) > 0);
     for (size_t j = 0; j < i; ++j) {
-      if (strcmp(s, coil_status_string(all[j])) == 0) {
+      if (strcmp(s, coil_status_get_string(all[j])) == 0) {
         print_error("status %d and %d share the string \"%s\"\n", all[i], all[j], s);
         fail();
       }
     }
   }
   /* Unknown statuses still get a static string. */
-  assert_non_null(coil_status_string(1));
-  assert_non_null(coil_status_string(-12));
-  assert_non_null(coil_status_string(INT32_MIN));
-  assert_non_null(coil_status_string(INT32_MAX));
+  assert_non_null(coil_status_get_string(1));
+  assert_non_null(coil_status_get_string(-12));
+  assert_non_null(coil_status_get_string(INT32_MIN));
+  assert_non_null(coil_status_get_string(INT32_MAX));
 }
 
 static void test_last_error_never_null(void** state) {
@@ -70,22 +70,22 @@ static void test_last_error_never_null(void** state) {
   coil_t* b;
   uint32_t n = 0;
   (void)state;
-  assert_non_null(coil_last_error(NULL));
+  assert_non_null(coil_error_get(NULL));
   a = create_task1(NULL, COIL_SCALE_NOMINAL);
   b = create_task1(NULL, COIL_SCALE_NOMINAL);
   /* A fresh instance has no error: "" and not NULL. */
-  assert_non_null(coil_last_error(a));
-  assert_string_equal(coil_last_error(a), "");
+  assert_non_null(coil_error_get(a));
+  assert_string_equal(coil_error_get(a), "");
   /* An error on one instance is that instance's: not the other's, not the
    * thread's. */
   assert_ok(NULL, coil_channel_count(a, &n));
-  assert_fails(a, coil_push_sensor(a, 99, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
-  assert_string_equal(coil_last_error(b), "");
+  assert_fails(a, coil_channel_push(a, 99, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
+  assert_string_equal(coil_error_get(b), "");
   assert_fails(NULL, coil_channel_count(NULL, &n), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_error_names(a, "channel");
   assert_ok(a, coil_destroy(a));
   assert_ok(b, coil_destroy(b));
-  assert_non_null(coil_last_error(NULL));
+  assert_non_null(coil_error_get(NULL));
 }
 
 /* ------------------------------------------------------------------ */
@@ -171,15 +171,17 @@ static void test_null_instance_calls(void** state) {
    * the thread's. */
   assert_fails(NULL, coil_channel_count(NULL, &n), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_channel_find(NULL, "bearing", &index), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_channel_kind(NULL, 0, &kind, &n), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_channel_name(NULL, 0, &name), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_channel_labels(NULL, 0, labels, 4, &n), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_push_sensor(NULL, 0, 0.0), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_channel_get_kind(NULL, 0, &kind), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_channel_get_label_count(NULL, 0, &n), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_channel_get_name(NULL, 0, &name), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_channel_get_labels(NULL, 0, labels, 4, &n), COIL_ERR_NULL_ARGUMENT,
+               "coil");
+  assert_fails(NULL, coil_channel_push(NULL, 0, 0.0), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_step(NULL, 0.0, NULL), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_set_mode(NULL, COIL_MODE_ACT), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_get_mode(NULL, &mode), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_mode_set(NULL, COIL_MODE_ACT), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_mode_get(NULL, &mode), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_query(NULL, &perception, 1, &d), COIL_ERR_NULL_ARGUMENT, "coil");
-  assert_fails(NULL, coil_policy(NULL, &table), COIL_ERR_NULL_ARGUMENT, "coil");
+  assert_fails(NULL, coil_policy_get(NULL, &table), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_item_count(NULL, &n), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_item_get(NULL, 0, &info), COIL_ERR_NULL_ARGUMENT, "coil");
   assert_fails(NULL, coil_stats_get(NULL, &stats), COIL_ERR_NULL_ARGUMENT, "coil");
@@ -188,24 +190,24 @@ static void test_null_instance_calls(void** state) {
   assert_fails(h, coil_channel_count(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_count");
   assert_fails(h, coil_channel_find(h, NULL, &index), COIL_ERR_NULL_ARGUMENT, "name");
   assert_fails(h, coil_channel_find(h, "bearing", NULL), COIL_ERR_NULL_ARGUMENT, "out_index");
-  assert_fails(h, coil_channel_kind(h, 0, NULL, NULL), COIL_ERR_NULL_ARGUMENT, "out_kind");
-  /* One of the two outputs is enough (the engine's choice; the header does
-   * not say): the other is still written. */
+  assert_fails(h, coil_channel_get_kind(h, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out_kind");
+  assert_fails(h, coil_channel_get_label_count(h, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out_count");
   kind = -1;
   n = 0;
-  assert_ok(h, coil_channel_kind(h, 2, &kind, NULL));
+  assert_ok(h, coil_channel_get_kind(h, 2, &kind));
   assert_int_equal(kind, COIL_KIND_PERCEPTION);
-  assert_ok(h, coil_channel_kind(h, 2, NULL, &n));
+  assert_ok(h, coil_channel_get_label_count(h, 2, &n));
   assert_int_equal(n, 4);
-  assert_fails(h, coil_channel_name(h, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out_name");
-  assert_fails(h, coil_channel_labels(h, 0, labels, 4, NULL), COIL_ERR_NULL_ARGUMENT,
+  assert_fails(h, coil_channel_get_name(h, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out_name");
+  assert_fails(h, coil_channel_get_labels(h, 0, labels, 4, NULL), COIL_ERR_NULL_ARGUMENT,
                "out_count");
-  assert_fails(h, coil_channel_labels(h, 0, NULL, 4, &n), COIL_ERR_NULL_ARGUMENT, "labels");
+  assert_fails(h, coil_channel_get_labels(h, 0, NULL, 4, &n), COIL_ERR_NULL_ARGUMENT, "labels");
   /* labels NULL with capacity 0 asks for the count. */
   n = 0;
-  assert_fails(h, coil_channel_labels(h, 2, NULL, 0, &n), COIL_ERR_BUFFER_TOO_SMALL, "capacity");
+  assert_fails(h, coil_channel_get_labels(h, 2, NULL, 0, &n), COIL_ERR_BUFFER_TOO_SMALL,
+               "capacity");
   assert_int_equal(n, 4);
-  assert_fails(h, coil_get_mode(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_mode");
+  assert_fails(h, coil_mode_get(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_mode");
   assert_fails(h, coil_query(h, NULL, 1, &d), COIL_ERR_NULL_ARGUMENT, "perception");
   assert_fails(h, coil_query(h, &perception, 1, NULL), COIL_ERR_NULL_ARGUMENT, "decision");
   d.actions = NULL;
@@ -215,7 +217,7 @@ static void test_null_instance_calls(void** state) {
   d.actions_capacity = 0;
   assert_ok(h, coil_query(h, &perception, 1, &d));
   assert_int_equal(d.action_count, 2);
-  assert_fails(h, coil_policy(h, NULL), COIL_ERR_NULL_ARGUMENT, "table");
+  assert_fails(h, coil_policy_get(h, NULL), COIL_ERR_NULL_ARGUMENT, "table");
   assert_fails(h, coil_item_count(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_count");
   assert_fails(h, coil_item_get(h, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out");
   assert_fails(h, coil_stats_get(h, NULL), COIL_ERR_NULL_ARGUMENT, "out");
@@ -245,17 +247,18 @@ static void test_null_instance_calls(void** state) {
     cone.half_angle = 1.0;
     cone.ahead_half_angle = 0.1;
     assert_fails(NULL, coil_feature_wrap_angle(1.0, NULL), COIL_ERR_NULL_ARGUMENT, "out");
-    assert_fails(NULL, coil_feature_turn(0, 1, 1, 0, NULL), COIL_ERR_NULL_ARGUMENT, "out_label");
-    assert_fails(NULL, coil_feature_motion(1, 0, 1, 0, 0, 1, NULL), COIL_ERR_NULL_ARGUMENT,
+    assert_fails(NULL, coil_feature_classify_turn(0, 1, 1, 0, NULL), COIL_ERR_NULL_ARGUMENT,
                  "out_label");
-    assert_fails(NULL, coil_feature_bearing(0, 0, 0, NULL, xy, 1, &out, NULL),
+    assert_fails(NULL, coil_feature_classify_motion(1, 0, 1, 0, 0, 1, NULL), COIL_ERR_NULL_ARGUMENT,
+                 "out_label");
+    assert_fails(NULL, coil_feature_classify_bearing(0, 0, 0, NULL, xy, 1, &out, NULL),
                  COIL_ERR_NULL_ARGUMENT, "cone");
-    assert_fails(NULL, coil_feature_bearing(0, 0, 0, &cone, NULL, 1, &out, NULL),
+    assert_fails(NULL, coil_feature_classify_bearing(0, 0, 0, &cone, NULL, 1, &out, NULL),
                  COIL_ERR_NULL_ARGUMENT, "targets_xy");
-    assert_fails(NULL, coil_feature_bearing(0, 0, 0, &cone, xy, 1, NULL, NULL),
+    assert_fails(NULL, coil_feature_classify_bearing(0, 0, 0, &cone, xy, 1, NULL, NULL),
                  COIL_ERR_NULL_ARGUMENT, "out_label");
     /* out_target_index is optional. */
-    assert_ok(NULL, coil_feature_bearing(0, 0, 0, &cone, xy, 1, &out, NULL));
+    assert_ok(NULL, coil_feature_classify_bearing(0, 0, 0, &cone, xy, 1, &out, NULL));
   }
   assert_ok(h, coil_destroy(h));
 }
@@ -360,7 +363,7 @@ static void test_struct_size(void** state) {
       t.struct_size = i == 0 ? 0u : (uint32_t)offsetof(coil_policy_table,
                                                        runner_up_mutual_information);
       t.row_capacity = 0;
-      assert_fails(h, coil_policy(h, &t), COIL_ERR_STRUCT_SIZE, "table->struct_size");
+      assert_fails(h, coil_policy_get(h, &t), COIL_ERR_STRUCT_SIZE, "table->struct_size");
       assert_int_equal(t.row_count, 0); /* nothing written */
 
       memset(&info, 0, sizeof info);
@@ -378,7 +381,7 @@ static void test_struct_size(void** state) {
       cone.struct_size = i == 0 ? 0u : (uint32_t)offsetof(coil_view_cone, range);
       cone.half_angle = 1.0;
       cone.ahead_half_angle = 0.1;
-      assert_fails(NULL, coil_feature_bearing(0, 0, 0, &cone, xy, 1, &label, NULL),
+      assert_fails(NULL, coil_feature_classify_bearing(0, 0, 0, &cone, xy, 1, &label, NULL),
                    COIL_ERR_STRUCT_SIZE, "cone->struct_size");
     }
     assert_ok(h, coil_destroy(h));
@@ -724,16 +727,16 @@ static void test_bad_config(void** state) {
     assert_ok(NULL, coil_config_init(&config, (uint32_t)sizeof config));
     cases[i].edit(&config);
     s = coil_create(&config, ch, T1_CHANNELS, &out);
-    if (s != cases[i].status || strstr(coil_last_error(NULL), cases[i].word) == NULL) {
+    if (s != cases[i].status || strstr(coil_error_get(NULL), cases[i].word) == NULL) {
       print_error("%s: coil_create returned %d, expected %d; sentence \"%s\" should name %s\n",
-                  cases[i].what, s, cases[i].status, coil_last_error(NULL), cases[i].word);
+                  cases[i].what, s, cases[i].status, coil_error_get(NULL), cases[i].word);
       fail();
     }
     assert_null(out);
     s = coil_memory_estimate(&config, ch, T1_CHANNELS, &bytes);
-    if (s != cases[i].status || strstr(coil_last_error(NULL), cases[i].word) == NULL) {
+    if (s != cases[i].status || strstr(coil_error_get(NULL), cases[i].word) == NULL) {
       print_error("%s: coil_memory_estimate returned %d, expected %d; sentence \"%s\"\n",
-                  cases[i].what, s, cases[i].status, coil_last_error(NULL));
+                  cases[i].what, s, cases[i].status, coil_error_get(NULL));
       fail();
     }
   }
@@ -801,13 +804,13 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   /* Push: NaN, infinities, undeclared labels, unknown channels. */
   for (uint32_t c = 0; c < T1_CHANNELS; ++c)
     for (size_t i = 0; i < 4; ++i)
-      assert_fails(h, coil_push_sensor(h, c, bad_values[i]), COIL_ERR_BAD_VALUE, "value");
-  assert_fails(h, coil_push_sensor(h, T1_ROTATION, 0.5), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(h, coil_push_sensor(h, T1_MOTION, 2.0), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(h, coil_push_sensor(h, T1_BEARING, 99.0), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(h, coil_push_sensor(h, T1_BEARING, DBL_MAX), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(h, coil_push_sensor(h, T1_CHANNELS, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
-  assert_fails(h, coil_push_sensor(h, UINT32_MAX, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
+      assert_fails(h, coil_channel_push(h, c, bad_values[i]), COIL_ERR_BAD_VALUE, "value");
+  assert_fails(h, coil_channel_push(h, T1_ROTATION, 0.5), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(h, coil_channel_push(h, T1_MOTION, 2.0), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(h, coil_channel_push(h, T1_BEARING, 99.0), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(h, coil_channel_push(h, T1_BEARING, DBL_MAX), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(h, coil_channel_push(h, T1_CHANNELS, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
+  assert_fails(h, coil_channel_push(h, UINT32_MAX, 0.0), COIL_ERR_UNKNOWN_CHANNEL, "channel");
 
   /* Step: timestamps that do not increase or are not finite; bad decisions. */
   for (size_t i = 0; i < sizeof bad_times / sizeof bad_times[0]; ++i) {
@@ -824,9 +827,9 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   d.struct_size = (uint32_t)sizeof d;
 
   /* Mode. */
-  assert_fails(h, coil_set_mode(h, 2), COIL_ERR_INVALID_ARGUMENT, "mode");
-  assert_fails(h, coil_set_mode(h, -1), COIL_ERR_INVALID_ARGUMENT, "mode");
-  assert_fails(h, coil_set_mode(h, INT32_MIN), COIL_ERR_INVALID_ARGUMENT, "mode");
+  assert_fails(h, coil_mode_set(h, 2), COIL_ERR_INVALID_ARGUMENT, "mode");
+  assert_fails(h, coil_mode_set(h, -1), COIL_ERR_INVALID_ARGUMENT, "mode");
+  assert_fails(h, coil_mode_set(h, INT32_MIN), COIL_ERR_INVALID_ARGUMENT, "mode");
 
   /* Query: wrong length, bad values, small decision. */
   assert_fails(h, coil_query(h, perception, 0, &d), COIL_ERR_BUFFER_TOO_SMALL, "actions");
@@ -855,16 +858,16 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   t.struct_size = (uint32_t)sizeof t;
   t.row_capacity = 3;
   t.actions = actions; /* would overflow if written */
-  assert_fails(h, coil_policy(h, &t), COIL_ERR_BUFFER_TOO_SMALL, "row_capacity");
+  assert_fails(h, coil_policy_get(h, &t), COIL_ERR_BUFFER_TOO_SMALL, "row_capacity");
   assert_int_equal(t.row_count, 4);
   assert_int_equal(t.perception_count, 1);
   assert_int_equal(t.action_count, 2);
   t.row_capacity = 0;
   t.row_count = 0;
-  assert_fails(h, coil_policy(h, &t), COIL_ERR_BUFFER_TOO_SMALL, "row_capacity");
+  assert_fails(h, coil_policy_get(h, &t), COIL_ERR_BUFFER_TOO_SMALL, "row_capacity");
   assert_int_equal(t.row_count, 4);
   t.struct_size = 0;
-  assert_fails(h, coil_policy(h, &t), COIL_ERR_STRUCT_SIZE, "struct_size");
+  assert_fails(h, coil_policy_get(h, &t), COIL_ERR_STRUCT_SIZE, "struct_size");
 
   /* Items: out of range, small means. */
   assert_ok(h, coil_item_count(h, &items));
@@ -886,21 +889,22 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   assert_fails(h, coil_stats_get(h, &st), COIL_ERR_STRUCT_SIZE, "struct_size");
 
   /* Channels: unknown index or name, small buffer. */
-  assert_fails(h, coil_channel_kind(h, T1_CHANNELS, &kind, &n), COIL_ERR_UNKNOWN_CHANNEL,
+  assert_fails(h, coil_channel_get_kind(h, T1_CHANNELS, &kind), COIL_ERR_UNKNOWN_CHANNEL, "index");
+  assert_fails(h, coil_channel_get_label_count(h, T1_CHANNELS, &n), COIL_ERR_UNKNOWN_CHANNEL,
                "index");
-  assert_fails(h, coil_channel_name(h, UINT32_MAX, &name), COIL_ERR_UNKNOWN_CHANNEL, "index");
-  assert_fails(h, coil_channel_labels(h, 7, labels, 4, &n), COIL_ERR_UNKNOWN_CHANNEL, "index");
-  assert_fails(h, coil_channel_labels(h, T1_BEARING, labels, 3, &n), COIL_ERR_BUFFER_TOO_SMALL,
+  assert_fails(h, coil_channel_get_name(h, UINT32_MAX, &name), COIL_ERR_UNKNOWN_CHANNEL, "index");
+  assert_fails(h, coil_channel_get_labels(h, 7, labels, 4, &n), COIL_ERR_UNKNOWN_CHANNEL, "index");
+  assert_fails(h, coil_channel_get_labels(h, T1_BEARING, labels, 3, &n), COIL_ERR_BUFFER_TOO_SMALL,
                "capacity");
   assert_int_equal(n, 4);
   assert_fails(h, coil_channel_find(h, "Bearing", &index), COIL_ERR_UNKNOWN_CHANNEL, "Bearing");
   assert_fails(h, coil_channel_find(h, "", &index), COIL_ERR_UNKNOWN_CHANNEL, "name");
 
   /* NULL handle and NULL outputs. */
-  assert_fails(h, coil_get_mode(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_mode");
+  assert_fails(h, coil_mode_get(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_mode");
   assert_fails(h, coil_item_count(h, NULL), COIL_ERR_NULL_ARGUMENT, "out_count");
   assert_fails(h, coil_query(h, NULL, 1, &d), COIL_ERR_NULL_ARGUMENT, "perception");
-  assert_fails(h, coil_policy(h, NULL), COIL_ERR_NULL_ARGUMENT, "table");
+  assert_fails(h, coil_policy_get(h, NULL), COIL_ERR_NULL_ARGUMENT, "table");
 }
 
 static void barrage_before_step(coil_t* h, demo_clock* c) {
@@ -942,8 +946,8 @@ static void test_bad_calls_never_corrupt(void** state) {
   snapshot_free(&reference);
 
   /* Act mode: the same barrage, then the same decisions. */
-  assert_ok(victim, coil_set_mode(victim, COIL_MODE_ACT));
-  assert_ok(control, coil_set_mode(control, COIL_MODE_ACT));
+  assert_ok(victim, coil_mode_set(victim, COIL_MODE_ACT));
+  assert_ok(control, coil_mode_set(control, COIL_MODE_ACT));
   {
     const double bearings[] = {100, 1, 1, 0, 0, -1, 100, 100, 0};
     for (size_t i = 0; i < sizeof bearings / sizeof bearings[0]; ++i) {
@@ -956,8 +960,8 @@ static void test_bad_calls_never_corrupt(void** state) {
       dv.actions_capacity = 2;
       dc = dv;
       dc.actions = ac;
-      assert_ok(victim, coil_push_sensor(victim, T1_BEARING, bearings[i]));
-      assert_ok(control, coil_push_sensor(control, T1_BEARING, bearings[i]));
+      assert_ok(victim, coil_channel_push(victim, T1_BEARING, bearings[i]));
+      assert_ok(control, coil_channel_push(control, T1_BEARING, bearings[i]));
       fire_bad_calls(victim, demo_prev(&cv));
       assert_ok(victim, coil_step(victim, t, &dv));
       assert_ok(control, coil_step(control, t, &dc));
@@ -986,17 +990,17 @@ static void test_rejected_push_keeps_value(void** state) {
   coil_decision d, expected;
   (void)state;
   demo_run(h, &c, 4, 40.0);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   expected = query1(h, 0.0, q);
   assert_int_equal(expected.outcome, COIL_OUTCOME_MATCHED);
   memset(&d, 0, sizeof d);
   d.struct_size = (uint32_t)sizeof d;
   d.actions = a;
   d.actions_capacity = 2;
-  assert_ok(h, coil_push_sensor(h, T1_BEARING, 0.0));
-  assert_fails(h, coil_push_sensor(h, T1_BEARING, NAN), COIL_ERR_BAD_VALUE, "value");
-  assert_fails(h, coil_push_sensor(h, T1_BEARING, 0.25), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(h, coil_push_sensor(h, T1_BEARING, -INFINITY), COIL_ERR_BAD_VALUE, "value");
+  assert_ok(h, coil_channel_push(h, T1_BEARING, 0.0));
+  assert_fails(h, coil_channel_push(h, T1_BEARING, NAN), COIL_ERR_BAD_VALUE, "value");
+  assert_fails(h, coil_channel_push(h, T1_BEARING, 0.25), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(h, coil_channel_push(h, T1_BEARING, -INFINITY), COIL_ERR_BAD_VALUE, "value");
   assert_ok(h, coil_step(h, demo_now(&c), &d));
   assert_int_equal(d.outcome, COIL_OUTCOME_MATCHED);
   assert_int_equal(d.item_id, expected.item_id);
@@ -1029,18 +1033,17 @@ static void test_snapping(void** state) {
   assert_ok(NULL, coil_create(NULL, ch, T1_CHANNELS, &snapping));
 
   /* The non-snapping instance refuses what the snapping one accepts. */
-  assert_fails(exact, coil_push_sensor(exact, T1_BEARING, 55.0), COIL_ERR_BAD_VALUE, "label");
-  assert_fails(exact, coil_push_sensor(exact, T1_ROTATION, 0.6), COIL_ERR_BAD_VALUE, "label");
-  assert_ok(snapping, coil_push_sensor(snapping, T1_BEARING, 55.0));
-  assert_ok(snapping, coil_push_sensor(snapping, T1_ROTATION, 0.6));
-  assert_ok(snapping, coil_push_sensor(snapping, T1_ROTATION, -1e300));
+  assert_fails(exact, coil_channel_push(exact, T1_BEARING, 55.0), COIL_ERR_BAD_VALUE, "label");
+  assert_fails(exact, coil_channel_push(exact, T1_ROTATION, 0.6), COIL_ERR_BAD_VALUE, "label");
+  assert_ok(snapping, coil_channel_push(snapping, T1_BEARING, 55.0));
+  assert_ok(snapping, coil_channel_push(snapping, T1_ROTATION, 0.6));
+  assert_ok(snapping, coil_channel_push(snapping, T1_ROTATION, -1e300));
   /* Still not NaN or infinite. */
-  assert_fails(snapping, coil_push_sensor(snapping, T1_BEARING, NAN), COIL_ERR_BAD_VALUE,
+  assert_fails(snapping, coil_channel_push(snapping, T1_BEARING, NAN), COIL_ERR_BAD_VALUE, "value");
+  assert_fails(snapping, coil_channel_push(snapping, T1_BEARING, INFINITY), COIL_ERR_BAD_VALUE,
                "value");
-  assert_fails(snapping, coil_push_sensor(snapping, T1_BEARING, INFINITY), COIL_ERR_BAD_VALUE,
-               "value");
-  assert_ok(snapping, coil_push_sensor(snapping, T1_BEARING, 100.0));
-  assert_ok(snapping, coil_push_sensor(snapping, T1_ROTATION, 0.0));
+  assert_ok(snapping, coil_channel_push(snapping, T1_BEARING, 100.0));
+  assert_ok(snapping, coil_channel_push(snapping, T1_ROTATION, 0.0));
 
   /* The same demonstration, exact on one, noisy on the other: the same
    * learning. */
@@ -1075,7 +1078,7 @@ static void test_snapping(void** state) {
     }
   }
   /* And act mode: a decision for 0.9 is the decision for 1. */
-  assert_ok(snapping, coil_set_mode(snapping, COIL_MODE_ACT));
+  assert_ok(snapping, coil_mode_set(snapping, COIL_MODE_ACT));
   {
     double a[2], q[2];
     coil_decision d, expected = query1(snapping, 1.0, q);
@@ -1083,7 +1086,7 @@ static void test_snapping(void** state) {
     d.struct_size = (uint32_t)sizeof d;
     d.actions = a;
     d.actions_capacity = 2;
-    assert_ok(snapping, coil_push_sensor(snapping, T1_BEARING, 0.9));
+    assert_ok(snapping, coil_channel_push(snapping, T1_BEARING, 0.9));
     assert_ok(snapping, coil_step(snapping, demo_now(&cs), &d));
     assert_int_equal(d.outcome, expected.outcome);
     assert_int_equal(d.item_id, expected.item_id);
@@ -1118,9 +1121,9 @@ static void test_timestamps(void** state) {
   assert_ok(h, coil_step(h, 1e9, NULL));
   assert_fails(h, coil_step(h, 1e9, NULL), COIL_ERR_TIMESTAMP, "timestamp");
   /* Mode switches do not reset the clock. */
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   assert_fails(h, coil_step(h, 5.0, NULL), COIL_ERR_TIMESTAMP, "timestamp");
-  assert_ok(h, coil_set_mode(h, COIL_MODE_OBSERVE));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
   assert_fails(h, coil_step(h, 1e9, NULL), COIL_ERR_TIMESTAMP, "timestamp");
   memset(&st, 0, sizeof st);
   st.struct_size = (uint32_t)sizeof st;

@@ -20,7 +20,7 @@ static void assert_near_at(double a, double b, double eps, const char* file, int
 
 /* The thread's error sentence is not empty and names `word`. */
 static void assert_error_names(const char* word) {
-  const char* text = coil_last_error(NULL);
+  const char* text = coil_error_get(NULL);
   assert_non_null(text);
   assert_true(strlen(text) > 0);
   if (strstr(text, word) == NULL) {
@@ -91,7 +91,7 @@ static void test_wrap_angle_errors(void** state) {
 
 static double turn(double before, double after, double dt, double dead_band) {
   double label = -99.0;
-  assert_int_equal(coil_feature_turn(before, after, dt, dead_band, &label), COIL_OK);
+  assert_int_equal(coil_feature_classify_turn(before, after, dt, dead_band, &label), COIL_OK);
   return label;
 }
 
@@ -136,24 +136,27 @@ static void test_turn_dead_band(void** state) {
 static void test_turn_errors(void** state) {
   double label = 42.0;
   (void)state;
-  assert_int_equal(coil_feature_turn(0.0, 0.1, 0.1, 0.0, NULL), COIL_ERR_NULL_ARGUMENT);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, 0.0, NULL), COIL_ERR_NULL_ARGUMENT);
   assert_error_names("out_label");
-  assert_int_equal(coil_feature_turn(NAN, 0.1, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_turn(NAN, 0.1, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
   assert_error_names("heading_before");
-  assert_int_equal(coil_feature_turn(0.0, INFINITY, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_turn(0.0, INFINITY, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
   assert_error_names("heading_after");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, 0.0, 0.0, &label), COIL_ERR_INVALID_ARGUMENT);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.0, 0.0, &label),
+                   COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dt");
-  assert_error_names("coil_feature_turn");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, -0.1, 0.0, &label), COIL_ERR_INVALID_ARGUMENT);
+  assert_error_names("coil_feature_classify_turn");
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, -0.1, 0.0, &label),
+                   COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, NAN, 0.0, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, NAN, 0.0, &label), COIL_ERR_BAD_VALUE);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, INFINITY, 0.0, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, INFINITY, 0.0, &label), COIL_ERR_BAD_VALUE);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, 0.1, -0.01, &label), COIL_ERR_INVALID_ARGUMENT);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, -0.01, &label),
+                   COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dead_band");
-  assert_int_equal(coil_feature_turn(0.0, 0.1, 0.1, NAN, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, NAN, &label), COIL_ERR_BAD_VALUE);
   assert_error_names("dead_band");
   assert_true(label == 42.0);
 }
@@ -163,8 +166,9 @@ static void test_turn_errors(void** state) {
 static double motion(double dx, double dy, double dt, double heading, double dead_band,
                      double forward_half_angle) {
   double label = -99.0;
-  assert_int_equal(coil_feature_motion(dx, dy, dt, heading, dead_band, forward_half_angle, &label),
-                   COIL_OK);
+  assert_int_equal(
+      coil_feature_classify_motion(dx, dy, dt, heading, dead_band, forward_half_angle, &label),
+      COIL_OK);
   return label;
 }
 
@@ -204,37 +208,42 @@ static void test_motion_dead_band(void** state) {
 static void test_motion_errors(void** state) {
   double label = 42.0;
   (void)state;
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, 0.1, 0.5, NULL), COIL_ERR_NULL_ARGUMENT);
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, 0.5, NULL),
+                   COIL_ERR_NULL_ARGUMENT);
   assert_error_names("out_label");
-  assert_error_names("coil_feature_motion");
-  assert_int_equal(coil_feature_motion(NAN, 0.0, 1.0, 0.0, 0.1, 0.5, &label), COIL_ERR_BAD_VALUE);
+  assert_error_names("coil_feature_classify_motion");
+  assert_int_equal(coil_feature_classify_motion(NAN, 0.0, 1.0, 0.0, 0.1, 0.5, &label),
+                   COIL_ERR_BAD_VALUE);
   assert_error_names("dx");
-  assert_int_equal(coil_feature_motion(0.0, -INFINITY, 1.0, 0.0, 0.1, 0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(0.0, -INFINITY, 1.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("dy");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 0.0, 0.0, 0.1, 0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 0.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, -1.0, 0.0, 0.1, 0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, -1.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, NAN, 0.0, 0.1, 0.5, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, NAN, 0.0, 0.1, 0.5, &label),
+                   COIL_ERR_BAD_VALUE);
   assert_error_names("dt");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, NAN, 0.1, 0.5, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, NAN, 0.1, 0.5, &label),
+                   COIL_ERR_BAD_VALUE);
   assert_error_names(": heading is nan");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, -0.1, 0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, -0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("dead_band");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, INFINITY, 0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, INFINITY, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("dead_band");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, 0.1, -0.5, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, -0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("forward_half_angle");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, 0.1, 4.0, &label),
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, 4.0, &label),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("forward_half_angle");
-  assert_int_equal(coil_feature_motion(1.0, 0.0, 1.0, 0.0, 0.1, NAN, &label), COIL_ERR_BAD_VALUE);
+  assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, NAN, &label),
+                   COIL_ERR_BAD_VALUE);
   assert_error_names("forward_half_angle");
   assert_true(label == 42.0);
 }
@@ -244,8 +253,8 @@ static void test_motion_errors(void** state) {
 static double bearing(double x, double y, double heading, const coil_view_cone* cone,
                       const double* targets, uint32_t count, int32_t* index) {
   double label = -99.0;
-  assert_int_equal(coil_feature_bearing(x, y, heading, cone, targets, count, &label, index),
-                   COIL_OK);
+  assert_int_equal(
+      coil_feature_classify_bearing(x, y, heading, cone, targets, count, &label, index), COIL_OK);
   return label;
 }
 
@@ -450,79 +459,79 @@ static void test_bearing_errors(void** state) {
   int32_t index = 42;
   (void)state;
 
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &cone, target, 1, NULL, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, target, 1, NULL, &index),
                    COIL_ERR_NULL_ARGUMENT);
   assert_error_names("out_label");
-  assert_error_names("coil_feature_bearing");
-  assert_int_equal(coil_feature_bearing(0, 0, 0, NULL, target, 1, &label, &index),
+  assert_error_names("coil_feature_classify_bearing");
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, NULL, target, 1, &label, &index),
                    COIL_ERR_NULL_ARGUMENT);
   assert_error_names("cone");
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &cone, NULL, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, NULL, 1, &label, &index),
                    COIL_ERR_NULL_ARGUMENT);
   assert_error_names("targets_xy");
 
   bad = cone;
   bad.struct_size = 0;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_STRUCT_SIZE);
   assert_error_names("struct_size");
   bad.struct_size = (uint32_t)sizeof(coil_view_cone) - 8;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_STRUCT_SIZE);
   assert_error_names("struct_size");
 
   bad = cone;
   bad.reserved0 = 1;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("reserved0");
 
-  assert_int_equal(coil_feature_bearing(NAN, 0, 0, &cone, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(NAN, 0, 0, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names(": x is nan");
-  assert_int_equal(coil_feature_bearing(0, INFINITY, 0, &cone, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, INFINITY, 0, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names(": y is inf");
-  assert_int_equal(coil_feature_bearing(0, 0, -INFINITY, &cone, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, -INFINITY, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("heading");
 
   bad = cone;
   bad.half_angle = -0.1;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("half_angle");
   bad.half_angle = 3.5;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("half_angle");
   bad.half_angle = NAN;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("half_angle");
 
   bad = cone;
   bad.ahead_half_angle = -0.1;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
   assert_error_names("ahead_half_angle");
   bad.ahead_half_angle = INFINITY;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("ahead_half_angle");
 
   bad = cone;
   bad.range = NAN;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &bad, target, 1, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("range");
 
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("targets_xy[3]");
   targets[3] = 0.0;
   targets[0] = -INFINITY;
-  assert_int_equal(coil_feature_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
                    COIL_ERR_BAD_VALUE);
   assert_error_names("targets_xy[0]");
 

@@ -122,10 +122,10 @@ static void test_estimate_is_the_allocation(void** state) {
     coil_t* h = NULL;
     assert_int_equal(coil_memory_estimate(&config, t1, T1_CHANNELS, &estimate),
                      COIL_ERR_INVALID_ARGUMENT);
-    assert_non_null(strstr(coil_last_error(NULL), "stm_capacity"));
+    assert_non_null(strstr(coil_error_get(NULL), "stm_capacity"));
     assert_int_equal(coil_create(&config, t1, T1_CHANNELS, &h), COIL_ERR_INVALID_ARGUMENT);
     assert_null(h);
-    assert_non_null(strstr(coil_last_error(NULL), "lower config->"));
+    assert_non_null(strstr(coil_error_get(NULL), "lower config->"));
   }
   /* Capacities change the estimate. */
   {
@@ -215,18 +215,20 @@ static void test_channels_are_copied(void** state) {
   assert_int_equal(index, 2);
   assert_ok(h, coil_channel_find(h, "rotation", &index));
   assert_int_equal(index, 0);
-  assert_ok(h, coil_channel_name(h, 1, &name));
+  assert_ok(h, coil_channel_get_name(h, 1, &name));
   assert_string_equal(name, "motion");
-  assert_ok(h, coil_channel_kind(h, 2, &kind, &n));
+  assert_ok(h, coil_channel_get_kind(h, 2, &kind));
+  assert_ok(h, coil_channel_get_label_count(h, 2, &n));
   assert_int_equal(kind, COIL_KIND_PERCEPTION);
   assert_int_equal(n, 4);
-  assert_ok(h, coil_channel_kind(h, 0, &kind, &n));
+  assert_ok(h, coil_channel_get_kind(h, 0, &kind));
+  assert_ok(h, coil_channel_get_label_count(h, 0, &n));
   assert_int_equal(kind, COIL_KIND_ACTION);
   assert_int_equal(n, 3);
-  assert_ok(h, coil_channel_labels(h, 2, got, 4, &n));
+  assert_ok(h, coil_channel_get_labels(h, 2, got, 4, &n));
   assert_int_equal(n, 4);
   assert_memory_equal(got, kBearings, sizeof kBearings);
-  assert_ok(h, coil_channel_labels(h, 1, got, 4, &n));
+  assert_ok(h, coil_channel_get_labels(h, 1, got, 4, &n));
   assert_int_equal(n, 3);
   assert_memory_equal(got, kMoves, sizeof kMoves);
   /* It still learns and decides on the copied labels. */
@@ -237,7 +239,7 @@ static void test_channels_are_copied(void** state) {
     (void)query1(h, 100.0, a);
   }
   /* The name stays valid while the instance lives. */
-  assert_ok(h, coil_channel_name(h, 2, &name));
+  assert_ok(h, coil_channel_get_name(h, 2, &name));
   assert_string_equal(name, "bearing");
   assert_ok(h, coil_destroy(h));
 }
@@ -262,7 +264,7 @@ static void test_determinism(void** state) {
     coil_t* h = create_task1(NULL, COIL_SCALE_NOMINAL);
     demo_clock c = demo_start();
     demo_run(h, &c, 71, 60.0);
-    assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+    assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
     snapshot_take(h, &s[i]);
     assert_ok(h, coil_destroy(h));
   }
@@ -281,10 +283,10 @@ static void task2_tick(coil_t* h, uint64_t k) {
   const double bearing = i < 6 ? 100.0 : i < 18 ? (e % 3 == 1 ? -1.0 : 1.0) : 0.0;
   const double rotation = i >= 8 && i < 18 ? (e % 3 == 1 ? -1.0 : 1.0) : 0.0;
   const double firing = affiliation == 2.0 && i >= 21 && i < 30 ? 1.0 : 0.0;
-  assert_ok(h, coil_push_sensor(h, 0, rotation));
-  assert_ok(h, coil_push_sensor(h, 1, firing));
-  assert_ok(h, coil_push_sensor(h, 2, affiliation));
-  assert_ok(h, coil_push_sensor(h, 3, bearing));
+  assert_ok(h, coil_channel_push(h, 0, rotation));
+  assert_ok(h, coil_channel_push(h, 1, firing));
+  assert_ok(h, coil_channel_push(h, 2, affiliation));
+  assert_ok(h, coil_channel_push(h, 3, bearing));
   assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
 }
 
@@ -328,7 +330,7 @@ static void test_instances_independent(void** state) {
       double a[2];
       (void)query1(h[0], 1.0, a);
       (void)query1(h[2], 0.0, a);
-      (void)coil_push_sensor(h[2], 0, NAN); /* an error on one of them */
+      (void)coil_channel_push(h[2], 0, NAN); /* an error on one of them */
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -354,30 +356,30 @@ static void test_mode_round_trip_keeps_items(void** state) {
   coil_stats before, after;
   int32_t mode = -1;
   (void)state;
-  assert_ok(h, coil_get_mode(h, &mode));
+  assert_ok(h, coil_mode_get(h, &mode));
   assert_int_equal(mode, COIL_MODE_OBSERVE);
   demo_run(h, &c, 91, 50.0);
   /* Leaving observe mode inside an A-event closes it and files it. */
   demo_hold(h, &c, 1, 0, 1, 6);
   before = stats_of(h);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   after = stats_of(h);
   assert_int_equal(after.a_events, before.a_events + 1);
   assert_int_equal(after.ticks, before.ticks);
-  assert_ok(h, coil_get_mode(h, &mode));
+  assert_ok(h, coil_mode_get(h, &mode));
   assert_int_equal(mode, COIL_MODE_ACT);
   snapshot_take(h, &s0);
   assert_true(s0.items > 0);
   /* The same mode again changes nothing. */
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   snapshot_take(h, &s1);
   assert_same_learning(&s0, &s1);
   /* Act mode ticks do not learn. */
   {
     const double bearings[] = {100, 1, 1, 0, -1, 100};
     for (size_t i = 0; i < 60; ++i) {
-      assert_ok(h, coil_push_sensor(h, T1_BEARING, bearings[(i / 4) % 6]));
-      assert_ok(h, coil_push_sensor(h, T1_ROTATION, i % 3 == 0 ? 1.0 : 0.0));
+      assert_ok(h, coil_channel_push(h, T1_BEARING, bearings[(i / 4) % 6]));
+      assert_ok(h, coil_channel_push(h, T1_ROTATION, i % 3 == 0 ? 1.0 : 0.0));
       assert_ok(h, coil_step(h, demo_now(&c), NULL));
       c.tick++;
     }
@@ -388,18 +390,18 @@ static void test_mode_round_trip_keeps_items(void** state) {
   assert_int_equal(s2.stats.decisions, s0.stats.decisions + 60);
   /* Back to observe and act again: nothing lost, nothing filed (no A-event
    * opened in between). */
-  assert_ok(h, coil_set_mode(h, COIL_MODE_OBSERVE));
-  assert_ok(h, coil_get_mode(h, &mode));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
+  assert_ok(h, coil_mode_get(h, &mode));
   assert_int_equal(mode, COIL_MODE_OBSERVE);
   snapshot_take(h, &s3);
   assert_same_learning(&s0, &s3);
   snapshot_free(&s3);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   snapshot_take(h, &s3);
   assert_same_learning(&s0, &s3);
   snapshot_free(&s3);
   /* And observe mode learns on from there. */
-  assert_ok(h, coil_set_mode(h, COIL_MODE_OBSERVE));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
   demo_run(h, &c, 92, 30.0);
   snapshot_take(h, &s3);
   assert_true(s3.stats.a_events > s0.stats.a_events);
@@ -420,7 +422,7 @@ static void test_observe_step_decision(void** state) {
   double a[3] = {-9, -9, -9};
   coil_decision d = decision_into(a, 3);
   (void)state;
-  assert_ok(h, coil_push_sensor(h, T1_ROTATION, 1.0));
+  assert_ok(h, coil_channel_push(h, T1_ROTATION, 1.0));
   d.outcome = 99;
   d.item_id = 99;
   assert_ok(h, coil_step(h, 0.0, &d));
@@ -458,13 +460,13 @@ static void test_matched_then_repeated(void** state) {
   coil_stats before, after;
   (void)state;
   demo_run(h, &c, 101, 60.0);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   before = stats_of(h);
   memset(&last, 0, sizeof last);
   for (size_t i = 0; i < sizeof bearings / sizeof bearings[0]; ++i) {
     double a[2] = {-9, -9}, q[2] = {-9, -9};
     coil_decision d = decision_into(a, 2), expected = query1(h, bearings[i], q);
-    assert_ok(h, coil_push_sensor(h, T1_BEARING, bearings[i]));
+    assert_ok(h, coil_channel_push(h, T1_BEARING, bearings[i]));
     assert_ok(h, coil_step(h, demo_now(&c), &d));
     c.tick++;
     assert_int_equal(d.action_count, 2);
@@ -510,7 +512,7 @@ static coil_t* fresh(int32_t policy, uint64_t seed) {
 
 static coil_decision act_step(coil_t* h, double t, double bearing, double a[2]) {
   coil_decision d = decision_into(a, 2);
-  assert_ok(h, coil_push_sensor(h, T1_BEARING, bearing));
+  assert_ok(h, coil_channel_push(h, T1_BEARING, bearing));
   assert_ok(h, coil_step(h, t, &d));
   return d;
 }
@@ -532,7 +534,7 @@ static void test_no_match_none(void** state) {
     assert_true(d.mutual_information == 0.0);
     assert_true(a[0] == 0.0 && a[1] == 0.0);
   }
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   d = act_step(h, 0.0, 1.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_NO_MATCH);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
@@ -550,7 +552,7 @@ static void test_no_match_hold_fresh(void** state) {
   double a[2];
   coil_decision d;
   (void)state;
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   /* Nothing to hold yet: no decision, rest labels. */
   d = act_step(h, 0.0, 1.0, a);
   assert_true(d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_HELD);
@@ -602,7 +604,7 @@ static void test_no_match_hold_after_match(void** state) {
       fail();
     }
   }
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   d = act_step(h, 1000.0, 1.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_MATCHED);
   assert_true(a[0] == 1.0 && a[1] == 0.0);
@@ -657,8 +659,8 @@ static void test_no_match_random(void** state) {
   assert_true(distinct > 0);
   /* Act mode: random decisions, repeated while the state holds, and the
    * same sequence on both instances. */
-  assert_ok(a1, coil_set_mode(a1, COIL_MODE_ACT));
-  assert_ok(a2, coil_set_mode(a2, COIL_MODE_ACT));
+  assert_ok(a1, coil_mode_set(a1, COIL_MODE_ACT));
+  assert_ok(a2, coil_mode_set(a2, COIL_MODE_ACT));
   {
     const double seq[] = {100, 1, 1, 0, -1, -1, 100, 0, 1, 100, 0, 1};
     double prev[2] = {0, 0};
@@ -719,7 +721,7 @@ static log_record learn_logging(int32_t level, coil_log_fn fn) {
   config.log_level = level;
   h = create_task1(&config, COIL_SCALE_NOMINAL);
   demo_run(h, &c, 111, 40.0);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   assert_ok(h, coil_destroy(h));
   return r;
 }

@@ -12,7 +12,7 @@
  *    state did not change, the same answer as coil_query), queries (a
  *    target on a side must be answered by turning toward it, with the
  *    binary channels as they are and all at 0), and
- *    coil_policy (every row checked against coil_query) when it has at most
+ *    coil_policy_get (every row checked against coil_query) when it has at most
  *    4096 rows.  The counters must agree (ticks, decisions, A-events,
  *    AP-events, candidates and items made, the single allocation of
  *    coil_memory_estimate bytes and none in a tick), and no item may report
@@ -195,7 +195,7 @@ static void check_policy(const coil_t* h, const coil_channel_def* ch, uint32_t c
   uint32_t pidx[64];
   memset(&t, 0, sizeof t);
   t.struct_size = (uint32_t)sizeof t;
-  assert_int_equal(coil_policy(h, &t), COIL_ERR_BUFFER_TOO_SMALL);
+  assert_int_equal(coil_policy_get(h, &t), COIL_ERR_BUFFER_TOO_SMALL);
   assert_int_equal(t.row_count, rows);
   assert_int_equal(t.perception_count, perceptions);
   assert_int_equal(t.action_count, actions);
@@ -211,7 +211,7 @@ static void check_policy(const coil_t* h, const coil_channel_def* ch, uint32_t c
   t.mutual_information = mi;
   t.outcome = outcome;
   t.item_id = item;
-  assert_ok(h, coil_policy(h, &t));
+  assert_ok(h, coil_policy_get(h, &t));
   assert_int_equal(t.row_count, rows);
   for (uint32_t c = 0, k = 0; c < channels; ++c)
     if (ch[c].kind == COIL_KIND_PERCEPTION) pidx[k++] = c;
@@ -289,7 +289,7 @@ static void many_create(many* m, uint32_t perceptions) {
 
 static void many_push_all(many* m) {
   for (uint32_t c = 0; c < m->channels; ++c)
-    assert_ok(m->h, coil_push_sensor(m->h, c, m->ch[c].labels[m->value[c]]));
+    assert_ok(m->h, coil_channel_push(m->h, c, m->ch[c].labels[m->value[c]]));
 }
 
 static void many_step(many* m, coil_decision* d) {
@@ -351,7 +351,7 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
   double last = 0.0;
   const coil_stats before = stats_of(m->h);
   uint32_t matched = 0, repeated = 0, no_match = 0;
-  assert_ok(m->h, coil_set_mode(m->h, COIL_MODE_ACT));
+  assert_ok(m->h, coil_mode_set(m->h, COIL_MODE_ACT));
   for (uint32_t k = 0; k < ticks; ++k) {
     double a[1], qa[1], p[MC_MAX_PERCEPTIONS];
     coil_decision d = decision_into(a, 1), q = decision_into(qa, 1);
@@ -360,7 +360,7 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
       m->value[1] = other_label(&rng, m->value[1], 3);
       if (m->channels > 2) m->value[uniform(&rng, 2, m->channels - 1)] ^= 1u;
       for (uint32_t c = 1; c < m->channels; ++c)
-        assert_ok(m->h, coil_push_sensor(m->h, c, m->ch[c].labels[m->value[c]]));
+        assert_ok(m->h, coil_channel_push(m->h, c, m->ch[c].labels[m->value[c]]));
     }
     many_step(m, &d);
     assert_decision_well_formed(&d, m->ch, m->channels, 1);
@@ -470,7 +470,7 @@ static void many_check_and_destroy(many* m, uint64_t observed, const char* title
     coil_status s;
     memset(&t, 0, sizeof t);
     t.struct_size = (uint32_t)sizeof t;
-    s = coil_policy(m->h, &t);
+    s = coil_policy_get(m->h, &t);
     assert_true(s != COIL_OK);
     /* BUFFER_TOO_SMALL must say how many rows are needed, so it cannot be
      * the answer when that number does not fit row_count. */
@@ -575,9 +575,9 @@ static void test_long_p_event(void** state) {
       acts_from = k + 1;
     }
     if (k >= acts_from) expert_bearing(bearing, a);
-    assert_ok(h, coil_push_sensor(h, LP_ROT, a[0]));
-    assert_ok(h, coil_push_sensor(h, LP_FIRE, a[1]));
-    assert_ok(h, coil_push_sensor(h, LP_BEARING, kBearing3[bearing]));
+    assert_ok(h, coil_channel_push(h, LP_ROT, a[0]));
+    assert_ok(h, coil_channel_push(h, LP_FIRE, a[1]));
+    assert_ok(h, coil_channel_push(h, LP_BEARING, kBearing3[bearing]));
     assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
     if (k + 1 == 1200) at2 = stats_of(h);
     if (k + 1 == 4800) at8 = stats_of(h);
@@ -601,7 +601,7 @@ static void test_long_p_event(void** state) {
   assert_true(4 * (at10.candidates - at8.candidates) >= at2.candidates);
   assert_items_well_formed(h, ch, LP_CHANNELS);
 
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   print_items(h, "long P-event");
   for (uint32_t b = 0; b < 3; ++b) {
     const double p[2] = {0.0, kBearing3[b]};
@@ -660,13 +660,13 @@ static void unusual(const double* odd, uint32_t odd_count, double odd_rest, uint
       if (c == relevant) acts_from = k + uniform(&rng, 1, 2);
     }
     if (k >= acts_from) expert_label(value[relevant], ch[relevant].label_count, a);
-    assert_ok(h, coil_push_sensor(h, US_ROT, a[0]));
-    assert_ok(h, coil_push_sensor(h, US_FIRE, a[1]));
+    assert_ok(h, coil_channel_push(h, US_ROT, a[0]));
+    assert_ok(h, coil_channel_push(h, US_FIRE, a[1]));
     for (uint32_t c = US_ODD; c <= US_TRI; ++c)
-      assert_ok(h, coil_push_sensor(h, c, ch[c].labels[value[c]]));
+      assert_ok(h, coil_channel_push(h, c, ch[c].labels[value[c]]));
     assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
   }
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   assert_items_well_formed(h, ch, US_CHANNELS);
   for (uint32_t i = 0; i < odd_count; ++i) {
     for (uint32_t j = 0; j < 3; ++j) {

@@ -150,11 +150,11 @@ static void demonstrate_relevance(coil_t* h, uint64_t seed, double seconds) {
     if (held_tick(&target, k, &rng)) acts_from = k + uniform(&rng, 1, 2);
     for (uint32_t i = 0; i < DISTRACTORS; ++i) (void)held_tick(&d[i], k, &rng);
     if (k >= acts_from) expert_target(target.value, a);
-    assert_ok(h, coil_push_sensor(h, ROT, a[0]));
-    assert_ok(h, coil_push_sensor(h, FIRE, a[1]));
-    assert_ok(h, coil_push_sensor(h, TARGET, kFourLabels[target.value]));
+    assert_ok(h, coil_channel_push(h, ROT, a[0]));
+    assert_ok(h, coil_channel_push(h, FIRE, a[1]));
+    assert_ok(h, coil_channel_push(h, TARGET, kFourLabels[target.value]));
     for (uint32_t i = 0; i < DISTRACTORS; ++i)
-      assert_ok(h, coil_push_sensor(h, TARGET + 1 + i, kThreeLabels[d[i].value]));
+      assert_ok(h, coil_channel_push(h, TARGET + 1 + i, kThreeLabels[d[i].value]));
     assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
   }
 }
@@ -222,7 +222,7 @@ static void relevance(int32_t distractor_role, const char* title) {
     coil_t* h = create_relevance(distractor_role);
     char name[32];
     demonstrate_relevance(h, seeds[s], 120.0);
-    assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+    assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
     snprintf(name, sizeof name, "seed %d", (int)seeds[s]);
     print_stats(name, h);
     share[s] = score_relevance(h);
@@ -306,12 +306,12 @@ static void demonstrate_task2_like(coil_t* h, uint64_t seed, double seconds) {
     (void)held_tick(&d1, k, &rng);
     (void)held_tick(&d2, k, &rng);
     if (k >= acts_from) expert_task2(aff, bearing, a);
-    assert_ok(h, coil_push_sensor(h, W_ROT, a[0]));
-    assert_ok(h, coil_push_sensor(h, W_FIRE, a[1]));
-    assert_ok(h, coil_push_sensor(h, W_AFF, kThreeLabels[aff]));
-    assert_ok(h, coil_push_sensor(h, W_BEARING, kFourLabels[bearing]));
-    assert_ok(h, coil_push_sensor(h, W_D1, kThreeLabels[d1.value]));
-    assert_ok(h, coil_push_sensor(h, W_D2, kThreeLabels[d2.value]));
+    assert_ok(h, coil_channel_push(h, W_ROT, a[0]));
+    assert_ok(h, coil_channel_push(h, W_FIRE, a[1]));
+    assert_ok(h, coil_channel_push(h, W_AFF, kThreeLabels[aff]));
+    assert_ok(h, coil_channel_push(h, W_BEARING, kFourLabels[bearing]));
+    assert_ok(h, coil_channel_push(h, W_D1, kThreeLabels[d1.value]));
+    assert_ok(h, coil_channel_push(h, W_D2, kThreeLabels[d2.value]));
     assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
   }
 }
@@ -327,7 +327,7 @@ static void test_wider_span_wins_where_it_matters(void** state) {
     char name[32];
     uint32_t fire_right = 0, fire_total = 0, turn_right = 0, turn_total = 0;
     demonstrate_task2_like(h, seeds[s], 120.0);
-    assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+    assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
     snprintf(name, sizeof name, "seed %d", (int)seeds[s]);
     print_stats(name, h);
     for (uint32_t aff = FRIEND; aff <= ENEMY; ++aff) {

@@ -40,7 +40,7 @@ static coil_t* learn(int32_t bearing_scale, const char* title) {
   demo_clock clock = demo_start();
   coil_stats st;
   demo_run(h, &clock, 1, 60.0);
-  assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   memset(&st, 0, sizeof st);
   st.struct_size = (uint32_t)sizeof st;
   assert_ok(h, coil_stats_get(h, &st));
@@ -120,7 +120,7 @@ static void test_task1_ten_demonstrations(void** state) {
       demo_clock clock = demo_start();
       int right;
       demo_run(h, &clock, seed, 60.0);
-      assert_ok(h, coil_set_mode(h, COIL_MODE_ACT));
+      assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
       printf(" #%d:", (int)seed);
       right = score(h);
       printf("%d", right);

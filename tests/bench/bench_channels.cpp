@@ -108,7 +108,7 @@ struct Bot {
     }
     if (coil_memory_estimate(nullptr, ch.data(), channels, &bytes) != COIL_OK ||
         coil_create(nullptr, ch.data(), channels, &h) != COIL_OK) {
-      std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
+      std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
       std::abort();
     }
   }
@@ -119,12 +119,12 @@ struct Bot {
   void set(std::uint32_t c, std::uint32_t v) {
     if (value[c] == v) return;
     value[c] = v;
-    coil_push_sensor(h, c, ch[c].labels[v]);
+    coil_channel_push(h, c, ch[c].labels[v]);
   }
   void flip(std::uint32_t c) { set(c, value[c] ^ 1u); }
   void step() {
     if (coil_step(h, t, nullptr) != COIL_OK) {
-      std::fprintf(stderr, "coil_step: %s\n", coil_last_error(h));
+      std::fprintf(stderr, "coil_step: %s\n", coil_error_get(h));
       std::abort();
     }
     t += 0.1;
@@ -234,7 +234,7 @@ void timed_ticks(benchmark::State& state, Bot& b, Setup setup, Timed timed) {
 }
 
 void BM_Baseline_CoilVersion(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(coil_version());
+  for (auto _ : state) benchmark::DoNotOptimize(coil_version_get());
 }
 BENCHMARK(BM_Baseline_CoilVersion);
 

@@ -5,7 +5,7 @@
 //
 // Read the ratio off MiFilter/fast/N against MiFilter/oracle/N (the
 // paper's measure, bits) and MiFilterDefaults/* (the library's default
-// measure, the uncertainty coefficient).  Every
+// measure, I normalised by the smaller entropy).  Every
 // configuration is checked before it is timed: the program aborts when the
 // two answers differ in any item, radius, score bit or absorbed candidate.
 //
@@ -145,14 +145,14 @@ MiParams task1_params() {
   return p;
 }
 
-// The library's defaults (docs/PARAMETERS.md): the uncertainty
-// coefficient, kappa 1, threshold 0.05, universal P-categories skipped.
+// The library's defaults (docs/PARAMETERS.md): I normalised by the
+// smaller entropy, kappa 1, threshold 0.05, universal P-categories skipped.
 MiParams default_params() {
   MiParams p;
   p.kappa = 1.0;
   p.threshold = 0.05;
   p.smoothing = COIL_SMOOTHING_GLOBAL;
-  p.measure = COIL_MI_UNCERTAINTY;
+  p.measure = COIL_MI_NORMALISED_MIN;
   p.skip_universal_categories = true;
   return p;
 }

@@ -1,7 +1,7 @@
 // Tick costs through the public API: an idle tick with six channels, a tick
 // that closes an A-event with a full STM (25), allocator calls per tick after
 // warm-up, and the default memory per instance.  Every figure is reported
-// next to a baseline measured in the same run (a call to coil_version()
+// next to a baseline measured in the same run (a call to coil_version_get()
 // through the same library), since these machines are shared and noisy.
 //
 // The closing tick is also measured with the paper's measure (bits,
@@ -72,7 +72,7 @@ coil_t* six_channel_instance(CountingAllocator* counter, bool bits = false) {
   if (bits) bits_settings(&cfg);
   coil_t* h = nullptr;
   if (coil_create(&cfg, ch, 6, &h) != COIL_OK) {
-    std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
+    std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
     std::abort();
   }
   return h;
@@ -93,12 +93,12 @@ const Phase kEpisode[] = {
 double g_t = 0.0;
 
 void push_phase(coil_t* h, const Phase& p) {
-  coil_push_sensor(h, 0, p.rot);
-  coil_push_sensor(h, 1, p.mot);
-  coil_push_sensor(h, 2, p.fire);
-  coil_push_sensor(h, 3, p.bearing);
-  coil_push_sensor(h, 4, p.aff);
-  coil_push_sensor(h, 5, p.band);
+  coil_channel_push(h, 0, p.rot);
+  coil_channel_push(h, 1, p.mot);
+  coil_channel_push(h, 2, p.fire);
+  coil_channel_push(h, 3, p.bearing);
+  coil_channel_push(h, 4, p.aff);
+  coil_channel_push(h, 5, p.band);
 }
 
 void play(coil_t* h, int episodes) {
@@ -113,7 +113,7 @@ void play(coil_t* h, int episodes) {
 }
 
 void BM_Baseline_CoilVersion(benchmark::State& state) {
-  for (auto _ : state) benchmark::DoNotOptimize(coil_version());
+  for (auto _ : state) benchmark::DoNotOptimize(coil_version_get());
 }
 BENCHMARK(BM_Baseline_CoilVersion);
 
@@ -223,7 +223,7 @@ coil_t* task1_instance(CountingAllocator* counter) {
   cfg.allocator.user = counter;
   coil_t* h = nullptr;
   if (coil_create(&cfg, ch, 3, &h) != COIL_OK) {
-    std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
+    std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
     std::abort();
   }
   return h;
@@ -241,9 +241,9 @@ const Task1Phase kTask1Episode[] = {
 };
 
 void push_task1(coil_t* h, double rot, double mot, double bearing) {
-  coil_push_sensor(h, 0, rot);
-  coil_push_sensor(h, 1, mot);
-  coil_push_sensor(h, 2, bearing);
+  coil_channel_push(h, 0, rot);
+  coil_channel_push(h, 1, mot);
+  coil_channel_push(h, 2, bearing);
 }
 
 void task1_closing(benchmark::State& state) {

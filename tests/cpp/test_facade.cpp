@@ -66,10 +66,10 @@ static void feed_demo(coil::Engine& engine) {
 }
 
 static void test_version() {
-  CHECK(coil::version() == coil_version());
-  CHECK(std::strcmp(coil::version_string(), coil_version_string()) == 0);
+  CHECK(coil::version() == coil_version_get());
+  CHECK(std::strcmp(coil::version_string(), coil_version_get_string()) == 0);
   CHECK(coil::header_matches_library());
-  CHECK(std::strcmp(coil::status_string(COIL_ERR_BAD_VALUE), coil_status_string(-6)) == 0);
+  CHECK(std::strcmp(coil::status_string(COIL_ERR_BAD_VALUE), coil_status_get_string(-6)) == 0);
 }
 
 static void test_config_has_the_c_defaults() {
@@ -111,7 +111,7 @@ static void test_create_errors() {
   CHECK(bad.code() == COIL_ERR_INVALID_ARGUMENT);
   CHECK(bad.error().status() == coil::StatusCode::kInvalidArgument);
   CHECK(!bad.error().message.empty());
-  CHECK(std::strcmp(bad.error().name(), coil_status_string(COIL_ERR_INVALID_ARGUMENT)) == 0);
+  CHECK(std::strcmp(bad.error().name(), coil_status_get_string(COIL_ERR_INVALID_ARGUMENT)) == 0);
 #if COIL_HPP_EXCEPTIONS
   bool thrown = false;
   try {
@@ -187,7 +187,7 @@ static void test_learning_matches_the_c_api() {
   t.mutual_information = mi;
   t.outcome = outcome;
   t.item_id = item;
-  CHECK(coil_policy(e.get(), &t) == COIL_OK && t.row_count == 4);
+  CHECK(coil_policy_get(e.get(), &t) == COIL_OK && t.row_count == 4);
   for (uint32_t r = 0; r < 4 && r < policy->rows.size(); ++r) {
     const coil::PolicyRow& row = policy->rows[r];
     CHECK(row.perception.size() == 1 && row.perception[0] == perception[r]);

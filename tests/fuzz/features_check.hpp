@@ -44,7 +44,7 @@ struct Faults {
 inline void require(const Faults& f, coil_status s, const char* call) {
   checked(s, nullptr, call);
   FUZZ_REQUIRE(f.allows(s), "%s returned %d (%s) for %u argument faults: %s", call, (int)s,
-               coil_status_string(s), f.n, coil_last_error(nullptr));
+               coil_status_get_string(s), f.n, coil_error_get(nullptr));
 }
 
 inline bool is_label3(double v) { return v == -1.0 || v == 0.0 || v == 1.0; }
@@ -83,11 +83,11 @@ inline void run_one(Input& in) {
       f.add(std::isfinite(dt) && !(dt > 0), COIL_ERR_INVALID_ARGUMENT);
       f.finite(band);
       f.add(std::isfinite(band) && !(band >= 0), COIL_ERR_INVALID_ARGUMENT);
-      coil_status s = coil_feature_turn(before, after, dt, band, out_p);
-      require(f, s, "coil_feature_turn");
+      coil_status s = coil_feature_classify_turn(before, after, dt, band, out_p);
+      require(f, s, "coil_feature_classify_turn");
       if (s == COIL_OK)
-        FUZZ_REQUIRE(is_label3(out), "coil_feature_turn(%g, %g, %g, %g) = %g", before, after, dt,
-                     band, out);
+        FUZZ_REQUIRE(is_label3(out), "coil_feature_classify_turn(%g, %g, %g, %g) = %g", before,
+                     after, dt, band, out);
       break;
     }
     case 2: {
@@ -104,11 +104,11 @@ inline void run_one(Input& in) {
       f.add(std::isfinite(band) && !(band >= 0), COIL_ERR_INVALID_ARGUMENT);
       f.finite(half);
       f.add(std::isfinite(half) && !(half >= 0 && half <= kPi), COIL_ERR_INVALID_ARGUMENT);
-      coil_status s = coil_feature_motion(dx, dy, dt, heading, band, half, out_p);
-      require(f, s, "coil_feature_motion");
+      coil_status s = coil_feature_classify_motion(dx, dy, dt, heading, band, half, out_p);
+      require(f, s, "coil_feature_classify_motion");
       if (s == COIL_OK)
-        FUZZ_REQUIRE(is_label3(out), "coil_feature_motion(%g, %g, %g, %g, %g, %g) = %g", dx, dy,
-                     dt, heading, band, half, out);
+        FUZZ_REQUIRE(is_label3(out), "coil_feature_classify_motion(%g, %g, %g, %g, %g, %g) = %g",
+                     dx, dy, dt, heading, band, half, out);
       break;
     }
     default: {
@@ -146,18 +146,18 @@ inline void run_one(Input& in) {
       f.finite(heading);
       if (!null_targets)
         for (uint32_t i = 0; i < 2 * count; ++i) f.finite(xy[i]);
-      coil_status s = coil_feature_bearing(x, y, heading, null_cone ? nullptr : &cone,
-                                           null_targets ? nullptr : xy.data(), count, out_p,
-                                           null_index ? nullptr : &index);
-      require(f, s, "coil_feature_bearing");
+      coil_status s = coil_feature_classify_bearing(x, y, heading, null_cone ? nullptr : &cone,
+                                                    null_targets ? nullptr : xy.data(), count,
+                                                    out_p, null_index ? nullptr : &index);
+      require(f, s, "coil_feature_classify_bearing");
       if (s != COIL_OK) break;
-      FUZZ_REQUIRE(is_label3(out) || out == double(COIL_BEARING_NONE), "coil_feature_bearing: label %g",
-                   out);
+      FUZZ_REQUIRE(is_label3(out) || out == double(COIL_BEARING_NONE),
+                   "coil_feature_classify_bearing: label %g", out);
       if (!null_index) {
         FUZZ_REQUIRE((index == -1) == (out == double(COIL_BEARING_NONE)),
-                     "coil_feature_bearing: label %g, target %d", out, index);
+                     "coil_feature_classify_bearing: label %g, target %d", out, index);
         FUZZ_REQUIRE(index >= -1 && index < static_cast<int32_t>(count),
-                     "coil_feature_bearing: target %d of %u", index, count);
+                     "coil_feature_classify_bearing: target %d of %u", index, count);
       }
       break;
     }

@@ -296,7 +296,7 @@ double decode_value(Input& in, const Run& r, uint32_t g) {
   return in.f64();
 }
 
-// The status coil_push_sensor must return.
+// The status coil_channel_push must return.
 coil_status push_expected(const Run& r, uint32_t g, double v) {
   if (g >= r.setup.channel_count) return COIL_ERR_UNKNOWN_CHANNEL;
   if (!std::isfinite(v)) return COIL_ERR_BAD_VALUE;
@@ -445,7 +445,7 @@ bool create(Run& r, AllocMode mode) {
   // (COIL_ERR_INVALID_ARGUMENT: one tick's worst-case work over the bound).
   FUZZ_REQUIRE(valid ? (es == COIL_OK || es == COIL_ERR_INVALID_ARGUMENT) : es != COIL_OK,
                "coil_memory_estimate returned %d for a %s setup: %s", (int)es,
-               valid ? "valid" : "invalid", coil_last_error(nullptr));
+               valid ? "valid" : "invalid", coil_error_get(nullptr));
   r.estimate_ok = es == COIL_OK;
   r.estimate = bytes;
   bool refuse_budget = false;
@@ -482,8 +482,8 @@ bool create(Run& r, AllocMode mode) {
                    (int)cs);
     } else {
       FUZZ_REQUIRE(hooked && r.heap.mode == Heap::kMisaligns,
-                   "coil_create failed (%d: %s) for a valid setup and a working allocator",
-                   (int)cs, coil_last_error(nullptr));
+                   "coil_create failed (%d: %s) for a valid setup and a working allocator", (int)cs,
+                   coil_error_get(nullptr));
     }
     return false;
   }
@@ -576,7 +576,7 @@ void do_step(Run& r, double t, DecisionArg a) {
   coil_status s = FUZZ_CALL(r.h, coil_step(r.h, t, a.ptr()));
   if (a.null_actions_with_capacity && s == COIL_ERR_INVALID_ARGUMENT) s = COIL_ERR_NULL_ARGUMENT;
   FUZZ_REQUIRE(s == expected, "coil_step(%g) returned %d, expected %d (last %g): %s", t, (int)s,
-               (int)expected, r.last_t, coil_last_error(r.h));
+               (int)expected, r.last_t, coil_error_get(r.h));
   after_step(r, s, before, t, a, before.mode);
 }
 
@@ -599,11 +599,11 @@ void op_push(Input& in, Run& r) {
   uint32_t g = cb == 255 ? UINT32_MAX : cb % (r.setup.channel_count + 1);
   double v = decode_value(in, r, g);
   Snapshot before = snapshot(r.h);
-  coil_status s = FUZZ_CALL(r.h, coil_push_sensor(r.h, g, v));
+  coil_status s = FUZZ_CALL(r.h, coil_channel_push(r.h, g, v));
   coil_status want = push_expected(r, g, v);
-  FUZZ_REQUIRE(s == want, "coil_push_sensor(%u, %g) returned %d, expected %d: %s", g, v, (int)s,
-               (int)want, coil_last_error(r.h));
-  if (s != COIL_OK) require_unchanged(r.h, before, "a rejected coil_push_sensor");
+  FUZZ_REQUIRE(s == want, "coil_channel_push(%u, %g) returned %d, expected %d: %s", g, v, (int)s,
+               (int)want, coil_error_get(r.h));
+  if (s != COIL_OK) require_unchanged(r.h, before, "a rejected coil_channel_push");
 }
 
 // A scripted expert: perceptions change every few ticks, actions follow the
@@ -634,9 +634,9 @@ void op_burst(Input& in, Run& r) {
       }
       bool changed = tick == 0 || push_all || (tick % 3 == g % 3);
       if (!changed) continue;
-      coil_status st = FUZZ_CALL(r.h, coil_push_sensor(r.h, g, c.labels[idx]));
-      FUZZ_REQUIRE(st == COIL_OK, "coil_push_sensor of a declared label returned %d: %s", (int)st,
-                   coil_last_error(r.h));
+      coil_status st = FUZZ_CALL(r.h, coil_channel_push(r.h, g, c.labels[idx]));
+      FUZZ_REQUIRE(st == COIL_OK, "coil_channel_push of a declared label returned %d: %s", (int)st,
+                   coil_error_get(r.h));
     }
     prev_p0 = p0;
     double t = r.has_time ? r.last_t + dt : 0.0;
@@ -652,19 +652,19 @@ void op_set_mode(Input& in, Run& r) {
   uint8_t b = in.u8();
   int32_t mode = b < 250 ? int32_t(b % 2) : static_cast<int32_t>(in.u32());
   Snapshot before = snapshot(r.h);
-  coil_status s = FUZZ_CALL(r.h, coil_set_mode(r.h, mode));
+  coil_status s = FUZZ_CALL(r.h, coil_mode_set(r.h, mode));
   bool valid = mode == COIL_MODE_OBSERVE || mode == COIL_MODE_ACT;
   FUZZ_REQUIRE((s == COIL_OK) == valid && (valid || s == COIL_ERR_INVALID_ARGUMENT),
-               "coil_set_mode(%d) returned %d", (int)mode, (int)s);
+               "coil_mode_set(%d) returned %d", (int)mode, (int)s);
   if (s != COIL_OK) {
-    require_unchanged(r.h, before, "a rejected coil_set_mode");
+    require_unchanged(r.h, before, "a rejected coil_mode_set");
     return;
   }
   Snapshot now = snapshot(r.h);
-  FUZZ_REQUIRE(now.mode == mode, "coil_get_mode is %d after coil_set_mode(%d)", now.mode, mode);
-  FUZZ_REQUIRE(counters_grew(before.stats, now.stats), "coil_set_mode made a counter go down");
-  FUZZ_REQUIRE(now.stats.ticks == before.stats.ticks, "coil_set_mode changed stats.ticks");
-  FUZZ_REQUIRE(now.items <= r.config.ltm_capacity, "LTM over capacity after coil_set_mode");
+  FUZZ_REQUIRE(now.mode == mode, "coil_mode_get is %d after coil_mode_set(%d)", now.mode, mode);
+  FUZZ_REQUIRE(counters_grew(before.stats, now.stats), "coil_mode_set made a counter go down");
+  FUZZ_REQUIRE(now.stats.ticks == before.stats.ticks, "coil_mode_set changed stats.ticks");
+  FUZZ_REQUIRE(now.items <= r.config.ltm_capacity, "LTM over capacity after coil_mode_set");
   r.mode = mode;
 }
 
@@ -687,7 +687,7 @@ void do_query(Run& r, const double* state, uint32_t count, DecisionArg a, coil_d
   // With several faults the first one checked is reported: any of them.
   FUZZ_REQUIRE(s == expected || (expected != COIL_OK && s != COIL_OK),
                "coil_query returned %d, expected %d: %s", (int)s, (int)expected,
-               coil_last_error(r.h));
+               coil_error_get(r.h));
   require_unchanged(r.h, before, "coil_query");
   if (s != COIL_OK) return;
   check_decision(r, a.d, "coil_query", false, true);
@@ -762,34 +762,34 @@ void op_policy(Input& in, Run& r) {
   if (!(mask & 64)) t.runner_up_item_id = runner_item.data();
   if (!(mask & 128)) t.runner_up_mutual_information = runner_mi.data();
   Snapshot before = snapshot(r.h);
-  coil_status s = FUZZ_CALL(r.h, coil_policy(r.h, &t));
-  require_unchanged(r.h, before, "coil_policy");
+  coil_status s = FUZZ_CALL(r.h, coil_policy_get(r.h, &t));
+  require_unchanged(r.h, before, "coil_policy_get");
   if (cap_b >= 250) {
-    FUZZ_REQUIRE(s == COIL_ERR_STRUCT_SIZE, "coil_policy with struct_size %u returned %d",
+    FUZZ_REQUIRE(s == COIL_ERR_STRUCT_SIZE, "coil_policy_get with struct_size %u returned %d",
                  t.struct_size, (int)s);
     return;
   }
   if (too_many) {
     FUZZ_REQUIRE(s == COIL_ERR_OUT_OF_RANGE || s == COIL_ERR_BUFFER_TOO_SMALL,
-                 "coil_policy of more than 2^32 rows returned %d", (int)s);
+                 "coil_policy_get of more than 2^32 rows returned %d", (int)s);
     return;
   }
-  FUZZ_REQUIRE(t.row_count == rows, "coil_policy: row_count %u, %llu rows", t.row_count,
+  FUZZ_REQUIRE(t.row_count == rows, "coil_policy_get: row_count %u, %llu rows", t.row_count,
                (unsigned long long)rows);
   FUZZ_REQUIRE(t.perception_count == np && t.action_count == na,
-               "coil_policy: %u perception and %u action columns", t.perception_count,
+               "coil_policy_get: %u perception and %u action columns", t.perception_count,
                t.action_count);
   if (cap < rows) {
-    FUZZ_REQUIRE(s == COIL_ERR_BUFFER_TOO_SMALL, "coil_policy with capacity %llu < %llu: %d",
+    FUZZ_REQUIRE(s == COIL_ERR_BUFFER_TOO_SMALL, "coil_policy_get with capacity %llu < %llu: %d",
                  (unsigned long long)cap, (unsigned long long)rows, (int)s);
     for (size_t i = 0; i < perception.size(); ++i)
-      FUZZ_REQUIRE(perception[i] == kCanary, "coil_policy wrote rows into a small table");
+      FUZZ_REQUIRE(perception[i] == kCanary, "coil_policy_get wrote rows into a small table");
     for (size_t i = 0; i < outcome.size(); ++i)
-      FUZZ_REQUIRE(outcome[i] == -99 && item[i] == -99, "coil_policy wrote into a small table");
+      FUZZ_REQUIRE(outcome[i] == -99 && item[i] == -99, "coil_policy_get wrote into a small table");
     return;
   }
-  FUZZ_REQUIRE(s == COIL_OK, "coil_policy with capacity %llu >= %llu rows: %d: %s",
-               (unsigned long long)cap, (unsigned long long)rows, (int)s, coil_last_error(r.h));
+  FUZZ_REQUIRE(s == COIL_OK, "coil_policy_get with capacity %llu >= %llu rows: %d: %s",
+               (unsigned long long)cap, (unsigned long long)rows, (int)s, coil_error_get(r.h));
   // Rows in odometer order, choices declared labels, outcomes valid.
   std::vector<uint32_t> odo(np, 0);
   for (uint64_t row = 0; row < rows; ++row) {
@@ -883,7 +883,7 @@ void op_item(Input& in, Run& r) {
   require_unchanged(r.h, before, "coil_item_get");
   FUZZ_REQUIRE(s == want || (want != COIL_OK && s != COIL_OK),
                "coil_item_get(%u of %u) returned %d, expected %d: %s", index, count, (int)s,
-               (int)want, coil_last_error(r.h));
+               (int)want, coil_error_get(r.h));
   if (s != COIL_OK) return;
   FUZZ_REQUIRE(it.kind == COIL_ITEM_MOTIVATION || it.kind == COIL_ITEM_EXPECTATION,
                "item %u: kind %d", index, it.kind);
@@ -995,24 +995,29 @@ void op_channels(Input& in, Run& r) {
     case 2: {
       int32_t kind = -1;
       uint32_t labels = 0;
-      coil_status s = FUZZ_CALL(r.h, coil_channel_kind(r.h, index, &kind, &labels));
+      coil_status s = FUZZ_CALL(r.h, coil_channel_get_kind(r.h, index, &kind));
       FUZZ_REQUIRE((s == COIL_OK) == valid && (valid || s == COIL_ERR_UNKNOWN_CHANNEL),
-                   "coil_channel_kind(%u) returned %d", index, (int)s);
+                   "coil_channel_get_kind(%u) returned %d", index, (int)s);
+      s = FUZZ_CALL(r.h, coil_channel_get_label_count(r.h, index, &labels));
+      FUZZ_REQUIRE((s == COIL_OK) == valid && (valid || s == COIL_ERR_UNKNOWN_CHANNEL),
+                   "coil_channel_get_label_count(%u) returned %d", index, (int)s);
       if (valid)
-        FUZZ_REQUIRE(kind == channel(r, index).def.kind &&
-                         labels == channel(r, index).labels.size(),
-                     "coil_channel_kind(%u): kind %d, %u labels", index, kind, labels);
-      if (valid)
-        FUZZ_EXPECT(r.h, coil_channel_kind(r.h, index, nullptr, nullptr), COIL_ERR_NULL_ARGUMENT);
+        FUZZ_REQUIRE(
+            kind == channel(r, index).def.kind && labels == channel(r, index).labels.size(),
+            "channel %u: kind %d, %u labels", index, kind, labels);
+      if (valid) {
+        FUZZ_EXPECT(r.h, coil_channel_get_kind(r.h, index, nullptr), COIL_ERR_NULL_ARGUMENT);
+        FUZZ_EXPECT(r.h, coil_channel_get_label_count(r.h, index, nullptr), COIL_ERR_NULL_ARGUMENT);
+      }
       break;
     }
     case 3: {
       const char* name = nullptr;
-      coil_status s = FUZZ_CALL(r.h, coil_channel_name(r.h, index, &name));
-      FUZZ_REQUIRE((s == COIL_OK) == valid, "coil_channel_name(%u) returned %d", index, (int)s);
+      coil_status s = FUZZ_CALL(r.h, coil_channel_get_name(r.h, index, &name));
+      FUZZ_REQUIRE((s == COIL_OK) == valid, "coil_channel_get_name(%u) returned %d", index, (int)s);
       if (valid)
         FUZZ_REQUIRE(name && std::strcmp(name, channel(r, index).name) == 0,
-                     "coil_channel_name(%u) is \"%s\"", index, name ? name : "(null)");
+                     "coil_channel_get_name(%u) is \"%s\"", index, name ? name : "(null)");
       break;
     }
     default: {
@@ -1021,23 +1026,25 @@ void op_channels(Input& in, Run& r) {
       std::vector<double> out(301, -3.5);
       uint32_t count = 0;
       double* buf = (which & 32) ? nullptr : out.data();
-      coil_status s = FUZZ_CALL(r.h, coil_channel_labels(r.h, index, buf, cap, &count));
+      coil_status s = FUZZ_CALL(r.h, coil_channel_get_labels(r.h, index, buf, cap, &count));
       if (!valid) {
-        FUZZ_REQUIRE(s == COIL_ERR_UNKNOWN_CHANNEL, "coil_channel_labels(%u): %d", index, (int)s);
+        FUZZ_REQUIRE(s == COIL_ERR_UNKNOWN_CHANNEL, "coil_channel_get_labels(%u): %d", index,
+                     (int)s);
         break;
       }
-      FUZZ_REQUIRE(count == want, "coil_channel_labels: count %u, %zu labels", count, want);
+      FUZZ_REQUIRE(count == want, "coil_channel_get_labels: count %u, %zu labels", count, want);
       if (buf == nullptr && cap != 0) {
-        FUZZ_REQUIRE(s == COIL_ERR_NULL_ARGUMENT, "coil_channel_labels(NULL, %u): %d", cap, (int)s);
+        FUZZ_REQUIRE(s == COIL_ERR_NULL_ARGUMENT, "coil_channel_get_labels(NULL, %u): %d", cap,
+                     (int)s);
       } else if (cap < want) {
-        FUZZ_REQUIRE(s == COIL_ERR_BUFFER_TOO_SMALL, "coil_channel_labels(cap %u < %zu): %d", cap,
-                     want, (int)s);
+        FUZZ_REQUIRE(s == COIL_ERR_BUFFER_TOO_SMALL, "coil_channel_get_labels(cap %u < %zu): %d",
+                     cap, want, (int)s);
       } else {
-        FUZZ_REQUIRE(s == COIL_OK, "coil_channel_labels: %d", (int)s);
+        FUZZ_REQUIRE(s == COIL_OK, "coil_channel_get_labels: %d", (int)s);
         for (size_t k = 0; k < want; ++k)
           FUZZ_REQUIRE(out[k] == channel(r, index).labels[k], "label %zu of channel %u is %g",
                        k, index, out[k]);
-        FUZZ_REQUIRE(out[want] == -3.5, "coil_channel_labels wrote past the labels");
+        FUZZ_REQUIRE(out[want] == -3.5, "coil_channel_get_labels wrote past the labels");
       }
       break;
     }
@@ -1046,11 +1053,11 @@ void op_channels(Input& in, Run& r) {
 }
 
 void op_feature(Input& in, Run& r) {
-  std::string before_error = coil_last_error(r.h);
+  std::string before_error = coil_error_get(r.h);
   Snapshot before = snapshot(r.h);
   features::run_one(in);
   require_unchanged(r.h, before, "a feature helper");
-  FUZZ_REQUIRE(before_error == coil_last_error(r.h),
+  FUZZ_REQUIRE(before_error == coil_error_get(r.h),
                "a feature helper changed the instance's error sentence");
 }
 
@@ -1087,15 +1094,30 @@ void op_null_handle(Input& in) {
   switch (b % 17) {
     case 0: FUZZ_EXPECT(nullptr, coil_channel_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
     case 1: FUZZ_EXPECT(nullptr, coil_channel_find(nullptr, "x", &u), COIL_ERR_NULL_ARGUMENT); break;
-    case 2: FUZZ_EXPECT(nullptr, coil_channel_kind(nullptr, 0, &i, &u), COIL_ERR_NULL_ARGUMENT); break;
-    case 3: FUZZ_EXPECT(nullptr, coil_channel_name(nullptr, 0, &name), COIL_ERR_NULL_ARGUMENT); break;
-    case 4: FUZZ_EXPECT(nullptr, coil_channel_labels(nullptr, 0, d, 4, &u), COIL_ERR_NULL_ARGUMENT); break;
-    case 5: FUZZ_EXPECT(nullptr, coil_push_sensor(nullptr, 0, 0.0), COIL_ERR_NULL_ARGUMENT); break;
+    case 2:
+      FUZZ_EXPECT(nullptr, coil_channel_get_kind(nullptr, 0, &i), COIL_ERR_NULL_ARGUMENT);
+      FUZZ_EXPECT(nullptr, coil_channel_get_label_count(nullptr, 0, &u), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 3:
+      FUZZ_EXPECT(nullptr, coil_channel_get_name(nullptr, 0, &name), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 4:
+      FUZZ_EXPECT(nullptr, coil_channel_get_labels(nullptr, 0, d, 4, &u), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 5:
+      FUZZ_EXPECT(nullptr, coil_channel_push(nullptr, 0, 0.0), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 6: FUZZ_EXPECT(nullptr, coil_step(nullptr, 1.0, nullptr), COIL_ERR_NULL_ARGUMENT); break;
-    case 7: FUZZ_EXPECT(nullptr, coil_set_mode(nullptr, COIL_MODE_ACT), COIL_ERR_NULL_ARGUMENT); break;
-    case 8: FUZZ_EXPECT(nullptr, coil_get_mode(nullptr, &i), COIL_ERR_NULL_ARGUMENT); break;
+    case 7:
+      FUZZ_EXPECT(nullptr, coil_mode_set(nullptr, COIL_MODE_ACT), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 8:
+      FUZZ_EXPECT(nullptr, coil_mode_get(nullptr, &i), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 9: FUZZ_EXPECT(nullptr, coil_query(nullptr, d, 1, &dec), COIL_ERR_NULL_ARGUMENT); break;
-    case 10: FUZZ_EXPECT(nullptr, coil_policy(nullptr, &t), COIL_ERR_NULL_ARGUMENT); break;
+    case 10:
+      FUZZ_EXPECT(nullptr, coil_policy_get(nullptr, &t), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 11: FUZZ_EXPECT(nullptr, coil_item_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
     case 12: FUZZ_EXPECT(nullptr, coil_item_get(nullptr, 0, &it), COIL_ERR_NULL_ARGUMENT); break;
     case 13: FUZZ_EXPECT(nullptr, coil_stats_get(nullptr, &st), COIL_ERR_NULL_ARGUMENT); break;
@@ -1115,10 +1137,12 @@ void op_null_handle(Input& in) {
       FUZZ_EXPECT(nullptr, coil_config_init(&c, 4), COIL_ERR_STRUCT_SIZE);
       FUZZ_EXPECT(nullptr, coil_channel_def_init(nullptr, sizeof ch), COIL_ERR_NULL_ARGUMENT);
       FUZZ_EXPECT(nullptr, coil_channel_def_init(&ch, 0), COIL_ERR_STRUCT_SIZE);
-      FUZZ_REQUIRE(coil_version() == COIL_VERSION_NUMBER, "coil_version %u", coil_version());
-      FUZZ_REQUIRE(coil_version_string() && coil_version_string()[0], "coil_version_string");
-      const char* unknown = coil_status_string(static_cast<coil_status>(in.u32()));
-      FUZZ_REQUIRE(unknown != nullptr, "coil_status_string returned NULL");
+      FUZZ_REQUIRE(coil_version_get() == COIL_VERSION_NUMBER, "coil_version_get %u",
+                   coil_version_get());
+      FUZZ_REQUIRE(coil_version_get_string() && coil_version_get_string()[0],
+                   "coil_version_get_string");
+      const char* unknown = coil_status_get_string(static_cast<coil_status>(in.u32()));
+      FUZZ_REQUIRE(unknown != nullptr, "coil_status_get_string returned NULL");
       break;
     }
   }

@@ -182,7 +182,7 @@ void exercise(coil_t* h, const std::vector<Channel>& chans, uint32_t count) {
   for (uint32_t i = 0; i < n; ++i) {
     const coil_channel_def& d = chans[i].def;
     const char* name = nullptr;
-    FUZZ_EXPECT(h, coil_channel_name(h, i, &name), COIL_OK);
+    FUZZ_EXPECT(h, coil_channel_get_name(h, i, &name), COIL_OK);
     FUZZ_REQUIRE(name && std::strcmp(name, d.name) == 0, "channel %u is named \"%s\"", i,
                  name ? name : "(null)");
     uint32_t at = 999;
@@ -190,17 +190,18 @@ void exercise(coil_t* h, const std::vector<Channel>& chans, uint32_t count) {
     FUZZ_REQUIRE(at == i, "coil_channel_find(channel %u's name) is %u", i, at);
     int32_t kind = -1;
     uint32_t lc = 0;
-    FUZZ_EXPECT(h, coil_channel_kind(h, i, &kind, &lc), COIL_OK);
+    FUZZ_EXPECT(h, coil_channel_get_kind(h, i, &kind), COIL_OK);
+    FUZZ_EXPECT(h, coil_channel_get_label_count(h, i, &lc), COIL_OK);
     FUZZ_REQUIRE(kind == d.kind && lc == d.label_count, "channel %u: kind %d, %u labels", i, kind,
                  lc);
     std::vector<double> labels(lc + 1, -1.25);
     uint32_t got = 0;
-    FUZZ_EXPECT(h, coil_channel_labels(h, i, labels.data(), lc, &got), COIL_OK);
+    FUZZ_EXPECT(h, coil_channel_get_labels(h, i, labels.data(), lc, &got), COIL_OK);
     FUZZ_REQUIRE(got == lc, "channel %u: %u labels", i, got);
     for (uint32_t k = 0; k < lc; ++k) {
       FUZZ_REQUIRE(std::memcmp(&labels[k], &d.labels[k], sizeof(double)) == 0,
                    "channel %u label %u is %g, declared %g", i, k, labels[k], d.labels[k]);
-      FUZZ_EXPECT(h, coil_push_sensor(h, i, d.labels[k]), COIL_OK);
+      FUZZ_EXPECT(h, coil_channel_push(h, i, d.labels[k]), COIL_OK);
     }
     if (d.kind == COIL_KIND_PERCEPTION) {
       perceptions++;
@@ -211,7 +212,7 @@ void exercise(coil_t* h, const std::vector<Channel>& chans, uint32_t count) {
   std::memset(&st, 0, sizeof st);
   st.struct_size = sizeof st;
   for (int k = 0; k < 3; ++k) FUZZ_EXPECT(h, coil_step(h, 0.1 * k, nullptr), COIL_OK);
-  FUZZ_EXPECT(h, coil_set_mode(h, COIL_MODE_ACT), COIL_OK);
+  FUZZ_EXPECT(h, coil_mode_set(h, COIL_MODE_ACT), COIL_OK);
   coil_decision dec;
   std::memset(&dec, 0, sizeof dec);
   dec.struct_size = sizeof dec;
@@ -284,17 +285,16 @@ void run(Input& in) {
                    "coil_create asked for %zu bytes, coil_memory_estimate said %llu",
                    heap.last_request, (unsigned long long)bytes);
       FUZZ_REQUIRE(cs == (bytes > heap.limit ? COIL_ERR_OUT_OF_MEMORY : COIL_OK),
-                   "coil_create of %llu bytes returned %d: %s", (unsigned long long)bytes,
-                   (int)cs, coil_last_error(nullptr));
+                   "coil_create of %llu bytes returned %d: %s", (unsigned long long)bytes, (int)cs,
+                   coil_error_get(nullptr));
     } else {
-      FUZZ_REQUIRE(cs == COIL_OK, "coil_create returned %d: %s", (int)cs,
-                   coil_last_error(nullptr));
+      FUZZ_REQUIRE(cs == COIL_OK, "coil_create returned %d: %s", (int)cs, coil_error_get(nullptr));
     }
   }
   if (std::getenv("COIL_FUZZ_TRACE"))  // what an input reached
     std::fprintf(stderr, "fuzz_setup: %u channels, estimate %d (%llu bytes), create %d%s%s\n",
                  count, (int)es, (unsigned long long)bytes, (int)cs, cs ? ": " : "",
-                 cs ? coil_last_error(nullptr) : "");
+                 cs ? coil_error_get(nullptr) : "");
   if (cs != COIL_OK) {
     FUZZ_REQUIRE(h == nullptr, "a failed coil_create left *out set");
     heap.require_empty("after a failed coil_create");

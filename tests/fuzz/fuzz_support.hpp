@@ -90,14 +90,14 @@ inline bool known_status(coil_status s) {
 inline coil_status checked(coil_status s, const coil_t* h, const char* call) {
   FUZZ_REQUIRE(known_status(s), "%s returned %d, not a coil_status of coil.h", call, (int)s);
   FUZZ_REQUIRE(s != COIL_ERR_INTERNAL, "%s returned COIL_ERR_INTERNAL: %s", call,
-               coil_last_error(h));
-  const char* name = coil_status_string(s);
+               coil_error_get(h));
+  const char* name = coil_status_get_string(s);
   FUZZ_REQUIRE(name != nullptr && name[0] != '\0' && std::strcmp(name, "unknown status") != 0,
-               "coil_status_string(%d) is \"%s\"", (int)s, name ? name : "(null)");
+               "coil_status_get_string(%d) is \"%s\"", (int)s, name ? name : "(null)");
   if (s != COIL_OK) {
-    const char* text = coil_last_error(h);
-    FUZZ_REQUIRE(text != nullptr, "%s failed with %d and coil_last_error is NULL", call, (int)s);
-    FUZZ_REQUIRE(text[0] != '\0', "%s failed with %d (%s) and coil_last_error is empty", call,
+    const char* text = coil_error_get(h);
+    FUZZ_REQUIRE(text != nullptr, "%s failed with %d and coil_error_get is NULL", call, (int)s);
+    FUZZ_REQUIRE(text[0] != '\0', "%s failed with %d (%s) and coil_error_get is empty", call,
                  (int)s, name);
   }
   return s;
@@ -114,7 +114,7 @@ inline coil_status expect(coil_status s, const coil_t* h, const char* call,
   for (coil_status a : allowed)
     n += (std::size_t)std::snprintf(want + n, sizeof want - n, "%s%d", n ? ", " : "", (int)a);
   fail("%s returned %d (%s), expected one of {%s}; error: %s", call, (int)s,
-       coil_status_string(s), want, coil_last_error(h));
+       coil_status_get_string(s), want, coil_error_get(h));
 }
 
 #define FUZZ_CALL(h, call) ::fuzz::checked((call), (h), #call)
@@ -247,7 +247,7 @@ inline Snapshot snapshot(const coil_t* h) {
   Snapshot s;
   s.stats = stats_of(h);
   FUZZ_EXPECT(h, coil_item_count(h, &s.items), COIL_OK);
-  FUZZ_EXPECT(h, coil_get_mode(h, &s.mode), COIL_OK);
+  FUZZ_EXPECT(h, coil_mode_get(h, &s.mode), COIL_OK);
   return s;
 }
 

@@ -86,26 +86,26 @@ void test_score_unsmoothed(void**) {
   assert_true(std::fabs(mi_score(3, 3, 3, 6, params_of(0.0, 0, COIL_MI_BITS)) - 1.0) < 1e-12);
 }
 
-// Uncertainty coefficient of the global-smoothing table: H(A) = h(0.5) = 1,
+// I normalised by the smaller entropy, global-smoothing table: H(A) = h(0.5) = 1,
 // H(P) = h(0.4) = 0.4 log2(2.5) + 0.6 log2(5/3) = 0.97095059, so
 // U = 0.12451125 / 0.97095059 = 0.12823644.  With support smoothing
 // (kappa = 12): 0.03030514 / 0.97095059 = 0.03121183.
-void test_score_uncertainty(void**) {
+void test_score_normalised_min(void**) {
   const double u =
-      mi_score(4, 5, 4, 10, params_of(10.0, COIL_SMOOTHING_GLOBAL, COIL_MI_UNCERTAINTY));
+      mi_score(4, 5, 4, 10, params_of(10.0, COIL_SMOOTHING_GLOBAL, COIL_MI_NORMALISED_MIN));
   assert_true(std::fabs(u - 0.128236442198776) < 1e-12);
   const double v =
-      mi_score(4, 5, 4, 10, params_of(12.0, COIL_SMOOTHING_SUPPORT, COIL_MI_UNCERTAINTY));
+      mi_score(4, 5, 4, 10, params_of(12.0, COIL_SMOOTHING_SUPPORT, COIL_MI_NORMALISED_MIN));
   assert_true(std::fabs(v - 0.03121182994521278) < 1e-12);
   // A perfect association has U = 1 whatever the margins.
-  const double w = mi_score(2, 2, 2, 6, params_of(0.0, 0, COIL_MI_UNCERTAINTY));
+  const double w = mi_score(2, 2, 2, 6, params_of(0.0, 0, COIL_MI_NORMALISED_MIN));
   assert_true(std::fabs(w - 1.0) < 1e-12);
 }
 
 // Independence (n11 n = n1x nx1) and avoidance score -infinity, as do empty
 // and full margins, an empty MTM and impossible tables.
 void test_score_not_positive(void**) {
-  for (int measure : {COIL_MI_BITS, COIL_MI_UNCERTAINTY}) {
+  for (int measure : {COIL_MI_BITS, COIL_MI_NORMALISED_MIN}) {
     for (int smoothing : {COIL_SMOOTHING_GLOBAL, COIL_SMOOTHING_SUPPORT}) {
       const MiParams p = params_of(10.0, smoothing, measure);
       assert_true(mi_score(2, 5, 4, 10, p) == -kInf);   // 20 = 20: independent
@@ -560,7 +560,7 @@ void test_fast_equals_oracle(void**) {
   std::uint64_t st = 0xC011u;
   static const double kKappa[] = {0.0, 1.0, 10.0, 37.5};
   static const double kBitsThreshold[] = {-kInf, 0.0, 0.01, 0.05, 0.2};
-  static const double kUncertaintyThreshold[] = {-kInf, 0.0, 0.1, 0.3, 0.6};
+  static const double kNormalisedMinThreshold[] = {-kInf, 0.0, 0.1, 0.3, 0.6};
   static const double kAbsorbed[] = {0.0, 0.0, 0.2, 0.6};
   std::uint32_t total_items = 0, total_absorbed = 0;
   const int trials = 400;
@@ -579,8 +579,9 @@ void test_fast_equals_oracle(void**) {
     params.smoothing = int(random_below(st, 2));
     params.measure = int(random_below(st, 2));
     params.skip_universal_categories = chance(st, 0.5);
-    params.threshold = params.measure == COIL_MI_BITS ? kBitsThreshold[random_below(st, 5)]
-                                                      : kUncertaintyThreshold[random_below(st, 5)];
+    params.threshold = params.measure == COIL_MI_BITS
+                           ? kBitsThreshold[random_below(st, 5)]
+                           : kNormalisedMinThreshold[random_below(st, 5)];
     const std::uint32_t capacity_choice = random_below(st, 8);
     const std::uint32_t out_capacity = capacity_choice < 3 ? capacity_choice : 1000;
     const std::uint32_t junk = chance(st, 0.5) ? random_below(st, n + 1) : 0;
@@ -645,7 +646,7 @@ void test_span_collisions(void**) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_score_global),       cmocka_unit_test(test_score_support),
-      cmocka_unit_test(test_score_unsmoothed),   cmocka_unit_test(test_score_uncertainty),
+      cmocka_unit_test(test_score_unsmoothed),   cmocka_unit_test(test_score_normalised_min),
       cmocka_unit_test(test_score_not_positive), cmocka_unit_test(test_candidate_distances),
       cmocka_unit_test(test_hand_worked),        cmocka_unit_test(test_hand_worked_flags),
       cmocka_unit_test(test_pre_absorbed),       cmocka_unit_test(test_edges),

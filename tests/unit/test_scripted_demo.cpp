@@ -29,11 +29,11 @@ struct Demo {
       d.weight = specs[i].weight;
     }
     coil_status s = coil_create(&cfg, defs.data(), static_cast<std::uint32_t>(defs.size()), &h);
-    if (s != COIL_OK) std::fprintf(stderr, "coil_create: %s\n", coil_last_error(nullptr));
+    if (s != COIL_OK) std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
     assert_int_equal(s, COIL_OK);
   }
   void push(std::uint32_t channel, double value) {
-    assert_int_equal(coil_push_sensor(h, channel, value), COIL_OK);
+    assert_int_equal(coil_channel_push(h, channel, value), COIL_OK);
   }
   void step(double t) { assert_int_equal(coil_step(h, t, nullptr), COIL_OK); }
   coil_stats stats() const {
@@ -462,7 +462,7 @@ void test_demo_same_a_event_recurs(void**) {
 // ------------------------------------------------------------ demo 4
 
 // A-events cut at max_a_event_seconds, and the open A-event closed by
-// leaving observe mode (coil_set_mode: it ends one tick-length after the
+// leaving observe mode (coil_mode_set: it ends one tick-length after the
 // last tick).  Task 1 channels, max_a_event_seconds 2, mtm_min 100.
 //   t=1 B=1 | t=2 R=1 | t=4: 4 - 2 >= 2, A1 [2,4) is cut and the turn goes
 //   on in A2 from 4 | t=5 R=0: A2 [4,5) closes | t=6 R=1 | t=7 (nothing),
@@ -497,7 +497,7 @@ void test_demo_cut_and_mode_switch(void**) {
   d.step(6);
   d.step(7);
   assert_int_equal(d.stats().a_events, 2);
-  assert_int_equal(coil_set_mode(d.h, COIL_MODE_ACT), COIL_OK);
+  assert_int_equal(coil_mode_set(d.h, COIL_MODE_ACT), COIL_OK);
   s = d.stats();
   assert_int_equal(s.a_events, 3);
   assert_int_equal(s.a_events_cut, 1);

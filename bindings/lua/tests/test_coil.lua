@@ -106,7 +106,7 @@ test("config defaults come from the library", function()
   assert(not ok and tostring(e):find("no config field"), tostring(e))
 end)
 
-test("create failure carries coil_last_error", function()
+test("create failure carries coil_error_get", function()
   local e = raises(coil.STATUS.INVALID_ARGUMENT, coil.new, {
     coil.action("", { -1, 0, 1 }, { rest = 0 }),
     coil.perception("p", { 0, 1 }, { initial = 0 }),

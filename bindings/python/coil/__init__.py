@@ -15,7 +15,7 @@
 
 A thin layer over the C API through ctypes (see coil._capi for how the
 shared library is found).  Every failed call raises CoilError carrying the
-status and the library's coil_last_error() sentence.  As in C, one Coil
+status and the library's coil_error_get() sentence.  As in C, one Coil
 instance belongs to one thread at a time; distinct instances are
 independent.
 """
@@ -89,7 +89,7 @@ class Smoothing(enum.IntEnum):
 
 class MiMeasure(enum.IntEnum):
     BITS = 0
-    UNCERTAINTY = 1
+    NORMALISED_MIN = 1
 
 
 class ConflictRule(enum.IntEnum):
@@ -142,7 +142,7 @@ def _enum(cls, value):
 # Errors.
 # ------------------------------------------------------------------
 class CoilError(Exception):
-    """A failed libcoil call: .status (Status) and .message (coil_last_error)."""
+    """A failed libcoil call: .status (Status) and .message (coil_error_get)."""
 
     def __init__(self, status, message, function=None):
         self.status = _enum(Status, status)
@@ -155,17 +155,17 @@ class CoilError(Exception):
 
 def _check(status, handle, function):
     if status != 0:
-        raise CoilError(status, _lib.coil_last_error(handle).decode("utf-8", "replace"),
+        raise CoilError(status, _lib.coil_error_get(handle).decode("utf-8", "replace"),
                         function)
 
 
 def version() -> int:
     """The library's version number, major * 10000 + minor * 100 + patch."""
-    return _lib.coil_version()
+    return _lib.coil_version_get()
 
 
 def version_string() -> str:
-    return _lib.coil_version_string().decode()
+    return _lib.coil_version_get_string().decode()
 
 
 # ------------------------------------------------------------------
@@ -407,7 +407,7 @@ class Coil:
 
     @property
     def last_error(self) -> str:
-        return _lib.coil_last_error(self._h()).decode("utf-8", "replace")
+        return _lib.coil_error_get(self._h()).decode("utf-8", "replace")
 
     def _h(self):
         if self._handle is None:
@@ -424,13 +424,15 @@ class Coil:
     def _channel_info(self, index):
         h = self._h()
         kind, count = ctypes.c_int32(), ctypes.c_uint32()
-        _check(_lib.coil_channel_kind(h, index, ctypes.byref(kind), ctypes.byref(count)), h,
-               "coil_channel_kind")
+        _check(_lib.coil_channel_get_kind(h, index, ctypes.byref(kind)), h,
+               "coil_channel_get_kind")
+        _check(_lib.coil_channel_get_label_count(h, index, ctypes.byref(count)), h,
+               "coil_channel_get_label_count")
         name = ctypes.c_char_p()
-        _check(_lib.coil_channel_name(h, index, ctypes.byref(name)), h, "coil_channel_name")
+        _check(_lib.coil_channel_get_name(h, index, ctypes.byref(name)), h, "coil_channel_get_name")
         labels = (ctypes.c_double * count.value)()
-        _check(_lib.coil_channel_labels(h, index, labels, count.value, ctypes.byref(count)), h,
-               "coil_channel_labels")
+        _check(_lib.coil_channel_get_labels(h, index, labels, count.value, ctypes.byref(count)), h,
+               "coil_channel_get_labels")
         return ChannelInfo(index, name.value.decode("utf-8"), _enum(Kind, kind.value),
                            tuple(labels[:count.value]))
 
@@ -447,8 +449,8 @@ class Coil:
     def push(self, channel, value: float):
         """Set a channel (name or index) for the tick being built."""
         h = self._h()
-        _check(_lib.coil_push_sensor(h, self._index(channel), float(value)), h,
-               "coil_push_sensor")
+        _check(_lib.coil_channel_push(h, self._index(channel), float(value)), h,
+               "coil_channel_push")
 
     def step(self, timestamp: float) -> Decision:
         """Close the tick starting at timestamp; in act mode, the decision."""
@@ -460,13 +462,13 @@ class Coil:
     @property
     def mode(self) -> Mode:
         out = ctypes.c_int32()
-        _check(_lib.coil_get_mode(self._h(), ctypes.byref(out)), self._handle, "coil_get_mode")
+        _check(_lib.coil_mode_get(self._h(), ctypes.byref(out)), self._handle, "coil_mode_get")
         return _enum(Mode, out.value)
 
     @mode.setter
     def mode(self, mode):
         h = self._h()
-        _check(_lib.coil_set_mode(h, int(mode)), h, "coil_set_mode")
+        _check(_lib.coil_mode_set(h, int(mode)), h, "coil_mode_set")
 
     # -- what was learned ----------------------------------------------
     def query(self, perception) -> Decision:
@@ -485,9 +487,9 @@ class Coil:
         channel) -> PolicyRow, in odometer order."""
         h = self._h()
         t = _capi.coil_policy_table(struct_size=ctypes.sizeof(_capi.coil_policy_table))
-        status = _lib.coil_policy(h, ctypes.byref(t))
+        status = _lib.coil_policy_get(h, ctypes.byref(t))
         if status not in (0, Status.BUFFER_TOO_SMALL):
-            _check(status, h, "coil_policy")
+            _check(status, h, "coil_policy_get")
         rows, pc, ac = t.row_count, t.perception_count, t.action_count
         perception = (ctypes.c_double * max(1, rows * pc))()
         actions = (ctypes.c_double * max(1, rows * ac))()
@@ -502,7 +504,7 @@ class Coil:
         t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
         t.outcome, t.item_id, t.runner_up_item_id = outcome, item, runner_item
         if rows:
-            _check(_lib.coil_policy(h, ctypes.byref(t)), h, "coil_policy")
+            _check(_lib.coil_policy_get(h, ctypes.byref(t)), h, "coil_policy_get")
         table = {}
         for r in range(t.row_count):
             key = tuple(perception[r * pc:(r + 1) * pc])
@@ -586,13 +588,13 @@ def wrap_angle(angle: float) -> float:
 
 def turn(heading_before, heading_after, dt, dead_band) -> float:
     """1 clockwise, -1 anticlockwise, 0 within the dead band (rad/s)."""
-    return _feature(_lib.coil_feature_turn, "coil_feature_turn", heading_before, heading_after,
+    return _feature(_lib.coil_feature_classify_turn, "coil_feature_classify_turn", heading_before, heading_after,
                     dt, dead_band)
 
 
 def motion(dx, dy, dt, heading, dead_band, forward_half_angle) -> float:
     """0 still, 1 forward, -1 other than forward."""
-    return _feature(_lib.coil_feature_motion, "coil_feature_motion", dx, dy, dt, heading,
+    return _feature(_lib.coil_feature_classify_motion, "coil_feature_classify_motion", dx, dy, dt, heading,
                     dead_band, forward_half_angle)
 
 
@@ -605,7 +607,7 @@ def bearing(x, y, heading, targets, *, half_angle, ahead_half_angle, range=0.0):
     flat = [float(c) for xy in targets for c in xy]
     xy = (ctypes.c_double * max(1, len(flat)))(*flat)
     label, index = ctypes.c_double(), ctypes.c_int32()
-    _check(_lib.coil_feature_bearing(float(x), float(y), float(heading), ctypes.byref(cone), xy,
+    _check(_lib.coil_feature_classify_bearing(float(x), float(y), float(heading), ctypes.byref(cone), xy,
                                      len(flat) // 2, ctypes.byref(label), ctypes.byref(index)),
-           None, "coil_feature_bearing")
+           None, "coil_feature_classify_bearing")
     return label.value, _id(index.value)

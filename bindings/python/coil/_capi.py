@@ -165,10 +165,10 @@ _h = ctypes.c_void_p  # coil_t *
 
 # name: (restype, argtypes), in header order.
 FUNCTIONS = {
-    "coil_version": (_u32, []),
-    "coil_version_string": (ctypes.c_char_p, []),
-    "coil_status_string": (ctypes.c_char_p, [c_status]),
-    "coil_last_error": (ctypes.c_char_p, [_h]),
+    "coil_version_get": (_u32, []),
+    "coil_version_get_string": (ctypes.c_char_p, []),
+    "coil_status_get_string": (ctypes.c_char_p, [c_status]),
+    "coil_error_get": (ctypes.c_char_p, [_h]),
     "coil_config_init": (c_status, [_P(coil_config), _u32]),
     "coil_channel_def_init": (c_status, [_P(coil_channel_def), _u32]),
     "coil_memory_estimate": (c_status, [_P(coil_config), _P(coil_channel_def), _u32, _P(_u64)]),
@@ -176,22 +176,23 @@ FUNCTIONS = {
     "coil_destroy": (c_status, [_h]),
     "coil_channel_count": (c_status, [_h, _P(_u32)]),
     "coil_channel_find": (c_status, [_h, ctypes.c_char_p, _P(_u32)]),
-    "coil_channel_kind": (c_status, [_h, _u32, _P(_i32), _P(_u32)]),
-    "coil_channel_name": (c_status, [_h, _u32, _P(ctypes.c_char_p)]),
-    "coil_channel_labels": (c_status, [_h, _u32, _P(_dbl), _u32, _P(_u32)]),
-    "coil_push_sensor": (c_status, [_h, _u32, _dbl]),
+    "coil_channel_get_kind": (c_status, [_h, _u32, _P(_i32)]),
+    "coil_channel_get_label_count": (c_status, [_h, _u32, _P(_u32)]),
+    "coil_channel_get_name": (c_status, [_h, _u32, _P(ctypes.c_char_p)]),
+    "coil_channel_get_labels": (c_status, [_h, _u32, _P(_dbl), _u32, _P(_u32)]),
+    "coil_channel_push": (c_status, [_h, _u32, _dbl]),
     "coil_step": (c_status, [_h, _dbl, _P(coil_decision)]),
-    "coil_set_mode": (c_status, [_h, _i32]),
-    "coil_get_mode": (c_status, [_h, _P(_i32)]),
+    "coil_mode_set": (c_status, [_h, _i32]),
+    "coil_mode_get": (c_status, [_h, _P(_i32)]),
     "coil_query": (c_status, [_h, _P(_dbl), _u32, _P(coil_decision)]),
-    "coil_policy": (c_status, [_h, _P(coil_policy_table)]),
+    "coil_policy_get": (c_status, [_h, _P(coil_policy_table)]),
     "coil_item_count": (c_status, [_h, _P(_u32)]),
     "coil_item_get": (c_status, [_h, _u32, _P(coil_item_info)]),
     "coil_stats_get": (c_status, [_h, _P(coil_stats)]),
     "coil_feature_wrap_angle": (c_status, [_dbl, _P(_dbl)]),
-    "coil_feature_turn": (c_status, [_dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
-    "coil_feature_motion": (c_status, [_dbl, _dbl, _dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
-    "coil_feature_bearing": (c_status, [_dbl, _dbl, _dbl, _P(coil_view_cone), _P(_dbl), _u32,
+    "coil_feature_classify_turn": (c_status, [_dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
+    "coil_feature_classify_motion": (c_status, [_dbl, _dbl, _dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
+    "coil_feature_classify_bearing": (c_status, [_dbl, _dbl, _dbl, _P(coil_view_cone), _P(_dbl), _u32,
                                         _P(_dbl), _P(_i32)]),
 }
 
@@ -223,8 +224,8 @@ def load():
         fn = getattr(lib, fname)
         fn.restype = restype
         fn.argtypes = argtypes
-    major = lib.coil_version() // 10000
+    major = lib.coil_version_get() // 10000
     if major != ABI_MAJOR:
         raise ImportError("coil: %s is libcoil %s (ABI %d); this package needs ABI %d" %
-                          (lib._name, lib.coil_version_string().decode(), major, ABI_MAJOR))
+                          (lib._name, lib.coil_version_get_string().decode(), major, ABI_MAJOR))
     return lib

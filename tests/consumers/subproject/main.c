@@ -5,7 +5,7 @@
 #include <stdio.h>
 
 static int fail(const coil_t* coil, const char* what) {
-  fprintf(stderr, "consumer: %s: %s\n", what, coil_last_error(coil));
+  fprintf(stderr, "consumer: %s: %s\n", what, coil_error_get(coil));
   return 1;
 }
 
@@ -32,19 +32,19 @@ int main(void) {
   if (coil_create(NULL, ch, 3, &coil) != COIL_OK) return fail(NULL, "coil_create");
   for (k = 0; k < 20 * 15; k++, t += 0.1) {
     for (c = 0; c < 3; c++)
-      if (coil_push_sensor(coil, c, demo[k % 15][c]) != COIL_OK) return fail(coil, "push");
+      if (coil_channel_push(coil, c, demo[k % 15][c]) != COIL_OK) return fail(coil, "push");
     if (coil_step(coil, t, NULL) != COIL_OK) return fail(coil, "step");
   }
-  if (coil_set_mode(coil, COIL_MODE_ACT) != COIL_OK) return fail(coil, "set_mode");
+  if (coil_mode_set(coil, COIL_MODE_ACT) != COIL_OK) return fail(coil, "set_mode");
   for (b = 0; b < 4; b++) {
     coil_decision d = {sizeof d, 0, 0, 0, 0.0, NULL, 2, 0};
     d.actions = actions;
     if (coil_query(coil, &bearings[b], 1, &d) != COIL_OK) return fail(coil, "query");
     printf("bearing %3g -> rotation %2g, motion %2g\n", bearings[b], actions[0], actions[1]);
   }
-  if (coil_feature_bearing(0, 0, 0, &cone, target, 1, &label, NULL) != COIL_OK)
-    return fail(NULL, "coil_feature_bearing");
-  printf("libcoil %s; a target straight ahead has bearing label %g\n", coil_version_string(),
+  if (coil_feature_classify_bearing(0, 0, 0, &cone, target, 1, &label, NULL) != COIL_OK)
+    return fail(NULL, "coil_feature_classify_bearing");
+  printf("libcoil %s; a target straight ahead has bearing label %g\n", coil_version_get_string(),
          label);
   return coil_destroy(coil) == COIL_OK && label == (double)COIL_BEARING_AHEAD ? 0 : 1;
 }
