@@ -20,7 +20,7 @@ void Engine::observe_tick(double t) {
   if (dropped) ++stats_.timeline_evicted;
   // A new record closes the previous one: its labels held until now.
   if (had_record && timeline_.last_seq() != last)
-    relevance_.observe(timeline_.labels(last), t - timeline_.start(last), held_);
+    relevance_.observe(timeline_.labels(last), t - timeline_.start(last), held_, last_dt_);
   filter_candidates(t);
 }
 
@@ -89,8 +89,15 @@ void Engine::close_a_event(const ClosedAEvent& a) {
   count(enumerate_subevents(channels_, COIL_KIND_ACTION, a_segments, na, a_limits, tmp, tmp + dims,
                             xa));
 
+  // P-events are split only by relevant channels: a channel collected on
+  // trial would otherwise cut every P-event at its own changes, and the
+  // relevant channels' subevents with it.
+  // Once some channel is relevant, only relevant channels split P-events: a
+  // channel collected on trial would otherwise cut every P-event at its own
+  // changes, and the relevant channels' subevents with it.
+  const Span splitting = relevance_.relevant() != 0 ? relevance_.relevant() : relevant;
   std::uint32_t np = overlapping_p_events(timeline_, a, p_events, r, &channels_,
-                                          relevant & channels_.event_role_mask());
+                                          splitting & channels_.event_role_mask());
   if (np > 0) p_limits.max_occurrences = s / np;
   const RecurrenceParams rp{config_.t_a, config_.t_p};
   for (std::uint32_t e = 0; e < np; ++e) {

@@ -36,28 +36,44 @@ double chi_square_z(double g, double df) {
   return (std::cbrt(g / df) - (1.0 - v)) / std::sqrt(v);
 }
 
+namespace {
+
+// The strata of the anchored tables: the most labels a perception channel
+// has, at most kAnchorLabels (a channel with more is never the anchor).
+std::uint32_t strata_for(const coil_channel_def* defs, std::uint32_t count) {
+  std::uint32_t most = 0;
+  for (std::uint32_t i = 0; i < count; ++i)
+    if (defs[i].kind != COIL_KIND_ACTION && defs[i].label_count > most) most = defs[i].label_count;
+  return most < Relevance::kAnchorLabels ? most : Relevance::kAnchorLabels;
+}
+
+}  // namespace
+
 std::size_t Relevance::cells(const coil_channel_def* defs, std::uint32_t count) {
   std::size_t action_labels = 0, perception_labels = 0;
   for (std::uint32_t i = 0; i < count; ++i)
     (defs[i].kind == COIL_KIND_ACTION ? action_labels : perception_labels) += defs[i].label_count;
-  return action_labels * perception_labels;
+  // Time and onsets, marginal and per stratum.
+  return 2 * action_labels * perception_labels * (1 + std::size_t(strata_for(defs, count)));
 }
 
 bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channel_def* defs,
                      std::uint32_t count, double alpha, std::uint32_t max_relevant) {
   channels_ = &channels;
   std::uint32_t a_labels[kMaxChannels], p_labels[kMaxChannels];
-  na_ = np_ = 0;
+  na_ = np_ = la_max_ = 0;
   for (std::uint32_t i = 0; i < count; ++i) {
     if (defs[i].kind == COIL_KIND_ACTION) {
       if (na_ < kMaxChannels) a_labels[na_++] = defs[i].label_count;
+      if (defs[i].label_count > la_max_) la_max_ = defs[i].label_count;
     } else if (np_ < kMaxChannels) {
       p_labels[np_++] = defs[i].label_count;
     }
   }
   max_relevant_ = max_relevant;
   admit_all_ = !(alpha < 1.0);
-  const double tests = double(na_) * double(np_ > 0 ? np_ : 1);
+  // Each channel is tested twice (marginally and given the anchor).
+  const double tests = 2.0 * double(na_) * double(np_ > 0 ? np_ : 1);
   z_critical_ = admit_all_ ? -std::numeric_limits<double>::infinity()
                            : normal_quantile(1.0 - alpha / (tests > 0 ? tests : 1.0));
   std::size_t total = 0;
@@ -67,73 +83,152 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
       if (pair_offset_) pair_offset_[a * np_ + c] = static_cast<std::uint32_t>(total);
       total += std::size_t(a_labels[a]) * p_labels[c];
     }
+  cells_ = total;
+  strata_ = strata_for(defs, count);
+  const std::size_t per_x = std::size_t(na_) * np_ * la_max_;
   seconds_ = arena.alloc_array<double>(total);
-  runs_ = arena.alloc_array<std::uint64_t>(std::size_t(na_) * np_);
+  onsets_ = arena.alloc_array<double>(total);
+  run_onsets_ = arena.alloc_array<double>(per_x);
+  run_onsets_sq_ = arena.alloc_array<double>(per_x);
+  anchored_seconds_ = arena.alloc_array<double>(total * strata_);
+  anchored_onsets_ = arena.alloc_array<double>(total * strata_);
   score_ = arena.alloc_array<double>(np_);
-  scratch_margin_ = arena.alloc_array<double>(2 * kMaxLabels);
-  relevant_ = 0;
+  marginal_ = arena.alloc_array<double>(np_);
+  scratch_ = arena.alloc_array<double>(kMaxLabels);
+  for (std::uint32_t c = 0; score_ && marginal_ && c < np_; ++c)
+    score_[c] = marginal_[c] = -std::numeric_limits<double>::infinity();
+  relevant_ = collected_ = 0;
   capped_ = 0;
-  return arena.measuring_only() || (pair_offset_ && seconds_ && runs_ && score_ && scratch_margin_);
+  anchor_ = -1;
+  return arena.measuring_only() ||
+         (pair_offset_ && seconds_ && onsets_ && run_onsets_ && run_onsets_sq_ &&
+          anchored_seconds_ && anchored_onsets_ && score_ && marginal_ && scratch_);
 }
 
-void Relevance::observe(const Label* held, double seconds, const Label* next) {
+void Relevance::observe(const Label* held, double seconds, const Label* next, double tick) {
   if (!(seconds > 0.0)) return;
+  if (!(tick > 0.0) || tick > seconds) tick = seconds;
   const SideSpace& ps = channels_->perceptions();
+  const bool anchored = anchor_ >= 0;
+  const std::uint32_t gs =
+      anchored ? channels_->global_index(COIL_KIND_PERCEPTION, std::uint32_t(anchor_)) : 0;
   for (std::uint32_t a = 0; a < na_; ++a) {
     const std::uint32_t ga = channels_->global_index(COIL_KIND_ACTION, a);
-    const Label x = held[ga];
-    const bool a_changed = next[ga] != x;
+    const Label x = held[ga], x_next = next[ga];
+    const bool onset = x_next != x;
     for (std::uint32_t c = 0; c < np_; ++c) {
       const std::uint32_t gc = channels_->global_index(COIL_KIND_PERCEPTION, c);
       const std::uint32_t pair = a * np_ + c;
-      seconds_[pair_offset_[pair] + std::size_t(x) * ps.slots[c].label_count + held[gc]] += seconds;
-      if (a_changed || next[gc] != held[gc]) ++runs_[pair];
+      const std::uint32_t lc = ps.slots[c].label_count;
+      const bool other = anchored && c != std::uint32_t(anchor_);
+      // The time (x, y) was held, and the onset at the labels in force
+      // after the change (the state the expert reacted to).
+      const std::size_t held_cell = pair_offset_[pair] + std::size_t(x) * lc + held[gc];
+      seconds_[held_cell] += seconds;
+      if (other) anchored_seconds_[held_cell * strata_ + held[gs]] += seconds;
+      double* in_run = run_onsets_ + std::size_t(pair) * la_max_;
+      if (next[gc] != held[gc]) {
+        double* squares = run_onsets_sq_ + std::size_t(pair) * la_max_;
+        for (std::uint32_t k = 0; k < la_max_; ++k) {
+          squares[k] += in_run[k] * in_run[k];
+          in_run[k] = 0.0;
+        }
+      }
+      if (!onset) continue;
+      const std::size_t onset_cell = pair_offset_[pair] + std::size_t(x_next) * lc + next[gc];
+      onsets_[onset_cell] += 1.0;
+      if (other) anchored_onsets_[onset_cell * strata_ + next[gs]] += 1.0;
+      in_run[x_next] += 1.0;
+      // The tick the onset happened in was at risk under the old action
+      // and the new perception (a reaction within one tick has no other
+      // exposure); it is moved there from the record that starts now.
+      const std::size_t risk_cell = pair_offset_[pair] + std::size_t(x) * lc + next[gc];
+      seconds_[risk_cell] += tick;
+      seconds_[onset_cell] -= tick;
+      if (other) {
+        anchored_seconds_[risk_cell * strata_ + next[gs]] += tick;
+        anchored_seconds_[onset_cell * strata_ + next[gs]] -= tick;
+      }
     }
   }
+}
+
+double Relevance::onset_g(std::uint32_t pair, std::uint32_t la, std::uint32_t lc,
+                          const double* seconds, const double* onsets, std::size_t row,
+                          std::size_t column, double* df) const {
+  double g = 0.0;
+  const double* in_run = run_onsets_ + std::size_t(pair) * la_max_;
+  const double* squares = run_onsets_sq_ + std::size_t(pair) * la_max_;
+  for (std::uint32_t x = 0; x < la; ++x) {
+    // Time x could have started at each label of c: while a was not x.
+    double onsets_x = 0.0, time_x = 0.0;
+    std::uint32_t seen = 0;
+    for (std::uint32_t y = 0; y < lc; ++y) {
+      double open = 0.0;
+      for (std::uint32_t other = 0; other < la; ++other)
+        if (other != x) {
+          const double v = seconds[other * row + y * column];
+          open += v > 0.0 ? v : 0.0;  // the record now open may owe a tick
+        }
+      scratch_[y] = open;
+      time_x += open;
+      onsets_x += onsets[x * row + y * column];
+      seen += open > 0.0;
+    }
+    if (!(onsets_x > 0.0) || !(time_x > 0.0) || seen < 2) continue;
+    double gx = 0.0;
+    for (std::uint32_t y = 0; y < lc; ++y) {
+      const double n = onsets[x * row + y * column];
+      if (n > 0.0 && scratch_[y] > 0.0)
+        gx += 2.0 * n * std::log(n * time_x / (onsets_x * scratch_[y]));
+    }
+    // Rao-Scott: onsets clustered in runs of c count as fewer.  The factor
+    // is the marginal one, in the strata too.
+    const double total_x = [&] {
+      double t = 0.0;
+      for (std::uint32_t y = 0; y < lc; ++y) t += onsets_[pair_offset_[pair] + x * lc + y];
+      return t;
+    }();
+    const double cluster = (squares[x] + in_run[x] * in_run[x]) / (total_x > 0.0 ? total_x : 1.0);
+    g += (gx > 0.0 ? gx : 0.0) / (cluster > 1.0 ? cluster : 1.0);
+    *df += double(seen - 1);
+  }
+  return g;
 }
 
 void Relevance::update() {
   const SideSpace& as = channels_->actions();
   const SideSpace& ps = channels_->perceptions();
+  const double none = -std::numeric_limits<double>::infinity();
   for (std::uint32_t c = 0; c < np_; ++c) {
-    double best = -std::numeric_limits<double>::infinity();
     const std::uint32_t lc = ps.slots[c].label_count;
+    double marginal = none, anchored = none;
     for (std::uint32_t a = 0; a < na_; ++a) {
       const std::uint32_t la = as.slots[a].label_count;
-      const double* t = seconds_ + pair_offset_[a * np_ + c];
-      double* ma = scratch_margin_;
-      double* mc = scratch_margin_ + kMaxLabels;
-      std::memset(ma, 0, sizeof(double) * la);
-      std::memset(mc, 0, sizeof(double) * lc);
-      double total = 0.0;
-      for (std::uint32_t x = 0; x < la; ++x)
-        for (std::uint32_t y = 0; y < lc; ++y) {
-          const double v = t[std::size_t(x) * lc + y];
-          ma[x] += v;
-          mc[y] += v;
-          total += v;
-        }
-      if (!(total > 0.0)) continue;
-      std::uint32_t seen_a = 0, seen_c = 0;
-      for (std::uint32_t x = 0; x < la; ++x) seen_a += ma[x] > 0.0;
-      for (std::uint32_t y = 0; y < lc; ++y) seen_c += mc[y] > 0.0;
-      if (seen_a < 2 || seen_c < 2) continue;  // a constant channel tells nothing
-      // Plug-in mutual information (nats) of the time-weighted joint.
-      double info = 0.0;
-      for (std::uint32_t x = 0; x < la; ++x) {
-        if (!(ma[x] > 0.0)) continue;
-        for (std::uint32_t y = 0; y < lc; ++y) {
-          const double v = t[std::size_t(x) * lc + y];
-          if (v > 0.0) info += v / total * std::log(v * total / (ma[x] * mc[y]));
-        }
+      const std::uint32_t pair = a * np_ + c;
+      const std::size_t offset = pair_offset_[pair];
+      double df = 0.0;
+      const double g = onset_g(pair, la, lc, seconds_ + offset, onsets_ + offset, lc, 1, &df);
+      if (df >= 1.0) {
+        const double z = chi_square_z(g, df);
+        if (z > marginal) marginal = z;
       }
-      const double runs = double(runs_[a * np_ + c] + 1);
-      const double df = double(seen_a - 1) * double(seen_c - 1);
-      const double z = chi_square_z(2.0 * runs * (info > 0.0 ? info : 0.0), df);
-      if (z > best) best = z;
+      if (anchor_ < 0 || c == std::uint32_t(anchor_)) continue;
+      // Given the anchor: the strata's statistics and freedoms add up.
+      double gs = 0.0, dfs = 0.0;
+      for (std::uint32_t s = 0; s < strata_; ++s)
+        gs += onset_g(pair, la, lc, anchored_seconds_ + offset * strata_ + s,
+                      anchored_onsets_ + offset * strata_ + s, std::size_t(lc) * strata_, strata_,
+                      &dfs);
+      if (dfs >= 1.0) {
+        const double z = chi_square_z(gs, dfs);
+        if (z > anchored) anchored = z;
+      }
     }
-    score_[c] = best;
+    marginal_[c] = marginal;
+    score_[c] = marginal > anchored ? marginal : anchored;
   }
+  choose_anchor();
   // The max_relevant strongest channels are collected; those of them that
   // clear the bar are relevant.  Ranked by score, so which channels are
   // kept never depends on their order of declaration (exact ties aside).
@@ -155,6 +250,21 @@ void Relevance::update() {
     else
       ++capped_;
   }
+}
+
+void Relevance::choose_anchor() {
+  // The strongest channel by its marginal test alone (the anchored scores
+  // depend on the anchor), among those few-labelled enough to stratify by.
+  std::int32_t best = -1;
+  for (std::uint32_t c = 0; c < np_; ++c) {
+    if (channels_->perceptions().slots[c].label_count > kAnchorLabels) continue;
+    if (best < 0 || marginal_[c] > marginal_[best]) best = static_cast<std::int32_t>(c);
+  }
+  if (best < 0 || best == anchor_ || !(marginal_[best] > z_critical_)) return;
+  if (anchor_ >= 0 && !(marginal_[best] > marginal_[anchor_] + kAnchorHysteresis)) return;
+  anchor_ = best;
+  std::memset(anchored_seconds_, 0, sizeof(double) * strata_ * cells_);
+  std::memset(anchored_onsets_, 0, sizeof(double) * strata_ * cells_);
 }
 
 }  // namespace coil

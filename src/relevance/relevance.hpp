@@ -9,18 +9,35 @@
 // perception channel takes part in learning only once the demonstration
 // shows, beyond chance, that the expert's actions depend on it.
 //
-// The evidence: for every (action channel a, perception channel c), the
-// time each pair of labels (a = x, c = y) was held, and how many runs of
-// constant (x, y) there were.  The plug-in mutual information of the
-// time-weighted joint, times twice the number of runs, is a G statistic
-// (runs, not ticks, are the independent observations, so neither the tick
-// rate nor a long hold inflates it).  Against the chi-square distribution
-// with (labels seen on a - 1)(labels seen on c - 1) degrees of freedom
-// (Wilson-Hilferty), a channel is relevant when its best z-score over the
-// action channels clears the quantile of 1 - alpha / (perception channels x
-// action channels): a Bonferroni bound on mistaking an independent channel
-// for a relevant one.  At most `max_relevant` channels are kept, the
-// strongest first.
+// The evidence is the expert's *onsets*: each change of an action channel
+// a into a label x, with the label y that perception channel c held then.
+// If a did not depend on c, the onsets into x would fall on c's labels in
+// proportion to the time c spent at each while a was not x (the time x
+// could have started).  The likelihood-ratio statistic of the observed
+// counts against those shares is chi-square with (labels seen - 1) degrees
+// of freedom per x.  Onsets are events, so neither the tick rate nor how
+// long anything is held changes the count; and a rare action (a trigger
+// pulled for a tenth of a second) weighs as much as a long one.  Onsets
+// that cluster inside one run of c (a burst of shots at one target) are
+// not independent: each x's statistic is divided by the Rao-Scott factor
+// sum(k^2) / sum(k) over c's runs, k the onsets into x in a run.
+//
+// A marginal test misses a channel whose effect depends on another: in the
+// paper's Task 2 the expert turns toward an enemy and away from a friend,
+// so bearing alone says little, while bearing given affiliation says
+// nearly everything.  So the strongest relevant channel becomes the
+// *anchor*, and every other channel is also tested within each of the
+// anchor's labels (the strata's statistics and degrees of freedom summed).
+// The anchor has at most kAnchorLabels labels (the stratified tables are
+// that many times the marginal ones); it changes only when another
+// channel's marginal score beats it by kAnchorHysteresis, and its tables
+// then start afresh.
+//
+// A channel's score is the larger of its two Wilson-Hilferty z-scores over
+// the action channels.  It is relevant when the score clears the quantile
+// of 1 - alpha / (2 x perception channels x action channels): a Bonferroni
+// bound on mistaking an independent channel for a relevant one.  At most
+// `max_relevant` channels are collected, the strongest first.
 #pragma once
 
 #include <cstddef>
@@ -40,13 +57,14 @@ class Relevance {
   bool init(Arena& arena, const ChannelSet& channels, const coil_channel_def* defs,
             std::uint32_t count, double alpha, std::uint32_t max_relevant);
 
-  // Cells one instance keeps for these channels (the memory and the
-  // per-update work are linear in it).
+  // Cells one instance keeps for these channels, the anchored tables
+  // included (the memory and the per-update work are linear in it).
   static std::size_t cells(const coil_channel_def* defs, std::uint32_t count);
 
   // The labels `held` were in force for `seconds`, and were followed by
-  // `next` (a change of some channel).  Called once per change record.
-  void observe(const Label* held, double seconds, const Label* next);
+  // `next` (a change of some channel), `tick` the last tick's length.
+  // Called once per change record.
+  void observe(const Label* held, double seconds, const Label* next, double tick);
 
   // Recomputes the relevant set from the evidence so far.
   void update();
@@ -60,21 +78,53 @@ class Relevance {
   Span collected() const { return collected_; }
   // Channels that passed the test but were over max_relevant.
   std::uint32_t capped() const { return capped_; }
-  // The channel's last z-score (its strongest action channel).
+  // The channel's last z-score: its strongest action channel, the larger
+  // of the marginal and the anchored test (-infinity: no evidence yet).
   double score(std::uint32_t perception_index) const { return score_[perception_index]; }
+  // Its marginal test alone.
+  double marginal_score(std::uint32_t perception_index) const {
+    return marginal_[perception_index];
+  }
+  // The anchor's perception index, or -1 while no channel is relevant.
+  std::int32_t anchor() const { return anchor_; }
+
+  static constexpr std::uint32_t kAnchorLabels = 16;
+  static constexpr double kAnchorHysteresis = 1.0;
 
  private:
+  // Picks the anchor from the marginal scores; a new anchor's tables start
+  // empty.
+  void choose_anchor();
+  // The onset statistic of one (a, c) table, or of one of its strata: the
+  // cell (x, y) of the time and onset tables at x * row + y * column.
+  // Adds the degrees of freedom to *df.
+  double onset_g(std::uint32_t pair, std::uint32_t la, std::uint32_t lc, const double* seconds,
+                 const double* onsets, std::size_t row, std::size_t column, double* df) const;
+
   const ChannelSet* channels_ = nullptr;
   std::uint32_t na_ = 0, np_ = 0;
   std::uint32_t max_relevant_ = 0;
-  double z_critical_ = 0.0;  // standard-normal quantile of 1 - alpha / (na * np)
+  double z_critical_ = 0.0;  // standard-normal quantile of 1 - alpha / (2 na np)
   bool admit_all_ = false;   // alpha >= 1
-  // Cell (a, c, x, y) at pair_offset_[a * np + c] + x * labels(c) + y.
+  // Cell (a, c, x, y) at pair_offset_[a * np + c] + x * labels(c) + y: the
+  // seconds a = x and c = y were held, and the onsets into x at c = y.
   std::uint32_t* pair_offset_ = nullptr;
+  std::size_t cells_ = 0;
   double* seconds_ = nullptr;
-  std::uint64_t* runs_ = nullptr;  // per pair
-  double* score_ = nullptr;        // per perception channel
-  double* scratch_margin_ = nullptr;
+  double* onsets_ = nullptr;
+  // Per (a, c, x) at (a * np + c) * la_max_ + x: onsets into x in the
+  // current run of c, and the sum of their squares over c's finished runs.
+  std::uint32_t la_max_ = 0;
+  double* run_onsets_ = nullptr;
+  double* run_onsets_sq_ = nullptr;
+  // The anchored tables: cell (a, c, x, y, s) at strata_ * cell + s.
+  std::uint32_t strata_ = 0;  // min(kAnchorLabels, most labels of a perception channel)
+  double* anchored_seconds_ = nullptr;
+  double* anchored_onsets_ = nullptr;
+  std::int32_t anchor_ = -1;
+  double* score_ = nullptr;     // per perception channel: the larger test
+  double* marginal_ = nullptr;  // per perception channel: the marginal test
+  double* scratch_ = nullptr;   // kMaxLabels doubles
   Span relevant_ = 0, collected_ = 0;
   std::uint32_t capped_ = 0;
 };

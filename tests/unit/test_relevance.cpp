@@ -1,6 +1,6 @@
 // Channel relevance (src/relevance/relevance.hpp): the standard normal
 // quantile, the Wilson-Hilferty z-score of a chi-square statistic, and the
-// per-channel G test on a hand-made stream.
+// per-channel onset test on hand-made streams.
 #include "relevance/relevance.hpp"
 #include "stage_fixtures.hpp"
 
@@ -51,37 +51,42 @@ void test_chi_square_z(void**) {
 // One action "act" (0/1, rest 0) and three perception channels (0/1):
 //   copy  = act (the expert's action depends on it: relevant)
 //   const = 0 always (tells nothing: never relevant)
-//   indep = toggles every 0.5 s, independently of act
-// Global indices 0 act, 1 copy, 2 const, 3 indep.  One cycle is four
+//   indep = a pattern whose labels at act's onsets, and whose time while
+//           each onset could happen, are balanced: no evidence
+// Global indices 0 act, 1 copy, 2 const, 3 indep.  One cycle is eight
 // records of 0.5 s, (act, copy, const, indep):
-//   (0, 0, 0, 0), (0, 0, 0, 1), (1, 1, 0, 0), (1, 1, 0, 1)
-// each observed with the next record (after the last, the first again).
+//   R0 (0,0,0,0) R1 (0,0,0,1) R2 (1,1,0,0) R3 (1,1,0,1)
+//   R4 (0,0,0,1) R5 (0,0,0,0) R6 (1,1,0,1) R7 (1,1,0,0)
+// each observed with the next record (after R7, R0 again), tick 0.1 s.
 //
-// The statistic: G = 2 (runs + 1) I, I the plug-in mutual information
-// (nats) of the time-weighted joint of (act, channel), runs the number of
-// observed changes of either; z = chi_square_z(G, df), df = (labels seen
-// on act - 1)(labels seen on the channel - 1); relevant when z clears
-// normal_quantile(1 - alpha / (1 action x 3 perceptions)).  alpha 0.3:
-// normal_quantile(0.9) = 1.281552.
+// The statistic (relevance.hpp): for each label x of act, the onsets into
+// x spread over the channel's labels against the time each label held
+// while act was not x; the tick an onset happened in is moved to the old
+// action and the new perception.  G = sum over x of 2 sum_y n_y ln(n_y T /
+// (N T_y)), df = sum over x of (labels with time - 1), z =
+// chi_square_z(G, df); relevant when z clears normal_quantile(1 - alpha /
+// (2 tests x 1 action x 3 perceptions)).  alpha 0.3: normal_quantile(0.95)
+// = 1.644854.
 //
-// After the first three observations (half a cycle and a bit):
-//   copy: joint time (0,0) 1 s, (1,1) 0.5 s: I = H(1/3) = ln 3 - (2/3) ln 2
-//   = 0.636514; one change of act: runs 1, G = 4 I = 2.546057, z = 1.246731
-//   < 1.281552: not relevant yet.
-// After n whole cycles:
-//   copy: (0,0) n s, (1,1) n s: I = ln 2; act changes twice a cycle:
-//   runs 2n, G = 2 (2n + 1) ln 2; n = 1: z = 1.761478 > 1.281552 --
-//   relevant, and more so as n grows.
-//   indep: each of the four cells n/2 s: I = 0 exactly, G = 0, z =
-//   chi_square_z(0, 1) = -1.649916 for every n: never relevant, however
-//   long the demonstration.
-//   const: one label seen, df would be 0: no score (-inf), never relevant.
+// After n cycles (tau = 0.1 s):
+//   copy: onsets into 1, 2n, all at copy = 1; time while act = 0: copy = 0
+//   2n (1 - tau), copy = 1 2n tau (the onset ticks).  G_1 = 2 (2n) ln(1 /
+//   tau), the same for x = 0: G = 8n ln 10, df 2.  n = 1: z = 3.623476 --
+//   relevant.  Each onset opens a run of copy: no clustering (factor 1).
+//   indep: onsets into 1 at R2 (indep 0) and R6 (indep 1), into 0 at R4
+//   (1) and R0 (0); time while act = 0: indep 0 at R0 and R5, 1 at R1 and
+//   R4 (the moved ticks cancel): every share 1/2, every count 1 of 2, G =
+//   0 exactly, z = chi_square_z(0, 2) = -8/3 for every n.  Given the
+//   anchor (copy, once relevant): within each stratum the same balance, G
+//   = 0 again, df 2.
+//   const: one label seen, no degrees of freedom: no score (-inf).
 struct Stream {
   Channels ch{{action("act", {0, 1}, 0), perception("copy", {0, 1}, 0),
                perception("const", {0, 1}, 0), perception("indep", {0, 1}, 0)}};
   Memory mem{1 << 16};
   Relevance rel;
-  std::vector<std::vector<Label>> cycle{{0, 0, 0, 0}, {0, 0, 0, 1}, {1, 1, 0, 0}, {1, 1, 0, 1}};
+  std::vector<std::vector<Label>> cycle{{0, 0, 0, 0}, {0, 0, 0, 1}, {1, 1, 0, 0}, {1, 1, 0, 1},
+                                        {0, 0, 0, 1}, {0, 0, 0, 0}, {1, 1, 0, 1}, {1, 1, 0, 0}};
   std::size_t at = 0;  // observations so far
 
   Stream(double alpha, std::uint32_t max_relevant) {
@@ -89,7 +94,7 @@ struct Stream {
   }
   void observe(std::size_t n) {
     for (std::size_t k = 0; k < n; ++k, ++at)
-      rel.observe(cycle[at % 4].data(), 0.5, cycle[(at + 1) % 4].data());
+      rel.observe(cycle[at % 8].data(), 0.5, cycle[(at + 1) % 8].data(), 0.1);
   }
 };
 
@@ -100,34 +105,69 @@ void test_relevance_stream(void**) {
   s.rel.update();
   assert_int_equal(s.rel.relevant(), 0);  // no evidence yet
   for (std::uint32_t c = 0; c < 3; ++c) assert_true(s.rel.score(c) == -kInf);
-
-  s.observe(3);
-  s.rel.update();
-  const double h13 = std::log(3.0) - 2.0 / 3.0 * std::log(2.0);
-  assert_true(near(s.rel.score(kCopy), chi_square_z(4.0 * h13, 1), 1e-9));
-  assert_true(near(s.rel.score(kCopy), 1.246731, 1e-6));
-  assert_true(s.rel.score(kCopy) < normal_quantile(0.9));
-  assert_int_equal(s.rel.relevant(), 0);
+  assert_int_equal(s.rel.anchor(), -1);
   // Collected (the strongest, up to max_relevant), though not relevant.
   assert_true((s.rel.collected() & bit(kCopy)) != 0);
 
-  s.observe(1);  // one whole cycle
+  s.observe(8);  // one cycle
   s.rel.update();
-  assert_true(near(s.rel.score(kCopy), chi_square_z(6.0 * std::log(2.0), 1), 1e-9));
-  assert_true(near(s.rel.score(kCopy), 1.761478, 1e-6));
+  assert_true(near(s.rel.score(kCopy), chi_square_z(8.0 * std::log(10.0), 2), 1e-9));
+  assert_true(near(s.rel.score(kCopy), 3.621825, 1e-6));
+  assert_true(near(normal_quantile(0.95), 1.644854, 1e-6));
   assert_int_equal(s.rel.relevant(), bit(kCopy));
-  assert_true(near(s.rel.score(kIndep), chi_square_z(0.0, 1), 1e-9));
+  assert_int_equal(s.rel.anchor(), static_cast<std::int32_t>(kCopy));
+  assert_true(near(s.rel.score(kIndep), -8.0 / 3.0, 1e-9));
   assert_true(s.rel.score(kConst) == -kInf);
   assert_int_equal(s.rel.capped(), 0);
 
   for (int n = 2; n <= 50; ++n) {
-    s.observe(4);
+    s.observe(8);
     s.rel.update();
-    assert_true(near(s.rel.score(kCopy), chi_square_z(2.0 * (2 * n + 1) * std::log(2.0), 1), 1e-9));
-    assert_true(near(s.rel.score(kIndep), -1.649915822768611, 1e-9));
+    assert_true(near(s.rel.score(kCopy), chi_square_z(8.0 * n * std::log(10.0), 2), 1e-9));
+    // Marginal and anchored tests of indep both find nothing.
+    // (-8/3 up to rounding: the moved ticks cancel only to 1e-16, and the
+    // cube root of the statistic magnifies that to 1e-5.)
+    assert_true(near(s.rel.marginal_score(kIndep), -8.0 / 3.0, 1e-4));
+    assert_true(near(s.rel.score(kIndep), -8.0 / 3.0, 1e-4));
     assert_true(s.rel.score(kConst) == -kInf);
     assert_int_equal(s.rel.relevant(), bit(kCopy));
   }
+}
+
+// An effect a marginal test cannot see: with key = 2 the expert never
+// acts; otherwise act = 1 exactly when lock equals key.  Over the cycle
+// (key, lock) = 00, 01, 21, 11, 10, 20, lock's onsets are balanced overall
+// (act starts at lock 0 and at lock 1 alike), so only the test given the
+// anchor (key, which passes alone) finds it; noise, a pseudo-random bit
+// per record, stays out.
+void test_relevance_given_anchor(void**) {
+  Channels ch({action("act", {0, 1}, 0), perception("key", {0, 1, 2}, 0),
+               perception("lock", {0, 1}, 0), perception("noise", {0, 1}, 0)});
+  Memory mem(1 << 16);
+  Relevance rel;
+  assert_true(rel.init(mem.arena(), ch.set(), ch.defs(), ch.count(), 0.3, 6));
+  const Label cycle[6][2] = {{0, 0}, {0, 1}, {2, 1}, {1, 1}, {1, 0}, {2, 0}};
+  auto state = [&](int k, Label* out) {
+    const Label* kl = cycle[k % 6];
+    out[1] = kl[0];
+    out[2] = kl[1];
+    out[0] = kl[0] < 2 && kl[0] == kl[1] ? 1 : 0;
+    // noise: a fixed pseudo-random bit per record (Knuth's LCG, top bit).
+    out[3] = Label((std::uint64_t(k) * 6364136223846793005ull + 1442695040888963407ull) >> 63);
+  };
+  Label held[4], next[4];
+  double lock_marginal = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    state(k, held);
+    state(k + 1, next);
+    rel.observe(held, 1.0, next, 0.1);
+    if (k % 30 == 29) rel.update();
+    if (k == 29) lock_marginal = rel.marginal_score(1);
+  }
+  assert_int_equal(rel.anchor(), 0);  // key
+  assert_true(rel.marginal_score(1) < normal_quantile(1.0 - 0.3 / 6.0));
+  assert_true(lock_marginal < rel.score(1));
+  assert_int_equal(rel.relevant(), bit(0) | bit(1));
 }
 
 // alpha = 1 admits every channel (no gate: the paper's behaviour), even
@@ -140,7 +180,7 @@ void test_relevance_alpha_bounds(void**) {
   none.rel.update();
   assert_int_equal(all.rel.relevant(), bit(kCopy) | bit(kConst) | bit(kIndep));
   assert_int_equal(none.rel.relevant(), 0);
-  assert_true(none.rel.score(kCopy) > 4.0);  // 10 cycles: z = 4.876, still out
+  assert_true(none.rel.score(kCopy) > 4.0);  // 5 cycles: z = 8.087, still out
 }
 
 // max_relevant: only the strongest channels are collected; those that pass
@@ -156,12 +196,12 @@ void test_relevance_cap(void**) {
   assert_true(rel.init(mem.arena(), ch.set(), ch.defs(), ch.count(), 0.3, 1));
   const Label on[3] = {1, 1, 1}, off[3] = {0, 0, 0};
   for (int k = 0; k < 10; ++k) {
-    rel.observe(off, 1.0, on);
-    rel.observe(on, 1.0, off);
+    rel.observe(off, 1.0, on, 0.1);
+    rel.observe(on, 1.0, off, 0.1);
   }
   rel.update();
   assert_true(rel.score(0) == rel.score(1));
-  assert_true(rel.score(0) > normal_quantile(1.0 - 0.3 / 2.0));
+  assert_true(rel.score(0) > normal_quantile(1.0 - 0.3 / 4.0));
   assert_int_equal(rel.relevant(), bit(0));
   assert_int_equal(rel.collected(), bit(0));
   assert_int_equal(rel.capped(), 1);
@@ -178,7 +218,8 @@ void test_relevance_cap(void**) {
 void test_relevance_zero_seconds(void**) {
   Stream s(0.3, 6);
   for (int k = 0; k < 100; ++k)
-    s.rel.observe(s.cycle[std::size_t(k) % 4].data(), 0.0, s.cycle[std::size_t(k + 1) % 4].data());
+    s.rel.observe(s.cycle[std::size_t(k) % 8].data(), 0.0, s.cycle[std::size_t(k + 1) % 8].data(),
+                  0.1);
   s.rel.update();
   assert_int_equal(s.rel.relevant(), 0);
   assert_true(s.rel.score(kCopy) == -kInf);
@@ -188,9 +229,10 @@ void test_relevance_zero_seconds(void**) {
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_normal_quantile),  cmocka_unit_test(test_chi_square_z),
-      cmocka_unit_test(test_relevance_stream), cmocka_unit_test(test_relevance_alpha_bounds),
-      cmocka_unit_test(test_relevance_cap),    cmocka_unit_test(test_relevance_zero_seconds),
+      cmocka_unit_test(test_normal_quantile),        cmocka_unit_test(test_chi_square_z),
+      cmocka_unit_test(test_relevance_stream),       cmocka_unit_test(test_relevance_given_anchor),
+      cmocka_unit_test(test_relevance_alpha_bounds), cmocka_unit_test(test_relevance_cap),
+      cmocka_unit_test(test_relevance_zero_seconds),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

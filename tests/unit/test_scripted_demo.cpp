@@ -167,10 +167,11 @@ coil_config base_config() {
 // P-category [1, 199] holds both), bearing 0 -> move forward (item 1),
 // bearing -1 -> no decision.
 //
-// Relevance: the demo runs at the default relevance_alpha (0.3) and at 1
-// (every channel, the paper's rule, no gate) with the same result: by the
-// first MI run bearing has already shown itself relevant to rotation and
-// motion, so the gate changes nothing here.
+// Relevance: the demo runs at relevance_alpha 1 (every channel, the
+// paper's rule, no gate).  At the default 0.3 the gate holds bearing back
+// at t = 24: the script has made only a handful of onsets by then, too few
+// for the onset test (relevance.hpp) to clear its Bonferroni bar, so the
+// first MI run waits; test_demo_gate_waits checks that.
 constexpr double kI4 = 0.8112781244591328;   // 1/4 log2 4 + 3/4 log2(4/3)
 constexpr double kH13 = 0.9182958340544896;  // H(1/3)
 // Radii are on label positions (DESIGN.md "Metrics"): the hand-worked
@@ -239,6 +240,18 @@ void demo_task1(double relevance_alpha) {
     }
     d.step(double(t));
     const coil_stats s = d.stats();
+    if (relevance_alpha < 1.0) {
+      // The gate: by t = 24 the candidates exist (as without it), but no
+      // channel is relevant yet, so no MI run and no item.
+      if (t == 24) {
+        assert_int_equal(s.candidates, 4);
+        assert_int_equal(s.relevant_channels, 0);
+        assert_int_equal(s.mi_runs, 0);
+        assert_int_equal(s.items, 0);
+        return;
+      }
+      continue;
+    }
     switch (t) {
       case 3:  // AP1: nothing to recur with
         assert_int_equal(s.a_events, 1);
@@ -328,10 +341,8 @@ void demo_task1(double relevance_alpha) {
   assert_int_equal(d.stats().span_sizes_dropped, 0);
 }
 
-void test_demo_task1(void**) {
-  demo_task1(0.3);  // the default gate
-  demo_task1(1.0);  // no gate: the paper
-}
+void test_demo_task1(void**) { demo_task1(1.0); }
+void test_demo_gate_waits(void**) { demo_task1(0.3); }
 
 // ------------------------------------------------------------ demo 2
 
@@ -561,6 +572,7 @@ void test_demo_flag_per_occurrence(void**) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_demo_task1),
+      cmocka_unit_test(test_demo_gate_waits),
       cmocka_unit_test(test_demo_candidates_per_arrival),
       cmocka_unit_test(test_demo_same_a_event_recurs),
       cmocka_unit_test(test_demo_cut_and_mode_switch),
