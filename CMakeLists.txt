@@ -79,7 +79,9 @@ add_library(coil_objects OBJECT ${COIL_SOURCES})
 target_include_directories(coil_objects
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_compile_definitions(coil_objects PRIVATE COIL_BUILDING_LIBRARY EIGEN_MPL2_ONLY EIGEN_NO_DEBUG)
+# COIL_EXPERIMENTAL_API: the library implements coil/coil_experimental.h.
+target_compile_definitions(coil_objects PRIVATE COIL_BUILDING_LIBRARY COIL_EXPERIMENTAL_API
+  EIGEN_MPL2_ONLY EIGEN_NO_DEBUG)
 target_compile_options(coil_objects PRIVATE ${COIL_WARNINGS})
 target_link_libraries(coil_objects PRIVATE Eigen3::Eigen fmt::fmt-header-only)
 set_target_properties(coil_objects PROPERTIES

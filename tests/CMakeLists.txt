@@ -16,6 +16,8 @@ function(coil_unit_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE coil_static PkgConfig::CMOCKA Eigen3::Eigen fmt::fmt-header-only)
   target_compile_options(${name} PRIVATE ${COIL_WARNINGS})
+  # The internals include coil/coil_experimental.h (src/engine/params.hpp).
+  target_compile_definitions(${name} PRIVATE COIL_EXPERIMENTAL_API)
   add_test(NAME ${name} COMMAND ${name})
 endfunction()
 

@@ -17,6 +17,10 @@
 --            (<prefix>/share/lua/5.1/ or the source tree's bindings/lua/),
 --            else /usr/local/include, /usr/include.
 --
+-- The research knobs of coil/coil_experimental.h (which may change in any
+-- release) are read from that header beside coil.h when it is there:
+-- config = { experimental = { kappa = 1, item_prototype = coil.PROTOTYPE.SEED } }.
+--
 -- Errors are raised as coil.Error tables {status, name, message, func}
 -- (message is coil_error_get); tostring() gives one line.  Channel and
 -- item indices are 1-based here (C's are 0-based).  As in C, one learner
@@ -38,10 +42,11 @@ local function dirname(path)
   return path:match("^(.*)/[^/]*$") or "."
 end
 
---- The declarations of a coil.h text, as ffi.cdef takes them.
-function M.extract_cdef(header)
+--- The declarations of a coil.h text, as ffi.cdef takes them (end_marker:
+-- "/* COIL_CDEF_END */" unless given, as for coil_experimental.h).
+function M.extract_cdef(header, end_marker)
   local first = header:find("COIL_CDEF_BEGIN", 1, true)
-  local last = header:find("/* COIL_CDEF_END */", 1, true)
+  local last = header:find(end_marker or "/* COIL_CDEF_END */", 1, true)
   assert(first and last, "coil: no COIL_CDEF_BEGIN/COIL_CDEF_END block in the header")
   local _, close = header:find("*/", first, true)  -- end of the marker comment
   return (header:sub(close + 1, last - 1):gsub("COIL_API", ""))
@@ -97,19 +102,37 @@ if not pcall(ffi.typeof, "struct coil_config") then  -- another module may have 
 end
 M.lib = lib
 
+-- The experimental header, when it is installed beside coil.h.
+M.experimental_header_path = header_path:gsub("coil%.h$", "coil_experimental.h")
+do
+  local text = read_file(M.experimental_header_path)
+  if text then
+    M.experimental_cdef = M.extract_cdef(text, "/* COIL_CDEF_END (experimental) */")
+    -- Fails only when another module declared the same already.
+    pcall(ffi.cdef, M.experimental_cdef)
+  else
+    M.experimental_header_path = nil
+  end
+end
+
 -- ------------------------------------------------------------------
 -- Constants, read from the header's enums: coil.STATUS.BAD_VALUE == -6 ...
 -- ------------------------------------------------------------------
 local GROUPS = {
   { "STATUS", "COIL_ERR_" }, { "KIND", "COIL_KIND_" }, { "ROLE", "COIL_ROLE_" },
   { "SCALE", "COIL_SCALE_" }, { "MODE", "COIL_MODE_" }, { "NO_MATCH", "COIL_NO_MATCH_" },
-  { "SMOOTHING", "COIL_SMOOTHING_" }, { "MI", "COIL_MI_" }, { "CONFLICT", "COIL_CONFLICT_" },
+  { "MI", "COIL_MI_" }, { "CONFLICT", "COIL_CONFLICT_" },
   { "ITEM", "COIL_ITEM_" }, { "OUTCOME", "COIL_OUTCOME_" }, { "LOG", "COIL_LOG_" },
-  { "BEARING", "COIL_BEARING_" },
+  { "BEARING", "COIL_BEARING_" }, { "MAX", "COIL_MAX_" },
+  -- coil_experimental.h (empty tables without it)
+  { "EXPERIMENTAL", "COIL_EXPERIMENTAL_" }, { "SMOOTHING", "COIL_SMOOTHING_" },
+  { "PROTOTYPE", "COIL_PROTOTYPE_" },
 }
 M.constants = {}
-for name in M.cdef:gmatch("(COIL_[%u%d_]+)%s*=") do
-  M.constants[name] = tonumber(lib[name])
+for _, block in ipairs({ M.cdef, M.experimental_cdef or "" }) do
+  for name in block:gmatch("(COIL_[%u%d_]+)%s*=") do
+    M.constants[name] = tonumber(lib[name])
+  end
 end
 for _, g in ipairs(GROUPS) do
   local t, names = {}, {}
@@ -125,6 +148,7 @@ for _, g in ipairs(GROUPS) do
 end
 M.STATUS.OK = M.constants.COIL_OK
 M.STATUS_NAME[M.STATUS.OK] = "OK"
+M.NO_ITEM = M.constants.COIL_NO_ITEM  -- item ids count up from 1
 
 function M.version() return tonumber(lib.coil_version_get()) end
 function M.version_string() return ffi.string(lib.coil_version_get_string()) end
@@ -165,7 +189,7 @@ end
 -- Configuration: a Lua table of coil_config fields over the C defaults.
 -- ------------------------------------------------------------------
 local HIDDEN = { struct_size = true, allocator = true, log = true, log_user = true,
-                 log_level = true }
+                 log_level = true, experimental = true }
 
 local function config_fields()
   local names = {}
@@ -178,23 +202,48 @@ local function config_fields()
 end
 M.CONFIG_FIELDS = config_fields()
 
+-- fields.experimental: a table of coil_experimental.h knobs by lower-case
+-- name (kappa, mi_smoothing, ...), set with coil_config_set_experimental.
 local function make_config(fields)
   local raw = ffi.new("coil_config")
   check(lib.coil_config_init(raw, ffi.sizeof(raw)), nil, "coil_config_init")
   for k, v in pairs(fields or {}) do
-    if HIDDEN[k] or tostring(k):find("^reserved") or not pcall(function() return raw[k] end) then
-      error("coil: no config field '" .. tostring(k) .. "'", 3)
+    if k == "experimental" then
+      if not M.experimental_cdef then
+        error("coil: experimental knobs need coil/coil_experimental.h beside coil.h", 3)
+      end
+      for name, value in pairs(v) do
+        local knob = M.EXPERIMENTAL[tostring(name):upper()]
+        if not knob then error("coil: no experimental knob '" .. tostring(name) .. "'", 3) end
+        if type(value) == "boolean" then value = value and 1 or 0 end
+        local status = lib.coil_config_set_experimental(raw, knob, value)
+        if status ~= 0 then raise(status, nil, "coil_config_set_experimental") end
+      end
+    else
+      if HIDDEN[k] or not pcall(function() return raw[k] end) then
+        error("coil: no config field '" .. tostring(k) .. "'", 3)
+      end
+      if type(v) == "boolean" then v = v and 1 or 0 end
+      raw[k] = v
     end
-    if type(v) == "boolean" then v = v and 1 or 0 end
-    raw[k] = v
   end
   return raw
 end
 
---- The defaults coil_config_init gives, as a Lua table.
+--- The defaults coil_config_init gives, as a Lua table (with the
+-- experimental knobs' under .experimental when that header is there).
 function M.default_config()
   local raw, t = make_config(), {}
   for _, name in ipairs(M.CONFIG_FIELDS) do t[name] = tonumber(raw[name]) end
+  if M.experimental_cdef then
+    t.experimental = {}
+    local out = ffi.new("double[1]")
+    for name, knob in pairs(M.EXPERIMENTAL) do
+      check(lib.coil_config_get_experimental(raw, knob, out), nil,
+            "coil_config_get_experimental")
+      t.experimental[name:lower()] = out[0]
+    end
+  end
   return t
 end
 
@@ -269,7 +318,12 @@ Item.__tostring = function(it)
 end
 M.Item = Item
 
-local function id_or_nil(v)
+local function id_or_nil(v)  -- COIL_NO_ITEM is nil
+  v = tonumber(v)
+  return v ~= M.NO_ITEM and v or nil
+end
+
+local function kind_or_nil(v)  -- COIL_ITEM_NONE is nil
   v = tonumber(v)
   return v >= 0 and v or nil
 end
@@ -341,7 +395,16 @@ function Coil:_describe()
     check(lib.coil_channel_get_labels(h, i, labels, count[0], count), h, "coil_channel_get_labels")
     local info = { index = i + 1, name = ffi.string(name[0]), kind = tonumber(kind[0]),
                    labels = {} }
-    for j = 0, count[0] - 1 do info.labels[j + 1] = labels[j] end
+    local label_name = ffi.new("const char*[1]")
+    for j = 0, count[0] - 1 do
+      info.labels[j + 1] = labels[j]
+      check(lib.coil_channel_get_label_name(h, i, j, label_name), h,
+            "coil_channel_get_label_name")
+      if label_name[0] ~= nil then
+        info.label_names = info.label_names or {}  -- nil when declared without names
+        info.label_names[j + 1] = ffi.string(label_name[0])
+      end
+    end
     self.channels[i + 1] = info
     self._index[info.name] = i
     local list = info.kind == M.KIND.ACTION and self.action_names or self.perception_names
@@ -410,7 +473,7 @@ function Coil:_result()
   local out = setmetatable({
     outcome = tonumber(d.outcome),
     item_id = id_or_nil(d.item_id),
-    item_kind = id_or_nil(d.item_kind),
+    item_kind = kind_or_nil(d.item_kind),
     mutual_information = tonumber(d.mutual_information),
     actions = {},
     action_names = self.action_names,
@@ -429,9 +492,16 @@ function Coil:step(timestamp)
   return self:_result()
 end
 
+--- Switching mode also restarts the clock (coil_mode_set).
 function Coil:set_mode(mode)
   local h = self:_handle()
   check(lib.coil_mode_set(h, mode), h, "coil_mode_set")
+end
+
+--- The next step may carry any finite timestamp (coil_clock_reset).
+function Coil:reset_clock()
+  local h = self:_handle()
+  check(lib.coil_clock_reset(h), h, "coil_clock_reset")
 end
 
 function Coil:mode()
@@ -471,9 +541,10 @@ function Coil:policy()
                        tonumber(t.action_count)
   local function doubles(n) return ffi.new("double[?]", math.max(n, 1)) end
   local function ints(n) return ffi.new("int32_t[?]", math.max(n, 1)) end
+  local function ids(n) return ffi.new("uint32_t[?]", math.max(n, 1)) end
   local perception, actions, runner = doubles(rows * pc), doubles(rows * ac), doubles(rows * ac)
   local mi, runner_mi = doubles(rows), doubles(rows)
-  local outcome, item, runner_item = ints(rows), ints(rows), ints(rows)
+  local outcome, item, runner_item = ints(rows), ids(rows), ids(rows)
   t.row_capacity = rows
   t.perception, t.actions, t.runner_up_actions = perception, actions, runner
   t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
@@ -512,26 +583,38 @@ local function span_names(self, mask)
   return names
 end
 
---- Item `index` of LTM (1 = oldest).
-function Coil:item(index)
+function Coil:_item(read, func)
   local h = self:_handle()
   local n = #self.channels
-  local means = ffi.new("double[?]", math.max(n, 1))
+  local values = ffi.new("double[?]", math.max(n, 1))
   local info = ffi.new("coil_item_info")
   info.struct_size = ffi.sizeof(info)
-  info.means, info.means_capacity = means, n
-  check(lib.coil_item_get(h, index - 1, info), h, "coil_item_get")
+  info.prototype, info.prototype_capacity = values, n
+  check(read(h, info), h, func)
   local it = setmetatable({
     id = tonumber(info.id), kind = tonumber(info.kind), support = tonumber(info.support),
     a_span = span_names(self, info.a_span), p_span = span_names(self, info.p_span),
     radius_a = info.radius_a, radius_p = info.radius_p,
-    mutual_information = info.mutual_information, created_at = info.created_at, means = {},
+    mutual_information = info.mutual_information, created_at = info.created_at, prototype = {},
   }, Item)
-  for i = 1, math.min(tonumber(info.means_count), n) do
-    local v = means[i - 1]
-    if v == v then it.means[self.channels[i].name] = v end  -- NaN: outside the spans
+  for i = 1, math.min(tonumber(info.prototype_count), n) do
+    local v = values[i - 1]
+    if v == v then it.prototype[self.channels[i].name] = v end  -- NaN: outside the spans
   end
   return it
+end
+
+--- Item `index` of LTM (1 = the oldest held): a snapshot order that a later
+-- step may shift; follow an item by its id (find_item).
+function Coil:item(index)
+  return self:_item(function(h, info) return lib.coil_item_get(h, index - 1, info) end,
+                    "coil_item_get")
+end
+
+--- The item with this id; raises NOT_FOUND once LTM no longer holds it.
+function Coil:find_item(id)
+  return self:_item(function(h, info) return lib.coil_item_find(h, id, info) end,
+                    "coil_item_find")
 end
 
 --- All of LTM, oldest first.
@@ -561,6 +644,7 @@ end
 jit.off(M.new)
 jit.off(Coil.step)
 jit.off(Coil.set_mode)
+jit.off(Coil.reset_clock)
 jit.off(Coil.close)
 
 Coil.__tostring = function(self)

@@ -161,8 +161,8 @@ void Learner::load_policy() {
   p_mi_.assign(rows_, 0.0);
   p_ru_mi_.assign(rows_, 0.0);
   p_outcome_.assign(rows_, 0);
-  p_item_.assign(rows_, -1);
-  p_ru_item_.assign(rows_, -1);
+  p_item_.assign(rows_, COIL_NO_ITEM);
+  p_ru_item_.assign(rows_, COIL_NO_ITEM);
   t = coil_policy_table{};
   t.struct_size = sizeof t;
   t.row_capacity = rows_;
@@ -214,7 +214,7 @@ StateDecision Learner::decide(const std::vector<double>& perception) {
   if (p_item_[r] != d.item_id || !same_actions(&p_actions_[r * na], actions_buf_.data(), na)) {
     ++inconsistencies_;
   }
-  if (out.best.decided && p_ru_item_[r] >= 0) {
+  if (out.best.decided && p_ru_item_[r] != COIL_NO_ITEM) {
     double a = p_mi_[r], b = p_ru_mi_[r];
     if (std::fabs(a - b) <= 1e-9 * std::fmax(1.0, std::fabs(a))) {
       out.tie = true;
@@ -232,12 +232,12 @@ std::vector<ItemTrace> Learner::items() const {
   std::vector<ItemTrace> out(n);
   for (uint32_t i = 0; i < n; ++i) {
     ItemTrace& it = out[i];
-    it.means.assign(specs_.size(), 0.0);
+    it.prototype.assign(specs_.size(), 0.0);
     it.info.struct_size = sizeof it.info;
-    it.info.means = it.means.data();
-    it.info.means_capacity = static_cast<uint32_t>(it.means.size());
+    it.info.prototype = it.prototype.data();
+    it.info.prototype_capacity = static_cast<uint32_t>(it.prototype.size());
     check(coil_item_get(h_, i, &it.info), "coil_item_get");
-    it.info.means = nullptr;
+    it.info.prototype = nullptr;
   }
   return out;
 }
@@ -262,7 +262,7 @@ std::string Learner::describe(const ItemTrace& item) const {
     for (std::size_t c = 0; c < specs_.size(); ++c) {
       if (!(mask >> c & 1u)) continue;
       std::snprintf(buf, sizeof buf, "%s%s=%.3g", first ? "" : " ", specs_[c].name.c_str(),
-                    item.means[c]);
+                    item.prototype[c]);
       out += buf;
       first = false;
     }

@@ -35,7 +35,7 @@ std::vector<ChannelSpec> task2_channels();
 // One LTM item, as coil_item_get reports it.
 struct ItemTrace {
   coil_item_info info{};
-  std::vector<double> means;
+  std::vector<double> prototype;
 };
 
 class Learner {
@@ -79,7 +79,8 @@ class Learner {
   bool policy_rows_ok_ = true;
   uint32_t rows_ = 0;
   std::vector<double> p_perception_, p_actions_, p_mi_, p_ru_actions_, p_ru_mi_;
-  std::vector<int32_t> p_outcome_, p_item_, p_ru_item_;
+  std::vector<int32_t> p_outcome_;
+  std::vector<uint32_t> p_item_, p_ru_item_;
   int inconsistencies_ = 0;
 };
 

@@ -1,3 +1,6 @@
+// The research knobs are set through coil/coil_experimental.h, which may
+// change in any release: the arena sweeps them (docs/ARENA.md).
+#define COIL_EXPERIMENTAL_API
 #include "settings.hpp"
 
 #include <cmath>
@@ -7,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "coil/coil_experimental.h"
+
 namespace arena {
 
 namespace {
 
-enum class Type { U32, U64, F64, I32 };
+// XP: an experimental knob (coil_config_set_experimental), offset the knob.
+enum class Type { U32, U64, F64, I32, XP };
 
 struct Named {
   const char* name;
@@ -42,6 +48,10 @@ struct Field {
   Field { #n, Type::t, offsetof(coil_config, n), nullptr, 0 }
 #define ARENA_ENUM(n, table) \
   Field { #n, Type::I32, offsetof(coil_config, n), table, sizeof(table) / sizeof(table[0]) }
+#define ARENA_KNOB(n, knob) \
+  Field { #n, Type::XP, knob, nullptr, 0 }
+#define ARENA_KNOB_ENUM(n, knob, table) \
+  Field { #n, Type::XP, knob, table, sizeof(table) / sizeof(table[0]) }
 
 const Field kFields[] = {
     ARENA_FIELD(stm_capacity, U32),
@@ -50,7 +60,6 @@ const Field kFields[] = {
     ARENA_FIELD(mtm_capacity, U32),
     ARENA_FIELD(mtm_min, U32),
     ARENA_FIELD(mi_threshold, F64),
-    ARENA_FIELD(kappa, F64),
     ARENA_FIELD(max_segments_per_subevent, U32),
     ARENA_FIELD(max_span_channels, U32),
     ARENA_FIELD(max_a_event_seconds, F64),
@@ -61,19 +70,23 @@ const Field kFields[] = {
     ARENA_FIELD(timeline_capacity, U32),
     ARENA_FIELD(max_pairs_per_ap_event, U32),
     ARENA_FIELD(max_subevents_per_event, U32),
-    ARENA_ENUM(mi_smoothing, kSmoothing),
     ARENA_ENUM(mi_measure, kMeasures),
     ARENA_ENUM(conflict_rule, kConflict),
     ARENA_FIELD(memory_budget, U64),
-    ARENA_FIELD(skip_universal_categories, I32),
-    ARENA_ENUM(item_prototype, kPrototypes),
     ARENA_FIELD(min_a_subevent_seconds, F64),
     ARENA_FIELD(relevance_alpha, F64),
     ARENA_FIELD(max_relevant_channels, U32),
+    // Experimental (coil_experimental.h): not in the stable coil_config.
+    ARENA_KNOB(kappa, COIL_EXPERIMENTAL_KAPPA),
+    ARENA_KNOB_ENUM(mi_smoothing, COIL_EXPERIMENTAL_MI_SMOOTHING, kSmoothing),
+    ARENA_KNOB(skip_universal_categories, COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES),
+    ARENA_KNOB_ENUM(item_prototype, COIL_EXPERIMENTAL_ITEM_PROTOTYPE, kPrototypes),
 };
 
 #undef ARENA_FIELD
 #undef ARENA_ENUM
+#undef ARENA_KNOB
+#undef ARENA_KNOB_ENUM
 
 const char* const kChannels[] = {"rotation",    "motion",   "bearing",       "firing",
                                  "affiliation", "distance", "friend_in_line"};
@@ -163,7 +176,7 @@ bool set_learner_param(LearnerSettings& s, const std::string& name, const std::s
   }
   for (const Field& f : kFields) {
     if (name != f.name) continue;
-    char* base = reinterpret_cast<char*>(&s.config) + f.offset;
+    char* base = f.type == Type::XP ? nullptr : reinterpret_cast<char*>(&s.config) + f.offset;
     double d = 0.0;
     int e = 0;
     if (f.names && lookup(f.names, f.name_count, value, &e)) {
@@ -187,6 +200,10 @@ bool set_learner_param(LearnerSettings& s, const std::string& name, const std::s
       case Type::F64:
         *reinterpret_cast<double*>(base) = d;
         break;
+      case Type::XP:
+        if (coil_config_set_experimental(&s.config, static_cast<int32_t>(f.offset), d) != COIL_OK)
+          return fail(coil_error_get(nullptr));
+        break;
     }
     s.applied.push_back(name + "=" + value);
     return true;
@@ -197,8 +214,9 @@ bool set_learner_param(LearnerSettings& s, const std::string& name, const std::s
 std::vector<std::string> describe_config(const coil_config& c) {
   std::vector<std::string> out;
   for (const Field& f : kFields) {
-    const char* base = reinterpret_cast<const char*>(&c) + f.offset;
+    const char* base = f.type == Type::XP ? nullptr : reinterpret_cast<const char*>(&c) + f.offset;
     char buf[128];
+    double knob = 0.0;
     switch (f.type) {
       case Type::U32:
         std::snprintf(buf, sizeof buf, "%s=%u", f.name, *reinterpret_cast<const uint32_t*>(base));
@@ -223,6 +241,19 @@ std::vector<std::string> describe_config(const coil_config& c) {
       case Type::F64:
         std::snprintf(buf, sizeof buf, "%s=%g", f.name, *reinterpret_cast<const double*>(base));
         break;
+      case Type::XP: {
+        coil_config_get_experimental(&c, static_cast<int32_t>(f.offset), &knob);
+        const char* nm = nullptr;
+        for (std::size_t i = 0; i < f.name_count; ++i) {
+          if (static_cast<double>(f.names[i].value) == knob) nm = f.names[i].name;
+        }
+        if (nm) {
+          std::snprintf(buf, sizeof buf, "%s=%s", f.name, nm);
+        } else {
+          std::snprintf(buf, sizeof buf, "%s=%g", f.name, knob);
+        }
+        break;
+      }
     }
     out.emplace_back(buf);
   }

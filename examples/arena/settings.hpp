@@ -27,12 +27,14 @@ struct LearnerSettings {
 
 // coil_config_init into s.config; false (and a sentence) if it fails.
 bool init_settings(LearnerSettings& s, std::string* error);
-// name is a coil_config field (stm_capacity, mi_threshold, kappa, mi_measure
-// ...) or CHANNEL.weight / CHANNEL.scale.  Enumerations take their names
-// (mi_measure=bits|normalised_min, mi_smoothing=global|support,
-// conflict_rule=highest_mi|most_specific, no_match_policy=none|hold|random,
-// item_prototype=seed|centroid)
-// or numbers.
+// name is a coil_config field (stm_capacity, mi_threshold, mi_measure ...),
+// an experimental knob of coil/coil_experimental.h (kappa, mi_smoothing,
+// skip_universal_categories, item_prototype: set through
+// coil_config_set_experimental) or CHANNEL.weight / CHANNEL.scale.
+// Enumerations take their names (mi_measure=bits|normalised_min,
+// mi_smoothing=global|support, conflict_rule=highest_mi|most_specific|narrowest,
+// no_match_policy=none|hold|random, item_prototype=seed|centroid|majority) or
+// numbers.
 bool set_learner_param(LearnerSettings& s, const std::string& name, const std::string& value,
                        std::string* error);
 // Every settable coil_config field as "name=value".

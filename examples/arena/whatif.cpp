@@ -34,7 +34,7 @@ double p_distance(const ItemTrace& it, const std::vector<ChannelSpec>& specs,
     if (specs[c].kind != COIL_KIND_PERCEPTION) continue;
     const double s = perception[p++];
     if (!(it.info.p_span >> c & 1u)) continue;
-    const double m = it.means[c];
+    const double m = it.prototype[c];
     const double d = specs[c].scale == COIL_SCALE_NOMINAL ? (s == m ? 0.0 : 1.0) : std::fabs(s - m);
     sum += specs[c].weight * d;
     ++n;
@@ -52,9 +52,9 @@ std::vector<double> action_of(const ItemTrace& it, const std::vector<ChannelSpec
       continue;
     }
     // The declared label nearest the prototype's mean; ties go to the rest.
-    double best = s.rest, best_d = std::fabs(it.means[c] - s.rest);
+    double best = s.rest, best_d = std::fabs(it.prototype[c] - s.rest);
     for (double l : s.labels) {
-      double d = std::fabs(it.means[c] - l);
+      double d = std::fabs(it.prototype[c] - l);
       if (d < best_d - 1e-12) {
         best = l;
         best_d = d;

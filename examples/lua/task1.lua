@@ -24,6 +24,6 @@ learner:set_mode(coil.MODE.ACT)
 for _, row in ipairs(learner:policy()) do
   print(("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)"):format(
     row.perception.bearing, row.actions.rotation, row.actions.motion, OUTCOME[row.outcome],
-    row.item_id or -1, row.mutual_information))
+    row.item_id or 0, row.mutual_information))
 end
 learner:close()

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
   fclose(demo);
   CHECK(coil_mode_set(coil, COIL_MODE_ACT));
   double perception[4], actions[4 * 2], mi[4];
-  int32_t outcome[4], item[4];
+  int32_t outcome[4];
+  uint32_t item[4]; /* COIL_NO_ITEM (0) when none */
   coil_policy_table table = {.struct_size = sizeof table,
                              .row_capacity = 4,
                              .perception = perception,
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
                              .mutual_information = mi};
   CHECK(coil_policy_get(coil, &table));
   for (uint32_t r = 0; r < table.row_count; ++r)
-    printf("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)\n", perception[r],
-           actions[2 * r], actions[2 * r + 1], kOutcome[outcome[r]], item[r], mi[r]);
+    printf("bearing=%g -> rotation=%g motion=%g (%s, item %u, I=%.4f)\n", perception[r],
+           actions[2 * r], actions[2 * r + 1], kOutcome[outcome[r]], (unsigned)item[r], mi[r]);
   return coil_destroy(coil) == COIL_OK ? 0 : 1;
 }

@@ -28,4 +28,4 @@ with coil.Coil([
     for (bearing,), row in learner.policy().items():
         print("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)" % (
             bearing, row.actions["rotation"], row.actions["motion"], OUTCOME[row.outcome],
-            -1 if row.item_id is None else row.item_id, row.mutual_information))
+            0 if row.item_id is None else row.item_id, row.mutual_information))

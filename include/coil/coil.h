@@ -38,8 +38,13 @@
  * instance's whole life, up to and including coil_destroy, and must stay
  * valid that long.  Output buffers are only written during the call that
  * receives them.  Strings the library returns are static (version, status
- * strings), per instance until coil_destroy (channel names), or valid until
- * the next call on the same instance or thread (error sentences).
+ * strings), per instance until coil_destroy (channel and label names), or
+ * valid until the next call on the same instance or thread (error
+ * sentences).
+ *
+ * Experimental: coil/coil_experimental.h (behind COIL_EXPERIMENTAL_API)
+ * holds research knobs whose interface may change in any release; nothing
+ * in this header depends on it.
  *
  * Per function below, "Thread:" repeats which rule applies:
  *   any      - safe from any thread at any time (touches no instance);
@@ -75,9 +80,9 @@
 extern "C" {
 #endif
 
-/* COIL_CDEF_BEGIN: everything from here to COIL_CDEF_END is plain C
- * declarations that FFI readers (LuaJIT ffi.cdef, cffi) take as they are,
- * once the word COIL_API is removed. */
+/* COIL_CDEF_BEGIN: everything from here to the matching end marker below is
+ * plain C declarations that FFI readers (LuaJIT ffi.cdef, cffi) take as they
+ * are, once the word COIL_API is removed. */
 
 /* ------------------------------------------------------------------ */
 /* Status codes: 0 is success, failures are negative and pinned.       */
@@ -85,19 +90,40 @@ extern "C" {
 typedef int32_t coil_status;
 enum {
   COIL_OK = 0,
-  COIL_ERR_NULL_ARGUMENT = -1,    /* a required pointer is NULL           */
-  COIL_ERR_STRUCT_SIZE = -2,      /* struct_size too small or zero        */
-  COIL_ERR_INVALID_ARGUMENT = -3, /* a value is out of its allowed range  */
-  COIL_ERR_OUT_OF_MEMORY = -4,    /* allocator failed or budget exceeded  */
-  COIL_ERR_UNKNOWN_CHANNEL = -5,  /* channel index or name not declared   */
-  COIL_ERR_BAD_VALUE = -6,        /* NaN, infinity or undeclared label    */
+  COIL_ERR_NULL_ARGUMENT = -1,    /* a required pointer is NULL             */
+  COIL_ERR_STRUCT_SIZE = -2,      /* struct_size too small, too large
+                                     (COIL_MAX_STRUCT_SIZE), or a newer
+                                     struct whose unknown tail is not zero  */
+  COIL_ERR_INVALID_ARGUMENT = -3, /* a value is out of its allowed range    */
+  COIL_ERR_OUT_OF_MEMORY = -4,    /* allocator failed or budget exceeded    */
+  COIL_ERR_UNKNOWN_CHANNEL = -5,  /* channel index or name not declared     */
+  COIL_ERR_BAD_VALUE = -6,        /* NaN, infinity or undeclared label      */
   COIL_ERR_TIMESTAMP = -7,        /* timestamp not finite or not increasing */
   COIL_ERR_BUFFER_TOO_SMALL = -8, /* output capacity too small; count says
-                                     how much is needed                   */
-  COIL_ERR_WRONG_LENGTH = -9,     /* an input array has the wrong length  */
-  COIL_ERR_OUT_OF_RANGE = -10,    /* an index past the end                */
-  COIL_ERR_INTERNAL = -11         /* a bug in libcoil; please report it   */
+                                     how much is needed                     */
+  COIL_ERR_WRONG_LENGTH = -9,     /* an input array has the wrong length    */
+  COIL_ERR_OUT_OF_RANGE = -10,    /* an index past the end, or a policy of
+                                     more than COIL_MAX_POLICY_ROWS rows    */
+  COIL_ERR_INTERNAL = -11,        /* a bug in libcoil; please report it     */
+  COIL_ERR_NOT_FOUND = -12        /* no item has that id (evicted, or never
+                                     made)                                  */
 };
+
+/* Limits, fixed for the ABI's life. */
+enum {
+  COIL_MAX_CHANNELS = 64,             /* channels of one instance           */
+  COIL_MAX_LABELS = 255,              /* labels of one channel              */
+  COIL_MAX_NAME_BYTES = 255,          /* a channel or label name, without
+                                         its NUL                            */
+  COIL_MAX_LABEL_NAMES_BYTES = 65536, /* every label name of an instance,
+                                         each with its NUL, together        */
+  COIL_MAX_STRUCT_SIZE = 4096,        /* the largest struct_size accepted   */
+  COIL_MAX_POLICY_ROWS = 1048576      /* rows coil_policy_get computes at
+                                         most (2^20)                        */
+};
+
+/* Item ids count up from 1; 0 means "no item". */
+enum { COIL_NO_ITEM = 0 };
 
 /* Channel kinds. */
 enum { COIL_KIND_ACTION = 0, COIL_KIND_PERCEPTION = 1 };
@@ -124,12 +150,6 @@ enum {
   COIL_NO_MATCH_RANDOM = 2 /* a seeded random action, outcome RANDOM       */
 };
 
-/* How the joint of the 2x2 table is smoothed toward independence. */
-enum {
-  COIL_SMOOTHING_GLOBAL = 0, /* lambda = N / (N + kappa)                    */
-  COIL_SMOOTHING_SUPPORT = 1 /* lambda = n11 / (n11 + kappa)                */
-};
-
 /* What the mutual-information filter maximises (and the unit of
  * mi_threshold and of every reported mutual_information). */
 enum {
@@ -148,17 +168,12 @@ enum {
                                       then highest I                      */
 };
 
-/* Where a new item's A-prototype comes from. */
-enum {
-  COIL_PROTOTYPE_SEED = 0,     /* the seed candidate's (the paper)          */
-  COIL_PROTOTYPE_CENTROID = 1, /* the mean of the candidates inside both
-                                  of its spheres; the radii are kept      */
-  COIL_PROTOTYPE_MAJORITY = 2  /* per channel, the label most of those
-                                 candidates are nearest to               */
-};
-
 /* Item kinds. */
-enum { COIL_ITEM_MOTIVATION = 0, COIL_ITEM_EXPECTATION = 1 };
+enum {
+  COIL_ITEM_NONE = -1, /* a decision made without an item                 */
+  COIL_ITEM_MOTIVATION = 0,
+  COIL_ITEM_EXPECTATION = 1
+};
 
 /* Decision outcomes. */
 enum {
@@ -201,70 +216,107 @@ typedef struct coil_allocator {
 typedef void (*coil_log_fn)(void* user, int32_t level, const char* message);
 
 /* ------------------------------------------------------------------ */
-/* Configuration.  Fill with coil_config_init, then edit.              */
+/* Configuration.  Fill with coil_config_init, then edit.  Every field */
+/* says its unit, its range and (in brackets) the default that         */
+/* coil_config_init writes; docs/PARAMETERS.md says why each default.  */
+/* Fields are grouped by size (32-bit, then 64-bit, then pointers), so */
+/* the struct has no padding; later versions append at the end.        */
 /* ------------------------------------------------------------------ */
 typedef struct coil_config {
+  /* Bytes of the caller's struct: sizeof(coil_config), written by
+   * coil_config_init. */
   uint32_t struct_size;
-  uint32_t stm_capacity;              /* AP-events kept in STM (25)        */
-  double t_a;                         /* A-subevent match threshold (0)    */
-  double t_p;                         /* P-subevent match threshold (0)    */
-  uint32_t mtm_capacity;              /* candidates kept in MTM            */
-  uint32_t mtm_min;                   /* candidates before MI filtering    */
-  double mi_threshold;                /* smallest I that makes an item     */
-  double kappa;                       /* smoothing constant of the joint   */
-  uint32_t max_segments_per_subevent; /* longest run of segments           */
-  uint32_t max_span_channels;         /* most channels in one span         */
-  double max_a_event_seconds;         /* an A-event closes at this length  */
-  int32_t expectation_fallback;       /* 1: use Expectation items when no
-                                         Motivation item matches            */
-  int32_t no_match_policy;            /* COIL_NO_MATCH_*                   */
-  uint64_t seed;                      /* seeds the random no-match action  */
-  uint32_t ltm_capacity;              /* items kept in LTM                 */
-  uint32_t timeline_capacity;         /* change records kept for events    */
-  uint32_t max_pairs_per_ap_event;    /* distinct coinciding pairs stored  */
-  uint32_t max_subevents_per_event;   /* distinct subevent values per event */
-  int32_t mi_smoothing;               /* COIL_SMOOTHING_*                  */
-  int32_t mi_measure;                 /* COIL_MI_*                         */
-  int32_t conflict_rule;              /* COIL_CONFLICT_*                   */
-  int32_t reserved0;                  /* must be 0                         */
-  coil_allocator allocator;           /* all NULL: the C library's         */
-  uint64_t memory_budget;             /* bytes; 0 = no limit               */
-  coil_log_fn log;                    /* NULL: no logging                  */
+  /* AP-events short-term memory keeps for the recurrence test; 1..2^20
+   * [25, the paper's]. */
+  uint32_t stm_capacity;
+  /* Candidates medium-term memory keeps; 1..2^20 [384]. */
+  uint32_t mtm_capacity;
+  /* Candidates MTM must hold before the mutual-information filter runs;
+   * 1..2^20 [10]. */
+  uint32_t mtm_min;
+  /* Items long-term memory keeps (the least supported x I goes first);
+   * 1..2^20 [64]. */
+  uint32_t ltm_capacity;
+  /* Change records kept for reading events back (one per tick on which a
+   * channel changed); 2..2^20 [256]. */
+  uint32_t timeline_capacity;
+  /* Most segments in one subevent (a run of consecutive segments);
+   * 1..1024 [1]. */
+  uint32_t max_segments_per_subevent;
+  /* Most channels in one A- or P-span; 1..64 [4]. */
+  uint32_t max_span_channels;
+  /* Distinct coinciding A/P subevent pairs an STM entry keeps; 1..65535
+   * [32]. */
+  uint32_t max_pairs_per_ap_event;
+  /* Distinct subevent values one side of an event keeps; 1..65536 [128]. */
+  uint32_t max_subevents_per_event;
+  /* Most perception channels learning collects evidence on at once, the
+   * strongest first; 1..64 [6]. */
+  uint32_t max_relevant_channels;
+  /* 1: act mode falls back on Expectation items when no Motivation item
+   * matches; 0: Motivation items only.  0 or 1 [1]. */
+  int32_t expectation_fallback;
+  /* What act mode does when no item matches: COIL_NO_MATCH_*
+   * [COIL_NO_MATCH_NONE]. */
+  int32_t no_match_policy;
+  /* What the MI filter maximises, and so the unit of mi_threshold:
+   * COIL_MI_* [COIL_MI_NORMALISED_MIN]. */
+  int32_t mi_measure;
+  /* How act mode ranks matching items: COIL_CONFLICT_*
+   * [COIL_CONFLICT_NARROWEST]. */
+  int32_t conflict_rule;
+  /* Least level passed to `log`: COIL_LOG_*, or COIL_LOG_WARNING + 1 for
+   * nothing [COIL_LOG_INFO]. */
+  int32_t log_level;
+  /* Largest distance between two A-subevents that still match (DESIGN.md
+   * "Metrics": label positions on [0, 1] times the channel weights);
+   * finite, >= 0 [0, the paper's]. */
+  double t_a;
+  /* The same for P-subevents; finite, >= 0 [0, the paper's]. */
+  double t_p;
+  /* Smallest score that makes an item, in mi_measure's unit (bits, or
+   * 0..1 for COIL_MI_NORMALISED_MIN); finite, >= 0 [0.05]. */
+  double mi_threshold;
+  /* Seconds after which an open A-event is closed (cut); finite, >= 0,
+   * 0 = no limit [10]. */
+  double max_a_event_seconds;
+  /* Seconds: an A-subevent shorter than this (less half a tick) makes no
+   * candidate; finite, >= 0, 0 = none dropped (the paper) [0.25]. */
+  double min_a_subevent_seconds;
+  /* Family-wise error rate at which a perception channel is taken to be
+   * one the expert's actions depend on (DESIGN.md "Relevance"); 0..1,
+   * 1 = every channel (the paper) [0.3]. */
+  double relevance_alpha;
+  /* Seeds the random no-match action; any value [0x5EED]. */
+  uint64_t seed;
+  /* Bytes the instance may take; coil_create refuses a setup that needs
+   * more.  0 = no limit [0]. */
+  uint64_t memory_budget;
+  /* Private: the research knobs of coil/coil_experimental.h, written by
+   * coil_config_init (their defaults) and coil_config_set_experimental
+   * only.  Leave them alone. */
+  double experimental[8];
+  /* The instance's memory; all NULL = the C library's aligned_alloc and
+   * free; alloc and free both or neither [all NULL]. */
+  coil_allocator allocator;
+  /* Log callback; NULL = no logging [NULL]. */
+  coil_log_fn log;
+  /* Passed to `log` [NULL]. */
   void* log_user;
-  int32_t log_level;                 /* least level passed to log         */
-  int32_t reserved1;                 /* must be 0                         */
-  int32_t skip_universal_categories; /* 1: the MI search never takes a
-                                        P-radius whose category holds every
-                                        perceptual state of its span (such
-                                        a "category" only tells the
-                                        perception-first flag apart);
-                                        0: the literal search (1)          */
-  int32_t reserved2;                 /* must be 0                         */
-  int32_t item_prototype;            /* COIL_PROTOTYPE_*: the A-prototype,
-                                        whose nearest labels are the
-                                        item's action                      */
-  int32_t reserved3;                 /* must be 0                         */
-  double min_a_subevent_seconds;     /* A-subevents shorter than this make
-                                        no candidate (0: none dropped)     */
-  double relevance_alpha;            /* 0..1: items over a perception
-                                        channel decide only once the
-                                        demonstration shows the expert's
-                                        actions depend on it, at this
-                                        family-wise error rate; 1: every
-                                        channel (0.3)                      */
-  uint32_t max_relevant_channels;    /* 1..64: most perception channels
-                                        learning collects evidence on at
-                                        once, the strongest first (6)      */
-  uint32_t reserved4;                /* must be 0                         */
 } coil_config;
 
-/* One channel.  Fill with coil_channel_def_init, then edit. */
+/* One channel.  Fill with coil_channel_def_init, then edit.  An array of
+ * these is read with channels[0].struct_size as its stride; every element
+ * must carry the same struct_size. */
 typedef struct coil_channel_def {
   uint32_t struct_size;
   int32_t kind;                   /* COIL_KIND_*                          */
-  const char* name;               /* UTF-8, unique, not empty             */
+  const char* name;               /* UTF-8, unique, 1..COIL_MAX_NAME_BYTES
+                                     bytes                                */
   const double* labels;           /* label_count distinct finite labels   */
-  const char* const* label_names; /* NULL, or label_count UTF-8 names     */
+  const char* const* label_names; /* NULL, or label_count UTF-8 names of
+                                     at most COIL_MAX_NAME_BYTES bytes
+                                     (kept: coil_channel_get_label_name)   */
   uint32_t label_count;           /* 1..255 (2.. for an action channel)   */
   int32_t role;                   /* perception only: COIL_ROLE_*         */
   double rest;                    /* action: the "not doing this" label;
@@ -286,8 +338,8 @@ typedef struct coil_channel_def {
 typedef struct coil_decision {
   uint32_t struct_size;
   int32_t outcome;           /* COIL_OUTCOME_*                           */
-  int32_t item_id;           /* the item used, or -1                     */
-  int32_t item_kind;         /* COIL_ITEM_*, or -1                       */
+  uint32_t item_id;          /* the item used, or COIL_NO_ITEM           */
+  int32_t item_kind;         /* COIL_ITEM_*, or COIL_ITEM_NONE           */
   double mutual_information; /* the item's I, or 0                       */
   double* actions;
   uint32_t actions_capacity;
@@ -295,47 +347,51 @@ typedef struct coil_decision {
 } coil_decision;
 
 /* The whole policy: one row per combination of declared perception labels,
- * rows in odometer order (the last perception channel varies fastest).
- * Every array is the caller's and holds `row_capacity` rows; matrices are
- * row-major.  Any array may be NULL if the caller does not want it.  If
- * row_capacity is too small, nothing is written, row_count says how many
- * rows are needed and the call returns COIL_ERR_BUFFER_TOO_SMALL. */
+ * rows in odometer order (the last perception channel varies fastest), so
+ * row_count is the product of the perception channels' label counts (at
+ * most COIL_MAX_POLICY_ROWS).  Every array is the caller's and holds
+ * `row_capacity` rows; matrices are row-major.  Any array may be NULL if
+ * the caller does not want it.  If row_capacity is too small, nothing but
+ * the three counts is written, row_count says how many rows are needed and
+ * the call returns COIL_ERR_BUFFER_TOO_SMALL. */
 typedef struct coil_policy_table {
   uint32_t struct_size;
-  uint32_t row_capacity;     /* in                                       */
-  uint32_t row_count;        /* out                                      */
-  uint32_t perception_count; /* out: perception channels (columns)       */
-  uint32_t action_count;     /* out: action channels (columns)           */
-  uint32_t reserved0;
-  double* perception;         /* row_capacity x perception_count          */
-  double* actions;            /* row_capacity x action_count: the choice  */
-  int32_t* outcome;           /* COIL_OUTCOME_* of the choice             */
-  int32_t* item_id;           /* the item chosen, or -1                   */
-  double* mutual_information; /* its I                                    */
-  double* runner_up_actions;  /* the best matching item proposing another
-                                 action; rest labels if none              */
-  int32_t* runner_up_item_id; /* or -1                                    */
+  uint32_t row_capacity;       /* in                                       */
+  uint32_t row_count;          /* out                                      */
+  uint32_t perception_count;   /* out: perception channels (columns)       */
+  uint32_t action_count;       /* out: action channels (columns)           */
+  uint32_t reserved0;          /* must be 0                                */
+  double* perception;          /* row_capacity x perception_count          */
+  double* actions;             /* row_capacity x action_count: the choice  */
+  int32_t* outcome;            /* COIL_OUTCOME_* of the choice             */
+  uint32_t* item_id;           /* the item chosen, or COIL_NO_ITEM         */
+  double* mutual_information;  /* its I                                    */
+  double* runner_up_actions;   /* the best matching item proposing another
+                                  action; rest labels if none              */
+  uint32_t* runner_up_item_id; /* or COIL_NO_ITEM                         */
   double* runner_up_mutual_information;
 } coil_policy_table;
 
-/* One long-term-memory item.  `means` is the caller's buffer with one
- * double per channel (declaration order): the prototype's time-weighted
- * mean label on an ordinal channel, its most frequent label on a nominal
- * one, NaN outside the item's spans. */
+/* One long-term-memory item.  `prototype` is the caller's buffer with one
+ * double per channel (declaration order): the item's prototype on that
+ * channel, as its time-weighted mean label on an ordinal channel and its
+ * most frequent label on a nominal one; NaN outside the item's spans. */
 typedef struct coil_item_info {
   uint32_t struct_size;
-  uint32_t id;      /* stable while the item lives                       */
-  int32_t kind;     /* COIL_ITEM_*                                       */
+  uint32_t id;      /* >= 1, unique among the items LTM holds, kept while
+                       the item lives (merges keep it)                    */
+  int32_t kind;     /* COIL_ITEM_MOTIVATION or COIL_ITEM_EXPECTATION      */
   uint32_t support; /* candidates that built it (merges add up)          */
   uint64_t a_span;  /* bit i set: channel i is in the A-span             */
   uint64_t p_span;  /* bit i set: channel i is in the P-span             */
   double radius_a;
   double radius_p;
   double mutual_information;
-  double created_at; /* timestamp of the step that made it               */
-  double* means;
-  uint32_t means_capacity;
-  uint32_t means_count;
+  double created_at; /* timestamp of the step that made it (on the clock
+                        of its time: coil_clock_reset does not move it)  */
+  double* prototype;
+  uint32_t prototype_capacity;
+  uint32_t prototype_count;
 } coil_item_info;
 
 /* Counters since coil_create. */
@@ -368,12 +424,14 @@ typedef struct coil_stats {
                                   the last A-event                     */
   uint64_t span_sizes_dropped; /* A- or P-sets that dropped every span of
                                   some size to fit max_subevents_per_event */
+  uint64_t clock_resets;       /* coil_clock_reset calls and mode
+                                  switches (each restarts the clock)   */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */
 typedef struct coil_view_cone {
   uint32_t struct_size;
-  uint32_t reserved0;
+  uint32_t reserved0;      /* must be 0                                   */
   double half_angle;       /* targets farther off-centre are not seen     */
   double ahead_half_angle; /* within this of the heading: "ahead"         */
   double range;            /* farther targets are not seen; <= 0: no limit */
@@ -399,28 +457,38 @@ COIL_API const char* coil_error_get(const coil_t* coil);
 /* ------------------------------------------------------------------ */
 
 /* Fill every field with its default.  struct_size is the caller's
- * sizeof(coil_config); only that many bytes are written.  Thread: any. */
+ * sizeof(coil_config), at least the first version's and at most
+ * COIL_MAX_STRUCT_SIZE; the fields this library knows get their defaults,
+ * the rest of the caller's struct (a newer header's fields) is zeroed, and
+ * config->struct_size is set to struct_size.  Thread: any. */
 COIL_API coil_status coil_config_init(coil_config* config, uint32_t struct_size);
+/* The same for a channel definition: kind action, role event, scale
+ * ordinal, snap 0, weight 1, every pointer NULL.  Thread: any. */
 COIL_API coil_status coil_channel_def_init(coil_channel_def* def, uint32_t struct_size);
 
 /* Bytes coil_create would ask the allocator for (all of it, at once).
- * Thread: any. */
+ * Returns what coil_create would return before it calls the allocator,
+ * checking in the same order: the config, the channels, the memory budget
+ * (COIL_ERR_OUT_OF_MEMORY, with *out_bytes still set), then the bound on
+ * one tick's work (COIL_ERR_INVALID_ARGUMENT naming the cap to lower;
+ * docs/DESIGN.md "Bounded cost").  Thread: any. */
 COIL_API coil_status coil_memory_estimate(const coil_config* config,
                                           const coil_channel_def* channels, uint32_t channel_count,
                                           uint64_t* out_bytes);
 
 /* Create an instance.  config may be NULL for defaults.  Channels are
- * numbered 0..channel_count-1 in the order given (at most 64; at least one
- * action and one perception channel).  The one allocation an instance ever
- * makes happens here.  On failure *out is NULL, nothing is left allocated,
- * and coil_error_get(NULL) says why.  Thread: any (the new instance then
- * belongs to the calling thread until handed over). */
+ * numbered 0..channel_count-1 in the order given (at most
+ * COIL_MAX_CHANNELS; at least one action and one perception channel).  The
+ * one allocation an instance ever makes happens here; it holds copies of
+ * every name and label name.  On failure *out is NULL, nothing is left
+ * allocated, and coil_error_get(NULL) says why.  Thread: any (the new
+ * instance then belongs to the calling thread until handed over). */
 COIL_API coil_status coil_create(const coil_config* config, const coil_channel_def* channels,
                                  uint32_t channel_count, coil_t** out);
 
 /* Free the instance and everything it holds.  NULL is accepted.  Every
- * string the instance returned (channel names, error sentence) becomes
- * invalid.  Thread: instance. */
+ * string the instance returned (channel and label names, error sentence)
+ * becomes invalid.  Thread: instance. */
 COIL_API coil_status coil_destroy(coil_t* coil);
 
 /* ------------------------------------------------------------------ */
@@ -439,25 +507,43 @@ COIL_API coil_status coil_channel_get_name(const coil_t* coil, uint32_t index,
 /* The channel's labels, in declaration order. */
 COIL_API coil_status coil_channel_get_labels(const coil_t* coil, uint32_t index, double* labels,
                                              uint32_t capacity, uint32_t* out_count);
+/* The name of label `label_index` (declaration order) of channel `index`,
+ * valid while the instance lives; *out_name is NULL when the channel was
+ * declared without label_names.  COIL_ERR_OUT_OF_RANGE past its labels. */
+COIL_API coil_status coil_channel_get_label_name(const coil_t* coil, uint32_t index,
+                                                 uint32_t label_index, const char** out_name);
 
 /* ------------------------------------------------------------------ */
 /* The tick.  Thread: instance.  None of these allocate.               */
 /* ------------------------------------------------------------------ */
 
-/* Set channel `channel`'s value for the tick being built (sample and hold:
- * a channel not pushed keeps its last value).  A rejected value changes
- * nothing. */
+/* Set channel `channel`'s value (an action or a perception channel) for
+ * the tick being built (sample and hold: a channel not pushed keeps its
+ * last value).  A rejected value changes nothing. */
 COIL_API coil_status coil_channel_push(coil_t* coil, uint32_t channel, double value);
 
 /* Close the tick that starts at `timestamp` (seconds, finite, larger than
- * the previous step's).  Observe mode: segmentation, co-occurrence,
+ * the previous step's unless the clock was restarted since: see
+ * coil_clock_reset).  Observe mode: segmentation, co-occurrence,
  * recurrence and mutual-information filtering.  Act mode: writes the
  * decision for the imitator's perceptual state.  decision may be NULL. */
 COIL_API coil_status coil_step(coil_t* coil, double timestamp, coil_decision* decision);
 
+/* Restart the clock: the next coil_step may carry any finite timestamp
+ * (for a host whose clock restarted, or whose timestamps stopped
+ * increasing: a step at DBL_MAX, or t + dt == t).  Everything learned is
+ * kept, and so are the held channel values and act mode's last decision.
+ * In observe mode the open A-event is closed at the end of the last tick
+ * (its length taken to be the tick before it) and filed like any other,
+ * or dropped when that end is not a finite time after its start; the
+ * events that follow start afresh.  Items keep their created_at on the
+ * old clock.  Changing the mode (coil_mode_set) restarts the clock too. */
+COIL_API coil_status coil_clock_reset(coil_t* coil);
+
 /* Switch mode (COIL_MODE_*).  Leaving observe mode closes the open A-event
- * and files what it yields; entering it starts fresh events.  What was
- * learned is kept either way. */
+ * and files what it yields; entering it starts fresh events.  Either way
+ * the clock restarts (the next step may carry any finite timestamp) and
+ * what was learned is kept.  Setting the current mode changes nothing. */
 COIL_API coil_status coil_mode_set(coil_t* coil, int32_t mode);
 COIL_API coil_status coil_mode_get(const coil_t* coil, int32_t* out_mode);
 
@@ -470,22 +556,35 @@ COIL_API coil_status coil_mode_get(const coil_t* coil, int32_t* out_mode);
 
 /* The act-mode decision for a perceptual state: one value per perception
  * channel, in declaration order (snapped like a push).  A random no-match
- * action is drawn from the seed and the state, so it is repeatable. */
+ * action is drawn from the seed and the state, so it is repeatable.  Its
+ * cost is one pass over LTM's items. */
 COIL_API coil_status coil_query(const coil_t* coil, const double* perception,
                                 uint32_t perception_count, coil_decision* decision);
 
+/* The decision for every perceptual state (see coil_policy_table): its
+ * cost is row_count coil_query decisions, so at most
+ * COIL_MAX_POLICY_ROWS x (items in LTM) item matches.  A channel set whose
+ * label counts multiply to more than COIL_MAX_POLICY_ROWS is refused with
+ * COIL_ERR_OUT_OF_RANGE before anything is computed or written (ask
+ * coil_query for the states you need instead). */
 COIL_API coil_status coil_policy_get(const coil_t* coil, coil_policy_table* table);
 
+/* Items in LTM now. */
 COIL_API coil_status coil_item_count(const coil_t* coil, uint32_t* out_count);
-/* Item `index` (0 = oldest) of LTM. */
+/* Item `index` of LTM, 0 = the oldest held.  Indices are a snapshot: an
+ * item made or evicted by a later step shifts them, so follow an item by
+ * its id (coil_item_find). */
 COIL_API coil_status coil_item_get(const coil_t* coil, uint32_t index, coil_item_info* out);
+/* The item with this id, if LTM still holds it; COIL_ERR_NOT_FOUND if not
+ * (evicted, never made, or COIL_NO_ITEM).  Cost: one pass over LTM. */
+COIL_API coil_status coil_item_find(const coil_t* coil, uint32_t id, coil_item_info* out);
 
 COIL_API coil_status coil_stats_get(const coil_t* coil, coil_stats* out);
 
 /* ------------------------------------------------------------------ */
 /* Feature extraction (DESIGN.md step 1).  Angles in radians, measured  */
 /* anticlockwise (x right, y up); a clockwise turn is label 1.          */
-/* Thread: any (a failure sets this thread's coil_error_get(NULL)).    */
+/* Thread: any (a failure sets this thread's coil_error_get(NULL)).     */
 /* ------------------------------------------------------------------ */
 
 /* angle wrapped into (-pi, pi]. */

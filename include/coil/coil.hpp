@@ -27,6 +27,9 @@
 #define COIL_COIL_HPP
 
 #include <coil/coil.h>
+#if defined(COIL_EXPERIMENTAL_API)
+#include <coil/coil_experimental.h>
+#endif
 
 #include <cstdint>
 #include <cstdlib>
@@ -70,7 +73,8 @@ enum class StatusCode : coil_status {
   kBufferTooSmall = COIL_ERR_BUFFER_TOO_SMALL,
   kWrongLength = COIL_ERR_WRONG_LENGTH,
   kOutOfRange = COIL_ERR_OUT_OF_RANGE,
-  kInternal = COIL_ERR_INTERNAL
+  kInternal = COIL_ERR_INTERNAL,
+  kNotFound = COIL_ERR_NOT_FOUND
 };
 enum class Kind : int32_t { kAction = COIL_KIND_ACTION, kPerception = COIL_KIND_PERCEPTION };
 enum class Role : int32_t { kEvent = COIL_ROLE_EVENT, kSegment = COIL_ROLE_SEGMENT };
@@ -81,10 +85,6 @@ enum class NoMatch : int32_t {
   kHold = COIL_NO_MATCH_HOLD,
   kRandom = COIL_NO_MATCH_RANDOM
 };
-enum class Smoothing : int32_t {
-  kGlobal = COIL_SMOOTHING_GLOBAL,
-  kSupport = COIL_SMOOTHING_SUPPORT
-};
 enum class MiMeasure : int32_t { kBits = COIL_MI_BITS, kNormalisedMin = COIL_MI_NORMALISED_MIN };
 enum class ConflictRule : int32_t {
   kHighestMi = COIL_CONFLICT_HIGHEST_MI,
@@ -92,7 +92,7 @@ enum class ConflictRule : int32_t {
   kNarrowest = COIL_CONFLICT_NARROWEST
 };
 enum class ItemKind : int32_t {
-  kNone = -1,
+  kNone = COIL_ITEM_NONE,
   kMotivation = COIL_ITEM_MOTIVATION,
   kExpectation = COIL_ITEM_EXPECTATION
 };
@@ -237,9 +237,10 @@ class Config {
   Config() {
     raw_ = coil_config{};
     init_ = coil_config_init(&raw_, static_cast<uint32_t>(sizeof raw_));
+    if (init_ != COIL_OK) init_message_ = coil_error_get(nullptr);
   }
-  // COIL_OK unless coil_config_init failed (then the config is all zeros
-  // and Engine::create reports the failure).
+  // COIL_OK unless coil_config_init (or an experimental() knob) failed;
+  // Engine::create and memory_estimate then report the failure.
   coil_status init_status() const { return init_; }
 
   Config& stm_capacity(uint32_t v) { return set(raw_.stm_capacity, v); }
@@ -248,7 +249,6 @@ class Config {
   Config& mtm_capacity(uint32_t v) { return set(raw_.mtm_capacity, v); }
   Config& mtm_min(uint32_t v) { return set(raw_.mtm_min, v); }
   Config& mi_threshold(double v) { return set(raw_.mi_threshold, v); }
-  Config& kappa(double v) { return set(raw_.kappa, v); }
   Config& max_segments_per_subevent(uint32_t v) { return set(raw_.max_segments_per_subevent, v); }
   Config& max_span_channels(uint32_t v) { return set(raw_.max_span_channels, v); }
   Config& max_a_event_seconds(double v) { return set(raw_.max_a_event_seconds, v); }
@@ -259,14 +259,8 @@ class Config {
   Config& timeline_capacity(uint32_t v) { return set(raw_.timeline_capacity, v); }
   Config& max_pairs_per_ap_event(uint32_t v) { return set(raw_.max_pairs_per_ap_event, v); }
   Config& max_subevents_per_event(uint32_t v) { return set(raw_.max_subevents_per_event, v); }
-  Config& mi_smoothing(Smoothing v) { return set(raw_.mi_smoothing, static_cast<int32_t>(v)); }
   Config& mi_measure(MiMeasure v) { return set(raw_.mi_measure, static_cast<int32_t>(v)); }
   Config& conflict_rule(ConflictRule v) { return set(raw_.conflict_rule, static_cast<int32_t>(v)); }
-  Config& skip_universal_categories(bool v) {
-    return set(raw_.skip_universal_categories, v ? 1 : 0);
-  }
-  // COIL_PROTOTYPE_SEED (the paper) or COIL_PROTOTYPE_CENTROID.
-  Config& item_prototype(int32_t v) { return set(raw_.item_prototype, v); }
   Config& min_a_subevent_seconds(double v) { return set(raw_.min_a_subevent_seconds, v); }
   Config& relevance_alpha(double v) { return set(raw_.relevance_alpha, v); }
   Config& max_relevant_channels(uint32_t v) { return set(raw_.max_relevant_channels, v); }
@@ -280,8 +274,24 @@ class Config {
     return *this;
   }
 
+#if defined(COIL_EXPERIMENTAL_API)
+  // A research knob of coil_experimental.h (COIL_EXPERIMENTAL_*; may change
+  // in any release).  A knob or value the library refuses is reported by
+  // Engine::create (init_status() holds it).
+  Config& experimental(int32_t knob, double value) {
+    coil_status s = coil_config_set_experimental(&raw_, knob, value);
+    if (s != COIL_OK && init_ == COIL_OK) {
+      init_ = s;
+      init_message_ = coil_error_get(nullptr);
+    }
+    return *this;
+  }
+#endif
+
   const coil_config& raw() const { return raw_; }
   coil_config& raw() { return raw_; }
+  // The sentence of a failed coil_config_init or experimental(), else "".
+  const std::string& init_message() const { return init_message_; }
 
  private:
   template <class F, class V>
@@ -291,18 +301,21 @@ class Config {
   }
   coil_config raw_;
   coil_status init_ = COIL_OK;
+  std::string init_message_;
 };
 
 // ------------------------------------------------------------------
 // Channel definitions.  ActionChannel and PerceptionChannel start from
-// coil_channel_def_init's defaults and set the kind; both slice to
-// ChannelDef, which is what Engine::create takes.
+// coil_channel_def_init's defaults and set the kind; the setters both have
+// (scale, snap, weight, label_names) live once in ChannelBuilder.  Both
+// slice to ChannelDef, which is what Engine::create takes.
 // ------------------------------------------------------------------
 class ChannelDef {
  public:
   const std::string& name() const { return name_; }
   Kind kind() const { return static_cast<Kind>(def_.kind); }
   const std::vector<double>& labels() const { return labels_; }
+  const std::vector<std::string>& label_names() const { return label_names_; }
 
   // The C definition; its pointers refer to this object and stay valid
   // while it lives and is not modified.
@@ -323,60 +336,54 @@ class ChannelDef {
     coil_channel_def_init(&def_, static_cast<uint32_t>(sizeof def_));
     def_.kind = static_cast<int32_t>(kind);
   }
-  void set_label_names(std::vector<std::string> names) { label_names_ = std::move(names); }
 
   mutable coil_channel_def def_;
+  std::vector<std::string> label_names_;
 
  private:
   std::string name_;
   std::vector<double> labels_;
-  std::vector<std::string> label_names_;
   mutable std::vector<const char*> label_name_ptrs_;
 };
 
-class ActionChannel : public ChannelDef {
+// The setters common to both kinds; each returns the derived builder.
+template <class Derived>
+class ChannelBuilder : public ChannelDef {
  public:
-  ActionChannel(std::string name, std::vector<double> labels)
-      : ChannelDef(Kind::kAction, std::move(name), std::move(labels)) {}
-  // The "not doing this" label.
-  ActionChannel& rest(double v) { return set(def_.rest, v); }
-  ActionChannel& scale(Scale v) { return set(def_.scale, static_cast<int32_t>(v)); }
-  ActionChannel& snap(bool v) { return set(def_.snap, v ? 1 : 0); }
-  ActionChannel& weight(double v) { return set(def_.weight, v); }
-  ActionChannel& label_names(std::vector<std::string> names) {
-    set_label_names(std::move(names));
-    return *this;
+  Derived& scale(Scale v) { return set(def_.scale, static_cast<int32_t>(v)); }
+  Derived& snap(bool v) { return set(def_.snap, v ? 1 : 0); }
+  Derived& weight(double v) { return set(def_.weight, v); }
+  // One name per label, in order (kept by the instance: Engine::channel).
+  Derived& label_names(std::vector<std::string> names) {
+    label_names_ = std::move(names);
+    return self();
   }
 
- private:
+ protected:
+  using ChannelDef::ChannelDef;
+  Derived& self() { return static_cast<Derived&>(*this); }
   template <class F, class V>
-  ActionChannel& set(F& field, V value) {
+  Derived& set(F& field, V value) {
     field = static_cast<F>(value);
-    return *this;
+    return self();
   }
 };
 
-class PerceptionChannel : public ChannelDef {
+class ActionChannel : public ChannelBuilder<ActionChannel> {
+ public:
+  ActionChannel(std::string name, std::vector<double> labels)
+      : ChannelBuilder(Kind::kAction, std::move(name), std::move(labels)) {}
+  // The "not doing this" label.
+  ActionChannel& rest(double v) { return set(def_.rest, v); }
+};
+
+class PerceptionChannel : public ChannelBuilder<PerceptionChannel> {
  public:
   PerceptionChannel(std::string name, std::vector<double> labels)
-      : ChannelDef(Kind::kPerception, std::move(name), std::move(labels)) {}
+      : ChannelBuilder(Kind::kPerception, std::move(name), std::move(labels)) {}
   PerceptionChannel& role(Role v) { return set(def_.role, static_cast<int32_t>(v)); }
   // The value before the first push (coil_channel_def.rest).
   PerceptionChannel& initial(double v) { return set(def_.rest, v); }
-  PerceptionChannel& scale(Scale v) { return set(def_.scale, static_cast<int32_t>(v)); }
-  PerceptionChannel& snap(bool v) { return set(def_.snap, v ? 1 : 0); }
-  PerceptionChannel& weight(double v) { return set(def_.weight, v); }
-  PerceptionChannel& label_names(std::vector<std::string> names) {
-    set_label_names(std::move(names));
-    return *this;
-  }
-
- private:
-  template <class F, class V>
-  PerceptionChannel& set(F& field, V value) {
-    field = static_cast<F>(value);
-    return *this;
-  }
 };
 
 // ------------------------------------------------------------------
@@ -384,14 +391,14 @@ class PerceptionChannel : public ChannelDef {
 // ------------------------------------------------------------------
 struct Decision {
   Outcome outcome = Outcome::kNone;
-  int32_t item_id = -1;
+  uint32_t item_id = COIL_NO_ITEM;
   ItemKind item_kind = ItemKind::kNone;
   double mutual_information = 0.0;
   std::vector<double> actions;  // one label per action channel, in order
 };
 
 struct Item {
-  uint32_t id = 0;
+  uint32_t id = COIL_NO_ITEM;
   ItemKind kind = ItemKind::kMotivation;
   uint32_t support = 0;
   uint64_t a_span = 0;  // bit i: channel i
@@ -400,17 +407,17 @@ struct Item {
   double radius_p = 0.0;
   double mutual_information = 0.0;
   double created_at = 0.0;
-  std::vector<double> means;  // one per channel; NaN outside the spans
+  std::vector<double> prototype;  // one per channel; NaN outside the spans
 };
 
 struct PolicyRow {
   std::vector<double> perception;  // one label per perception channel
   std::vector<double> actions;     // the choice, one per action channel
   Outcome outcome = Outcome::kNone;
-  int32_t item_id = -1;
+  uint32_t item_id = COIL_NO_ITEM;
   double mutual_information = 0.0;
   std::vector<double> runner_up_actions;
-  int32_t runner_up_item_id = -1;
+  uint32_t runner_up_item_id = COIL_NO_ITEM;
   double runner_up_mutual_information = 0.0;
 };
 
@@ -424,6 +431,7 @@ struct ChannelInfo {
   std::string name;
   Kind kind = Kind::kAction;
   std::vector<double> labels;
+  std::vector<std::string> label_names;  // empty when declared without names
 };
 
 using Stats = coil_stats;
@@ -474,7 +482,7 @@ class Engine {
 
   static Result<Engine> create(const std::vector<ChannelDef>& channels,
                                const Config& config = Config()) {
-    if (config.init_status() != COIL_OK) return detail::make_error(config.init_status(), nullptr);
+    if (config.init_status() != COIL_OK) return config_error(config);
     std::vector<coil_channel_def> defs;
     defs.reserve(channels.size());
     for (const ChannelDef& c : channels) defs.push_back(c.raw());
@@ -488,6 +496,7 @@ class Engine {
   // Bytes coil_create would ask the allocator for.
   static Result<uint64_t> memory_estimate(const std::vector<ChannelDef>& channels,
                                           const Config& config = Config()) {
+    if (config.init_status() != COIL_OK) return config_error(config);
     std::vector<coil_channel_def> defs;
     defs.reserve(channels.size());
     for (const ChannelDef& c : channels) defs.push_back(c.raw());
@@ -530,6 +539,11 @@ class Engine {
       info.labels.resize(count);
       s = coil_channel_get_labels(coil_, index, info.labels.data(), count, &count);
     }
+    for (uint32_t k = 0; s == COIL_OK && k < count; ++k) {
+      const char* label_name = nullptr;
+      s = coil_channel_get_label_name(coil_, index, k, &label_name);
+      if (s == COIL_OK && label_name != nullptr) info.label_names.emplace_back(label_name);
+    }
     if (s != COIL_OK) return detail::make_error(s, coil_);
     info.name = name;
     info.kind = static_cast<Kind>(kind);
@@ -553,9 +567,12 @@ class Engine {
     if (!s) return s.error();
     return d;
   }
+  // Switching mode also restarts the clock (coil_mode_set).
   Status set_mode(Mode mode) {
     return detail::check(coil_mode_set(coil_, static_cast<int32_t>(mode)), coil_);
   }
+  // The next step may carry any finite timestamp (coil_clock_reset).
+  Status reset_clock() { return detail::check(coil_clock_reset(coil_), coil_); }
   Result<Mode> mode() const {
     int32_t m = 0;
     coil_status s = coil_mode_get(coil_, &m);
@@ -584,7 +601,8 @@ class Engine {
     const uint32_t ac = t.action_count;
     std::vector<double> perception(size_t{rows} * pc), actions(size_t{rows} * ac),
         runner(size_t{rows} * ac), mi(rows), runner_mi(rows);
-    std::vector<int32_t> outcome(rows), item(rows), runner_item(rows);
+    std::vector<int32_t> outcome(rows);
+    std::vector<uint32_t> item(rows), runner_item(rows);
     t.row_capacity = rows;
     t.perception = perception.data();
     t.actions = actions.data();
@@ -622,27 +640,14 @@ class Engine {
     if (s != COIL_OK) return detail::make_error(s, coil_);
     return n;
   }
+  // Item `index` of LTM, 0 = the oldest held: a snapshot order that a
+  // later step may shift (follow an item by its id: find_item).
   Result<Item> item(uint32_t index) const {
-    Item out;
-    out.means.resize(channels_);
-    coil_item_info info{};
-    info.struct_size = static_cast<uint32_t>(sizeof info);
-    info.means = out.means.empty() ? nullptr : out.means.data();
-    info.means_capacity = static_cast<uint32_t>(out.means.size());
-    coil_status s = coil_item_get(coil_, index, &info);
-    if (s != COIL_OK) return detail::make_error(s, coil_);
-    out.id = info.id;
-    out.kind = static_cast<ItemKind>(info.kind);
-    out.support = info.support;
-    out.a_span = info.a_span;
-    out.p_span = info.p_span;
-    out.radius_a = info.radius_a;
-    out.radius_p = info.radius_p;
-    out.mutual_information = info.mutual_information;
-    out.created_at = info.created_at;
-    out.means.resize(info.means_count < info.means_capacity ? info.means_count
-                                                            : info.means_capacity);
-    return out;
+    return read_item([&](coil_item_info* info) { return coil_item_get(coil_, index, info); });
+  }
+  // The item with this id; error kNotFound once LTM no longer holds it.
+  Result<Item> find_item(uint32_t id) const {
+    return read_item([&](coil_item_info* info) { return coil_item_find(coil_, id, info); });
   }
   // All of LTM, oldest first.
   Result<std::vector<Item>> items() const {
@@ -667,6 +672,12 @@ class Engine {
   }
 
  private:
+  static Error config_error(const Config& config) {
+    Error error;
+    error.code = config.init_status();
+    error.message = config.init_message();
+    return error;
+  }
   void count_actions() {
     channels_ = actions_ = 0;
     if (coil_ == nullptr || coil_channel_count(coil_, &channels_) != COIL_OK) return;
@@ -676,6 +687,29 @@ class Engine {
         ++actions_;
       }
     }
+  }
+  template <class Read>
+  Result<Item> read_item(Read read) const {
+    Item out;
+    out.prototype.resize(channels_);
+    coil_item_info info{};
+    info.struct_size = static_cast<uint32_t>(sizeof info);
+    info.prototype = out.prototype.empty() ? nullptr : out.prototype.data();
+    info.prototype_capacity = static_cast<uint32_t>(out.prototype.size());
+    coil_status s = read(&info);
+    if (s != COIL_OK) return detail::make_error(s, coil_);
+    out.id = info.id;
+    out.kind = static_cast<ItemKind>(info.kind);
+    out.support = info.support;
+    out.a_span = info.a_span;
+    out.p_span = info.p_span;
+    out.radius_a = info.radius_a;
+    out.radius_p = info.radius_p;
+    out.mutual_information = info.mutual_information;
+    out.created_at = info.created_at;
+    out.prototype.resize(info.prototype_count < info.prototype_capacity ? info.prototype_count
+                                                                        : info.prototype_capacity);
+    return out;
   }
   coil_decision prepare(Decision& d) const {
     d.actions.resize(actions_);

@@ -2,13 +2,16 @@
 
 #include <cstring>
 
+#include "coil/coil.h"
+
 namespace coil {
 
 bool Ltm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims) {
   capacity_ = capacity;
   a_dims_ = a_dims;
   p_dims_ = p_dims;
-  count_ = next_id_ = 0;
+  count_ = 0;
+  next_id_ = 1;
   items_ = arena.alloc_array<Item>(capacity);
   order_ = arena.alloc_array<std::uint32_t>(capacity);
   a_ = arena.alloc_array<double>(std::size_t(capacity) * a_dims);
@@ -50,8 +53,25 @@ Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const It
   items_[s] = item;
   items_[s].a = a;
   items_[s].p = p;
-  items_[s].id = next_id_++;
+  items_[s].id = COIL_NO_ITEM;  // not a candidate id while take_id looks
+  items_[s].id = take_id();
   return result;
+}
+
+std::uint32_t Ltm::take_id() {
+  // Ids count up from 1.  After 2^32 - 1 items the count wraps; an id
+  // still held is skipped, so that ids stay unique among the items held.
+  for (;;) {
+    std::uint32_t id = next_id_++;
+    if (next_id_ == 0) next_id_ = 1;
+    if (find(id) < 0) return id;
+  }
+}
+
+std::int32_t Ltm::find(std::uint32_t id) const {
+  for (std::uint32_t i = 0; i < count_; ++i)
+    if (items_[order_[i]].id == id) return static_cast<std::int32_t>(i);
+  return -1;
 }
 
 }  // namespace coil

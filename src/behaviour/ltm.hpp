@@ -13,7 +13,7 @@
 namespace coil {
 
 struct Item {
-  std::uint32_t id;
+  std::uint32_t id;  // from 1 (0 is COIL_NO_ITEM), unique among the items held
   bool motivation;  // perception started first; else an Expectation
   Span a_span;
   Span p_span;
@@ -44,8 +44,12 @@ class Ltm {
   std::uint32_t size() const { return count_; }
   // i = 0 is the oldest item.
   Item at(std::uint32_t i) const { return items_[order_[i]]; }
+  // The position of the item with this id, or -1.
+  std::int32_t find(std::uint32_t id) const;
 
  private:
+  std::uint32_t take_id();
+
   std::uint32_t capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
   std::uint32_t count_ = 0, next_id_ = 0;
   std::uint32_t* order_ = nullptr;  // slots, oldest item first

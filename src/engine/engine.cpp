@@ -72,7 +72,7 @@ bool Engine::carve(Arena& arena, const coil_channel_def* defs, std::uint32_t cou
   return ok && (arena.measuring_only() || (held_ && act_state_ && act_actions_));
 }
 
-std::size_t Engine::block_bytes(const coil_config& config, const coil_channel_def* defs,
+std::size_t Engine::block_bytes(const Config& config, const coil_channel_def* defs,
                                 std::uint32_t count) {
   Engine probe;
   probe.config_ = config;
@@ -89,7 +89,7 @@ std::size_t Engine::block_bytes(const coil_config& config, const coil_channel_de
          round_up(scratch_bytes(config, a_dims, p_dims, actions));
 }
 
-Engine* Engine::build(void* block, std::size_t bytes, const coil_config& config,
+Engine* Engine::build(void* block, std::size_t bytes, const Config& config,
                       const coil_channel_def* defs, std::uint32_t count) {
   Engine* e = new (block) Engine();
   e->config_ = config;
@@ -146,8 +146,9 @@ coil_status Engine::step(double t, coil_decision* decision) {
     return error_.set(COIL_ERR_TIMESTAMP, "coil_step: timestamp is {} (must be finite)", t);
   if (has_time_ && !(t > last_t_))
     return error_.set(COIL_ERR_TIMESTAMP,
-                      "coil_step: timestamp {} does not increase (the previous step was at {})", t,
-                      last_t_);
+                      "coil_step: timestamp {} does not increase (the previous step was at {}; "
+                      "coil_clock_reset restarts the clock)",
+                      t, last_t_);
   if (has_time_) last_dt_ = t - last_t_;
   has_time_ = true;
   last_t_ = t;
@@ -167,25 +168,40 @@ coil_status Engine::set_mode(std::int32_t mode) {
                       "coil_mode_set: mode is {} (expected COIL_MODE_OBSERVE or COIL_MODE_ACT)",
                       mode);
   if (mode == mode_) return COIL_OK;
+  close_open_events();
+  has_decision_ = false;
+  mode_ = mode;
+  has_time_ = false;  // a mode switch restarts the clock
+  ++stats_.clock_resets;
+  return COIL_OK;
+}
+
+void Engine::reset_clock() {
+  close_open_events();
+  has_time_ = false;
+  ++stats_.clock_resets;
+}
+
+void Engine::close_open_events() {
   if (mode_ == COIL_MODE_OBSERVE && segmenter_.a_open() && has_time_) {
     // The open A-event ends with the last tick, taken to be as long as the
-    // one before it.
+    // one before it.  When that end is no finite time after the last step
+    // (a step at DBL_MAX, a first tick of unknown length, t + dt == t), the
+    // event has no length to read and is dropped.
+    const double end = last_t_ + last_dt_;
     ClosedAEvent closed{0, 0, 0, 0, false};
     Label none[kMaxChannels];
     std::memcpy(none, held_, channels_.count());
     for (std::uint32_t k = 0; k < channels_.actions().channel_count; ++k)
       none[channels_.global_index(COIL_KIND_ACTION, k)] =
           static_cast<Label>(channels_.actions().slots[k].rest_index);
-    if (segmenter_.closes(last_t_ + last_dt_, none, &closed)) {
+    if (std::isfinite(end) && end > last_t_ && segmenter_.closes(end, none, &closed)) {
       candidates_arrived_ = false;
       close_a_event(closed);
       filter_candidates(last_t_);
     }
   }
   segmenter_.reset();
-  has_decision_ = false;
-  mode_ = mode;
-  return COIL_OK;
 }
 
 void Engine::stats(coil_stats* out) const {

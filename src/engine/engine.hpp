@@ -11,6 +11,7 @@
 #include "behaviour/ltm.hpp"
 #include "behaviour/select.hpp"
 #include "coil/coil.h"
+#include "engine/params.hpp"
 #include "model/channels.hpp"
 #include "mutual_information/filter.hpp"
 #include "mutual_information/mtm.hpp"
@@ -27,14 +28,14 @@ class Engine {
  public:
   // Bytes of the block an instance with this (validated) configuration
   // needs, everything included.
-  static std::size_t block_bytes(const coil_config& config, const coil_channel_def* defs,
+  static std::size_t block_bytes(const Config& config, const coil_channel_def* defs,
                                  std::uint32_t count);
 
   // Builds an engine in `block` (block_bytes() long, 64-aligned).
-  static Engine* build(void* block, std::size_t bytes, const coil_config& config,
+  static Engine* build(void* block, std::size_t bytes, const Config& config,
                        const coil_channel_def* defs, std::uint32_t count);
 
-  const coil_config& config() const { return config_; }
+  const Config& config() const { return config_; }
   const ChannelSet& channels() const { return channels_; }
   ErrorText& error() const { return error_; }
   void* block() const { return block_; }
@@ -43,6 +44,8 @@ class Engine {
   coil_status push(std::uint32_t channel, double value);
   coil_status step(double timestamp, coil_decision* decision);
   coil_status set_mode(std::int32_t mode);
+  // coil_clock_reset: the next step may carry any finite timestamp.
+  void reset_clock();
   std::int32_t mode() const { return mode_; }
 
   coil_status query(const double* perception, std::uint32_t count, coil_decision* decision) const;
@@ -71,6 +74,9 @@ class Engine {
     kItemsEvicted = 8
   };
   void warn_once(Cause cause, const char* text);
+  // Closes the open A-event at the end of the last tick and files what it
+  // yields (mode switch, clock reset); the segmenter starts afresh.
+  void close_open_events();
   const double* representative_a(const CandidateRef& seed, const NewItem& item, double* out) const;
 
   // Acting (engine_act.cpp).
@@ -80,7 +86,7 @@ class Engine {
   void write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const;
   void state_coords(const Label* perception_labels, double* out) const;
 
-  coil_config config_{};
+  Config config_{};
   ChannelSet channels_;
   Timeline timeline_;
   Segmenter segmenter_;
@@ -94,8 +100,8 @@ class Engine {
   Label* held_ = nullptr;         // the tick being built, one label per channel
   Label* act_state_ = nullptr;    // perception labels of the last decision
   Label* act_actions_ = nullptr;  // its action labels
-  std::int32_t act_item_id_ = -1;
-  std::int32_t act_item_kind_ = -1;
+  std::uint32_t act_item_id_ = COIL_NO_ITEM;
+  std::int32_t act_item_kind_ = COIL_ITEM_NONE;
   double act_mi_ = 0.0;
   std::int32_t act_outcome_ = COIL_OUTCOME_NONE;
   bool has_decision_ = false;

@@ -66,11 +66,12 @@ void Engine::act_tick(coil_decision* decision) {
     act_outcome_ = outcome_of(static_cast<int>(d));
     if (sel.item >= 0) {
       Item it = ltm_.at(static_cast<std::uint32_t>(sel.item));
-      act_item_id_ = static_cast<std::int32_t>(it.id);
+      act_item_id_ = it.id;
       act_item_kind_ = it.motivation ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
       act_mi_ = it.mi;
     } else {
-      act_item_id_ = act_item_kind_ = -1;
+      act_item_id_ = COIL_NO_ITEM;
+      act_item_kind_ = COIL_ITEM_NONE;
       act_mi_ = 0.0;
     }
     has_decision_ = true;
@@ -90,12 +91,12 @@ void Engine::act_tick(coil_decision* decision) {
 void Engine::write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const {
   const SideSpace& as = channels_.actions();
   out->outcome = outcome;
-  out->item_id = -1;
-  out->item_kind = -1;
+  out->item_id = COIL_NO_ITEM;
+  out->item_kind = COIL_ITEM_NONE;
   out->mutual_information = 0.0;
   if (sel.item >= 0) {
     Item it = ltm_.at(static_cast<std::uint32_t>(sel.item));
-    out->item_id = static_cast<std::int32_t>(it.id);
+    out->item_id = it.id;
     out->item_kind = it.motivation ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
     out->mutual_information = it.mi;
   }
@@ -140,13 +141,18 @@ coil_status Engine::query(const double* perception, std::uint32_t count,
 coil_status Engine::policy(coil_policy_table* t) const {
   const SideSpace& ps = channels_.perceptions();
   const SideSpace& as = channels_.actions();
+  // The row count first, before anything is computed or written: a product
+  // of at most 64 label counts of at most 255, taken while it stays within
+  // the cap (so it cannot overflow).
   std::uint64_t rows = 1;
   for (std::uint32_t k = 0; k < ps.channel_count; ++k) {
     rows *= ps.slots[k].label_count;
-    if (rows > 0xFFFFFFFFull)
+    if (rows > COIL_MAX_POLICY_ROWS)
       return error_.set(COIL_ERR_OUT_OF_RANGE,
-                        "coil_policy_get: the perception channels have more than 2^32 label "
-                        "combinations");
+                        "coil_policy_get: the {} perception channels' label counts multiply to "
+                        "more than COIL_MAX_POLICY_ROWS ({}) rows; ask coil_query for the states "
+                        "you need",
+                        ps.channel_count, static_cast<int>(COIL_MAX_POLICY_ROWS));
   }
   t->row_count = static_cast<std::uint32_t>(rows);
   t->perception_count = ps.channel_count;
@@ -176,13 +182,14 @@ coil_status Engine::policy(coil_policy_table* t) const {
     if (t->outcome) t->outcome[row] = outcome_of(static_cast<int>(d));
     Item it{};
     if (t->item_id)
-      t->item_id[row] =
-          sel.item >= 0 ? static_cast<std::int32_t>(ltm_.at(std::uint32_t(sel.item)).id) : -1;
+      t->item_id[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).id
+                                      : static_cast<std::uint32_t>(COIL_NO_ITEM);
     if (t->mutual_information)
       t->mutual_information[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).mi : 0.0;
     if (sel.runner_up >= 0) it = ltm_.at(static_cast<std::uint32_t>(sel.runner_up));
     if (t->runner_up_item_id)
-      t->runner_up_item_id[row] = sel.runner_up >= 0 ? static_cast<std::int32_t>(it.id) : -1;
+      t->runner_up_item_id[row] =
+          sel.runner_up >= 0 ? it.id : static_cast<std::uint32_t>(COIL_NO_ITEM);
     if (t->runner_up_mutual_information)
       t->runner_up_mutual_information[row] = sel.runner_up >= 0 ? it.mi : 0.0;
     // Odometer: the last perception channel varies fastest.

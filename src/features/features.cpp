@@ -6,7 +6,10 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
+#include "api/guarded.hpp"
+#include "api/struct_size.hpp"
 #include "coil/coil.h"
 #include "support/error.hpp"
 
@@ -81,20 +84,10 @@ using coil::thread_error;
 
 constexpr double kHalfTurn = 3.14159265358979323846;
 
-// Runs body; turns any exception into COIL_ERR_INTERNAL with a sentence.
+// The C boundary's one guard (api/guarded.hpp), with the thread's sentence.
 template <class Body>
 coil_status guarded(const char* function, Body&& body) noexcept {
-  try {
-    return body();
-  } catch (...) {
-    try {
-      return thread_error().set(COIL_ERR_INTERNAL,
-                                "{}: internal error (an exception escaped); please report it",
-                                function);
-    } catch (...) {
-      return COIL_ERR_INTERNAL;
-    }
-  }
+  return coil::api::guarded(thread_error(), function, std::forward<Body>(body));
 }
 
 coil_status null_argument(const char* function, const char* argument) {
@@ -190,13 +183,11 @@ COIL_API coil_status coil_feature_classify_bearing(double x, double y, double he
       return thread_error().set(COIL_ERR_NULL_ARGUMENT,
                                 "{}: cone is NULL (must point to a coil_view_cone)", fn);
     }
-    if (cone->struct_size < offsetof(coil_view_cone, range) + sizeof(cone->range)) {
-      return thread_error().set(COIL_ERR_STRUCT_SIZE,
-                                "{}: cone->struct_size is {} (must be at least {}, "
-                                "sizeof(coil_view_cone))",
-                                fn, cone->struct_size,
-                                offsetof(coil_view_cone, range) + sizeof(cone->range));
-    }
+    if (coil_status s = coil::api::check_struct_size(
+            cone, cone->struct_size,
+            static_cast<std::uint32_t>(offsetof(coil_view_cone, range) + sizeof(cone->range)),
+            sizeof(coil_view_cone), "cone->", "coil_view_cone", thread_error(), fn))
+      return s;
     if (cone->reserved0 != 0) {
       return thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: cone->reserved0 is {} (must be 0)",
                                 fn, cone->reserved0);

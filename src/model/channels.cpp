@@ -39,6 +39,16 @@ bool utf8_valid(const char* s) {
   return true;
 }
 
+constexpr std::size_t kMaxNameBytes = COIL_MAX_NAME_BYTES;
+
+// strlen, but reads no further than `limit` bytes (returns limit when no
+// NUL came before).
+std::size_t bounded_length(const char* s, std::size_t limit) {
+  std::size_t n = 0;
+  while (n < limit && s[n] != '\0') ++n;
+  return n;
+}
+
 // The field of a definition if the caller's struct_size covers it.
 #define COIL_DEF_HAS(def, field) \
   ((def).struct_size >= offsetof(coil_channel_def, field) + sizeof((def).field))
@@ -46,109 +56,117 @@ bool utf8_valid(const char* s) {
 }  // namespace
 
 coil_status ChannelSet::validate(const coil_channel_def* defs, std::uint32_t count,
-                                 ErrorText& error) {
+                                 ErrorText& error, const char* fn) {
   if (count == 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,
-                     "coil_create: channel_count is 0 (declare at least one action and one "
-                     "perception channel)");
-  if (defs == nullptr) return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels is NULL");
+                     "{}: channel_count is 0 (declare at least one action and one "
+                     "perception channel)",
+                     fn);
+  if (defs == nullptr) return error.set(COIL_ERR_NULL_ARGUMENT, "{}: channels is NULL", fn);
   if (count > kMaxChannels)
-    return error.set(COIL_ERR_INVALID_ARGUMENT,
-                     "coil_create: channel_count is {} (at most {} channels)", count, kMaxChannels);
+    return error.set(COIL_ERR_INVALID_ARGUMENT, "{}: channel_count is {} (at most {} channels)", fn,
+                     count, kMaxChannels);
   std::uint32_t actions = 0, perceptions = 0;
+  std::size_t label_name_bytes = 0;
   for (std::uint32_t i = 0; i < count; ++i) {
     const coil_channel_def& d = defs[i];
     if (d.struct_size < offsetof(coil_channel_def, weight) + sizeof(double))
       return error.set(COIL_ERR_STRUCT_SIZE,
-                       "coil_create: channels[{}].struct_size is {} (expected at least {}; "
+                       "{}: channels[{}].struct_size is {} (expected at least {}; "
                        "fill it with coil_channel_def_init)",
-                       i, d.struct_size, offsetof(coil_channel_def, weight) + sizeof(double));
+                       fn, i, d.struct_size, offsetof(coil_channel_def, weight) + sizeof(double));
     if (d.name == nullptr)
-      return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels[{}].name is NULL", i);
+      return error.set(COIL_ERR_NULL_ARGUMENT, "{}: channels[{}].name is NULL", fn, i);
     if (d.name[0] == '\0')
-      return error.set(COIL_ERR_INVALID_ARGUMENT, "coil_create: channels[{}].name is empty", i);
-    if (std::strlen(d.name) > 255)
-      return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}].name is longer than 255 bytes", i);
+      return error.set(COIL_ERR_INVALID_ARGUMENT, "{}: channels[{}].name is empty", fn, i);
+    if (bounded_length(d.name, kMaxNameBytes + 1) > kMaxNameBytes)
+      return error.set(COIL_ERR_INVALID_ARGUMENT, "{}: channels[{}].name is longer than {} bytes",
+                       fn, i, kMaxNameBytes);
     if (!utf8_valid(d.name))
-      return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}].name is not valid UTF-8", i);
+      return error.set(COIL_ERR_INVALID_ARGUMENT, "{}: channels[{}].name is not valid UTF-8", fn,
+                       i);
     for (std::uint32_t j = 0; j < i; ++j)
       if (std::strcmp(defs[j].name, d.name) == 0)
         return error.set(COIL_ERR_INVALID_ARGUMENT,
-                         "coil_create: channels[{}].name \"{}\" duplicates channels[{}].name", i,
-                         d.name, j);
+                         "{}: channels[{}].name \"{}\" duplicates channels[{}].name", fn, i, d.name,
+                         j);
     if (d.kind != COIL_KIND_ACTION && d.kind != COIL_KIND_PERCEPTION)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").kind is {} (expected "
+                       "{}: channels[{}] (\"{}\").kind is {} (expected "
                        "COIL_KIND_ACTION or COIL_KIND_PERCEPTION)",
-                       i, d.name, d.kind);
+                       fn, i, d.name, d.kind);
     bool action = d.kind == COIL_KIND_ACTION;
     if (d.labels == nullptr)
-      return error.set(COIL_ERR_NULL_ARGUMENT, "coil_create: channels[{}] (\"{}\").labels is NULL",
-                       i, d.name);
+      return error.set(COIL_ERR_NULL_ARGUMENT, "{}: channels[{}] (\"{}\").labels is NULL", fn, i,
+                       d.name);
     std::uint32_t min_labels = action ? 2 : 1;
     if (d.label_count < min_labels || d.label_count > kMaxLabels)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").label_count is {} (expected {}..{})", i,
+                       "{}: channels[{}] (\"{}\").label_count is {} (expected {}..{})", fn, i,
                        d.name, d.label_count, min_labels, kMaxLabels);
     bool rest_found = false;
     for (std::uint32_t k = 0; k < d.label_count; ++k) {
       if (!std::isfinite(d.labels[k]))
-        return error.set(COIL_ERR_BAD_VALUE,
-                         "coil_create: channels[{}] (\"{}\").labels[{}] is not finite", i, d.name,
-                         k);
+        return error.set(COIL_ERR_BAD_VALUE, "{}: channels[{}] (\"{}\").labels[{}] is not finite",
+                         fn, i, d.name, k);
       for (std::uint32_t m = 0; m < k; ++m)
         if (d.labels[m] == d.labels[k])
           return error.set(COIL_ERR_INVALID_ARGUMENT,
-                           "coil_create: channels[{}] (\"{}\").labels[{}] repeats labels[{}] ({})",
-                           i, d.name, k, m, d.labels[k]);
+                           "{}: channels[{}] (\"{}\").labels[{}] repeats labels[{}] ({})", fn, i,
+                           d.name, k, m, d.labels[k]);
       if (d.labels[k] == d.rest) rest_found = true;
       if (d.label_names != nullptr) {
         const char* ln = d.label_names[k];
         if (ln == nullptr)
           return error.set(COIL_ERR_NULL_ARGUMENT,
-                           "coil_create: channels[{}] (\"{}\").label_names[{}] is NULL", i, d.name,
-                           k);
-        if (!utf8_valid(ln) || std::strlen(ln) > 255)
+                           "{}: channels[{}] (\"{}\").label_names[{}] is NULL", fn, i, d.name, k);
+        const std::size_t n = bounded_length(ln, kMaxNameBytes + 1);
+        if (n > kMaxNameBytes || !utf8_valid(ln))
           return error.set(COIL_ERR_INVALID_ARGUMENT,
-                           "coil_create: channels[{}] (\"{}\").label_names[{}] is not valid UTF-8 "
-                           "of at most 255 bytes",
-                           i, d.name, k);
+                           "{}: channels[{}] (\"{}\").label_names[{}] is not valid UTF-8 of at "
+                           "most {} bytes",
+                           fn, i, d.name, k, kMaxNameBytes);
+        label_name_bytes += n + 1;
+        if (label_name_bytes > COIL_MAX_LABEL_NAMES_BYTES)
+          return error.set(COIL_ERR_INVALID_ARGUMENT,
+                           "{}: channels[{}] (\"{}\").label_names[{}] takes the label names of "
+                           "the channels past COIL_MAX_LABEL_NAMES_BYTES ({} bytes with their "
+                           "NULs)",
+                           fn, i, d.name, k, static_cast<int>(COIL_MAX_LABEL_NAMES_BYTES));
       }
     }
     if (!rest_found)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").rest is {}, which is not among its "
+                       "{}: channels[{}] (\"{}\").rest is {}, which is not among its "
                        "labels",
-                       i, d.name, d.rest);
+                       fn, i, d.name, d.rest);
     if (!action && d.role != COIL_ROLE_EVENT && d.role != COIL_ROLE_SEGMENT)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").role is {} (expected COIL_ROLE_EVENT "
+                       "{}: channels[{}] (\"{}\").role is {} (expected COIL_ROLE_EVENT "
                        "or COIL_ROLE_SEGMENT)",
-                       i, d.name, d.role);
+                       fn, i, d.name, d.role);
     if (d.scale != COIL_SCALE_ORDINAL && d.scale != COIL_SCALE_NOMINAL)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").scale is {} (expected "
+                       "{}: channels[{}] (\"{}\").scale is {} (expected "
                        "COIL_SCALE_ORDINAL or COIL_SCALE_NOMINAL)",
-                       i, d.name, d.scale);
+                       fn, i, d.name, d.scale);
     if (d.snap != 0 && d.snap != 1)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").snap is {} (expected 0 or 1)", i, d.name,
+                       "{}: channels[{}] (\"{}\").snap is {} (expected 0 or 1)", fn, i, d.name,
                        d.snap);
     if (!std::isfinite(d.weight) || d.weight <= 0.0)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "coil_create: channels[{}] (\"{}\").weight is {} (expected a finite "
+                       "{}: channels[{}] (\"{}\").weight is {} (expected a finite "
                        "number > 0)",
-                       i, d.name, d.weight);
+                       fn, i, d.name, d.weight);
     (action ? actions : perceptions) += 1;
   }
   if (actions == 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,
-                     "coil_create: channels declares no action channel (need at least one)");
+                     "{}: channels declares no action channel (need at least one)", fn);
   if (perceptions == 0)
     return error.set(COIL_ERR_INVALID_ARGUMENT,
-                     "coil_create: channels declares no perception channel (need at least one)");
+                     "{}: channels declares no perception channel (need at least one)", fn);
   return COIL_OK;
 }
 
@@ -178,6 +196,19 @@ bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t 
     bool action = d.kind == COIL_KIND_ACTION;
     std::uint32_t k = action ? a++ : p++;
     char* name = copy_string(arena, d.name);
+    // Label names, copied like the channel's name (counted while measuring,
+    // so they are in the estimate): the array, then each string.
+    const char** label_names = nullptr;
+    bool names_ok = true;
+    if (d.label_names != nullptr) {
+      label_names = arena.alloc_array<const char*>(d.label_count);
+      names_ok = label_names != nullptr || arena.measuring_only();
+      for (std::uint32_t m = 0; m < d.label_count; ++m) {
+        char* copy = copy_string(arena, d.label_names[m]);
+        if (label_names) label_names[m] = copy;
+        names_ok = names_ok && (copy != nullptr || arena.measuring_only());
+      }
+    }
     double* labels = arena.alloc_array<double>(d.label_count);
     double* positions = arena.alloc_array<double>(d.label_count);
     std::uint32_t dims = d.scale == COIL_SCALE_NOMINAL ? d.label_count : 1;
@@ -186,7 +217,7 @@ bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t 
     side_dims += dims;
     if (!action && d.role == COIL_ROLE_EVENT) event_mask |= Span(1) << k;
     if (arena.measuring_only()) continue;
-    if (!channels_ || !name || !labels || !positions) return false;
+    if (!channels_ || !name || !labels || !positions || !names_ok) return false;
     std::uint32_t rest = 0;
     double lowest = d.labels[0], highest = d.labels[0];
     for (std::uint32_t m = 0; m < d.label_count; ++m) {
@@ -211,6 +242,7 @@ bool ChannelSet::init(Arena& arena, const coil_channel_def* defs, std::uint32_t 
     }
     Channel& c = channels_[i];
     c.name = name;
+    c.label_names = label_names;
     c.kind = d.kind;
     c.role = action ? COIL_ROLE_EVENT : d.role;
     c.snap = d.snap != 0;

@@ -12,11 +12,12 @@
 
 namespace coil {
 
-constexpr std::uint32_t kMaxChannels = 64;
-constexpr std::uint32_t kMaxLabels = 255;
+constexpr std::uint32_t kMaxChannels = COIL_MAX_CHANNELS;
+constexpr std::uint32_t kMaxLabels = COIL_MAX_LABELS;
 
 struct Channel {
   const char* name = nullptr;
+  const char* const* label_names = nullptr;  // label_count names, or nullptr
   std::int32_t kind = COIL_KIND_ACTION;
   std::int32_t role = COIL_ROLE_EVENT;  // perception only
   bool snap = false;
@@ -26,8 +27,9 @@ struct Channel {
 class ChannelSet {
  public:
   // Checks every definition; on failure returns the status and says why in
-  // `error` (naming the channel and the field).
-  static coil_status validate(const coil_channel_def* defs, std::uint32_t count, ErrorText& error);
+  // `error` (naming the function `fn`, the channel and the field).
+  static coil_status validate(const coil_channel_def* defs, std::uint32_t count, ErrorText& error,
+                              const char* fn);
 
   // Copies the (validated) definitions into `arena`.
   bool init(Arena& arena, const coil_channel_def* defs, std::uint32_t count);
@@ -54,6 +56,11 @@ class ChannelSet {
   bool label_index(std::uint32_t i, double value, std::uint32_t* out) const;
 
   std::int32_t find(const char* name) const;
+
+  // Label k's name on channel i, or nullptr when the channel has none.
+  const char* label_name(std::uint32_t i, std::uint32_t k) const {
+    return channels_[i].label_names ? channels_[i].label_names[k] : nullptr;
+  }
 
  private:
   std::uint32_t count_ = 0;

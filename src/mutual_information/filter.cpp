@@ -78,7 +78,7 @@
 #include <cstring>
 #include <limits>
 
-#include "coil/coil.h"
+#include "coil/coil_experimental.h"  // COIL_SMOOTHING_*
 
 namespace coil {
 

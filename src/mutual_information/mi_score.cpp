@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "coil/coil.h"
+#include "coil/coil_experimental.h"  // COIL_SMOOTHING_*
 #include "mutual_information/filter.hpp"
 
 namespace coil {

@@ -219,13 +219,13 @@ typedef struct snapshot {
   double* perception;
   double* choice;
   int32_t* outcome;
-  int32_t* item_id;
+  uint32_t* item_id;
   double* mi;
   double* runner_up;
-  int32_t* runner_up_id;
+  uint32_t* runner_up_id;
   double* runner_up_mi;
-  coil_item_info* info; /* means pointers cleared, so infos compare bytewise */
-  double* means;        /* items x channels */
+  coil_item_info* info; /* prototype pointers cleared, so infos compare bytewise */
+  double* prototype;    /* items x channels */
   coil_stats stats;
 } snapshot;
 
@@ -243,8 +243,8 @@ static inline void snapshot_take(const coil_t* h, snapshot* s) {
   s->choice = (double*)calloc((size_t)s->rows * s->actions, sizeof(double));
   s->runner_up = (double*)calloc((size_t)s->rows * s->actions, sizeof(double));
   s->outcome = (int32_t*)calloc(s->rows, sizeof(int32_t));
-  s->item_id = (int32_t*)calloc(s->rows, sizeof(int32_t));
-  s->runner_up_id = (int32_t*)calloc(s->rows, sizeof(int32_t));
+  s->item_id = (uint32_t*)calloc(s->rows, sizeof(uint32_t));
+  s->runner_up_id = (uint32_t*)calloc(s->rows, sizeof(uint32_t));
   s->mi = (double*)calloc(s->rows, sizeof(double));
   s->runner_up_mi = (double*)calloc(s->rows, sizeof(double));
   t.row_capacity = s->rows;
@@ -262,15 +262,15 @@ static inline void snapshot_take(const coil_t* h, snapshot* s) {
   assert_ok(h, coil_channel_count(h, &s->channels));
   assert_ok(h, coil_item_count(h, &s->items));
   s->info = (coil_item_info*)calloc(s->items + 1, sizeof(coil_item_info));
-  s->means = (double*)calloc((size_t)(s->items + 1) * s->channels, sizeof(double));
+  s->prototype = (double*)calloc((size_t)(s->items + 1) * s->channels, sizeof(double));
   for (uint32_t i = 0; i < s->items; ++i) {
     coil_item_info* it = &s->info[i];
     it->struct_size = (uint32_t)sizeof *it;
-    it->means = s->means + (size_t)i * s->channels;
-    it->means_capacity = s->channels;
+    it->prototype = s->prototype + (size_t)i * s->channels;
+    it->prototype_capacity = s->channels;
     assert_ok(h, coil_item_get(h, i, it));
-    assert_int_equal(it->means_count, s->channels);
-    it->means = NULL;
+    assert_int_equal(it->prototype_count, s->channels);
+    it->prototype = NULL;
   }
   memset(&s->stats, 0, sizeof s->stats);
   s->stats.struct_size = (uint32_t)sizeof s->stats;
@@ -287,7 +287,7 @@ static inline void snapshot_free(snapshot* s) {
   free(s->runner_up_id);
   free(s->runner_up_mi);
   free(s->info);
-  free(s->means);
+  free(s->prototype);
   memset(s, 0, sizeof *s);
 }
 
@@ -302,14 +302,14 @@ static inline void assert_same_learning(const snapshot* a, const snapshot* b) {
   assert_memory_equal(a->choice, b->choice, sizeof(double) * a->rows * a->actions);
   assert_memory_equal(a->runner_up, b->runner_up, sizeof(double) * a->rows * a->actions);
   assert_memory_equal(a->outcome, b->outcome, sizeof(int32_t) * a->rows);
-  assert_memory_equal(a->item_id, b->item_id, sizeof(int32_t) * a->rows);
-  assert_memory_equal(a->runner_up_id, b->runner_up_id, sizeof(int32_t) * a->rows);
+  assert_memory_equal(a->item_id, b->item_id, sizeof(uint32_t) * a->rows);
+  assert_memory_equal(a->runner_up_id, b->runner_up_id, sizeof(uint32_t) * a->rows);
   assert_memory_equal(a->mi, b->mi, sizeof(double) * a->rows);
   assert_memory_equal(a->runner_up_mi, b->runner_up_mi, sizeof(double) * a->rows);
   assert_int_equal(a->items, b->items);
   if (a->items > 0) {
     assert_memory_equal(a->info, b->info, sizeof(coil_item_info) * a->items);
-    assert_memory_equal(a->means, b->means, sizeof(double) * a->items * a->channels);
+    assert_memory_equal(a->prototype, b->prototype, sizeof(double) * a->items * a->channels);
   }
 }
 
@@ -347,13 +347,13 @@ static inline void print_items(const coil_t* h, const char* title) {
     coil_item_info it;
     memset(&it, 0, sizeof it);
     it.struct_size = (uint32_t)sizeof it;
-    it.means = means;
-    it.means_capacity = 64;
+    it.prototype = means;
+    it.prototype_capacity = 64;
     assert_ok(h, coil_item_get(h, i, &it));
     printf("  item %u (id %u) %-11s I=%.4f support=%u r_a=%.4f r_p=%.4f t=%.1f  ", i, it.id,
            kinds[it.kind == COIL_ITEM_EXPECTATION], it.mutual_information, it.support,
            it.radius_a, it.radius_p, it.created_at);
-    for (uint32_t c = 0; c < it.means_count; ++c) {
+    for (uint32_t c = 0; c < it.prototype_count; ++c) {
       const char* name = "?";
       (void)coil_channel_get_name(h, c, &name);
       if (isnan(means[c]))

@@ -287,7 +287,8 @@ static void test_allocator_returns_null(void** state) {
 static void every_read(const coil_t* h) {
   double a[2], p = 0;
   double perception[4], actions[8], mi[4], ru[8], rumi[4], means[3], labels[4];
-  int32_t outcome[4], item[4], ruid[4], kind, mode;
+  int32_t outcome[4], kind, mode;
+  uint32_t item[4], ruid[4];
   uint32_t n = 0, index = 0;
   const char* name = NULL;
   coil_policy_table t;
@@ -310,8 +311,8 @@ static void every_read(const coil_t* h) {
     coil_item_info info;
     memset(&info, 0, sizeof info);
     info.struct_size = (uint32_t)sizeof info;
-    info.means = means;
-    info.means_capacity = 3;
+    info.prototype = means;
+    info.prototype_capacity = 3;
     assert_ok(h, coil_item_get(h, i, &info));
   }
   (void)stats_of(h);

@@ -231,10 +231,10 @@ static void test_null_instance_calls(void** state) {
     demo_run(h, &c, 3, 30.0);
     assert_ok(h, coil_item_count(h, &n));
     assert_true(n > 0);
-    info.means = NULL;
-    info.means_capacity = 3;
-    assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_NULL_ARGUMENT, "means");
-    info.means_capacity = 0; /* no means wanted: fine */
+    info.prototype = NULL;
+    info.prototype_capacity = 3;
+    assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_NULL_ARGUMENT, "prototype");
+    info.prototype_capacity = 0; /* no prototype wanted: fine */
     assert_ok(h, coil_item_get(h, 0, &info));
   }
 
@@ -273,7 +273,7 @@ static void test_struct_size(void** state) {
   coil_t* out = SENTINEL;
   uint64_t bytes = 0;
   const uint32_t def_v1 = (uint32_t)(offsetof(coil_channel_def, weight) + sizeof(double));
-  const uint32_t config_small[] = {0, 4, (uint32_t)offsetof(coil_config, reserved1)};
+  const uint32_t config_small[] = {0, 4, (uint32_t)offsetof(coil_config, log_user)};
   const uint32_t def_small[] = {0, 4, (uint32_t)offsetof(coil_channel_def, weight)};
   (void)state;
   task1_channels(ch, COIL_SCALE_NOMINAL);
@@ -328,13 +328,15 @@ static void test_struct_size(void** state) {
     assert_int_equal(d->struct_size, def_v1);
     for (size_t k = def_v1; k < sizeof raw; ++k) assert_int_equal(raw[k], 0xCD);
   }
-  /* A newer caller's larger struct: init fills what it knows. */
+  /* A newer caller's larger struct: init fills what it knows and zeroes
+   * the rest of the caller's struct, whose size it keeps. */
   {
     unsigned char raw[sizeof(coil_config) + 16];
     coil_config* c = (coil_config*)(void*)raw;
     memset(raw, 0xAB, sizeof raw);
     assert_ok(NULL, coil_config_init(c, (uint32_t)sizeof raw));
-    assert_int_equal(c->struct_size, sizeof(coil_config));
+    assert_int_equal(c->struct_size, sizeof raw);
+    for (size_t k = sizeof(coil_config); k < sizeof raw; ++k) assert_int_equal(raw[k], 0);
   }
 
   /* The outputs of an instance. */
@@ -367,9 +369,9 @@ static void test_struct_size(void** state) {
       assert_int_equal(t.row_count, 0); /* nothing written */
 
       memset(&info, 0, sizeof info);
-      info.struct_size = i == 0 ? 0u : (uint32_t)offsetof(coil_item_info, means_count);
-      info.means = means;
-      info.means_capacity = 3;
+      info.struct_size = i == 0 ? 0u : (uint32_t)offsetof(coil_item_info, prototype_count);
+      info.prototype = means;
+      info.prototype_capacity = 3;
       assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_STRUCT_SIZE, "out->struct_size");
 
       memset(&st, 0, sizeof st);
@@ -622,9 +624,10 @@ EDIT(mtm_min_zero, c->mtm_min = 0)
 EDIT(mi_threshold_nan, c->mi_threshold = kNaN)
 EDIT(mi_threshold_inf, c->mi_threshold = kInf)
 EDIT(mi_threshold_negative, c->mi_threshold = -0.1)
-EDIT(kappa_nan, c->kappa = kNaN)
-EDIT(kappa_negative, c->kappa = -1.0)
-EDIT(kappa_inf, c->kappa = kInf)
+/* The experimental knobs' private storage, written past the setter. */
+EDIT(kappa_nan, c->experimental[0] = kNaN)
+EDIT(kappa_negative, c->experimental[0] = -1.0)
+EDIT(kappa_inf, c->experimental[0] = kInf)
 EDIT(max_segments_zero, c->max_segments_per_subevent = 0)
 EDIT(max_span_zero, c->max_span_channels = 0)
 EDIT(max_span_65, c->max_span_channels = 65)
@@ -640,15 +643,15 @@ EDIT(timeline_zero, c->timeline_capacity = 0)
 EDIT(timeline_one, c->timeline_capacity = 1)
 EDIT(pairs_zero, c->max_pairs_per_ap_event = 0)
 EDIT(subevents_zero, c->max_subevents_per_event = 0)
-EDIT(smoothing_2, c->mi_smoothing = 2)
+EDIT(smoothing_2, c->experimental[1] = 2)
 EDIT(measure_2, c->mi_measure = 2)
 EDIT(measure_minus1, c->mi_measure = -1)
 EDIT(conflict_2, c->conflict_rule = 3)
-EDIT(prototype_3, c->item_prototype = 3)
+EDIT(prototype_3, c->experimental[3] = 3)
 EDIT(min_sub_neg, c->min_a_subevent_seconds = -0.1)
 EDIT(min_sub_nan, c->min_a_subevent_seconds = NAN)
-EDIT(reserved0_set, c->reserved0 = 1)
-EDIT(reserved1_set, c->reserved1 = -1)
+EDIT(unused_slot_set, c->experimental[5] = 1)
+EDIT(skip_half, c->experimental[2] = 0.5)
 EDIT(only_alloc, c->allocator.alloc = dummy_alloc)
 EDIT(only_free, c->allocator.free = dummy_free)
 EDIT(log_level_99, c->log_level = 99)
@@ -669,15 +672,14 @@ static void test_bad_config(void** state) {
       {"mi_threshold inf", mi_threshold_inf, COIL_ERR_INVALID_ARGUMENT, "config->mi_threshold"},
       {"mi_threshold < 0", mi_threshold_negative, COIL_ERR_INVALID_ARGUMENT,
        "config->mi_threshold"},
-      {"kappa NaN", kappa_nan, COIL_ERR_INVALID_ARGUMENT, "config->kappa"},
-      {"kappa < 0", kappa_negative, COIL_ERR_INVALID_ARGUMENT, "config->kappa"},
-      {"kappa inf", kappa_inf, COIL_ERR_INVALID_ARGUMENT, "config->kappa"},
+      {"kappa NaN", kappa_nan, COIL_ERR_INVALID_ARGUMENT, "config->experimental[0]"},
+      {"kappa < 0", kappa_negative, COIL_ERR_INVALID_ARGUMENT, "config->experimental[0]"},
+      {"kappa inf", kappa_inf, COIL_ERR_INVALID_ARGUMENT, "config->experimental[0]"},
       {"max_segments_per_subevent 0", max_segments_zero, COIL_ERR_INVALID_ARGUMENT,
        "config->max_segments_per_subevent"},
       {"max_span_channels 0", max_span_zero, COIL_ERR_INVALID_ARGUMENT,
        "config->max_span_channels"},
-      {"max_span_channels 65", max_span_65, COIL_ERR_INVALID_ARGUMENT,
-       "config->max_span_channels"},
+      {"max_span_channels 65", max_span_65, COIL_ERR_INVALID_ARGUMENT, "config->max_span_channels"},
       {"max_a_event_seconds NaN", max_a_event_nan, COIL_ERR_INVALID_ARGUMENT,
        "config->max_a_event_seconds"},
       {"max_a_event_seconds < 0", max_a_event_negative, COIL_ERR_INVALID_ARGUMENT,
@@ -689,28 +691,28 @@ static void test_bad_config(void** state) {
       {"expectation_fallback -1", fallback_minus1, COIL_ERR_INVALID_ARGUMENT,
        "config->expectation_fallback"},
       {"no_match_policy 7", no_match_7, COIL_ERR_INVALID_ARGUMENT, "config->no_match_policy"},
-      {"no_match_policy -1", no_match_minus1, COIL_ERR_INVALID_ARGUMENT,
-       "config->no_match_policy"},
+      {"no_match_policy -1", no_match_minus1, COIL_ERR_INVALID_ARGUMENT, "config->no_match_policy"},
       {"ltm_capacity 0", ltm_zero, COIL_ERR_INVALID_ARGUMENT, "config->ltm_capacity"},
       {"timeline_capacity 0", timeline_zero, COIL_ERR_INVALID_ARGUMENT,
        "config->timeline_capacity"},
-      {"timeline_capacity 1", timeline_one, COIL_ERR_INVALID_ARGUMENT,
-       "config->timeline_capacity"},
+      {"timeline_capacity 1", timeline_one, COIL_ERR_INVALID_ARGUMENT, "config->timeline_capacity"},
       {"max_pairs_per_ap_event 0", pairs_zero, COIL_ERR_INVALID_ARGUMENT,
        "config->max_pairs_per_ap_event"},
       {"max_subevents_per_event 0", subevents_zero, COIL_ERR_INVALID_ARGUMENT,
        "config->max_subevents_per_event"},
-      {"mi_smoothing 2", smoothing_2, COIL_ERR_INVALID_ARGUMENT, "config->mi_smoothing"},
+      {"mi_smoothing 2", smoothing_2, COIL_ERR_INVALID_ARGUMENT, "config->experimental[1]"},
       {"mi_measure 2", measure_2, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
       {"mi_measure -1", measure_minus1, COIL_ERR_INVALID_ARGUMENT, "config->mi_measure"},
       {"conflict_rule 3", conflict_2, COIL_ERR_INVALID_ARGUMENT, "config->conflict_rule"},
-      {"item_prototype 3", prototype_3, COIL_ERR_INVALID_ARGUMENT, "config->item_prototype"},
+      {"item_prototype 3", prototype_3, COIL_ERR_INVALID_ARGUMENT, "config->experimental[3]"},
       {"min_a_subevent_seconds -0.1", min_sub_neg, COIL_ERR_INVALID_ARGUMENT,
        "config->min_a_subevent_seconds"},
       {"min_a_subevent_seconds NaN", min_sub_nan, COIL_ERR_INVALID_ARGUMENT,
        "config->min_a_subevent_seconds"},
-      {"reserved0 1", reserved0_set, COIL_ERR_INVALID_ARGUMENT, "reserved0"},
-      {"reserved1 -1", reserved1_set, COIL_ERR_INVALID_ARGUMENT, "reserved1"},
+      {"unused experimental slot", unused_slot_set, COIL_ERR_INVALID_ARGUMENT,
+       "config->experimental[5]"},
+      {"skip_universal_categories 0.5", skip_half, COIL_ERR_INVALID_ARGUMENT,
+       "config->experimental[2]"},
       {"allocator.alloc only", only_alloc, COIL_ERR_NULL_ARGUMENT, "config->allocator"},
       {"allocator.free only", only_free, COIL_ERR_NULL_ARGUMENT, "config->allocator"},
       {"log_level 99", log_level_99, COIL_ERR_INVALID_ARGUMENT, "config->log_level"},
@@ -873,13 +875,13 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   assert_ok(h, coil_item_count(h, &items));
   memset(&info, 0, sizeof info);
   info.struct_size = (uint32_t)sizeof info;
-  info.means = means;
-  info.means_capacity = 3;
+  info.prototype = means;
+  info.prototype_capacity = 3;
   assert_fails(h, coil_item_get(h, items, &info), COIL_ERR_OUT_OF_RANGE, "index");
   assert_fails(h, coil_item_get(h, UINT32_MAX, &info), COIL_ERR_OUT_OF_RANGE, "index");
   if (items > 0) {
-    info.means_capacity = 2;
-    assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_BUFFER_TOO_SMALL, "means_capacity");
+    info.prototype_capacity = 2;
+    assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_BUFFER_TOO_SMALL, "prototype_capacity");
   }
   info.struct_size = 0;
   assert_fails(h, coil_item_get(h, 0, &info), COIL_ERR_STRUCT_SIZE, "struct_size");
@@ -962,7 +964,9 @@ static void test_bad_calls_never_corrupt(void** state) {
       dc.actions = ac;
       assert_ok(victim, coil_channel_push(victim, T1_BEARING, bearings[i]));
       assert_ok(control, coil_channel_push(control, T1_BEARING, bearings[i]));
-      fire_bad_calls(victim, demo_prev(&cv));
+      /* The mode switch restarted the clock: before the first act-mode
+       * step any finite timestamp is good. */
+      fire_bad_calls(victim, i == 0 ? NAN : demo_prev(&cv));
       assert_ok(victim, coil_step(victim, t, &dv));
       assert_ok(control, coil_step(control, t, &dc));
       cv.tick++;
@@ -1120,15 +1124,21 @@ static void test_timestamps(void** state) {
   assert_fails(h, coil_step(h, -0.0, NULL), COIL_ERR_TIMESTAMP, "timestamp");
   assert_ok(h, coil_step(h, 1e9, NULL));
   assert_fails(h, coil_step(h, 1e9, NULL), COIL_ERR_TIMESTAMP, "timestamp");
-  /* Mode switches do not reset the clock. */
+  /* The sentence says how to restart the clock. */
+  assert_fails(h, coil_step(h, 0.0, NULL), COIL_ERR_TIMESTAMP, "coil_clock_reset");
+  /* A mode switch restarts the clock: any finite time next, then it must
+   * increase again. */
   assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+  assert_ok(h, coil_step(h, 5.0, NULL));
   assert_fails(h, coil_step(h, 5.0, NULL), COIL_ERR_TIMESTAMP, "timestamp");
-  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE));
-  assert_fails(h, coil_step(h, 1e9, NULL), COIL_ERR_TIMESTAMP, "timestamp");
+  /* Setting the current mode changes nothing, the clock included. */
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+  assert_fails(h, coil_step(h, 4.0, NULL), COIL_ERR_TIMESTAMP, "timestamp");
   memset(&st, 0, sizeof st);
   st.struct_size = (uint32_t)sizeof st;
   assert_ok(h, coil_stats_get(h, &st));
-  assert_int_equal(st.ticks, 4); /* only the accepted steps */
+  assert_int_equal(st.ticks, 5); /* only the accepted steps */
+  assert_int_equal(st.clock_resets, 1);
   assert_ok(h, coil_destroy(h));
 }
 

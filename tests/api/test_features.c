@@ -446,8 +446,27 @@ static void test_bearing_larger_struct(void** state) {
   memset(&bigger, 0, sizeof bigger);
   bigger.cone = cone_of(1.0, 0.1, 0.0);
   bigger.cone.struct_size = (uint32_t)sizeof bigger;
-  bigger.appended_field = 123.0;
+  /* Its new field left zero: accepted. */
   assert_true(bearing(0.0, 0.0, 0.0, &bigger.cone, target, 1, NULL) == COIL_BEARING_AHEAD);
+  /* Set: this library cannot honour it, and says where it is. */
+  bigger.appended_field = 123.0;
+  {
+    double label = 0;
+    assert_int_equal(
+        coil_feature_classify_bearing(0.0, 0.0, 0.0, &bigger.cone, target, 1, &label, NULL),
+        COIL_ERR_STRUCT_SIZE);
+    assert_error_names("cone->struct_size");
+    assert_error_names("not zero at offset");
+  }
+  /* Past COIL_MAX_STRUCT_SIZE: refused before the tail is read. */
+  bigger.cone.struct_size = COIL_MAX_STRUCT_SIZE + 1;
+  {
+    double label = 0;
+    assert_int_equal(
+        coil_feature_classify_bearing(0.0, 0.0, 0.0, &bigger.cone, target, 1, &label, NULL),
+        COIL_ERR_STRUCT_SIZE);
+    assert_error_names("COIL_MAX_STRUCT_SIZE");
+  }
 }
 
 static void test_bearing_errors(void** state) {

@@ -427,8 +427,8 @@ static void test_observe_step_decision(void** state) {
   d.item_id = 99;
   assert_ok(h, coil_step(h, 0.0, &d));
   assert_int_equal(d.outcome, COIL_OUTCOME_NONE);
-  assert_int_equal(d.item_id, -1);
-  assert_int_equal(d.item_kind, -1);
+  assert_int_equal(d.item_id, COIL_NO_ITEM);
+  assert_int_equal(d.item_kind, COIL_ITEM_NONE);
   assert_true(d.mutual_information == 0.0);
   assert_int_equal(d.action_count, 2);
   assert_true(a[0] == 0.0 && a[1] == 0.0); /* rest labels */
@@ -436,18 +436,13 @@ static void test_observe_step_decision(void** state) {
   assert_ok(h, coil_destroy(h));
 }
 
-static int32_t kind_of_item(const coil_t* h, int32_t id) {
-  uint32_t n = 0;
-  assert_ok(h, coil_item_count(h, &n));
-  for (uint32_t i = 0; i < n; ++i) {
-    coil_item_info it;
-    memset(&it, 0, sizeof it);
-    it.struct_size = (uint32_t)sizeof it;
-    assert_ok(h, coil_item_get(h, i, &it));
-    if ((int32_t)it.id == id) return it.kind;
-  }
-  fail_msg("item %d not in LTM", id);
-  return -1;
+static int32_t kind_of_item(const coil_t* h, uint32_t id) {
+  coil_item_info it;
+  memset(&it, 0, sizeof it);
+  it.struct_size = (uint32_t)sizeof it;
+  assert_ok(h, coil_item_find(h, id, &it));
+  assert_int_equal(it.id, id);
+  return it.kind;
 }
 
 static void test_matched_then_repeated(void** state) {
@@ -487,7 +482,7 @@ static void test_matched_then_repeated(void** state) {
       assert_memory_equal(a, q, sizeof a);
       if (d.outcome == COIL_OUTCOME_MATCHED) {
         ++matched;
-        assert_true(d.item_id >= 0);
+        assert_true(d.item_id != COIL_NO_ITEM);
         assert_true(d.mutual_information > 0.0);
         assert_int_equal(d.item_kind, kind_of_item(h, d.item_id));
       }
@@ -529,8 +524,8 @@ static void test_no_match_none(void** state) {
     a[0] = a[1] = -9;
     d = query1(h, bearings[i], a);
     assert_int_equal(d.outcome, COIL_OUTCOME_NO_MATCH);
-    assert_int_equal(d.item_id, -1);
-    assert_int_equal(d.item_kind, -1);
+    assert_int_equal(d.item_id, COIL_NO_ITEM);
+    assert_int_equal(d.item_kind, COIL_ITEM_NONE);
     assert_true(d.mutual_information == 0.0);
     assert_true(a[0] == 0.0 && a[1] == 0.0);
   }
@@ -538,7 +533,7 @@ static void test_no_match_none(void** state) {
   d = act_step(h, 0.0, 1.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_NO_MATCH);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
-  assert_int_equal(d.item_id, -1);
+  assert_int_equal(d.item_id, COIL_NO_ITEM);
   d = act_step(h, 0.1, 1.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
@@ -557,12 +552,12 @@ static void test_no_match_hold_fresh(void** state) {
   d = act_step(h, 0.0, 1.0, a);
   assert_true(d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_HELD);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
-  assert_int_equal(d.item_id, -1);
+  assert_int_equal(d.item_id, COIL_NO_ITEM);
   /* A new state, still nothing learned: the last action (rest) held. */
   d = act_step(h, 0.1, 0.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_HELD);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
-  assert_int_equal(d.item_id, -1);
+  assert_int_equal(d.item_id, COIL_NO_ITEM);
   d = act_step(h, 0.2, 0.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
   assert_ok(h, coil_destroy(h));
@@ -611,7 +606,7 @@ static void test_no_match_hold_after_match(void** state) {
   d = act_step(h, 1000.1, -1.0, a);
   assert_int_equal(d.outcome, COIL_OUTCOME_HELD);
   assert_true(a[0] == 1.0 && a[1] == 0.0);
-  assert_int_equal(d.item_id, -1);
+  assert_int_equal(d.item_id, COIL_NO_ITEM);
   assert_ok(h, coil_destroy(h));
   assert_ok(none, coil_destroy(none));
 }
@@ -629,7 +624,7 @@ static void test_no_match_random(void** state) {
     double x[2], y[2], z[2];
     coil_decision d = query1(a1, bearings[i], x);
     assert_int_equal(d.outcome, COIL_OUTCOME_RANDOM);
-    assert_int_equal(d.item_id, -1);
+    assert_int_equal(d.item_id, COIL_NO_ITEM);
     assert_true(is_label(x[0]) && is_label(x[1]));
     (void)query1(a1, bearings[i], y);
     assert_memory_equal(x, y, sizeof x);

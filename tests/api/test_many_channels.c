@@ -114,10 +114,10 @@ static void assert_items_well_formed(const coil_t* h, const coil_channel_def* ch
     coil_item_info it;
     memset(&it, 0, sizeof it);
     it.struct_size = (uint32_t)sizeof it;
-    it.means = means;
-    it.means_capacity = 64;
+    it.prototype = means;
+    it.prototype_capacity = 64;
     assert_ok(h, coil_item_get(h, i, &it));
-    assert_int_equal(it.means_count, channels);
+    assert_int_equal(it.prototype_count, channels);
     assert_true(it.kind == COIL_ITEM_MOTIVATION || it.kind == COIL_ITEM_EXPECTATION);
     assert_true(it.support >= 1);
     if (!isfinite(it.radius_a) || !isfinite(it.radius_p) || !isfinite(it.mutual_information)) {
@@ -156,13 +156,13 @@ static void assert_decision_well_formed(const coil_decision* d, const coil_chann
               d->outcome == COIL_OUTCOME_NO_MATCH);
   assert_true(isfinite(d->mutual_information));
   if (d->outcome == COIL_OUTCOME_MATCHED) {
-    assert_true(d->item_id >= 0);
+    assert_true(d->item_id != COIL_NO_ITEM);
     assert_true(d->item_kind == COIL_ITEM_MOTIVATION || d->item_kind == COIL_ITEM_EXPECTATION);
     assert_true(d->mutual_information > 0.0);
   }
   if (d->outcome == COIL_OUTCOME_NO_MATCH) {
-    assert_int_equal(d->item_id, -1);
-    assert_int_equal(d->item_kind, -1);
+    assert_int_equal(d->item_id, COIL_NO_ITEM);
+    assert_int_equal(d->item_kind, COIL_ITEM_NONE);
   }
   for (uint32_t c = 0, a = 0; c < channels; ++c) {
     int found = 0;
@@ -180,7 +180,7 @@ static coil_decision decision_into(double* actions, uint32_t capacity) {
   d.struct_size = (uint32_t)sizeof d;
   d.actions = actions;
   d.actions_capacity = capacity;
-  d.item_id = -7;
+  d.item_id = 7777;
   for (uint32_t k = 0; k < capacity; ++k) actions[k] = -99.0;
   return d;
 }
@@ -191,7 +191,8 @@ static void check_policy(const coil_t* h, const coil_channel_def* ch, uint32_t c
                          uint32_t perceptions, uint32_t actions, uint32_t rows) {
   coil_policy_table t;
   double *perception, *choice, *mi;
-  int32_t *outcome, *item;
+  int32_t* outcome;
+  uint32_t* item;
   uint32_t pidx[64];
   memset(&t, 0, sizeof t);
   t.struct_size = (uint32_t)sizeof t;
@@ -203,7 +204,7 @@ static void check_policy(const coil_t* h, const coil_channel_def* ch, uint32_t c
   choice = (double*)calloc((size_t)rows * actions, sizeof(double));
   mi = (double*)calloc(rows, sizeof(double));
   outcome = (int32_t*)calloc(rows, sizeof(int32_t));
-  item = (int32_t*)calloc(rows, sizeof(int32_t));
+  item = (uint32_t*)calloc(rows, sizeof(uint32_t));
   assert_true(perception && choice && mi && outcome && item);
   t.row_capacity = rows;
   t.perception = perception;

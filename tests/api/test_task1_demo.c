@@ -68,7 +68,7 @@ static void expect(const coil_t* h, double bearing, double rotation, double moti
     fail();
   }
   assert_true(d.outcome == COIL_OUTCOME_MATCHED);
-  assert_true(d.item_id >= 0);
+  assert_true(d.item_id != COIL_NO_ITEM);
 }
 
 static void test_task1_nominal(void** state) {

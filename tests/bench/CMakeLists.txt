@@ -19,4 +19,6 @@ foreach(src ${COIL_BENCHES})
   target_link_libraries(${name} PRIVATE coil_static benchmark::benchmark Eigen3::Eigen
                         fmt::fmt-header-only)
   target_compile_options(${name} PRIVATE ${COIL_WARNINGS})
+  # Some set the research knobs of coil/coil_experimental.h.
+  target_compile_definitions(${name} PRIVATE COIL_EXPERIMENTAL_API)
 endforeach()

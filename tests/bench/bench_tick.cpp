@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "coil/coil.h"
+#include "coil/coil_experimental.h"  // kappa for the bits settings
 
 namespace {
 
@@ -42,7 +43,7 @@ const double kAffiliation[] = {0, 1, 2};
 // The paper's measure and the former defaults (see the header comment).
 void bits_settings(coil_config* cfg) {
   cfg->mi_measure = COIL_MI_BITS;
-  cfg->kappa = 10.0;
+  coil_config_set_experimental(cfg, COIL_EXPERIMENTAL_KAPPA, 10.0);
   cfg->mi_threshold = 0.1;
   cfg->max_segments_per_subevent = 3;
   cfg->min_a_subevent_seconds = 0.0;

@@ -1,6 +1,7 @@
 // Tests of the C++ facade (include/coil/coil.hpp) over the shared library.
 // Built twice: with exceptions and with -fno-exceptions (COIL_TEST_NO_EXCEPTIONS).
 #include <cmath>
+#define COIL_EXPERIMENTAL_API  // Config::experimental is tested too
 #include <coil/coil.hpp>
 #include <cstdio>
 #include <cstring>
@@ -102,6 +103,57 @@ static void test_channel_defs() {
   CHECK(a.raw().kind == COIL_KIND_ACTION && a.raw().label_names == nullptr);
   coil::ChannelDef sliced = a.rest(0).weight(2);  // the typed builders slice to ChannelDef
   CHECK(sliced.raw().weight == 2 && sliced.kind() == coil::Kind::kAction);
+  // The shared setters return the derived builder, so kind-specific ones
+  // chain after them.
+  coil::ActionChannel chained = coil::ActionChannel("turn", {-1, 0, 1}).snap(true).rest(0);
+  coil::PerceptionChannel seen =
+      coil::PerceptionChannel("p", {0, 1}).scale(coil::Scale::kNominal).initial(1);
+  CHECK(chained.raw().snap == 1 && chained.raw().rest == 0);
+  CHECK(seen.raw().scale == COIL_SCALE_NOMINAL && seen.raw().rest == 1);
+}
+
+static void test_experimental_and_clock() {
+  coil::Config config;
+  config.experimental(COIL_EXPERIMENTAL_KAPPA, 2.0);
+  CHECK(config.init_status() == COIL_OK);
+  double kappa = 0;
+  CHECK(coil_config_get_experimental(&config.raw(), COIL_EXPERIMENTAL_KAPPA, &kappa) == COIL_OK);
+  CHECK(kappa == 2.0);
+  auto e = coil::Engine::create(task1_channels(), config);
+  CHECK(e.ok());
+  coil::Config bad;
+  bad.experimental(COIL_EXPERIMENTAL_ITEM_PROTOTYPE, 9);  // out of range: reported by create
+  auto refused = coil::Engine::create(task1_channels(), bad);
+  CHECK(refused.code() == COIL_ERR_INVALID_ARGUMENT);
+  CHECK(refused.error().message.find("COIL_EXPERIMENTAL_ITEM_PROTOTYPE") != std::string::npos);
+  if (!e.ok()) return;
+  CHECK(e->step(5.0, nullptr).ok());
+  CHECK(e->step(1.0, nullptr).code() == COIL_ERR_TIMESTAMP);
+  CHECK(e->reset_clock().ok());
+  CHECK(e->step(1.0, nullptr).ok());
+  CHECK(e->stats()->clock_resets == 1);
+}
+
+static void test_label_names_and_find_item() {
+  auto e = coil::Engine::create({
+      coil::ActionChannel("rotation", {-1, 0, 1}).rest(0).label_names({"ccw", "none", "cw"}),
+      coil::ActionChannel("motion", {-1, 0, 1}).rest(0),
+      coil::PerceptionChannel("bearing", {-1, 0, 1, 100}).initial(100),
+  });
+  CHECK(e.ok());
+  if (!e.ok()) return;
+  auto rotation = e->channel(0);
+  CHECK(rotation.ok() && rotation->label_names.size() == 3 && rotation->label_names[2] == "cw");
+  auto motion = e->channel(1);
+  CHECK(motion.ok() && motion->label_names.empty());
+  feed_demo(*e);
+  auto items = e->items();
+  CHECK(items.ok() && !items->empty());
+  for (const coil::Item& it : *items) {
+    auto found = e->find_item(it.id);
+    CHECK(found.ok() && found->id == it.id && found->support == it.support);
+  }
+  CHECK(e->find_item(COIL_NO_ITEM).error().status() == coil::StatusCode::kNotFound);
 }
 
 static void test_create_errors() {
@@ -178,7 +230,8 @@ static void test_learning_matches_the_c_api() {
   CHECK(policy->rows.size() == 4);
   // The same table straight from C.
   double perception[4], actions[8], mi[4];
-  int32_t outcome[4], item[4];
+  int32_t outcome[4];
+  uint32_t item[4];
   coil_policy_table t{};
   t.struct_size = sizeof t;
   t.row_capacity = 4;
@@ -209,13 +262,13 @@ static void test_learning_matches_the_c_api() {
     double means[3];
     coil_item_info info{};
     info.struct_size = sizeof info;
-    info.means = means;
-    info.means_capacity = 3;
+    info.prototype = means;
+    info.prototype_capacity = 3;
     CHECK(coil_item_get(e.get(), i, &info) == COIL_OK);
     const coil::Item& it = (*items)[i];
     CHECK(it.id == info.id && static_cast<int32_t>(it.kind) == info.kind);
     CHECK(it.support == info.support && it.a_span == info.a_span && it.p_span == info.p_span);
-    CHECK(it.mutual_information == info.mutual_information && it.means.size() == 3);
+    CHECK(it.mutual_information == info.mutual_information && it.prototype.size() == 3);
   }
   CHECK(e.item(n).code() == COIL_ERR_OUT_OF_RANGE);
   auto stats = e.stats();
@@ -260,6 +313,8 @@ int main() {
   test_learning_matches_the_c_api();
   test_memory_estimate();
   test_features();
+  test_experimental_and_clock();
+  test_label_names_and_find_item();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;

@@ -54,20 +54,22 @@ inline std::uint8_t label_byte(unsigned count_1_to_6, unsigned set_0_to_5) {
 // 5: 0, DBL_MAX, -DBL_MAX, ...
 
 enum Op : std::uint8_t {
-  kOpPush = 0,      // channel byte (b % (n + 1); n means an undeclared one; 255: UINT32_MAX),
-                    // value spec
-  kOpStep,          // time spec, decision spec
-  kOpBurst,         // ticks - 1, pattern seed: a scripted expert, pushes and steps
-  kOpSetMode,       // mode byte: b % 2 below 250, else a raw int32 (4 bytes)
-  kOpQuery,         // count spec, a value spec per perception channel, decision spec
-  kOpPolicy,        // capacity spec, NULL-mask byte, row byte (compared with coil_query)
-  kOpItem,          // index spec, means spec
-  kOpStats,         // size spec
-  kOpChannels,      // which byte, index byte
-  kOpFeature,       // which byte, then that helper's operands
-  kOpEstimate,      // none
-  kOpNullHandle,    // which byte: a call with coil == NULL
-  kOpRecreate,      // allocator mode byte: destroy, and create again
+  kOpPush = 0,    // channel byte (b % (n + 1); n means an undeclared one; 255: UINT32_MAX),
+                  // value spec
+  kOpStep,        // time spec, decision spec
+  kOpBurst,       // ticks - 1, pattern seed: a scripted expert, pushes and steps
+  kOpSetMode,     // mode byte: b % 2 below 250, else a raw int32 (4 bytes)
+  kOpQuery,       // count spec, a value spec per perception channel, decision spec
+  kOpPolicy,      // capacity spec, NULL-mask byte, row byte (compared with coil_query)
+  kOpItem,        // index spec, means spec
+  kOpStats,       // size spec
+  kOpChannels,    // which byte, index byte
+  kOpFeature,     // which byte, then that helper's operands
+  kOpEstimate,    // none
+  kOpNullHandle,  // which byte: a call with coil == NULL
+  kOpRecreate,    // allocator mode byte: destroy, and create again
+  kOpClockReset,  // none: coil_clock_reset (appended: the seeds, written with the numbers
+                  // above, keep their meaning)
   kOpCount
 };
 

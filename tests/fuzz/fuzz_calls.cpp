@@ -22,6 +22,8 @@
 
 #include "calls_format.hpp"
 #include "coil/coil.h"
+#define COIL_EXPERIMENTAL_API  // the research knobs are fuzzed too
+#include "coil/coil_experimental.h"
 #include "features_check.hpp"
 #include "fuzz_support.hpp"
 
@@ -97,7 +99,9 @@ void decode_config(Input& in, Setup& s) {
   c.mtm_capacity = 1 + 2u * in.u8();
   c.mtm_min = in.pick(1, 32);
   c.mi_threshold = kMi[in.u8() % 8];
-  c.kappa = kKappa[in.u8() % 8];
+  FUZZ_EXPECT(nullptr,
+              coil_config_set_experimental(&c, COIL_EXPERIMENTAL_KAPPA, kKappa[in.u8() % 8]),
+              COIL_OK);
   c.max_segments_per_subevent = in.pick(1, 4);
   c.max_span_channels = in.pick(1, 8);
   c.max_a_event_seconds = kSeconds[in.u8() % 8];
@@ -108,12 +112,19 @@ void decode_config(Input& in, Setup& s) {
   c.timeline_capacity = 2 + 2u * in.u8();
   c.max_pairs_per_ap_event = in.pick(1, 64);
   c.max_subevents_per_event = 1u + in.u8();
-  c.mi_smoothing = in.u8() & 1;
+  FUZZ_EXPECT(nullptr,
+              coil_config_set_experimental(&c, COIL_EXPERIMENTAL_MI_SMOOTHING, in.u8() & 1),
+              COIL_OK);
   c.mi_measure = in.u8() & 1;
   c.conflict_rule = static_cast<int32_t>(in.u8() % 3);
   c.log_level = static_cast<int32_t>(in.u8() % 4);
-  c.skip_universal_categories = in.u8() & 1;
-  c.item_prototype = static_cast<int32_t>(in.u8() % 3);
+  FUZZ_EXPECT(
+      nullptr,
+      coil_config_set_experimental(&c, COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES, in.u8() & 1),
+      COIL_OK);
+  FUZZ_EXPECT(nullptr,
+              coil_config_set_experimental(&c, COIL_EXPERIMENTAL_ITEM_PROTOTYPE, in.u8() % 3),
+              COIL_OK);
   c.min_a_subevent_seconds = kMinSub[in.u8() % 8];
   static const double kAlpha[] = {0.3, 1.0, 0.0, 0.05, 0.5, 1e-6, 0.99, 0.3};
   c.relevance_alpha = kAlpha[in.u8() % 8];
@@ -123,30 +134,43 @@ void decode_config(Input& in, Setup& s) {
   s.config_valid = false;
   switch (odd - kConfigOdd) {
     case 0: c.struct_size = 8; break;
-    case 1: c.reserved0 = 1; break;
+    case 1:
+      c.experimental[7] = 1;
+      break;  // unused private storage
     case 2: c.t_a = NAN; break;
     case 3: c.stm_capacity = 0; break;
     case 4: c.mtm_capacity = 1u << 21; break;
     case 5: c.no_match_policy = -1; break;
-    case 6: c.kappa = -INFINITY; break;
+    case 6:
+      c.experimental[0] = -INFINITY;
+      break;  // kappa, written past the setter
     case 7: c.timeline_capacity = 1; break;
     case 8: c.max_span_channels = 65; break;
     case 9: c.allocator.alloc = &Heap::alloc; break;  // alloc without free
     case 10: c.log_level = 9; break;
     case 11: c.min_a_subevent_seconds = -1; break;
-    case 12: c.reserved3 = 7; break;
-    case 13: c.item_prototype = 3; break;
+    case 12:
+      c.experimental[2] = 0.5;
+      break;  // skip_universal_categories, not whole
+    case 13:
+      c.experimental[3] = 3;
+      break;  // item_prototype
     case 14: c.max_subevents_per_event = 0; break;
     case 15: c.relevance_alpha = 1.5; break;
     case 16: c.relevance_alpha = NAN; break;
     case 17: c.max_relevant_channels = 0; break;
     case 18: c.max_relevant_channels = 65; break;
-    case 19: c.reserved4 = 1; break;
-    case 20: c.struct_size = offsetof(coil_config, min_a_subevent_seconds); break;
+    case 19:
+      c.struct_size = COIL_MAX_STRUCT_SIZE + 1;
+      break;
+    case 20:
+      c.struct_size = sizeof(coil_config) - 8;
+      break;
     case 21:
-      // The first version's size: the fields after it take their defaults.
-      c.struct_size = offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
-      c.relevance_alpha = NAN;  // not read
+      // Valid: the literal MI search, set through the experimental setter.
+      FUZZ_EXPECT(nullptr,
+                  coil_config_set_experimental(&c, COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES, 0),
+                  COIL_OK);
       s.config_valid = true;
       break;
     default:
@@ -259,8 +283,9 @@ struct Run {
 
   coil_t* h = nullptr;
   // The model of the instance.
-  bool has_time = false;
+  bool has_time = false;  // false: the next step may carry any finite time
   double last_t = 0;
+  double max_t = -INFINITY;  // the latest step ever (items keep the old clock)
   uint64_t ticks = 0;
   int32_t mode = COIL_MODE_OBSERVE;
   uint64_t pattern_tick = 0;
@@ -351,17 +376,28 @@ DecisionArg decode_decision(uint8_t b, Run& r, bool allow_null) {
   return a;
 }
 
-bool item_id_exists(const Run& r, int32_t id) {
+// The id is held, by coil_item_find and by a walk over the indices, which
+// must agree.
+bool item_id_exists(const Run& r, uint32_t id) {
   uint32_t n = 0;
   FUZZ_EXPECT(r.h, coil_item_count(r.h, &n), COIL_OK);
+  bool walked = false;
   for (uint32_t i = 0; i < n; ++i) {
     coil_item_info it;
     std::memset(&it, 0, sizeof it);
     it.struct_size = sizeof it;
     FUZZ_EXPECT(r.h, coil_item_get(r.h, i, &it), COIL_OK);
-    if (static_cast<int32_t>(it.id) == id) return true;
+    if (it.id == id) walked = true;
   }
-  return false;
+  coil_item_info found;
+  std::memset(&found, 0, sizeof found);
+  found.struct_size = sizeof found;
+  coil_status s = FUZZ_CALL(r.h, coil_item_find(r.h, id, &found));
+  FUZZ_REQUIRE((s == COIL_OK) == walked && (walked || s == COIL_ERR_NOT_FOUND),
+               "coil_item_find(%u) returned %d; the index walk %s it", id, (int)s,
+               walked ? "found" : "did not find");
+  FUZZ_REQUIRE(!walked || found.id == id, "coil_item_find(%u) gave item %u", id, found.id);
+  return walked;
 }
 
 // A decision the library wrote: valid outcome, labels, item.
@@ -371,8 +407,8 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
   FUZZ_REQUIRE(d.action_count == n, "%s: action_count %u, %u action channels", call,
                d.action_count, n);
   if (observe) {
-    FUZZ_REQUIRE(d.outcome == COIL_OUTCOME_NONE && d.item_id == -1,
-                 "%s in observe mode: outcome %d item %d", call, d.outcome, d.item_id);
+    FUZZ_REQUIRE(d.outcome == COIL_OUTCOME_NONE && d.item_id == COIL_NO_ITEM,
+                 "%s in observe mode: outcome %d item %u", call, d.outcome, d.item_id);
   } else {
     bool ok = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_NO_MATCH ||
               d.outcome == COIL_OUTCOME_RANDOM || d.outcome == COIL_OUTCOME_HELD ||
@@ -384,16 +420,16 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
     FUZZ_REQUIRE(d.outcome != COIL_OUTCOME_HELD || policy == COIL_NO_MATCH_HOLD,
                  "%s: outcome HELD with no_match_policy %d", call, policy);
     if (d.outcome == COIL_OUTCOME_MATCHED) {
-      FUZZ_REQUIRE(d.item_id >= 0 && item_id_exists(r, d.item_id),
-                   "%s: MATCHED names item %d, not in LTM", call, d.item_id);
+      FUZZ_REQUIRE(d.item_id != COIL_NO_ITEM && item_id_exists(r, d.item_id),
+                   "%s: MATCHED names item %u, not in LTM", call, d.item_id);
       FUZZ_REQUIRE(d.item_kind == COIL_ITEM_MOTIVATION || d.item_kind == COIL_ITEM_EXPECTATION,
                    "%s: item_kind %d", call, d.item_kind);
       FUZZ_REQUIRE(std::isfinite(d.mutual_information), "%s: mutual_information %g", call,
                    d.mutual_information);
     }
     if (d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_RANDOM) {
-      FUZZ_REQUIRE(d.item_id == -1 && d.item_kind == -1, "%s: outcome %d with item %d kind %d",
-                   call, d.outcome, d.item_id, d.item_kind);
+      FUZZ_REQUIRE(d.item_id == COIL_NO_ITEM && d.item_kind == COIL_ITEM_NONE,
+                   "%s: outcome %d with item %u kind %d", call, d.outcome, d.item_id, d.item_kind);
     }
   }
   if (d.actions == nullptr) return;
@@ -471,8 +507,8 @@ bool create(Run& r, AllocMode mode) {
     FUZZ_REQUIRE(h == nullptr, "coil_create failed with %d but *out is not NULL", (int)cs);
     r.heap.require_empty("after a failed coil_create");
     if (es != COIL_OK) {
-      FUZZ_REQUIRE(same_refusal(es, cs, r.config_arg && r.config.memory_budget != 0),
-                   "coil_create returned %d, coil_memory_estimate %d", (int)cs, (int)es);
+      FUZZ_REQUIRE(same_refusal(es, cs), "coil_create returned %d, coil_memory_estimate %d",
+                   (int)cs, (int)es);
       FUZZ_REQUIRE(r.heap.alloc_calls == calls_before,
                    "coil_create called the allocator for an invalid setup");
     } else if (refuse_budget) {
@@ -548,6 +584,7 @@ void after_step(Run& r, coil_status s, const Snapshot& before, double t, Decisio
   }
   r.has_time = true;
   r.last_t = t;
+  if (t > r.max_t) r.max_t = t;
   r.ticks++;
   r.total_ticks++;
   coil_stats now = stats_of(r.h);
@@ -665,7 +702,29 @@ void op_set_mode(Input& in, Run& r) {
   FUZZ_REQUIRE(counters_grew(before.stats, now.stats), "coil_mode_set made a counter go down");
   FUZZ_REQUIRE(now.stats.ticks == before.stats.ticks, "coil_mode_set changed stats.ticks");
   FUZZ_REQUIRE(now.items <= r.config.ltm_capacity, "LTM over capacity after coil_mode_set");
+  if (mode != r.mode) {  // a switch restarts the clock
+    r.has_time = false;
+    FUZZ_REQUIRE(now.stats.clock_resets == before.stats.clock_resets + 1,
+                 "a mode switch did not count a clock reset");
+  }
   r.mode = mode;
+}
+
+// coil_clock_reset: always OK; keeps the mode, the ticks and LTM within its
+// capacity; the next step may carry any finite timestamp.
+void op_clock_reset(Run& r) {
+  Snapshot before = snapshot(r.h);
+  FUZZ_EXPECT(r.h, coil_clock_reset(r.h), COIL_OK);
+  Snapshot now = snapshot(r.h);
+  FUZZ_REQUIRE(now.mode == before.mode, "coil_clock_reset changed the mode");
+  FUZZ_REQUIRE(counters_grew(before.stats, now.stats), "coil_clock_reset made a counter go down");
+  FUZZ_REQUIRE(now.stats.ticks == before.stats.ticks, "coil_clock_reset changed stats.ticks");
+  FUZZ_REQUIRE(now.stats.clock_resets == before.stats.clock_resets + 1,
+               "coil_clock_reset did not count");
+  FUZZ_REQUIRE(now.items <= r.config.ltm_capacity, "LTM over capacity after coil_clock_reset");
+  if (r.mode == COIL_MODE_ACT)
+    FUZZ_REQUIRE(now.items == before.items, "coil_clock_reset in act mode changed LTM");
+  r.has_time = false;
 }
 
 void do_query(Run& r, const double* state, uint32_t count, DecisionArg a, coil_decision* out_copy) {
@@ -733,7 +792,7 @@ void op_policy(Input& in, Run& r) {
   bool too_many = false;
   for (uint32_t g : r.perception_globals) {
     rows *= channel(r, g).labels.size();
-    if (rows > 0xFFFFFFFFull) {
+    if (rows > COIL_MAX_POLICY_ROWS) {
       too_many = true;
       break;
     }
@@ -752,7 +811,8 @@ void op_policy(Input& in, Run& r) {
   size_t c = static_cast<size_t>(cap);
   std::vector<double> perception(c * np + 1, kCanary), actions(c * na + 1, kCanary),
       mi(c + 1, kCanary), runner(c * na + 1, kCanary), runner_mi(c + 1, kCanary);
-  std::vector<int32_t> outcome(c + 1, -99), item(c + 1, -99), runner_item(c + 1, -99);
+  std::vector<int32_t> outcome(c + 1, -99);
+  std::vector<uint32_t> item(c + 1, 9999), runner_item(c + 1, 9999);
   if (!(mask & 1)) t.perception = perception.data();
   if (!(mask & 2)) t.actions = actions.data();
   if (!(mask & 4)) t.outcome = outcome.data();
@@ -770,8 +830,11 @@ void op_policy(Input& in, Run& r) {
     return;
   }
   if (too_many) {
-    FUZZ_REQUIRE(s == COIL_ERR_OUT_OF_RANGE || s == COIL_ERR_BUFFER_TOO_SMALL,
-                 "coil_policy_get of more than 2^32 rows returned %d", (int)s);
+    // Refused before anything is written, even the counts.
+    FUZZ_REQUIRE(s == COIL_ERR_OUT_OF_RANGE && t.row_count == 0 && t.perception_count == 0,
+                 "coil_policy_get of more than COIL_MAX_POLICY_ROWS rows returned %d, row_count "
+                 "%u",
+                 (int)s, t.row_count);
     return;
   }
   FUZZ_REQUIRE(t.row_count == rows, "coil_policy_get: row_count %u, %llu rows", t.row_count,
@@ -785,7 +848,8 @@ void op_policy(Input& in, Run& r) {
     for (size_t i = 0; i < perception.size(); ++i)
       FUZZ_REQUIRE(perception[i] == kCanary, "coil_policy_get wrote rows into a small table");
     for (size_t i = 0; i < outcome.size(); ++i)
-      FUZZ_REQUIRE(outcome[i] == -99 && item[i] == -99, "coil_policy_get wrote into a small table");
+      FUZZ_REQUIRE(outcome[i] == -99 && item[i] == 9999,
+                   "coil_policy_get wrote into a small table");
     return;
   }
   FUZZ_REQUIRE(s == COIL_OK, "coil_policy_get with capacity %llu >= %llu rows: %d: %s",
@@ -815,8 +879,8 @@ void op_policy(Input& in, Run& r) {
                        o == COIL_OUTCOME_RANDOM || o == COIL_OUTCOME_HELD,
                    "policy row %llu: outcome %d", (unsigned long long)row, o);
       if (t.item_id)
-        FUZZ_REQUIRE((o == COIL_OUTCOME_MATCHED) == (t.item_id[row] >= 0),
-                     "policy row %llu: outcome %d, item %d", (unsigned long long)row, o,
+        FUZZ_REQUIRE((o == COIL_OUTCOME_MATCHED) == (t.item_id[row] != COIL_NO_ITEM),
+                     "policy row %llu: outcome %d, item %u", (unsigned long long)row, o,
                      t.item_id[row]);
     }
     if (t.mutual_information)
@@ -842,7 +906,7 @@ void op_policy(Input& in, Run& r) {
   d.actions_capacity = na;
   FUZZ_EXPECT(r.h, coil_query(r.h, &t.perception[row * np], np, &d), COIL_OK);
   FUZZ_REQUIRE(d.outcome == t.outcome[row] && d.item_id == t.item_id[row],
-               "policy row %llu says outcome %d item %d, coil_query outcome %d item %d",
+               "policy row %llu says outcome %d item %u, coil_query outcome %d item %u",
                (unsigned long long)row, t.outcome[row], t.item_id[row], d.outcome, d.item_id);
   for (uint32_t k = 0; k < na; ++k)
     FUZZ_REQUIRE(d.actions[k] == t.actions[row * na + k],
@@ -858,24 +922,24 @@ void op_item(Input& in, Run& r) {
   uint32_t index = ib < 192 ? (count ? ib % count : 0) : ib < 224 ? count : UINT32_MAX;
   coil_item_info it;
   std::memset(&it, 0, sizeof it);
-  it.struct_size = ib >= 240 ? offsetof(coil_item_info, means_count) : sizeof it;
+  it.struct_size = ib >= 240 ? offsetof(coil_item_info, prototype_count) : sizeof it;
   r.means_buf.assign(n + 2, -5555.0);
   coil_status want = it.struct_size < sizeof it ? COIL_ERR_STRUCT_SIZE
                      : index >= count           ? COIL_ERR_OUT_OF_RANGE
                                                 : COIL_OK;
   if (mb < 64) {
-    it.means = nullptr;
-    it.means_capacity = 0;
+    it.prototype = nullptr;
+    it.prototype_capacity = 0;
   } else if (mb < 192) {
-    it.means = r.means_buf.data();
-    it.means_capacity = n + (mb & 1);
+    it.prototype = r.means_buf.data();
+    it.prototype_capacity = n + (mb & 1);
   } else if (mb < 224) {
-    it.means = r.means_buf.data();
-    it.means_capacity = n - 1;
+    it.prototype = r.means_buf.data();
+    it.prototype_capacity = n - 1;
     if (want == COIL_OK) want = COIL_ERR_BUFFER_TOO_SMALL;
   } else {
-    it.means = nullptr;
-    it.means_capacity = 2;
+    it.prototype = nullptr;
+    it.prototype_capacity = 2;
     if (want == COIL_OK) want = COIL_ERR_NULL_ARGUMENT;
   }
   Snapshot before = snapshot(r.h);
@@ -888,14 +952,14 @@ void op_item(Input& in, Run& r) {
   FUZZ_REQUIRE(it.kind == COIL_ITEM_MOTIVATION || it.kind == COIL_ITEM_EXPECTATION,
                "item %u: kind %d", index, it.kind);
   FUZZ_REQUIRE(it.support >= 1, "item %u: support 0", index);
-  FUZZ_REQUIRE(it.means_count == n, "item %u: means_count %u of %u channels", index,
-               it.means_count, n);
+  FUZZ_REQUIRE(it.prototype_count == n, "item %u: prototype_count %u of %u channels", index,
+               it.prototype_count, n);
   FUZZ_REQUIRE(std::isfinite(it.radius_a) && it.radius_a >= 0 && std::isfinite(it.radius_p) &&
                    it.radius_p >= 0,
                "item %u: radii %g %g", index, it.radius_a, it.radius_p);
   FUZZ_REQUIRE(std::isfinite(it.mutual_information), "item %u: I = %g", index,
                it.mutual_information);
-  FUZZ_REQUIRE(std::isfinite(it.created_at) && r.has_time && it.created_at <= r.last_t,
+  FUZZ_REQUIRE(std::isfinite(it.created_at) && r.has_time && it.created_at <= r.max_t,
                "item %u: created_at %g, last step %g", index, it.created_at, r.last_t);
   FUZZ_REQUIRE(it.a_span != 0 && it.p_span != 0, "item %u: spans %llx %llx", index,
                (unsigned long long)it.a_span, (unsigned long long)it.p_span);
@@ -903,9 +967,9 @@ void op_item(Input& in, Run& r) {
   for (uint32_t g = 0; g < 64; ++g) {
     bool in_a = (it.a_span >> g) & 1, in_p = (it.p_span >> g) & 1;
     if (!in_a && !in_p) {
-      if (it.means && g < n)
-        FUZZ_REQUIRE(std::isnan(it.means[g]), "item %u: mean of channel %u outside spans is %g",
-                     index, g, it.means[g]);
+      if (it.prototype && g < n)
+        FUZZ_REQUIRE(std::isnan(it.prototype[g]), "item %u: mean of channel %u outside spans is %g",
+                     index, g, it.prototype[g]);
       continue;
     }
     FUZZ_REQUIRE(g < n, "item %u: span bit %u of %u channels", index, g, n);
@@ -913,8 +977,8 @@ void op_item(Input& in, Run& r) {
     FUZZ_REQUIRE(in_a == (c.def.kind == COIL_KIND_ACTION),
                  "item %u: channel %u of kind %d in the %s span", index, g, c.def.kind,
                  in_a ? "A" : "P");
-    if (!it.means) continue;
-    double m = it.means[g];
+    if (!it.prototype) continue;
+    double m = it.prototype[g];
     if (c.def.scale == COIL_SCALE_NOMINAL) {
       FUZZ_REQUIRE(is_label(c, m), "item %u: nominal channel %u mean %g is not a label", index,
                    g, m);
@@ -929,8 +993,8 @@ void op_item(Input& in, Run& r) {
                    "item %u: ordinal channel %u mean %g outside [%g, %g]", index, g, m, lo, hi);
     }
   }
-  if (it.means)
-    FUZZ_REQUIRE(r.means_buf[n + 1] == -5555.0, "coil_item_get wrote past means_capacity");
+  if (it.prototype)
+    FUZZ_REQUIRE(r.means_buf[n + 1] == -5555.0, "coil_item_get wrote past prototype_capacity");
 }
 
 void op_stats(Input& in, Run& r) {
@@ -970,7 +1034,29 @@ void op_channels(Input& in, Run& r) {
   uint32_t index = ib < 200 ? ib % n : ib < 230 ? n : UINT32_MAX;
   bool valid = index < n;
   Snapshot before = snapshot(r.h);
-  switch (which % 6) {
+  switch (which % 7) {
+    case 6: {
+      // Label names: NULL for a channel declared without them, else the
+      // declared strings; out of range past the labels.
+      uint32_t labels = valid ? uint32_t(channel(r, index).labels.size()) : 0;
+      uint32_t k = valid && labels ? (which >> 3) % (labels + 1) : 0;
+      const char* name = reinterpret_cast<const char*>(&r);
+      coil_status s = FUZZ_CALL(r.h, coil_channel_get_label_name(r.h, index, k, &name));
+      coil_status want = !valid        ? COIL_ERR_UNKNOWN_CHANNEL
+                         : k >= labels ? COIL_ERR_OUT_OF_RANGE
+                                       : COIL_OK;
+      FUZZ_REQUIRE(s == want, "coil_channel_get_label_name(%u, %u) returned %d, expected %d", index,
+                   k, (int)s, (int)want);
+      if (s == COIL_OK) {
+        const ChannelSpec& c = channel(r, index);
+        if (c.def.label_names == nullptr)
+          FUZZ_REQUIRE(name == nullptr, "channel %u has no label names, got \"%s\"", index, name);
+        else
+          FUZZ_REQUIRE(name != nullptr && std::strcmp(name, c.def.label_names[k]) == 0,
+                       "channel %u label %u is named \"%s\"", index, k, name ? name : "(null)");
+      }
+      break;
+    }
     case 0: {
       uint32_t count = 0;
       FUZZ_EXPECT(r.h, coil_channel_count(r.h, &count), COIL_OK);
@@ -1091,7 +1177,7 @@ void op_null_handle(Input& in) {
   coil_stats st;
   std::memset(&st, 0, sizeof st);
   st.struct_size = sizeof st;
-  switch (b % 17) {
+  switch (b % 20) {
     case 0: FUZZ_EXPECT(nullptr, coil_channel_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
     case 1: FUZZ_EXPECT(nullptr, coil_channel_find(nullptr, "x", &u), COIL_ERR_NULL_ARGUMENT); break;
     case 2:
@@ -1121,6 +1207,16 @@ void op_null_handle(Input& in) {
     case 11: FUZZ_EXPECT(nullptr, coil_item_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
     case 12: FUZZ_EXPECT(nullptr, coil_item_get(nullptr, 0, &it), COIL_ERR_NULL_ARGUMENT); break;
     case 13: FUZZ_EXPECT(nullptr, coil_stats_get(nullptr, &st), COIL_ERR_NULL_ARGUMENT); break;
+    case 17:
+      FUZZ_EXPECT(nullptr, coil_clock_reset(nullptr), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 18:
+      FUZZ_EXPECT(nullptr, coil_item_find(nullptr, 1, &it), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 19:
+      FUZZ_EXPECT(nullptr, coil_channel_get_label_name(nullptr, 0, 0, &name),
+                  COIL_ERR_NULL_ARGUMENT);
+      break;
     case 14: FUZZ_EXPECT(nullptr, coil_destroy(nullptr), COIL_OK); break;
     case 15: {
       coil_t* out = nullptr;
@@ -1202,6 +1298,9 @@ void run(Input& in) {
       case kOpChannels: op_channels(in, r); break;
       case kOpFeature: op_feature(in, r); break;
       case kOpEstimate: op_estimate(r); break;
+      case kOpClockReset:
+        op_clock_reset(r);
+        break;
       default: break;
     }
   }

@@ -1,14 +1,16 @@
 // libFuzzer target: the set-up surface with raw field values.
 //
-//  - coil_config_init and coil_channel_def_init with any struct_size write
-//    only that many bytes, and succeed exactly from the first version's size;
+//  - coil_config_init and coil_channel_def_init with any struct_size
+//    succeed exactly from the first version's size to COIL_MAX_STRUCT_SIZE,
+//    and then write exactly that many bytes (a newer caller's tail zeroed);
 //  - a configuration and a channel array decoded field by field from the
 //    input (any integer, NaN, infinities, names of any bytes, label arrays
 //    with repeats, label names, a channel stride other than
-//    sizeof(coil_channel_def)) go to coil_memory_estimate and coil_create
-//    with a counting allocator: both agree (same status; create asks the
-//    allocator for exactly the estimate, once, or fails cleanly with
-//    nothing allocated);
+//    sizeof(coil_channel_def), a newer caller's config with a zero or
+//    non-zero tail, experimental knobs in and past the setter) go to
+//    coil_memory_estimate and coil_create with a counting allocator: both
+//    agree (same status; create asks the allocator for exactly the estimate,
+//    once, or fails cleanly with nothing allocated);
 //  - an instance that was created shows back what it was given (channel
 //    count, names, kinds, labels in order), accepts every declared label,
 //    steps, answers a query, and is destroyed with every byte returned.
@@ -20,13 +22,15 @@
 #include <vector>
 
 #include "coil/coil.h"
+#define COIL_EXPERIMENTAL_API  // the research knobs are fuzzed too
+#include "coil/coil_experimental.h"
 #include "fuzz_support.hpp"
 
 using namespace fuzz;
 
 namespace {
 
-constexpr uint32_t kConfigV1 = offsetof(coil_config, min_a_subevent_seconds) + sizeof(double);
+constexpr uint32_t kConfigV1 = offsetof(coil_config, log_user) + sizeof(void*);
 constexpr uint32_t kChannelV1 = offsetof(coil_channel_def, weight) + sizeof(double);
 
 uint32_t u32_value(Input& in) {
@@ -50,23 +54,31 @@ double f64_value(Input& in) {
   return in.f64();
 }
 
-// coil_*_init writes exactly min(struct_size, sizeof) bytes, and succeeds
-// exactly when struct_size covers the first version.
+// coil_*_init succeeds exactly when struct_size is from the first version's
+// size to COIL_MAX_STRUCT_SIZE; it then writes exactly struct_size bytes:
+// the known fields, then zeros (a newer caller's fields), and sets
+// struct_size to the caller's.
 template <class T, class Init>
 void check_init(Input& in, Init init, uint32_t v1, const char* call) {
-  alignas(64) unsigned char buf[sizeof(T) + 96];
+  alignas(64) static unsigned char buf[COIL_MAX_STRUCT_SIZE + 96];
   std::memset(buf, 0xCD, sizeof buf);
   uint8_t b = in.u8();
-  uint32_t size = b < 200 ? b % (sizeof(T) + 64) : b < 250 ? uint32_t(sizeof(T)) : in.u32();
+  uint32_t size = b < 200   ? b % (sizeof(T) + 64)
+                  : b < 240 ? uint32_t(sizeof(T))
+                  : b < 250 ? COIL_MAX_STRUCT_SIZE - 1u + (b % 3u)
+                            : in.u32();
   coil_status s = checked(init(reinterpret_cast<T*>(buf), size), nullptr, call);
-  FUZZ_REQUIRE((s == COIL_OK) == (size >= v1), "%s(size %u) returned %d", call, size, (int)s);
-  size_t written = s == COIL_OK ? (size < sizeof(T) ? size : sizeof(T)) : 0;
+  FUZZ_REQUIRE((s == COIL_OK) == (size >= v1 && size <= COIL_MAX_STRUCT_SIZE),
+               "%s(size %u) returned %d", call, size, (int)s);
+  size_t written = s == COIL_OK ? size : 0;
+  for (size_t i = sizeof(T); i < written; ++i)
+    FUZZ_REQUIRE(buf[i] == 0, "%s(size %u) left byte %zu of the tail", call, size, i);
   for (size_t i = written; i < sizeof buf; ++i)
     FUZZ_REQUIRE(buf[i] == 0xCD, "%s(size %u) wrote byte %zu", call, size, i);
   if (s == COIL_OK) {
     uint32_t got;
     std::memcpy(&got, buf, sizeof got);
-    FUZZ_REQUIRE(got == written, "%s(size %u) set struct_size %u", call, size, got);
+    FUZZ_REQUIRE(got == size, "%s(size %u) set struct_size %u", call, size, got);
   } else {
     FUZZ_REQUIRE(s == COIL_ERR_STRUCT_SIZE, "%s(size %u) returned %d", call, size, (int)s);
   }
@@ -82,7 +94,9 @@ void edit_config(Input& in, coil_config& c) {
       case 3: c.mtm_capacity = u32_value(in); break;
       case 4: c.mtm_min = u32_value(in); break;
       case 5: c.mi_threshold = f64_value(in); break;
-      case 6: c.kappa = f64_value(in); break;
+      case 6:
+        c.experimental[0] = f64_value(in);
+        break;  // kappa, past the setter
       case 7: c.max_segments_per_subevent = u32_value(in); break;
       case 8: c.max_span_channels = u32_value(in); break;
       case 9: c.max_a_event_seconds = f64_value(in); break;
@@ -93,21 +107,46 @@ void edit_config(Input& in, coil_config& c) {
       case 14: c.timeline_capacity = u32_value(in); break;
       case 15: c.max_pairs_per_ap_event = u32_value(in); break;
       case 16: c.max_subevents_per_event = u32_value(in); break;
-      case 17: c.mi_smoothing = i32_value(in); break;
+      case 17:
+        c.experimental[1] = i32_value(in);
+        break;  // mi_smoothing
       case 18: c.mi_measure = i32_value(in); break;
       case 19: c.conflict_rule = i32_value(in); break;
-      case 20: c.reserved0 = i32_value(in); break;
+      case 20:
+        c.experimental[4 + in.u8() % 4] = f64_value(in);
+        break;  // unused slots
       case 21: c.memory_budget = in.u8() < 128 ? 0 : in.u64() >> (in.u8() % 64); break;
       case 22: c.log_level = i32_value(in); break;
-      case 23: c.reserved1 = i32_value(in); break;
-      case 24: c.skip_universal_categories = i32_value(in); break;
-      case 25: c.reserved2 = i32_value(in); break;
-      case 26: c.item_prototype = i32_value(in); break;
-      case 27: c.reserved3 = i32_value(in); break;
+      case 23: {  // through the setter: any knob number, any value
+        coil_config before = c;
+        int32_t knob = in.u8() < 200 ? 1000 + int32_t(in.u8() % 6) : i32_value(in);
+        coil_status s = checked(coil_config_set_experimental(&c, knob, f64_value(in)), nullptr,
+                                "coil_config_set_experimental");
+        FUZZ_REQUIRE(s == COIL_OK || s == COIL_ERR_INVALID_ARGUMENT,
+                     "coil_config_set_experimental returned %d", (int)s);
+        if (s != COIL_OK)
+          FUZZ_REQUIRE(std::memcmp(&before, &c, sizeof c) == 0,
+                       "a refused coil_config_set_experimental changed the config");
+        break;
+      }
+      case 24:
+        c.experimental[2] = i32_value(in);
+        break;  // skip_universal_categories
+      case 25:
+        c.experimental[2] = f64_value(in);
+        break;
+      case 26:
+        c.experimental[3] = i32_value(in);
+        break;  // item_prototype
+      case 27:
+        c.experimental[3] = f64_value(in);
+        break;
       case 28: c.min_a_subevent_seconds = f64_value(in); break;
       case 29: c.relevance_alpha = f64_value(in); break;
       case 30: c.max_relevant_channels = u32_value(in); break;
-      default: c.reserved4 = static_cast<uint32_t>(i32_value(in)); break;
+      default:
+        c.experimental[0] = -f64_value(in);
+        break;
     }
   }
 }
@@ -226,12 +265,27 @@ void run(Input& in) {
   check_init<coil_config>(in, coil_config_init, kConfigV1, "coil_config_init");
   check_init<coil_channel_def>(in, coil_channel_def_init, kChannelV1, "coil_channel_def_init");
 
-  coil_config config;
+  // A newer caller's config: coil_config and a tail this library does not
+  // know, zero or not.
+  struct NewerConfig {
+    coil_config c;
+    unsigned char tail[64];
+  } newer;
+  std::memset(&newer, 0, sizeof newer);
+  coil_config& config = newer.c;
   FUZZ_EXPECT(nullptr, coil_config_init(&config, sizeof config), COIL_OK);
   uint8_t shape = in.u8();
   edit_config(in, config);
-  if ((shape & 0x03) == 0x03) config.struct_size = u32_value(in);
-  if ((shape & 0x03) == 0x02) config.struct_size = kConfigV1;  // an older caller
+  if ((shape & 0x03) == 0x03) {
+    // Any size, but not one that claims more of the caller's memory than
+    // there is, unless it is past COIL_MAX_STRUCT_SIZE (refused unread).
+    uint32_t size = u32_value(in);
+    config.struct_size = size > COIL_MAX_STRUCT_SIZE ? size : size % (sizeof newer + 1);
+  }
+  if ((shape & 0x03) == 0x02) {
+    config.struct_size = sizeof newer;
+    if (shape & 0x80) newer.tail[shape % 64] = 1;  // a field that is set: refused
+  }
   Heap heap;
   bool hooked = !(shape & 0x04);
   if (hooked) config.allocator = heap.hooks();
@@ -249,7 +303,8 @@ void run(Input& in) {
                                   ? uint32_t(sizeof(coil_channel_def)) + 8u * (sb % 5u)
                                   : kChannelV1 - 8u * (sb % 3u);
   uint32_t odd_one = (sb & 0x0F) == 0x0B && count > 1 ? 1u + sb % (count - 1) : UINT32_MAX;
-  std::vector<unsigned char> array(size_t(count) * stride + 1, 0x5A);
+  // A newer caller's tail is zero (accepted) or not (refused), by sb's low bit.
+  std::vector<unsigned char> array(size_t(count) * stride + 1, (sb & 1) ? 0x5A : 0);
   for (uint32_t i = 0; i < count; ++i) {
     coil_channel_def d = chans[i].def;
     d.struct_size = i == odd_one ? stride + 8 : stride;
@@ -269,7 +324,7 @@ void run(Input& in) {
   coil_t* h = reinterpret_cast<coil_t*>(&heap);
   coil_status cs = FUZZ_CALL(nullptr, coil_create(config_arg, defs, count, &h));
   if (es != COIL_OK) {
-    FUZZ_REQUIRE(same_refusal(es, cs, config_arg && config.memory_budget != 0),
+    FUZZ_REQUIRE(same_refusal(es, cs),
                  "coil_create returned %d where coil_memory_estimate returned %d", (int)cs,
                  (int)es);
     FUZZ_REQUIRE(heap.alloc_calls == 0, "coil_create called the allocator for a refused setup");

@@ -121,15 +121,10 @@ inline coil_status expect(coil_status s, const coil_t* h, const char* call,
 #define FUZZ_EXPECT(h, call, ...) ::fuzz::expect((call), (h), #call, {__VA_ARGS__})
 
 // coil_create refuses what coil_memory_estimate refused, for the same
-// reason (status), except one known order difference: create checks
-// config->memory_budget before the work bound, which estimate checks and
-// create would check next, so a setup over both is COIL_ERR_OUT_OF_MEMORY
-// from create and COIL_ERR_INVALID_ARGUMENT from estimate (reported; see
+// reason (status): both check the config, the channels, the memory budget
+// and then the work bound, in that order (the order differed before 1.0:
 // docs/FUZZING.md "Findings").
-inline bool same_refusal(coil_status estimate, coil_status create, bool budget_set) {
-  if (create == estimate) return true;
-  return budget_set && estimate == COIL_ERR_INVALID_ARGUMENT && create == COIL_ERR_OUT_OF_MEMORY;
-}
+inline bool same_refusal(coil_status estimate, coil_status create) { return create == estimate; }
 
 // ------------------------------------------------------------------ allocator
 

@@ -2,8 +2,10 @@
 #  - every public header compiles alone, twice included, as C99 (.h only) and
 #    as C++17, with -Wall -Wextra -pedantic -Werror, under gcc and clang
 #    (whichever are installed), whatever compiler builds the library;
+#    (coil_experimental.h with COIL_EXPERIMENTAL_API defined, and it must
+#    refuse to compile without);
 #  - the shared library exports only coil_* symbols, its soname is
-#    libcoil.so.<ABI major>, and every function the header declares is there.
+#    libcoil.so.<ABI major>, and every function the headers declare is there.
 
 file(GLOB COIL_PUBLIC_HEADERS CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/include/coil/*.h ${PROJECT_SOURCE_DIR}/include/coil/*.hpp)
@@ -34,22 +36,32 @@ foreach(header ${COIL_PUBLIC_HEADERS})
   file(WRITE ${c_tu} "${body}")
   file(WRITE ${cxx_tu} "${body}")
   string(REGEX MATCH "\\.h$" is_c_header ${base})
+  # The experimental header is fenced: it compiles only when asked for.
+  set(fence "")
+  if(base STREQUAL "coil_experimental.h")
+    set(fence -DCOIL_EXPERIMENTAL_API)
+    if(COIL_HEADER_GCC)
+      add_test(NAME header_${id}_needs_the_macro
+        COMMAND ${COIL_HEADER_GCC} -std=c99 -I${PROJECT_SOURCE_DIR}/include -fsyntax-only ${c_tu})
+      set_tests_properties(header_${id}_needs_the_macro PROPERTIES WILL_FAIL ON)
+    endif()
+  endif()
   if(is_c_header)
     if(COIL_HEADER_GCC)
-      coil_header_test(header_${id}_c99_gcc ${COIL_HEADER_GCC} ${c_tu} ${COIL_HEADER_C_FLAGS})
+      coil_header_test(header_${id}_c99_gcc ${COIL_HEADER_GCC} ${c_tu} ${COIL_HEADER_C_FLAGS} ${fence})
       coil_header_test(header_${id}_c99_gcc_static ${COIL_HEADER_GCC} ${c_tu}
-        ${COIL_HEADER_C_FLAGS} -DCOIL_STATIC_DEFINE)
+        ${COIL_HEADER_C_FLAGS} -DCOIL_STATIC_DEFINE ${fence})
     endif()
     if(COIL_HEADER_CLANG)
-      coil_header_test(header_${id}_c99_clang ${COIL_HEADER_CLANG} ${c_tu} ${COIL_HEADER_C_FLAGS})
+      coil_header_test(header_${id}_c99_clang ${COIL_HEADER_CLANG} ${c_tu} ${COIL_HEADER_C_FLAGS} ${fence})
     endif()
   endif()
   if(COIL_HEADER_GXX)
-    coil_header_test(header_${id}_cxx17_gxx ${COIL_HEADER_GXX} ${cxx_tu} ${COIL_HEADER_CXX_FLAGS})
+    coil_header_test(header_${id}_cxx17_gxx ${COIL_HEADER_GXX} ${cxx_tu} ${COIL_HEADER_CXX_FLAGS} ${fence})
   endif()
   if(COIL_HEADER_CLANGXX)
     coil_header_test(header_${id}_cxx17_clangxx ${COIL_HEADER_CLANGXX} ${cxx_tu}
-      ${COIL_HEADER_CXX_FLAGS})
+      ${COIL_HEADER_CXX_FLAGS} ${fence})
   endif()
 endforeach()
 
@@ -63,4 +75,9 @@ if(COIL_BASH AND CMAKE_NM AND CMAKE_OBJDUMP)
     COMMAND ${COIL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh complete
       ${CMAKE_NM} ${CMAKE_OBJDUMP} $<TARGET_FILE:coil> libcoil.so.${COIL_ABI_MAJOR}
       ${PROJECT_SOURCE_DIR}/include/coil/coil.h)
+  # Exported too, though outside the ABI baseline (abi/abi.sh).
+  add_test(NAME header_exports_complete_experimental
+    COMMAND ${COIL_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.sh complete
+      ${CMAKE_NM} ${CMAKE_OBJDUMP} $<TARGET_FILE:coil> libcoil.so.${COIL_ABI_MAJOR}
+      ${PROJECT_SOURCE_DIR}/include/coil/coil_experimental.h)
 endif()

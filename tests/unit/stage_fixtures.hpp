@@ -121,7 +121,7 @@ class Channels {
     }
     coil::ErrorText error;
     const std::uint32_t n = static_cast<std::uint32_t>(defs_.size());
-    if (coil::ChannelSet::validate(defs_.data(), n, error) != COIL_OK) {
+    if (coil::ChannelSet::validate(defs_.data(), n, error, "stage_fixtures") != COIL_OK) {
       std::fprintf(stderr, "stage_fixtures: bad channel set: %s\n", error.c_str());
       std::abort();
     }

@@ -107,7 +107,7 @@ void test_ltm_add_copies(void**) {
   a.pure(kR, kNeg);  // the caller's buffer changes; the item does not
   assert_int_equal(l.ltm.size(), 1);
   Item it = l.ltm.at(0);
-  assert_int_equal(it.id, 0);
+  assert_int_equal(it.id, 1);
   assert_true(it.motivation);
   assert_int_equal(it.a_span, R);
   assert_int_equal(it.p_span, B);
@@ -116,7 +116,7 @@ void test_ltm_add_copies(void**) {
   assert_true(near(ch.p().summary(kB, it.p), 1.0));
   assert_true(it.mi == 0.5 && it.support == 2 && it.created_at == 7.0);
   assert_true(l.add(true, R, v.acw, B, v.b_cw, 0, 0, 0.5) == Ltm::Added::added);
-  assert_int_equal(l.ltm.at(1).id, 1);
+  assert_int_equal(l.ltm.at(1).id, 2);
 }
 
 // Same kind, same spans, the new prototypes inside the existing item's
@@ -169,7 +169,8 @@ void test_ltm_no_merge_across_kind_or_span(void**) {
 }
 
 // A full LTM forgets the item of least support x I, or refuses a newcomer
-// worth no more than that; the survivors keep their age order; ids go on.
+// worth no more than that; the survivors keep their age order; ids go on
+// (from 1: 0 is COIL_NO_ITEM).
 void test_ltm_eviction(void**) {
   Channels ch(specs());
   Vals v(ch);
@@ -179,18 +180,18 @@ void test_ltm_eviction(void**) {
   // Worth 1.0: takes the place of the first (0.5), although it is newer.
   assert_true(l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.5, 2) == Ltm::Added::added_evicting);
   assert_int_equal(l.ltm.size(), 2);
-  assert_int_equal(l.ltm.at(0).id, 1);
-  assert_int_equal(l.ltm.at(1).id, 2);
+  assert_int_equal(l.ltm.at(0).id, 2);
+  assert_int_equal(l.ltm.at(1).id, 3);
   assert_true(l.ltm.at(1).a[ch.a().slots[kM].offset] == 1.0);
   // Worth 0.1, then exactly the least (1.0): refused, nothing changes.
   assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.1, 1) == Ltm::Added::refused);
   assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.25, 4) == Ltm::Added::refused);
-  assert_int_equal(l.ltm.at(0).id, 1);
-  assert_int_equal(l.ltm.at(1).id, 2);
+  assert_int_equal(l.ltm.at(0).id, 2);
+  assert_int_equal(l.ltm.at(1).id, 3);
   // Worth more than the least: the evicted one's twin is new again.
   assert_true(l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.5, 4) == Ltm::Added::added_evicting);
-  assert_int_equal(l.ltm.at(0).id, 1);
-  assert_int_equal(l.ltm.at(1).id, 3);
+  assert_int_equal(l.ltm.at(0).id, 2);
+  assert_int_equal(l.ltm.at(1).id, 4);
 }
 
 // ------------------------------------------------------------ selection

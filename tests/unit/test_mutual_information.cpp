@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "coil/coil.h"
+#include "coil/coil_experimental.h"  // COIL_SMOOTHING_*
 #include "mi_oracle.hpp"
 #include "model/space.hpp"
 #include "mutual_information/filter.hpp"

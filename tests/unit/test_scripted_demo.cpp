@@ -2,6 +2,7 @@
 // coil_step ... coil_item_get), each worked out by hand from DESIGN.md
 // steps 2-5 in the comments, then checked against coil_stats and the items
 // in LTM.
+#include "coil/coil_experimental.h"  // kappa, smoothing of the scripted demo
 #include "stage_fixtures.hpp"
 
 using namespace fx;
@@ -52,8 +53,8 @@ struct Demo {
     coil_item_info it;
     std::memset(&it, 0, sizeof it);
     it.struct_size = sizeof it;
-    it.means = means;
-    it.means_capacity = capacity;
+    it.prototype = means;
+    it.prototype_capacity = capacity;
     assert_int_equal(coil_item_get(h, i, &it), COIL_OK);
     return it;
   }
@@ -186,7 +187,7 @@ void check_item(const coil_item_info& it, int kind, std::uint64_t a_span, std::u
   assert_int_equal(it.kind, kind);
   assert_int_equal(it.a_span, a_span);
   assert_int_equal(it.p_span, p_span);
-  assert_int_equal(it.means_count, 3);
+  assert_int_equal(it.prototype_count, 3);
   const double want[3] = {m_rot, m_mot, m_bear};
   for (int c = 0; c < 3; ++c) {
     if (std::isnan(want[c]))
@@ -209,8 +210,10 @@ void demo_task1(double relevance_alpha) {
   cfg.mtm_capacity = 16;
   cfg.mtm_min = 4;
   cfg.mi_threshold = 0.5;
-  cfg.kappa = 0.0;
-  cfg.mi_smoothing = COIL_SMOOTHING_GLOBAL;
+  assert_int_equal(coil_config_set_experimental(&cfg, COIL_EXPERIMENTAL_KAPPA, 0.0), COIL_OK);
+  assert_int_equal(
+      coil_config_set_experimental(&cfg, COIL_EXPERIMENTAL_MI_SMOOTHING, COIL_SMOOTHING_GLOBAL),
+      COIL_OK);
   cfg.mi_measure = COIL_MI_BITS;
   cfg.max_segments_per_subevent = 3;
   cfg.max_a_event_seconds = 10.0;
@@ -322,18 +325,18 @@ void demo_task1(double relevance_alpha) {
   double act[2];
   coil_decision q = d.query({1.0}, act, 2);
   assert_int_equal(q.outcome, COIL_OUTCOME_MATCHED);
-  assert_int_equal(q.item_id, static_cast<std::int32_t>(i0.id));
+  assert_int_equal(q.item_id, i0.id);
   assert_int_equal(q.item_kind, COIL_ITEM_MOTIVATION);
   assert_true(act[0] == 1.0 && act[1] == 0.0);
   q = d.query({100.0}, act, 2);
-  assert_int_equal(q.item_id, static_cast<std::int32_t>(i0.id));
+  assert_int_equal(q.item_id, i0.id);
   assert_true(act[0] == 1.0 && act[1] == 0.0);
   q = d.query({0.0}, act, 2);
-  assert_int_equal(q.item_id, static_cast<std::int32_t>(i1.id));
+  assert_int_equal(q.item_id, i1.id);
   assert_true(act[0] == 0.0 && act[1] == 1.0);
   q = d.query({-1.0}, act, 2);
   assert_int_equal(q.outcome, COIL_OUTCOME_NO_MATCH);
-  assert_int_equal(q.item_id, -1);
+  assert_int_equal(q.item_id, COIL_NO_ITEM);
   assert_true(act[0] == 0.0 && act[1] == 0.0);
   assert_int_equal(d.stats().decisions, 0);
   assert_int_equal(d.stats().relevant_channels, 1);

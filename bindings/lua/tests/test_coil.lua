@@ -101,7 +101,9 @@ end)
 test("config defaults come from the library", function()
   local d = coil.default_config()
   eq(d.stm_capacity, 25, "stm_capacity")
-  assert(d.kappa ~= nil)
+  eq(d.kappa, nil, "kappa is experimental, not a stable field")
+  eq(d.experimental.kappa, 1, "experimental kappa")
+  eq(d.experimental.item_prototype, coil.PROTOTYPE.SEED, "experimental item_prototype")
   local ok, e = pcall(coil.new, {}, { no_such_field = 1 })  -- a Lua error, not a coil.Error
   assert(not ok and tostring(e):find("no config field"), tostring(e))
 end)
@@ -142,6 +144,44 @@ test("push and step errors", function()
   l:close()
 end)
 
+test("experimental knobs", function()
+  local l = coil.new({
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { initial = 100 }),
+  }, { experimental = { kappa = 2, mi_smoothing = coil.SMOOTHING.SUPPORT } })
+  l:close()
+  local e = raises(coil.STATUS.INVALID_ARGUMENT, coil.new, {
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { initial = 100 }),
+  }, { experimental = { item_prototype = 7 } })
+  assert(e.message:find("COIL_EXPERIMENTAL_ITEM_PROTOTYPE", 1, true), e.message)
+  local ok, err = pcall(coil.new, {}, { experimental = { no_such_knob = 1 } })
+  assert(not ok and tostring(err):find("no experimental knob"), tostring(err))
+end)
+
+test("label names", function()
+  local l = coil.new{
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0, label_names = { "ccw", "none", "cw" } }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { initial = 100 }),
+  }
+  eq(l.channels[1].label_names[3], "cw", "label name")
+  eq(l.channels[2].label_names, nil, "no label names")
+  l:close()
+end)
+
+test("clock restart", function()
+  local l = task1()
+  feed_demo(l)
+  local e = raises(coil.STATUS.TIMESTAMP, l.step, l, 0)
+  assert(e.message:find("coil_clock_reset", 1, true), e.message)
+  l:reset_clock()
+  l:step(0)
+  l:set_mode(coil.MODE.ACT)  -- restarts it too
+  l:step(0)
+  eq(l:stats().clock_resets, 2, "clock_resets")
+  l:close()
+end)
+
 test("mode", function()
   local l = task1()
   eq(l:mode(), coil.MODE.OBSERVE)
@@ -176,6 +216,11 @@ test("policy, query and items after the demonstration", function()
     assert(tostring(it):find("^Item%("))
   end
   raises(coil.STATUS.OUT_OF_RANGE, l.item, l, #items + 1)
+  for _, it in ipairs(items) do
+    assert(it.id >= 1, "ids start at 1")
+    eq(l:find_item(it.id).support, it.support, "find_item")
+  end
+  raises(coil.STATUS.NOT_FOUND, l.find_item, l, coil.NO_ITEM)
   assert(l:stats().ticks > 0)
   l:push("bearing", 100)
   local d = l:step(1000)

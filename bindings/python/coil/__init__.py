@@ -29,10 +29,10 @@ from typing import Dict, Optional, Sequence, Tuple
 from . import _capi
 
 __all__ = [
-    "Action", "Bearing", "Coil", "CoilError", "Config", "ConflictRule", "Decision", "Item",
-    "ItemKind", "Kind", "LogLevel", "MiMeasure", "Mode", "NoMatch", "Outcome", "Perception",
-    "PolicyRow", "Prototype", "Role", "Scale", "Smoothing", "Stats", "Status", "bearing", "motion", "turn",
-    "version", "version_string", "wrap_angle",
+    "Action", "Bearing", "Coil", "CoilError", "Config", "ConflictRule", "Decision", "Experimental",
+    "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode", "NO_ITEM", "NoMatch",
+    "Outcome", "Perception", "PolicyRow", "Prototype", "Role", "Scale", "Smoothing", "Stats",
+    "Status", "bearing", "motion", "turn", "version", "version_string", "wrap_angle",
 ]
 
 _lib = _capi.load()
@@ -54,6 +54,20 @@ class Status(enum.IntEnum):
     WRONG_LENGTH = -9
     OUT_OF_RANGE = -10
     INTERNAL = -11
+    NOT_FOUND = -12
+
+
+class Limit(enum.IntEnum):
+    """The header's COIL_MAX_* limits."""
+    CHANNELS = 64
+    LABELS = 255
+    NAME_BYTES = 255
+    LABEL_NAMES_BYTES = 65536
+    STRUCT_SIZE = 4096
+    POLICY_ROWS = 1048576
+
+
+NO_ITEM = 0  # COIL_NO_ITEM: item ids count up from 1
 
 
 class Kind(enum.IntEnum):
@@ -82,11 +96,6 @@ class NoMatch(enum.IntEnum):
     RANDOM = 2
 
 
-class Smoothing(enum.IntEnum):
-    GLOBAL = 0
-    SUPPORT = 1
-
-
 class MiMeasure(enum.IntEnum):
     BITS = 0
     NORMALISED_MIN = 1
@@ -98,13 +107,8 @@ class ConflictRule(enum.IntEnum):
     NARROWEST = 2
 
 
-class Prototype(enum.IntEnum):
-    SEED = 0
-    CENTROID = 1
-    MAJORITY = 2
-
-
 class ItemKind(enum.IntEnum):
+    NONE = -1
     MOTIVATION = 0
     EXPECTATION = 1
 
@@ -129,6 +133,29 @@ class Bearing(enum.IntEnum):
     AHEAD = 0
     CLOCKWISE = 1
     NONE = 100
+
+
+# Experimental (coil/coil_experimental.h): research knobs outside the ABI
+# promise.  Their numbers, names and ranges may change in any release.
+class Experimental(enum.IntEnum):
+    """The knobs of Config(experimental={...}); may change in any release."""
+    KAPPA = 1000
+    MI_SMOOTHING = 1001
+    SKIP_UNIVERSAL_CATEGORIES = 1002
+    ITEM_PROTOTYPE = 1003
+
+
+class Smoothing(enum.IntEnum):
+    """Values of Experimental.MI_SMOOTHING (may change in any release)."""
+    GLOBAL = 0
+    SUPPORT = 1
+
+
+class Prototype(enum.IntEnum):
+    """Values of Experimental.ITEM_PROTOTYPE (may change in any release)."""
+    SEED = 0
+    CENTROID = 1
+    MAJORITY = 2
 
 
 def _enum(cls, value):
@@ -176,20 +203,26 @@ class Config:
 
     Config(stm_capacity=30, no_match_policy=coil.NoMatch.HOLD); attributes
     read and write the fields of coil_config (the allocator, the log
-    callback and the reserved fields are not exposed: pass log= to Coil).
+    callback and the private experimental storage are not exposed: pass
+    log= to Coil).  Research knobs of coil/coil_experimental.h, which may
+    change in any release: Config(experimental={"kappa": 1.0}) or
+    config.set_experimental("item_prototype", coil.Prototype.CENTROID),
+    with the names of Experimental in lower case.
     """
 
     FIELDS = tuple(n for n, _ in _capi.coil_config._fields_ if n not in (
-        "struct_size", "allocator", "log", "log_user", "log_level")
-        and not n.startswith("reserved"))
+        "struct_size", "allocator", "log", "log_user", "log_level", "experimental"))
+    EXPERIMENTAL = tuple(k.name.lower() for k in Experimental)
 
-    def __init__(self, **fields):
+    def __init__(self, experimental=None, **fields):
         raw = _capi.coil_config()
         _check(_lib.coil_config_init(ctypes.byref(raw), ctypes.sizeof(raw)), None,
                "coil_config_init")
         object.__setattr__(self, "_raw", raw)
         for name, value in fields.items():
             setattr(self, name, value)
+        for name, value in (experimental or {}).items():
+            self.set_experimental(name, value)
 
     def __getattr__(self, name):
         if name in Config.FIELDS:
@@ -201,8 +234,37 @@ class Config:
             raise AttributeError("coil.Config has no field %r" % name)
         setattr(self._raw, name, int(value) if isinstance(value, (bool, enum.IntEnum)) else value)
 
+    @staticmethod
+    def _knob(name):
+        if isinstance(name, Experimental):
+            return name
+        try:
+            return Experimental[str(name).upper()]
+        except KeyError:
+            raise AttributeError("coil.Config has no experimental knob %r (%s)" % (
+                name, ", ".join(Config.EXPERIMENTAL))) from None
+
+    def set_experimental(self, name, value):
+        """Set a research knob (coil_config_set_experimental; may change in any release)."""
+        knob = Config._knob(name)
+        _check(_lib.coil_config_set_experimental(ctypes.byref(self._raw), int(knob),
+                                                 float(value)), None,
+               "coil_config_set_experimental")
+
+    def get_experimental(self, name) -> float:
+        knob = Config._knob(name)
+        out = ctypes.c_double()
+        _check(_lib.coil_config_get_experimental(ctypes.byref(self._raw), int(knob),
+                                                 ctypes.byref(out)), None,
+               "coil_config_get_experimental")
+        return out.value
+
     def as_dict(self) -> Dict[str, object]:
+        """The stable fields (experimental knobs: experimental_dict)."""
         return {n: getattr(self._raw, n) for n in Config.FIELDS}
+
+    def experimental_dict(self) -> Dict[str, float]:
+        return {n: self.get_experimental(n) for n in Config.EXPERIMENTAL}
 
     def __repr__(self):
         return "coil.Config(%s)" % ", ".join("%s=%r" % kv for kv in self.as_dict().items())
@@ -322,7 +384,7 @@ class Item:
     radius_p: float
     mutual_information: float
     created_at: float
-    means: Dict[str, float]        # channel -> prototype mean, spanned channels only
+    prototype: Dict[str, float]    # channel -> the prototype's value, spanned channels only
 
 
 @dataclass(frozen=True)
@@ -331,6 +393,7 @@ class ChannelInfo:
     name: str
     kind: Kind
     labels: Tuple[float, ...]
+    label_names: Optional[Tuple[str, ...]] = None  # None when declared without names
 
 
 Stats = dataclass(frozen=True)(type("Stats", (), {
@@ -341,6 +404,10 @@ Stats = dataclass(frozen=True)(type("Stats", (), {
 
 
 def _id(value):
+    return None if value == NO_ITEM else value
+
+
+def _index(value):
     return None if value < 0 else value
 
 
@@ -433,8 +500,15 @@ class Coil:
         labels = (ctypes.c_double * count.value)()
         _check(_lib.coil_channel_get_labels(h, index, labels, count.value, ctypes.byref(count)), h,
                "coil_channel_get_labels")
+        names = []
+        for k in range(count.value):
+            label_name = ctypes.c_char_p()
+            _check(_lib.coil_channel_get_label_name(h, index, k, ctypes.byref(label_name)), h,
+                   "coil_channel_get_label_name")
+            if label_name.value is not None:
+                names.append(label_name.value.decode("utf-8"))
         return ChannelInfo(index, name.value.decode("utf-8"), _enum(Kind, kind.value),
-                           tuple(labels[:count.value]))
+                           tuple(labels[:count.value]), tuple(names) if names else None)
 
     def channel_index(self, name: str) -> int:
         out = ctypes.c_uint32()
@@ -467,8 +541,14 @@ class Coil:
 
     @mode.setter
     def mode(self, mode):
+        """Switching mode also restarts the clock (coil_mode_set)."""
         h = self._h()
         _check(_lib.coil_mode_set(h, int(mode)), h, "coil_mode_set")
+
+    def reset_clock(self):
+        """The next step may carry any finite timestamp (coil_clock_reset)."""
+        h = self._h()
+        _check(_lib.coil_clock_reset(h), h, "coil_clock_reset")
 
     # -- what was learned ----------------------------------------------
     def query(self, perception) -> Decision:
@@ -497,8 +577,8 @@ class Coil:
         mi = (ctypes.c_double * max(1, rows))()
         runner_mi = (ctypes.c_double * max(1, rows))()
         outcome = (ctypes.c_int32 * max(1, rows))()
-        item = (ctypes.c_int32 * max(1, rows))()
-        runner_item = (ctypes.c_int32 * max(1, rows))()
+        item = (ctypes.c_uint32 * max(1, rows))()
+        runner_item = (ctypes.c_uint32 * max(1, rows))()
         t.row_capacity = rows
         t.perception, t.actions, t.runner_up_actions = perception, actions, runner
         t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
@@ -525,21 +605,32 @@ class Coil:
         return out.value
 
     def item(self, index: int) -> Item:
-        """Item `index` of LTM (0 = oldest)."""
+        """Item `index` of LTM (0 = the oldest held): a snapshot order that a
+        later step may shift; follow an item by its id (find_item)."""
+        h = self._h()
+        return self._item(lambda info: _lib.coil_item_get(h, index, info), "coil_item_get")
+
+    def find_item(self, item_id: int) -> Item:
+        """The item with this id; CoilError (Status.NOT_FOUND) once LTM no longer holds it."""
+        h = self._h()
+        return self._item(lambda info: _lib.coil_item_find(h, item_id, info), "coil_item_find")
+
+    def _item(self, read, function):
         h = self._h()
         n = len(self.channels)
-        means = (ctypes.c_double * max(1, n))()
+        values = (ctypes.c_double * max(1, n))()
         info = _capi.coil_item_info(struct_size=ctypes.sizeof(_capi.coil_item_info),
-                                    means=means, means_capacity=n)
-        _check(_lib.coil_item_get(h, index, ctypes.byref(info)), h, "coil_item_get")
+                                    prototype=values, prototype_capacity=n)
+        _check(read(ctypes.byref(info)), h, function)
         names = [c.name for c in self.channels]
-        count = min(info.means_count, n)
+        count = min(info.prototype_count, n)
         return Item(id=info.id, kind=_enum(ItemKind, info.kind), support=info.support,
                     a_span=tuple(nm for i, nm in enumerate(names) if info.a_span >> i & 1),
                     p_span=tuple(nm for i, nm in enumerate(names) if info.p_span >> i & 1),
                     radius_a=info.radius_a, radius_p=info.radius_p,
                     mutual_information=info.mutual_information, created_at=info.created_at,
-                    means={names[i]: means[i] for i in range(count) if not math.isnan(means[i])})
+                    prototype={names[i]: values[i] for i in range(count)
+                               if not math.isnan(values[i])})
 
     def items(self):
         """All of LTM, oldest first."""
@@ -610,4 +701,4 @@ def bearing(x, y, heading, targets, *, half_angle, ahead_half_angle, range=0.0):
     _check(_lib.coil_feature_classify_bearing(float(x), float(y), float(heading), ctypes.byref(cone), xy,
                                      len(flat) // 2, ctypes.byref(label), ctypes.byref(index)),
            None, "coil_feature_classify_bearing")
-    return label.value, _id(index.value)
+    return label.value, _index(index.value)

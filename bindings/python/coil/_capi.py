@@ -32,43 +32,26 @@ coil_log_fn = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_int32, ctypes.c_c
 
 
 class coil_config(ctypes.Structure):
-    _fields_ = [
-        ("struct_size", ctypes.c_uint32),
-        ("stm_capacity", ctypes.c_uint32),
-        ("t_a", ctypes.c_double),
-        ("t_p", ctypes.c_double),
-        ("mtm_capacity", ctypes.c_uint32),
-        ("mtm_min", ctypes.c_uint32),
-        ("mi_threshold", ctypes.c_double),
-        ("kappa", ctypes.c_double),
-        ("max_segments_per_subevent", ctypes.c_uint32),
-        ("max_span_channels", ctypes.c_uint32),
-        ("max_a_event_seconds", ctypes.c_double),
-        ("expectation_fallback", ctypes.c_int32),
-        ("no_match_policy", ctypes.c_int32),
+    _fields_ = [("struct_size", ctypes.c_uint32)] + [
+        (name, ctypes.c_uint32) for name in (
+            "stm_capacity", "mtm_capacity", "mtm_min", "ltm_capacity", "timeline_capacity",
+            "max_segments_per_subevent", "max_span_channels", "max_pairs_per_ap_event",
+            "max_subevents_per_event", "max_relevant_channels")
+    ] + [
+        (name, ctypes.c_int32) for name in (
+            "expectation_fallback", "no_match_policy", "mi_measure", "conflict_rule",
+            "log_level")
+    ] + [
+        (name, ctypes.c_double) for name in (
+            "t_a", "t_p", "mi_threshold", "max_a_event_seconds", "min_a_subevent_seconds",
+            "relevance_alpha")
+    ] + [
         ("seed", ctypes.c_uint64),
-        ("ltm_capacity", ctypes.c_uint32),
-        ("timeline_capacity", ctypes.c_uint32),
-        ("max_pairs_per_ap_event", ctypes.c_uint32),
-        ("max_subevents_per_event", ctypes.c_uint32),
-        ("mi_smoothing", ctypes.c_int32),
-        ("mi_measure", ctypes.c_int32),
-        ("conflict_rule", ctypes.c_int32),
-        ("reserved0", ctypes.c_int32),
-        ("allocator", coil_allocator),
         ("memory_budget", ctypes.c_uint64),
+        ("experimental", ctypes.c_double * 8),
+        ("allocator", coil_allocator),
         ("log", coil_log_fn),
         ("log_user", ctypes.c_void_p),
-        ("log_level", ctypes.c_int32),
-        ("reserved1", ctypes.c_int32),
-        ("skip_universal_categories", ctypes.c_int32),
-        ("reserved2", ctypes.c_int32),
-        ("item_prototype", ctypes.c_int32),
-        ("reserved3", ctypes.c_int32),
-        ("min_a_subevent_seconds", ctypes.c_double),
-        ("relevance_alpha", ctypes.c_double),
-        ("max_relevant_channels", ctypes.c_uint32),
-        ("reserved4", ctypes.c_uint32),
     ]
 
 
@@ -92,7 +75,7 @@ class coil_decision(ctypes.Structure):
     _fields_ = [
         ("struct_size", ctypes.c_uint32),
         ("outcome", ctypes.c_int32),
-        ("item_id", ctypes.c_int32),
+        ("item_id", ctypes.c_uint32),
         ("item_kind", ctypes.c_int32),
         ("mutual_information", ctypes.c_double),
         ("actions", ctypes.POINTER(ctypes.c_double)),
@@ -112,10 +95,10 @@ class coil_policy_table(ctypes.Structure):
         ("perception", ctypes.POINTER(ctypes.c_double)),
         ("actions", ctypes.POINTER(ctypes.c_double)),
         ("outcome", ctypes.POINTER(ctypes.c_int32)),
-        ("item_id", ctypes.POINTER(ctypes.c_int32)),
+        ("item_id", ctypes.POINTER(ctypes.c_uint32)),
         ("mutual_information", ctypes.POINTER(ctypes.c_double)),
         ("runner_up_actions", ctypes.POINTER(ctypes.c_double)),
-        ("runner_up_item_id", ctypes.POINTER(ctypes.c_int32)),
+        ("runner_up_item_id", ctypes.POINTER(ctypes.c_uint32)),
         ("runner_up_mutual_information", ctypes.POINTER(ctypes.c_double)),
     ]
 
@@ -132,9 +115,9 @@ class coil_item_info(ctypes.Structure):
         ("radius_p", ctypes.c_double),
         ("mutual_information", ctypes.c_double),
         ("created_at", ctypes.c_double),
-        ("means", ctypes.POINTER(ctypes.c_double)),
-        ("means_capacity", ctypes.c_uint32),
-        ("means_count", ctypes.c_uint32),
+        ("prototype", ctypes.POINTER(ctypes.c_double)),
+        ("prototype_capacity", ctypes.c_uint32),
+        ("prototype_count", ctypes.c_uint32),
     ]
 
 
@@ -145,7 +128,8 @@ class coil_stats(ctypes.Structure):
             "candidates", "candidates_evicted", "mi_runs", "items", "items_merged",
             "items_evicted", "timeline_evicted", "subevents_dropped", "pairs_dropped",
             "decisions", "arena_bytes", "arena_bytes_in_use", "arena_high_water",
-            "allocator_calls", "relevant_channels", "relevant_capped", "span_sizes_dropped")
+            "allocator_calls", "relevant_channels", "relevant_capped", "span_sizes_dropped",
+            "clock_resets")
     ]
 
 
@@ -180,20 +164,31 @@ FUNCTIONS = {
     "coil_channel_get_label_count": (c_status, [_h, _u32, _P(_u32)]),
     "coil_channel_get_name": (c_status, [_h, _u32, _P(ctypes.c_char_p)]),
     "coil_channel_get_labels": (c_status, [_h, _u32, _P(_dbl), _u32, _P(_u32)]),
+    "coil_channel_get_label_name": (c_status, [_h, _u32, _u32, _P(ctypes.c_char_p)]),
     "coil_channel_push": (c_status, [_h, _u32, _dbl]),
     "coil_step": (c_status, [_h, _dbl, _P(coil_decision)]),
+    "coil_clock_reset": (c_status, [_h]),
     "coil_mode_set": (c_status, [_h, _i32]),
     "coil_mode_get": (c_status, [_h, _P(_i32)]),
     "coil_query": (c_status, [_h, _P(_dbl), _u32, _P(coil_decision)]),
     "coil_policy_get": (c_status, [_h, _P(coil_policy_table)]),
     "coil_item_count": (c_status, [_h, _P(_u32)]),
     "coil_item_get": (c_status, [_h, _u32, _P(coil_item_info)]),
+    "coil_item_find": (c_status, [_h, _u32, _P(coil_item_info)]),
     "coil_stats_get": (c_status, [_h, _P(coil_stats)]),
     "coil_feature_wrap_angle": (c_status, [_dbl, _P(_dbl)]),
     "coil_feature_classify_turn": (c_status, [_dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
     "coil_feature_classify_motion": (c_status, [_dbl, _dbl, _dbl, _dbl, _dbl, _dbl, _P(_dbl)]),
     "coil_feature_classify_bearing": (c_status, [_dbl, _dbl, _dbl, _P(coil_view_cone), _P(_dbl), _u32,
                                         _P(_dbl), _P(_i32)]),
+}
+
+
+# coil/coil_experimental.h: research knobs outside the ABI promise (may
+# change in any release); checked against that header by tests/test_header.py.
+EXPERIMENTAL_FUNCTIONS = {
+    "coil_config_set_experimental": (c_status, [_P(coil_config), _i32, _dbl]),
+    "coil_config_get_experimental": (c_status, [_P(coil_config), _i32, _P(_dbl)]),
 }
 
 
@@ -220,7 +215,8 @@ def load():
     else:
         raise ImportError("coil: cannot load the libcoil shared library (set COIL_LIBRARY to "
                           "its path): " + "; ".join(errors))
-    for fname, (restype, argtypes) in FUNCTIONS.items():
+    for fname, (restype, argtypes) in list(FUNCTIONS.items()) + list(
+            EXPERIMENTAL_FUNCTIONS.items()):
         fn = getattr(lib, fname)
         fn.restype = restype
         fn.argtypes = argtypes

@@ -43,9 +43,28 @@ class Basics(unittest.TestCase):
         config = coil.Config(stm_capacity=7, no_match_policy=coil.NoMatch.HOLD)
         self.assertEqual(config.stm_capacity, 7)
         self.assertEqual(config.no_match_policy, coil.NoMatch.HOLD)
-        self.assertIn("kappa", config.as_dict())
+        self.assertNotIn("kappa", config.as_dict())  # experimental, not a stable field
+        self.assertEqual(config.get_experimental("kappa"), 1.0)
         with self.assertRaises(AttributeError):
             coil.Config(no_such_field=1)
+        with self.assertRaises(AttributeError):
+            coil.Config(kappa=1.0)
+
+    def test_experimental_knobs(self):
+        config = coil.Config(experimental={"kappa": 2.5,
+                                           "item_prototype": coil.Prototype.CENTROID})
+        self.assertEqual(config.get_experimental("kappa"), 2.5)
+        self.assertEqual(config.experimental_dict()["item_prototype"], coil.Prototype.CENTROID)
+        config.set_experimental(coil.Experimental.MI_SMOOTHING, coil.Smoothing.SUPPORT)
+        self.assertEqual(config.get_experimental("mi_smoothing"), coil.Smoothing.SUPPORT)
+        with self.assertRaises(coil.CoilError) as cm:
+            config.set_experimental("skip_universal_categories", 2)
+        self.assertEqual(cm.exception.status, coil.Status.INVALID_ARGUMENT)
+        self.assertIn("COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES", cm.exception.message)
+        with self.assertRaises(AttributeError):
+            config.set_experimental("no_such_knob", 1)
+        with coil.Coil(task1_channels(), config) as learner:  # accepted by coil_create
+            feed_demo(learner)
 
     def test_create_failure_raises_with_last_error(self):
         with self.assertRaises(coil.CoilError) as cm:
@@ -142,12 +161,38 @@ class Instance(unittest.TestCase):
             self.assertIsInstance(item.kind, coil.ItemKind)
             self.assertTrue(set(item.a_span) <= {"rotation", "motion"})
             self.assertTrue(set(item.p_span) <= {"bearing"})
-            self.assertTrue(set(item.means) <= set(item.a_span) | set(item.p_span))
+            self.assertTrue(set(item.prototype) <= set(item.a_span) | set(item.p_span))
+            self.assertGreaterEqual(item.id, 1)
+            self.assertEqual(self.learner.find_item(item.id), item)
         with self.assertRaises(coil.CoilError) as cm:
             self.learner.item(len(items))
         self.assertEqual(cm.exception.status, coil.Status.OUT_OF_RANGE)
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.find_item(coil.NO_ITEM)
+        self.assertEqual(cm.exception.status, coil.Status.NOT_FOUND)
         stats = self.learner.stats()
         self.assertGreater(stats.ticks, 0)
+
+    def test_clock_restarts(self):
+        feed_demo(self.learner)
+        with self.assertRaises(coil.CoilError) as cm:
+            self.learner.step(0.0)
+        self.assertEqual(cm.exception.status, coil.Status.TIMESTAMP)
+        self.assertIn("coil_clock_reset", cm.exception.message)
+        self.learner.reset_clock()
+        self.learner.step(0.0)
+        self.learner.mode = coil.Mode.ACT  # a switch restarts it too
+        self.learner.step(0.0)
+        self.assertEqual(self.learner.stats().clock_resets, 2)
+
+    def test_label_names(self):
+        channels = [coil.Action("rotation", [-1, 0, 1], rest=0,
+                                label_names=["anticlockwise", "none", "clockwise"]),
+                    coil.Perception("bearing", [-1, 0, 1, 100], initial=100)]
+        with coil.Coil(channels) as learner:
+            self.assertEqual(learner.channels[0].label_names,
+                             ("anticlockwise", "none", "clockwise"))
+            self.assertIsNone(learner.channels[1].label_names)
 
     def test_act_mode_step_decides(self):
         feed_demo(self.learner)

@@ -18,12 +18,13 @@ from coil import _capi  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 HEADER = os.environ.get("COIL_HEADER") or os.path.join(HERE, "..", "..", "..", "include", "coil",
                                                        "coil.h")
+EXPERIMENTAL_HEADER = os.path.join(os.path.dirname(HEADER), "coil_experimental.h")
 
 
-def cdef_block(text):
+def cdef_block(text, end_marker="/* COIL_CDEF_END */"):
     begin = text.index("COIL_CDEF_BEGIN")
     begin = text.index("*/", begin) + 2
-    end = text.index("/* COIL_CDEF_END */")
+    end = text.index(end_marker)
     block = re.sub(r"/\*.*?\*/", " ", text[begin:end], flags=re.S)
     return block.replace("COIL_API", "")
 
@@ -40,6 +41,9 @@ def split_decl(decl):
     m = re.match(r"^(.*?)\(\s*\*\s*(\w+)\s*\)\s*\((.*)\)$", decl, re.S)
     if m:  # function pointer
         return "fnptr(%s)(%s)" % (norm(m.group(1)), norm(m.group(3))), m.group(2)
+    m = re.match(r"^(.*?)(\w+)\s*\[\s*(\d+)\s*\]$", decl, re.S)
+    if m:  # an array field: 'double experimental[8]' -> ('double[8]', 'experimental')
+        return "%s[%s]" % (norm(m.group(1)), m.group(3)), m.group(2)
     m = re.match(r"^(.*?)(\w+)$", decl, re.S)
     return norm(m.group(1)), m.group(2)
 
@@ -90,6 +94,8 @@ def ctypes_spelling(t):
         return "fnptr"
     if isinstance(t, type) and issubclass(t, ctypes._Pointer):
         return ctypes_spelling(t._type_) + "*"
+    if isinstance(t, type) and issubclass(t, ctypes.Array):
+        return "%s[%d]" % (ctypes_spelling(t._type_), t._length_)
     if isinstance(t, type) and issubclass(t, ctypes.Structure):
         return t.__name__
     raise AssertionError("unexpected ctypes type %r" % (t,))
@@ -117,6 +123,16 @@ class HeaderAgreement(unittest.TestCase):
     def setUpClass(cls):
         with open(HEADER, encoding="utf-8") as f:
             cls.block = cdef_block(f.read())
+        with open(EXPERIMENTAL_HEADER, encoding="utf-8") as f:
+            cls.experimental = cdef_block(f.read(), "/* COIL_CDEF_END (experimental) */")
+
+    def test_begin_marker(self):
+        # LuaJIT's reader looks for the end marker's text: the begin comment
+        # must not contain it.
+        with open(HEADER, encoding="utf-8") as f:
+            text = f.read()
+        begin = text.index("COIL_CDEF_BEGIN")
+        self.assertNotIn("COIL_CDEF_END", text[begin:text.index("*/", begin)])
 
     def test_structs(self):
         declared = structs(self.block)
@@ -138,6 +154,28 @@ class HeaderAgreement(unittest.TestCase):
             self.assertEqual([c_spelling(a) for a in args],
                              [ctypes_spelling(a) for a in argtypes], name + " parameters")
 
+    def test_experimental_functions(self):
+        declared = functions(self.experimental)
+        self.assertEqual(sorted(declared), sorted(_capi.EXPERIMENTAL_FUNCTIONS))
+        for name, (ret, args) in declared.items():
+            restype, argtypes = _capi.EXPERIMENTAL_FUNCTIONS[name]
+            self.assertEqual(c_spelling(ret), ctypes_spelling(restype), name + " return type")
+            self.assertEqual([c_spelling(a) for a in args],
+                             [ctypes_spelling(a) for a in argtypes], name + " parameters")
+
+    def test_experimental_enums(self):
+        values = constants(self.experimental)
+        groups = [(coil.Experimental, "COIL_EXPERIMENTAL_"), (coil.Smoothing, "COIL_SMOOTHING_"),
+                  (coil.Prototype, "COIL_PROTOTYPE_")]
+        seen = set()
+        for cls, prefix in groups:
+            theirs = {k[len(prefix):]: v for k, v in values.items() if k.startswith(prefix)}
+            seen.update(prefix + k for k in theirs)
+            self.assertEqual(theirs, {m.name: int(m) for m in cls}, cls.__name__)
+        self.assertEqual(sorted(set(values) - seen), [], "constants with no Python enum")
+        self.assertEqual(sorted(k.name.lower() for k in coil.Experimental),
+                         sorted(coil.Config.EXPERIMENTAL))
+
     def test_function_pointers(self):
         # The callback types, compared on their full signature.
         fields = dict((n, t) for t, n in structs(self.block)["coil_allocator"])
@@ -153,18 +191,19 @@ class HeaderAgreement(unittest.TestCase):
         groups = [
             (coil.Status, "COIL_ERR_"), (coil.Kind, "COIL_KIND_"), (coil.Role, "COIL_ROLE_"),
             (coil.Scale, "COIL_SCALE_"), (coil.Mode, "COIL_MODE_"),
-            (coil.NoMatch, "COIL_NO_MATCH_"), (coil.Smoothing, "COIL_SMOOTHING_"),
+            (coil.NoMatch, "COIL_NO_MATCH_"),
             (coil.MiMeasure, "COIL_MI_"), (coil.ConflictRule, "COIL_CONFLICT_"),
-            (coil.Prototype, "COIL_PROTOTYPE_"),
-            (coil.ItemKind, "COIL_ITEM_"), (coil.Outcome, "COIL_OUTCOME_"),
+            (coil.ItemKind, "COIL_ITEM_"), (coil.Limit, "COIL_MAX_"), (coil.Outcome, "COIL_OUTCOME_"),
             (coil.LogLevel, "COIL_LOG_"), (coil.Bearing, "COIL_BEARING_"),
         ]
-        seen = {"COIL_OK"}
+        seen = {"COIL_OK", "COIL_NO_ITEM"}
         self.assertEqual(values["COIL_OK"], coil.Status.OK)
+        self.assertEqual(values["COIL_NO_ITEM"], coil.NO_ITEM)
         for cls, prefix in groups:
             theirs = {k[len(prefix):]: v for k, v in values.items() if k.startswith(prefix)}
             seen.update(prefix + k for k in theirs)
-            ours = {m.name: int(m) for m in cls if not (cls is coil.Status and m.name == "OK")}
+            ours = {name: int(m) for name, m in cls.__members__.items()
+                    if not (cls is coil.Status and name == "OK")}
             self.assertEqual(theirs, ours, cls.__name__)
         self.assertEqual(sorted(set(values) - seen), [], "header constants with no Python enum")
 

@@ -1,0 +1,83 @@
+/*
+ * libcoil experimental interface: research knobs outside the ABI promise.
+ *
+ * Everything here may change or disappear in any release, patch releases
+ * included: the knobs, their numbers, their ranges, the functions.  Its
+ * symbols are exported (coil_*) but the ABI guard (abi/abi.sh) does not
+ * pin them.  Define COIL_EXPERIMENTAL_API before including this header to
+ * say you know that (zstd's ZSTD_STATIC_LINKING_ONLY is the model):
+ *
+ *     #define COIL_EXPERIMENTAL_API
+ *     #include <coil/coil_experimental.h>
+ *
+ * A knob is set in a coil_config (after coil_config_init) and lives in its
+ * private `experimental` storage, so a config built without this header is
+ * unaffected: coil_config_init writes every knob's default.  The knobs exist
+ * for the arena's sweeps (docs/ARENA.md); docs/PARAMETERS.md says what each
+ * showed.
+ */
+#ifndef COIL_COIL_EXPERIMENTAL_H
+#define COIL_COIL_EXPERIMENTAL_H
+
+#if !defined(COIL_EXPERIMENTAL_API)
+#error \
+    "coil/coil_experimental.h: define COIL_EXPERIMENTAL_API before including it (its interface may change in any release)"
+#endif
+
+#include "coil.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* COIL_CDEF_BEGIN (experimental): plain C declarations for FFI readers, as
+ * in coil.h, up to the end marker below. */
+
+/* The knobs, numbered from 1000 so that they never meet a stable value.
+ * Values are doubles; an enumeration knob takes its enum's integer. */
+enum {
+  /* The smoothing constant kappa of the MI filter's 2x2 table; finite,
+   * >= 0 [1]. */
+  COIL_EXPERIMENTAL_KAPPA = 1000,
+  /* How the joint of the 2x2 table is smoothed toward independence:
+   * COIL_SMOOTHING_* [COIL_SMOOTHING_GLOBAL]. */
+  COIL_EXPERIMENTAL_MI_SMOOTHING = 1001,
+  /* 1: the MI search never takes a P-radius whose category holds every
+   * perceptual state of its span (such a "category" only tells the
+   * perception-first flag apart); 0: the literal search.  0 or 1 [1]. */
+  COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES = 1002,
+  /* Where a new item's A-prototype comes from: COIL_PROTOTYPE_*
+   * [COIL_PROTOTYPE_SEED]. */
+  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003
+};
+
+/* Values of COIL_EXPERIMENTAL_MI_SMOOTHING. */
+enum {
+  COIL_SMOOTHING_GLOBAL = 0, /* lambda = N / (N + kappa)                    */
+  COIL_SMOOTHING_SUPPORT = 1 /* lambda = n11 / (n11 + kappa)                */
+};
+
+/* Values of COIL_EXPERIMENTAL_ITEM_PROTOTYPE. */
+enum {
+  COIL_PROTOTYPE_SEED = 0,     /* the seed candidate's (the paper)          */
+  COIL_PROTOTYPE_CENTROID = 1, /* the mean of the candidates inside both
+                                  of its spheres; the radii are kept      */
+  COIL_PROTOTYPE_MAJORITY = 2  /* per channel, the label most of those
+                                  candidates are nearest to               */
+};
+
+/* Set knob `knob` of a config filled by coil_config_init.  An unknown knob
+ * or a value outside its range is COIL_ERR_INVALID_ARGUMENT (the config is
+ * left as it was).  Thread: any. */
+COIL_API coil_status coil_config_set_experimental(coil_config* config, int32_t knob, double value);
+/* The knob's value in `config`.  Thread: any. */
+COIL_API coil_status coil_config_get_experimental(const coil_config* config, int32_t knob,
+                                                  double* out_value);
+
+/* COIL_CDEF_END (experimental) */
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* COIL_COIL_EXPERIMENTAL_H */
