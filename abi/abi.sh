@@ -8,7 +8,9 @@
 # BUILD_DIR is a configured and built libcoil tree with debug information
 # (the default RelWithDebInfo build; default: $COIL_BUILD_DIR or build/).
 # Needs libabigail's abidw and abidiff (Debian: abigail-tools), installed here
-# if missing.  Allowed: new functions, and fields appended to the structs
+# if missing.  The experimental functions (include/coil/coil_experimental.h)
+# are dropped from both corpora by abi/experimental.abignore: never pinned.
+# Allowed: new functions, and fields appended to the structs
 # listed in abi/growable-structs.txt when every old field kept its offset
 # and type (abi/layout.py checks that and tells abidiff to accept exactly
 # those structs' growth).  Everything else abidiff reports fails the check.
@@ -18,6 +20,7 @@ mode=${1:-check}
 build=${2:-${COIL_BUILD_DIR:-$root/build}}
 baseline=$root/abi/libcoil.abi
 growable=$root/abi/growable-structs.txt
+experimental=$root/abi/experimental.abignore
 
 say() { echo "abi.sh: $*"; }
 die() { echo "abi.sh: FAILED: $*" >&2; exit 1; }
@@ -49,7 +52,7 @@ trap 'rm -rf "$work"' EXIT
 # so that the file does not depend on where the tree was built.
 abidw --exported-interfaces-only --headers-dir "$root/include/coil" --drop-private-types \
   --no-show-locs --no-comp-dir-path --no-corpus-path --drop-undefined-syms \
-  --type-id-style hash --out-file "$work/current.abi" "$lib" ||
+  --type-id-style hash --suppressions "$experimental" --out-file "$work/current.abi" "$lib" ||
   die "abidw $lib"
 
 if [[ $mode == update ]]; then
@@ -71,7 +74,7 @@ fi
 python3 "$root/abi/layout.py" "$baseline" "$work/current.abi" "$growable" >"$work/grown.abignore" ||
   die "abi/layout.py"
 status=0
-abidiff --suppressions "$work/grown.abignore" --no-added-syms \
+abidiff --suppressions "$work/grown.abignore" --suppressions "$experimental" --no-added-syms \
   "$baseline" "$work/current.abi" >"$work/report.txt" 2>&1 || status=$?
 if [[ $status -ne 0 ]]; then
   cat "$work/report.txt"
@@ -80,7 +83,8 @@ if [[ $status -ne 0 ]]; then
   die "ABI change outside the policy (docs/ABI.md) against ${baseline#"$root"/} (exit $status)"
 fi
 # Allowed, but worth a word: new functions the baseline does not cover yet.
-abidiff --suppressions "$work/grown.abignore" "$baseline" "$work/current.abi" \
+abidiff --suppressions "$work/grown.abignore" --suppressions "$experimental" \
+  "$baseline" "$work/current.abi" \
   >"$work/added.txt" 2>&1 || true
 added=$(grep -cE "^  \[A\] " "$work/added.txt" || true)
 if [[ $added -gt 0 ]]; then

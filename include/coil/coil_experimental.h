@@ -4,7 +4,8 @@
  * Everything here may change or disappear in any release, patch releases
  * included: the knobs, their numbers, their ranges, the functions.  Its
  * symbols are exported (coil_*) but the ABI guard (abi/abi.sh) does not
- * pin them.  Define COIL_EXPERIMENTAL_API before including this header to
+ * pin them: every function here has "experimental" in its name, which is
+ * how abi/experimental.abignore leaves it out of the baseline.  Define COIL_EXPERIMENTAL_API before including this header to
  * say you know that (zstd's ZSTD_STATIC_LINKING_ONLY is the model):
  *
  *     #define COIL_EXPERIMENTAL_API

@@ -208,6 +208,27 @@ int main(int argc, char** argv) {
     for (unsigned k = 0; k < 17; ++k) s.op(kOpNullHandle).b(k);
     ok &= write(calls, "introspection-null-handles", s);
   }
+  {  // The clock restarted: mid-event, after a huge timestamp, in act mode;
+     // label names read back; the NULL-instance calls of 1.0.
+    Seed s;
+    s.b(0);
+    s.b(3 - 2);
+    s.b(kChLabelNames).b(label_byte(3, 1)).b(0).b(0).b(0);
+    s.b(0).b(label_byte(3, 1)).b(0).b(0).b(0);
+    s.b(kChPerception | kChLabelNames).b(label_byte(4, 3)).b(0).b(0).b(0);
+    s.op(kOpBurst).b(255).b(21);
+    s.op(kOpClockReset);
+    s.op(kOpStep).b(kTimeHuge).b(0);
+    s.op(kOpClockReset);
+    s.op(kOpBurst).b(255).b(22);
+    s.op(kOpSetMode).b(1);
+    s.op(kOpStep).b(0).b(200);
+    s.op(kOpClockReset);
+    s.op(kOpStep).b(kTimeBack).b(200);
+    for (unsigned w : {6u, 6u + 8u, 6u + 16u, 13u, 20u, 27u}) s.op(kOpChannels).b(w).b(w % 3);
+    for (unsigned k = 17; k < 20; ++k) s.op(kOpNullHandle).b(k);
+    ok &= write(calls, "clock-reset-label-names", s);
+  }
   {  // The feature helpers: good, NULL outputs, NaN, inf, out-of-range.
     Seed s;
     s.b(0);
