@@ -19,6 +19,8 @@
  * ABI rules (see docs/ABI.md):
  *  - every struct passed in starts with `uint32_t struct_size`; the library
  *    reads only the fields that size covers, and fields are only appended;
+ *    a size larger than the library knows is accepted only when the unknown
+ *    tail is all zero, and none larger than COIL_MAX_STRUCT_SIZE;
  *  - every status and enumeration value is pinned and never reused;
  *  - output buffers are the caller's: capacity in, count out;
  *  - strings are NUL-terminated UTF-8; no bool, long, bitfield or varargs.
