@@ -287,7 +287,7 @@ typedef struct coil_config {
   double min_a_subevent_seconds;
   /* Family-wise error rate at which a perception channel is taken to be
    * one the expert's actions depend on (DESIGN.md "Relevance"); 0..1,
-   * 1 = every channel (the paper) [0.3]. */
+   * 1 = every channel (the paper) [0.1]. */
   double relevance_alpha;
   /* Seeds the random no-match action; any value [0x5EED]. */
   uint64_t seed;

@@ -69,7 +69,7 @@ void default_config(coil_config* c) {
   c->mi_threshold = 0.05;
   c->max_a_event_seconds = 10.0;
   c->min_a_subevent_seconds = 0.25;
-  c->relevance_alpha = 0.3;
+  c->relevance_alpha = 0.1;
   c->seed = 0x5EED;
   c->memory_budget = 0;
   for (const Knob& k : kKnobs) c->experimental[slot_of(k)] = k.default_value;

@@ -73,7 +73,7 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   max_relevant_ = max_relevant;
   admit_all_ = !(alpha < 1.0);
   // Each channel is tested twice (marginally and given the anchor).
-  const double tests = 2.0 * double(na_) * double(np_ > 0 ? np_ : 1);
+  const double tests = (std::getenv("POOL") ? 2.0 : 2.0 * double(na_)) * double(np_ > 0 ? np_ : 1);
   z_critical_ = admit_all_ ? -std::numeric_limits<double>::infinity()
                            : normal_quantile(1.0 - alpha / (tests > 0 ? tests : 1.0));
   std::size_t total = 0;
@@ -88,8 +88,9 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   const std::size_t per_x = std::size_t(na_) * np_ * la_max_;
   seconds_ = arena.alloc_array<double>(total);
   onsets_ = arena.alloc_array<double>(total);
-  run_onsets_ = arena.alloc_array<double>(per_x);
-  run_onsets_sq_ = arena.alloc_array<double>(per_x);
+  open_runs_ = arena.alloc_array<OpenRun>(per_x);
+  run_sums_ = arena.alloc_array<RunSums>(total);
+  run_label_ = arena.alloc_array<Label>(std::size_t(na_) * np_);
   anchored_seconds_ = arena.alloc_array<double>(total * strata_);
   anchored_onsets_ = arena.alloc_array<double>(total * strata_);
   score_ = arena.alloc_array<double>(np_);
@@ -101,7 +102,7 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   capped_ = 0;
   anchor_ = -1;
   return arena.measuring_only() ||
-         (pair_offset_ && seconds_ && onsets_ && run_onsets_ && run_onsets_sq_ &&
+         (pair_offset_ && seconds_ && onsets_ && open_runs_ && run_sums_ && run_label_ &&
           anchored_seconds_ && anchored_onsets_ && score_ && marginal_ && scratch_);
 }
 
@@ -126,19 +127,28 @@ void Relevance::observe(const Label* held, double seconds, const Label* next, do
       const std::size_t held_cell = pair_offset_[pair] + std::size_t(x) * lc + held[gc];
       seconds_[held_cell] += seconds;
       if (other) anchored_seconds_[held_cell * strata_ + held[gs]] += seconds;
-      double* in_run = run_onsets_ + std::size_t(pair) * la_max_;
+      OpenRun* run = open_runs_ + std::size_t(pair) * la_max_;
+      const std::uint32_t la = channels_->actions().slots[a].label_count;
+      run_label_[pair] = held[gc];
+      for (std::uint32_t k = 0; k < la; ++k)
+        if (k != x) run[k].l += seconds;
       if (next[gc] != held[gc]) {
-        double* squares = run_onsets_sq_ + std::size_t(pair) * la_max_;
-        for (std::uint32_t k = 0; k < la_max_; ++k) {
-          squares[k] += in_run[k] * in_run[k];
-          in_run[k] = 0.0;
+        for (std::uint32_t k = 0; k < la; ++k) {
+          RunSums& r = run_sums_[pair_offset_[pair] + std::size_t(k) * lc + held[gc]];
+          r.k += run[k].k;
+          r.l += run[k].l;
+          r.kk += run[k].k * run[k].k;
+          r.kl += run[k].k * run[k].l;
+          r.ll += run[k].l * run[k].l;
+          run[k] = OpenRun{};
         }
+        run_label_[pair] = next[gc];
       }
       if (!onset) continue;
       const std::size_t onset_cell = pair_offset_[pair] + std::size_t(x_next) * lc + next[gc];
       onsets_[onset_cell] += 1.0;
       if (other) anchored_onsets_[onset_cell * strata_ + next[gs]] += 1.0;
-      in_run[x_next] += 1.0;
+      run[x_next].k += 1.0;
       // The tick the onset happened in was at risk under the old action
       // and the new perception (a reaction within one tick has no other
       // exposure); it is moved there from the record that starts now.
@@ -153,12 +163,32 @@ void Relevance::observe(const Label* held, double seconds, const Label* next, do
   }
 }
 
+double Relevance::dispersion(std::uint32_t pair, std::uint32_t x, std::uint32_t lc) const {
+  const OpenRun& now = open_runs_[std::size_t(pair) * la_max_ + x];
+  double onsets = 0.0, pearson = 0.0;
+  for (std::uint32_t y = 0; y < lc; ++y) {
+    RunSums r = run_sums_[pair_offset_[pair] + std::size_t(x) * lc + y];
+    if (y == run_label_[pair]) {  // the current run, unfinished
+      r.k += now.k;
+      r.l += now.l;
+      r.kk += now.k * now.k;
+      r.kl += now.k * now.l;
+      r.ll += now.l * now.l;
+    }
+    onsets += r.k;
+    if (!(r.l > 0.0)) continue;
+    const double rate = r.k / r.l;
+    pearson += r.kk - 2.0 * rate * r.kl + rate * rate * r.ll;
+  }
+  if (!(onsets > 0.0)) return 1.0;
+  const double phi = pearson / onsets;
+  return phi > 1.0 ? phi : 1.0;
+}
+
 double Relevance::onset_g(std::uint32_t pair, std::uint32_t la, std::uint32_t lc,
                           const double* seconds, const double* onsets, std::size_t row,
                           std::size_t column, double* df) const {
   double g = 0.0;
-  const double* in_run = run_onsets_ + std::size_t(pair) * la_max_;
-  const double* squares = run_onsets_sq_ + std::size_t(pair) * la_max_;
   for (std::uint32_t x = 0; x < la; ++x) {
     // Time x could have started at each label of c: while a was not x.
     double onsets_x = 0.0, time_x = 0.0;
@@ -182,15 +212,10 @@ double Relevance::onset_g(std::uint32_t pair, std::uint32_t la, std::uint32_t lc
       if (n > 0.0 && scratch_[y] > 0.0)
         gx += 2.0 * n * std::log(n * time_x / (onsets_x * scratch_[y]));
     }
-    // Rao-Scott: onsets clustered in runs of c count as fewer.  The factor
-    // is the marginal one, in the strata too.
-    const double total_x = [&] {
-      double t = 0.0;
-      for (std::uint32_t y = 0; y < lc; ++y) t += onsets_[pair_offset_[pair] + x * lc + y];
-      return t;
-    }();
-    const double cluster = (squares[x] + in_run[x] * in_run[x]) / (total_x > 0.0 ? total_x : 1.0);
-    g += (gx > 0.0 ? gx : 0.0) / (cluster > 1.0 ? cluster : 1.0);
+    // Onsets clustered in runs of c count as fewer: G is divided by the
+    // dispersion of the counts across c's runs (the marginal one, in the
+    // strata too), at least 1.
+    g += (gx > 0.0 ? gx : 0.0) / dispersion(pair, x, lc);
     *df += double(seen - 1);
   }
   return g;
@@ -203,12 +228,16 @@ void Relevance::update() {
   for (std::uint32_t c = 0; c < np_; ++c) {
     const std::uint32_t lc = ps.slots[c].label_count;
     double marginal = none, anchored = none;
+    static const bool pool = std::getenv("POOL") != nullptr;
+    double pg = 0, pdf = 0, pgs = 0, pdfs = 0;
     for (std::uint32_t a = 0; a < na_; ++a) {
       const std::uint32_t la = as.slots[a].label_count;
       const std::uint32_t pair = a * np_ + c;
       const std::size_t offset = pair_offset_[pair];
       double df = 0.0;
       const double g = onset_g(pair, la, lc, seconds_ + offset, onsets_ + offset, lc, 1, &df);
+      pg += g;
+      pdf += df;
       if (df >= 1.0) {
         const double z = chi_square_z(g, df);
         if (z > marginal) marginal = z;
@@ -220,26 +249,38 @@ void Relevance::update() {
         gs += onset_g(pair, la, lc, anchored_seconds_ + offset * strata_ + s,
                       anchored_onsets_ + offset * strata_ + s, std::size_t(lc) * strata_, strata_,
                       &dfs);
+      pgs += gs;
+      pdfs += dfs;
       if (dfs >= 1.0) {
         const double z = chi_square_z(gs, dfs);
         if (z > anchored) anchored = z;
       }
     }
+    if (pool) {
+      marginal = pdf >= 1 ? chi_square_z(pg, pdf) : none;
+      anchored = pdfs >= 1 ? chi_square_z(pgs, pdfs) : none;
+    }
     marginal_[c] = marginal;
     score_[c] = marginal > anchored ? marginal : anchored;
   }
   choose_anchor();
-  // The max_relevant strongest channels are collected; those of them that
-  // clear the bar are relevant.  Ranked by score, so which channels are
-  // kept never depends on their order of declaration (exact ties aside).
+  // Collected: the channels that clear the bar, strongest first, and the
+  // kTrialChannels strongest of those that do not yet, at most max_relevant
+  // in all; those that clear the bar are relevant.  Ranked by score, so
+  // which channels are kept never depends on their order of declaration
+  // (exact ties aside).
   relevant_ = collected_ = 0;
   capped_ = 0;
+  std::uint32_t on_trial = 0;
   for (std::uint32_t kept = 0; kept < max_relevant_ && kept < np_; ++kept) {
     std::int32_t pick = -1;
     for (std::uint32_t c = 0; c < np_; ++c) {
       if ((collected_ >> c) & 1) continue;
       if (pick < 0 || score_[c] > score_[pick]) pick = static_cast<std::int32_t>(c);
     }
+    const bool passes = admit_all_ || score_[pick] > z_critical_;
+    if (!passes && on_trial >= kTrialChannels) break;
+    on_trial += !passes;
     collected_ |= Span(1) << pick;
   }
   for (std::uint32_t c = 0; c < np_; ++c) {

@@ -19,8 +19,10 @@
 // long anything is held changes the count; and a rare action (a trigger
 // pulled for a tenth of a second) weighs as much as a long one.  Onsets
 // that cluster inside one run of c (a burst of shots at one target) are
-// not independent: each x's statistic is divided by the Rao-Scott factor
-// sum(k^2) / sum(k) over c's runs, k the onsets into x in a run.
+// not independent: each x's statistic is divided by their dispersion, the
+// Pearson statistic of the counts k in c's runs against each label's own
+// rate, sum (k - rate_y l)^2 / (onsets), l a run's open time (at least 1:
+// a Poisson stream of onsets has dispersion 1, a bursty one more).
 //
 // A marginal test misses a channel whose effect depends on another: in the
 // paper's Task 2 the expert turns toward an enemy and away from a friend,
@@ -36,8 +38,9 @@
 // A channel's score is the larger of its two Wilson-Hilferty z-scores over
 // the action channels.  It is relevant when the score clears the quantile
 // of 1 - alpha / (2 x perception channels x action channels): a Bonferroni
-// bound on mistaking an independent channel for a relevant one.  At most
-// `max_relevant` channels are collected, the strongest first.
+// bound on mistaking an independent channel for a relevant one.  The
+// relevant channels and the kTrialChannels strongest others are collected,
+// at most `max_relevant`.
 #pragma once
 
 #include <cstddef>
@@ -72,9 +75,9 @@ class Relevance {
   // Perception-side mask of the relevant channels: those that clear the
   // test.  Only items over them decide.
   Span relevant() const { return relevant_; }
-  // The channels learning collects evidence on: the max_relevant strongest,
-  // whether or not they clear the test yet (early in a demonstration no
-  // channel does, and what is not collected then is lost).
+  // The channels learning collects candidates on: the relevant ones and the
+  // kTrialChannels strongest others (early in a demonstration no channel is
+  // relevant, and what is not collected then is lost), max_relevant in all.
   Span collected() const { return collected_; }
   // Channels that passed the test but were over max_relevant.
   std::uint32_t capped() const { return capped_; }
@@ -89,6 +92,12 @@ class Relevance {
   std::int32_t anchor() const { return anchor_; }
 
   static constexpr std::uint32_t kAnchorLabels = 16;
+  // Channels collected on trial, beyond the relevant ones: learning gathers
+  // their candidates so that a channel that proves relevant late finds
+  // them, but every collected channel splits P-segments and widens the
+  // spans, so only the strongest two (with 6 distractors in Task 2, all six
+  // collected cost 4 points of mean correct against two).
+  static constexpr std::uint32_t kTrialChannels = 2;
   static constexpr double kAnchorHysteresis = 1.0;
 
  private:
@@ -112,11 +121,24 @@ class Relevance {
   std::size_t cells_ = 0;
   double* seconds_ = nullptr;
   double* onsets_ = nullptr;
-  // Per (a, c, x) at (a * np + c) * la_max_ + x: onsets into x in the
-  // current run of c, and the sum of their squares over c's finished runs.
+  // For the dispersion of the onset counts across c's runs: per (a, c, x)
+  // at (a * np + c) * la_max_ + x, the onsets into x and the open time (a
+  // not x) in the current run of c; per cell (a, c, x, y), sums over c's
+  // finished runs at label y of k, l, k^2, k l and l^2.
+  struct OpenRun {
+    double k = 0.0, l = 0.0;
+  };
+  struct RunSums {
+    double k = 0.0, l = 0.0, kk = 0.0, kl = 0.0, ll = 0.0;
+  };
+  // Pearson dispersion of the onsets into x across c's runs, each label at
+  // its own rate: sum over runs (k - rate_y l)^2 / (onsets into x), at
+  // least 1 (a Poisson stream has 1, a bursty one more), 1 if undefined.
+  double dispersion(std::uint32_t pair, std::uint32_t x, std::uint32_t lc) const;
   std::uint32_t la_max_ = 0;
-  double* run_onsets_ = nullptr;
-  double* run_onsets_sq_ = nullptr;
+  OpenRun* open_runs_ = nullptr;
+  RunSums* run_sums_ = nullptr;
+  Label* run_label_ = nullptr;  // per pair: c's label in the current run
   // The anchored tables: cell (a, c, x, y, s) at strata_ * cell + s.
   std::uint32_t strata_ = 0;  // min(kAnchorLabels, most labels of a perception channel)
   double* anchored_seconds_ = nullptr;
