@@ -4,7 +4,7 @@
 
 # The simulation, the expert, the scorer and the peer: no libcoil calls.
 add_library(coil_arena_sim STATIC
-  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp scoring_across.cpp peer.cpp svg.cpp
+  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp scoring_across.cpp peer.cpp tree_peer.cpp svg.cpp
   progress.cpp distractors.cpp combinations.cpp)
 target_include_directories(coil_arena_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The report's types name coil_stats; the header is all it needs.
@@ -31,6 +31,10 @@ add_executable(arena_test_world tests/test_world.cpp)
 target_link_libraries(arena_test_world PRIVATE coil_arena_bots)
 target_compile_options(arena_test_world PRIVATE ${COIL_WARNINGS})
 
+add_executable(arena_test_tree_peer tests/test_tree_peer.cpp)
+target_link_libraries(arena_test_tree_peer PRIVATE coil_arena_sim)
+target_compile_options(arena_test_tree_peer PRIVATE ${COIL_WARNINGS})
+
 add_executable(arena_test_distractors tests/test_distractors.cpp)
 target_link_libraries(arena_test_distractors PRIVATE coil_arena_bots)
 target_compile_options(arena_test_distractors PRIVATE ${COIL_WARNINGS})
@@ -38,6 +42,7 @@ target_compile_options(arena_test_distractors PRIVATE ${COIL_WARNINGS})
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
   add_test(NAME arena_distractors COMMAND arena_test_distractors)
+  add_test(NAME arena_tree_peer COMMAND arena_test_tree_peer)
   add_test(NAME arena_world COMMAND arena_test_world)
   # The same seed gives byte-identical output.
   add_test(NAME arena_deterministic

@@ -10,6 +10,7 @@
 #include "peer.hpp"
 #include "report.hpp"
 #include "task1.hpp"
+#include "tree_peer.hpp"
 
 namespace arena {
 
@@ -140,6 +141,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   std::vector<double> dv;  // the distractors' labels at this tick
   Learner learner(task1_layout(co), cfg.learner);
   Cloner peer;
+  TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) {
     for (const Vial& v : field.vials()) {
@@ -161,6 +163,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
     }
     peer.record(perception1(l, po, dv), {l.rotation, l.motion});
+    tree.record(perception1(l, po, dv), {l.rotation, l.motion});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());
       r.c.paths.imitator.push_back(imitator.pos());
@@ -190,8 +193,11 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   r.c.sampled = combos.sampled;
   const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
   const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  tree.fit();
+  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
   r.coil = score_task1_across(coil_d, contexts);
   r.peer = score_task1_across(peer_d, contexts);
+  r.tree = score_task1_across(tree_d, contexts);
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
@@ -213,16 +219,20 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       line = std::string(task1_class_name(i)) + ": " + choice_text(learner, d.best) + " -> " +
              act1_name(r.coil.learned[k]);
       if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
-      line += std::string("; peer: ") + act1_name(r.peer.learned[k]);
+      line += std::string("; peer: ") + act1_name(r.peer.learned[k]) +
+              "; tree: " + act1_name(r.tree.learned[k]);
     } else {
       line = std::string(task1_class_name(i)) + ": " + act_shares(r.coil.act_share[k]) + " of " +
              std::to_string(r.c.contexts) + " contexts (first: " + choice_text(learner, d.best) +
-             ")" + "; peer: " + act_shares(r.peer.act_share[k]);
+             ")" + "; peer: " + act_shares(r.peer.act_share[k]) +
+             "; tree: " + act_shares(r.tree.act_share[k]);
     }
     r.c.policy.push_back(line);
   }
   finish_common(r.c, learner);
   r.c.peer_states = peer.states();
+  r.c.tree_leaves = tree.leaves();
+  r.c.tree_channels = tree.split_channels();
 
   // --- acting: the imitator alone, then the expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), false);
@@ -307,6 +317,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   std::unique_ptr<Learner> plain;
   if (po.line_of_fire) plain = std::make_unique<Learner>(task2_layout(co_plain), cfg.learner);
   Cloner peer;
+  TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
   const int cap_ticks = ticks_for(w.task2_cap, w);
@@ -326,6 +337,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
     }
     peer.record(perception2(l, po, dv), {l.rotation, l.firing});
+    tree.record(perception2(l, po, dv), {l.rotation, l.firing});
     if (record_paths) {
       r.c.paths.expert.push_back(expert.pos());
       r.c.paths.imitator.push_back(imitator.pos());
@@ -367,6 +379,9 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Policy2 coil_p;
   r.coil = score_task2_across(coil_d, contexts, &coil_p);
   r.peer = score_task2_across(peer_d, contexts);
+  tree.fit();
+  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
+  r.tree = score_task2_across(tree_d, contexts);
   // coil_query against coil_policy_get in the five states that cannot occur
   // too (Learner::decide counts disagreements), in the first context.
   for (double b : kTask2Bearings) {
@@ -384,6 +399,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const std::vector<double> ks1 = {kTask2Bearings[1], kTask2Affiliations[2]};
     r.line_fire_coil = firing_share(coil_d, ks1, in_line);
     r.line_fire_peer = firing_share(peer_d, ks1, in_line);
+    r.line_fire_tree = firing_share(tree_d, ks1, in_line);
   }
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
@@ -415,8 +431,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const StateDecision& d =
         coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.affiliation)];
     char buf[64];
-    std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g]", r.coil.credit[kk],
-                  r.peer.credit[kk]);
+    std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", r.coil.credit[kk],
+                  r.peer.credit[kk], r.tree.credit[kk]);
     std::string line = std::string(cl.name) + ": " + choice_text(learner, d.best);
     if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
     line += buf;
@@ -428,6 +444,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   }
   finish_common(r.c, learner);
   r.c.peer_states = peer.states();
+  r.c.tree_leaves = tree.leaves();
+  r.c.tree_channels = tree.split_channels();
 
   // --- acting: 60 s or until every enemy is down
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);

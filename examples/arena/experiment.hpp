@@ -56,6 +56,8 @@ struct TrialCommon {
   coil_stats stats{};
   int inconsistencies = 0;
   std::size_t peer_states = 0;
+  std::size_t tree_leaves = 0;     // the tree peer's, after pruning
+  std::vector<int> tree_channels;  // perception channels it splits on
   // States where the arena's re-selection by libcoil's own rule disagreed
   // with coil_query (whatif.hpp; should stay 0).
   int whatif_mismatches = 0;
@@ -70,7 +72,7 @@ struct TrialCommon {
 
 struct Trial1 {
   TrialCommon c;
-  Mean1 coil, peer;
+  Mean1 coil, peer, tree;
   std::array<Mean1, kRules> whatif{};
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
@@ -79,7 +81,7 @@ struct Trial1 {
 
 struct Trial2 {
   TrialCommon c;
-  Score2 coil, peer;
+  Score2 coil, peer, tree;
   std::array<Score2, kRules> whatif{};
   Tally demo;  // the expert during the demonstration
   Tally expert_act, imitator_act;
@@ -88,7 +90,7 @@ struct Trial2 {
   // for (enemy ahead, friend in the line of fire) fires, COIL and peer; and
   // the same trial acted by a learner without the channel (same
   // demonstration, same acting world), to see whether friend hits drop.
-  double line_fire_coil = 0, line_fire_peer = 0;
+  double line_fire_coil = 0, line_fire_peer = 0, line_fire_tree = 0;
   Tally imitator_act_without_line;
 };
 

@@ -172,19 +172,22 @@ std::string hex(std::uint64_t v) {
 
 void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials) {
   j.begin_object("task1");
-  Hist1 all, peer;
+  Hist1 all, peer, tree;
   double vi = 0, ve = 0;
   for (const Trial1& t : trials) {
     all.add(t.coil);
     peer.add(t.peer);
+    tree.add(t.tree);
     vi += t.imitator_per_min;
     ve += t.expert_per_min;
   }
   all.finish();
   peer.finish();
+  tree.finish();
   learner1(j, nullptr, all);
   contexts_fields(j, trials);
   learner1(j, "peer", peer);
+  learner1(j, "tree", tree);
   j.begin_object("paper");
   j.field("mean_correct", 85.0);
   j.field("fully_correct", 14);
@@ -197,18 +200,21 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
   j.end_object();
   j.begin_array("tactics");
   for (Tactic tac : info.tactics) {
-    Hist1 h, p;
+    Hist1 h, p, tr;
     for (const Trial1& t : trials) {
       if (t.c.tactic != tac) continue;
       h.add(t.coil);
       p.add(t.peer);
+      tr.add(t.tree);
     }
     h.finish();
     p.finish();
+    tr.finish();
     j.begin_object();
     j.field("tactic", std::string(tactic_name(tac)));
     learner1(j, nullptr, h);
     learner1(j, "peer", p);
+    learner1(j, "tree", tr);
     j.end_object();
   }
   j.end_array();
@@ -224,6 +230,7 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
     for (Act1 a : t.coil.learned) j.value(std::string(act1_name(a)));
     j.end_array();
     j.field("peer_correct", t.peer.percent);
+    j.field("tree_correct", t.tree.percent);
     j.field("items", static_cast<int>(t.c.items.size()));
     j.field("demo_vials", t.demo_vials);
     j.field("imitator_vials_per_min", t.imitator_per_min);
@@ -236,11 +243,12 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
 
 void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials) {
   j.begin_object("task2");
-  Sum2 all, peer;
+  Sum2 all, peer, tree;
   double ei = 0, ee = 0, fi = 0, fe = 0;
   for (const Trial2& t : trials) {
     all.add(t.coil);
     peer.add(t.peer);
+    tree.add(t.tree);
     ei += t.imitator_act.enemies_down;
     ee += t.expert_act.enemies_down;
     fi += t.imitator_act.friend_hits;
@@ -248,9 +256,11 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   }
   all.finish();
   peer.finish();
+  tree.finish();
   learner2(j, nullptr, all);
   contexts_fields(j, trials);
   learner2(j, "peer", peer);
+  learner2(j, "tree", tree);
   j.begin_object("paper");
   j.field("good", 21.5);
   j.field("safe", 7.0);
@@ -267,31 +277,36 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.field("imitator_friend_hits", fi / n);
   j.field("expert_friend_hits", fe / n);
   if (info.channels.perception.line_of_fire) {
-    double plain = 0, lc = 0, lp = 0;
+    double plain = 0, lc = 0, lp = 0, lt = 0;
     for (const Trial2& t : trials) {
       plain += t.imitator_act_without_line.friend_hits;
       lc += t.line_fire_coil;
       lp += t.line_fire_peer;
+      lt += t.line_fire_tree;
     }
     j.field("imitator_friend_hits_without_friend_in_line", plain / n);
     j.field("coil_fires_with_friend_in_line", lc);
     j.field("peer_fires_with_friend_in_line", lp);
+    j.field("tree_fires_with_friend_in_line", lt);
   }
   j.end_object();
   j.begin_array("tactics");
   for (Tactic tac : info.tactics) {
-    Sum2 s, p;
+    Sum2 s, p, tr;
     for (const Trial2& t : trials) {
       if (t.c.tactic != tac) continue;
       s.add(t.coil);
       p.add(t.peer);
+      tr.add(t.tree);
     }
     s.finish();
     p.finish();
+    tr.finish();
     j.begin_object();
     j.field("tactic", std::string(tactic_name(tac)));
     learner2(j, nullptr, s);
     learner2(j, "peer", p);
+    learner2(j, "tree", tr);
     j.end_object();
   }
   j.end_array();
@@ -309,6 +324,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.field("correct", t.coil.percent);
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
+    j.field("tree_correct", t.tree.percent);
     j.field("items", static_cast<int>(t.c.items.size()));
     j.field("demo_seconds", t.c.demo_seconds);
     j.field("imitator_enemies_down", t.imitator_act.enemies_down);

@@ -114,23 +114,26 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                 info.channels.perception.distance ? "distance (the attended vial's band)" : "");
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %7s   %-22s\n", "Tactic", "learner", "100", "75",
                "50", "25", "0", "mean", "paper: 100 75 50 25 0");
-  Hist1 tc, tp;
+  Hist1 tc, tp, tt;
   int paper_total[5] = {0, 0, 0, 0, 0};
   double vpm_i = 0, vpm_e = 0;
   int demo_vials = 0;
   for (Tactic t : info.tactics) {
-    Hist1 hc, hp;
+    Hist1 hc, hp, ht;
     for (const Trial1* x : of_tactic(trials, t)) {
       hc.add(x->coil);
       hp.add(x->peer);
+      ht.add(x->tree);
       tc.add(x->coil);
       tp.add(x->peer);
+      tt.add(x->tree);
       vpm_i += x->imitator_per_min;
       vpm_e += x->expert_per_min;
       demo_vials += x->demo_vials;
     }
     hc.finish();
     hp.finish();
+    ht.finish();
     const int* pp = kPaper1[tactic_index(t)];
     for (int i = 0; i < 5; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n",
@@ -140,9 +143,13 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
     std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "peer", num(hp.count[0]).c_str(),
                  num(hp.count[1]).c_str(), num(hp.count[2]).c_str(), num(hp.count[3]).c_str(),
                  num(hp.count[4]).c_str(), num(hp.mean).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "tree", num(ht.count[0]).c_str(),
+                 num(ht.count[1]).c_str(), num(ht.count[2]).c_str(), num(ht.count[3]).c_str(),
+                 num(ht.count[4]).c_str(), num(ht.mean).c_str());
   }
   tc.finish();
   tp.finish();
+  tt.finish();
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
                num(tc.count[0]).c_str(), num(tc.count[1]).c_str(), num(tc.count[2]).c_str(),
                num(tc.count[3]).c_str(), num(tc.count[4]).c_str(), num(tc.mean).c_str(),
@@ -150,12 +157,16 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "peer", num(tp.count[0]).c_str(),
                num(tp.count[1]).c_str(), num(tp.count[2]).c_str(), num(tp.count[3]).c_str(),
                num(tp.count[4]).c_str(), num(tp.mean).c_str());
-  std::fprintf(
-      out,
-      "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%% (paper's decision tree 100%%)\n",
-      num(tc.mean).c_str(), num(tp.mean).c_str());
-  std::fprintf(out, "Fully correct: COIL %s/%d (paper 14/30); peer %s/%d\n",
-               num(tc.count[0]).c_str(), tc.trials, num(tp.count[0]).c_str(), tp.trials);
+  std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "tree", num(tt.count[0]).c_str(),
+               num(tt.count[1]).c_str(), num(tt.count[2]).c_str(), num(tt.count[3]).c_str(),
+               num(tt.count[4]).c_str(), num(tt.mean).c_str());
+  std::fprintf(out,
+               "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%%, tree %s%% (paper's "
+               "decision tree 100%%)\n",
+               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str());
+  std::fprintf(out, "Fully correct: COIL %s/%d (paper 14/30); peer %s/%d, tree %s/%d\n",
+               num(tc.count[0]).c_str(), tc.trials, num(tp.count[0]).c_str(), tp.trials,
+               num(tt.count[0]).c_str(), tt.trials);
   std::fprintf(out,
                "Closest Table I policy, COIL: O1 %s, O2 %s, NO1 %s, NO2 %s (paper 15, 11, 2, 1)\n",
                num(tc.policy[0]).c_str(), num(tc.policy[1]).c_str(), num(tc.policy[2]).c_str(),
@@ -170,6 +181,10 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
     std::fprintf(out, "The peer (behaviour cloning) beats COIL on Task 1: %s%% against %s%%.\n",
                  num(tp.mean).c_str(), num(tc.mean).c_str());
   }
+  if (tt.mean > tc.mean) {
+    std::fprintf(out, "The tree (behaviour cloning) beats COIL on Task 1: %s%% against %s%%.\n",
+                 num(tt.mean).c_str(), num(tc.mean).c_str());
+  }
 }
 
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials) {
@@ -183,18 +198,20 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                     : "");
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %7s   %-27s\n", "Tactic", "learner", "G", "S", "T",
                "B", "mean", "paper: G   S   T   B  mean");
-  Sum2 tc, tp;
+  Sum2 tc, tp, tt;
   double paper_total[5] = {0, 0, 0, 0, 0};
   double demo_secs = 0;
   Tally demo, ei, ee, plain;
-  double line_coil = 0, line_peer = 0;
+  double line_coil = 0, line_peer = 0, line_tree = 0;
   for (Tactic t : info.tactics) {
-    Sum2 c, p;
+    Sum2 c, p, tr;
     for (const Trial2* x : of_tactic(trials, t)) {
       c.add(x->coil);
       p.add(x->peer);
+      tr.add(x->tree);
       tc.add(x->coil);
       tp.add(x->peer);
+      tt.add(x->tree);
       demo_secs += x->c.demo_seconds;
       demo.enemies_down += x->demo.enemies_down;
       demo.friend_hits += x->demo.friend_hits;
@@ -210,9 +227,11 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
       plain.enemies_down += x->imitator_act_without_line.enemies_down;
       line_coil += x->line_fire_coil;
       line_peer += x->line_fire_peer;
+      line_tree += x->line_fire_tree;
     }
     c.finish();
     p.finish();
+    tr.finish();
     const double* pp = kPaper2[tactic_index(t)];
     for (int i = 0; i < 4; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", tactic_name(t),
@@ -221,19 +240,25 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                  num(pp[3]).c_str(), num(pp[4]).c_str());
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "peer", num(p.g).c_str(),
                  num(p.s).c_str(), num(p.t).c_str(), num(p.b).c_str(), num(p.mean).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "tree", num(tr.g).c_str(),
+                 num(tr.s).c_str(), num(tr.t).c_str(), num(tr.b).c_str(), num(tr.mean).c_str());
   }
   tc.finish();
   tp.finish();
+  tt.finish();
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", "Total", "COIL",
                num(tc.g).c_str(), num(tc.s).c_str(), num(tc.t).c_str(), num(tc.b).c_str(),
                num(tc.mean).c_str(), num(paper_total[0]).c_str(), num(paper_total[1]).c_str(),
                num(paper_total[2]).c_str(), num(paper_total[3]).c_str(), "69");
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "peer", num(tp.g).c_str(),
                num(tp.s).c_str(), num(tp.t).c_str(), num(tp.b).c_str(), num(tp.mean).c_str());
+  std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "tree", num(tt.g).c_str(),
+               num(tt.s).c_str(), num(tt.t).c_str(), num(tt.b).c_str(), num(tt.mean).c_str());
   std::fprintf(out,
-               "Good in the key states: COIL %s/%d (paper 21.5/30); peer %s/%d (paper's decision "
-               "tree 30/30, mean 70%%)\n",
-               num(tc.g).c_str(), tc.trials, num(tp.g).c_str(), tp.trials);
+               "Good in the key states: COIL %s/%d (paper 21.5/30); peer %s/%d, tree %s/%d "
+               "(paper's decision tree 30/30, mean 70%%)\n",
+               num(tc.g).c_str(), tc.trials, num(tp.g).c_str(), tp.trials, num(tt.g).c_str(),
+               tt.trials);
   const int n = tc.trials > 0 ? tc.trials : 1;
   const double dn = n;
   std::fprintf(out,
@@ -264,8 +289,9 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
     std::fprintf(
         out,
         "Enemy ahead with a friend in the line of fire (the expert holds fire): COIL fires "
-        "in %s/%d, peer in %s/%d\n",
-        num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials);
+        "in %s/%d, peer in %s/%d, tree in %s/%d\n",
+        num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials,
+        num(line_tree).c_str(), tt.trials);
   }
   if (tp.g > tc.g) {
     std::fprintf(out,
@@ -279,15 +305,40 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                  "against %s%%.\n",
                  num(tp.mean).c_str(), num(tc.mean).c_str());
   }
+  if (tt.g > tc.g) {
+    std::fprintf(out,
+                 "The tree (behaviour cloning) beats COIL on Task 2 in the key states: Good %s "
+                 "against %s.\n",
+                 num(tt.g).c_str(), num(tc.g).c_str());
+  }
+  if (tt.mean > tc.mean) {
+    std::fprintf(out,
+                 "The tree (behaviour cloning) beats COIL on Task 2 in mean %% correct: %s%% "
+                 "against %s%%.\n",
+                 num(tt.mean).c_str(), num(tc.mean).c_str());
+  }
 }
 
 namespace {
+
+std::string tree_channels_text(const TrialCommon& c) {
+  // Perception channels are the layout's channels after the actions; the
+  // names were recorded with every channel, actions first.
+  std::string text;
+  const std::size_t actions = c.paths.channels.size() >= 2 ? 2 : 0;
+  for (int ch : c.tree_channels) {
+    const std::size_t at = actions + static_cast<std::size_t>(ch);
+    if (!text.empty()) text += ", ";
+    text += at < c.paths.channels.size() ? c.paths.channels[at] : std::to_string(ch);
+  }
+  return text.empty() ? "no channel" : text;
+}
 
 void trace_common(std::FILE* out, const TrialCommon& c) {
   std::fprintf(out,
                "  demo %s s: %llu ticks, %llu A-events (%llu cut), %llu P-events, %llu AP-events, "
                "%llu candidates (%llu evicted), %llu MI runs, %llu items (%llu merged); peer "
-               "states %zu\n",
+               "states %zu; tree leaves %zu on %s\n",
                num(c.demo_seconds).c_str(), static_cast<unsigned long long>(c.stats.ticks),
                static_cast<unsigned long long>(c.stats.a_events),
                static_cast<unsigned long long>(c.stats.a_events_cut),
@@ -297,7 +348,8 @@ void trace_common(std::FILE* out, const TrialCommon& c) {
                static_cast<unsigned long long>(c.stats.candidates_evicted),
                static_cast<unsigned long long>(c.stats.mi_runs),
                static_cast<unsigned long long>(c.stats.items),
-               static_cast<unsigned long long>(c.stats.items_merged), c.peer_states);
+               static_cast<unsigned long long>(c.stats.items_merged), c.peer_states, c.tree_leaves,
+               tree_channels_text(c).c_str());
   if (c.inconsistencies) {
     std::fprintf(out, "  WARNING: coil_query and coil_policy_get disagreed in %d states\n",
                  c.inconsistencies);
