@@ -22,7 +22,7 @@ for line in io.lines(demo) do
 end
 learner:set_mode(coil.MODE.ACT)
 for _, row in ipairs(learner:policy()) do
-  print(("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)"):format(
+  print(("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.2f)"):format(
     row.perception.bearing, row.actions.rotation, row.actions.motion, OUTCOME[row.outcome],
     row.item_id or 0, row.mutual_information))
 end

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
                              .mutual_information = mi};
   CHECK(coil_policy_get(coil, &table));
   for (uint32_t r = 0; r < table.row_count; ++r)
-    printf("bearing=%g -> rotation=%g motion=%g (%s, item %u, I=%.4f)\n", perception[r],
+    printf("bearing=%g -> rotation=%g motion=%g (%s, item %u, I=%.2f)\n", perception[r],
            actions[2 * r], actions[2 * r + 1], kOutcome[outcome[r]], (unsigned)item[r], mi[r]);
   return coil_destroy(coil) == COIL_OK ? 0 : 1;
 }

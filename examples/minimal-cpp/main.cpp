@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   auto policy = engine->policy();
   if (!policy) return fail(policy.error());
   for (const coil::PolicyRow& row : policy->rows) {
-    std::printf("bearing=%g -> rotation=%g motion=%g (%s, item %u, I=%.4f)\n", row.perception[0],
+    std::printf("bearing=%g -> rotation=%g motion=%g (%s, item %u, I=%.2f)\n", row.perception[0],
                 row.actions[0], row.actions[1], kOutcome[static_cast<int>(row.outcome)],
                 static_cast<unsigned>(row.item_id), row.mutual_information);
   }

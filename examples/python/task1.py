@@ -26,6 +26,6 @@ with coil.Coil([
             learner.step(t)
     learner.mode = coil.Mode.ACT
     for (bearing,), row in learner.policy().items():
-        print("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.4f)" % (
+        print("bearing=%g -> rotation=%g motion=%g (%s, item %d, I=%.2f)" % (
             bearing, row.actions["rotation"], row.actions["motion"], OUTCOME[row.outcome],
             0 if row.item_id is None else row.item_id, row.mutual_information))
