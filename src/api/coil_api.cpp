@@ -255,11 +255,11 @@ COIL_API const char* coil_status_get_string(coil_status status) {
     case COIL_ERR_WRONG_LENGTH:
       return "input array has the wrong length";
     case COIL_ERR_OUT_OF_RANGE:
-      return "index out of range";
+      return "index or size out of range";
     case COIL_ERR_INTERNAL:
       return "internal error";
     case COIL_ERR_NOT_FOUND:
-      return "not found";
+      return "no item has that id";
     default:
       return "unknown status";
   }

@@ -41,7 +41,8 @@ static void test_status_strings(void** state) {
                              COIL_ERR_BUFFER_TOO_SMALL,
                              COIL_ERR_WRONG_LENGTH,
                              COIL_ERR_OUT_OF_RANGE,
-                             COIL_ERR_INTERNAL};
+                             COIL_ERR_INTERNAL,
+                             COIL_ERR_NOT_FOUND};
   const size_t n = sizeof all / sizeof all[0];
   (void)state;
   /* The pinned values. */

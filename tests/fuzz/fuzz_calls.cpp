@@ -959,8 +959,9 @@ void op_item(Input& in, Run& r) {
                "item %u: radii %g %g", index, it.radius_a, it.radius_p);
   FUZZ_REQUIRE(std::isfinite(it.mutual_information), "item %u: I = %g", index,
                it.mutual_information);
-  FUZZ_REQUIRE(std::isfinite(it.created_at) && r.has_time && it.created_at <= r.max_t,
-               "item %u: created_at %g, last step %g", index, it.created_at, r.last_t);
+  // On the clock of its time: a later restart does not move it.
+  FUZZ_REQUIRE(std::isfinite(it.created_at) && it.created_at <= r.max_t,
+               "item %u: created_at %g, latest step %g", index, it.created_at, r.max_t);
   FUZZ_REQUIRE(it.a_span != 0 && it.p_span != 0, "item %u: spans %llx %llx", index,
                (unsigned long long)it.a_span, (unsigned long long)it.p_span);
   FUZZ_REQUIRE((it.a_span & it.p_span) == 0, "item %u: a channel in both spans", index);
@@ -1001,31 +1002,36 @@ void op_stats(Input& in, Run& r) {
   uint8_t b = in.u8();
   coil_stats st[2];
   std::memset(st, 0xAB, sizeof st);
-  // The first version's size (up to allocator_calls) is an older caller's:
-  // it gets that much, and nothing past it is written.
-  const uint32_t v1 = offsetof(coil_stats, allocator_calls) + sizeof(uint64_t);
-  uint32_t size = b < 180 ? sizeof(coil_stats)
-                  : b < 210 ? v1
-                  : b < 235 ? offsetof(coil_stats, allocator_calls)
+  // The first version is the whole 1.0 struct.  A newer caller's larger
+  // struct (its tail zero) is accepted and its tail left alone; a smaller
+  // size (an older draft's) or a non-zero tail is refused.
+  const uint32_t v1 = sizeof(coil_stats);
+  const bool newer = b >= 180 && b < 210;
+  uint32_t size = b < 180   ? sizeof(coil_stats)
+                  : newer   ? uint32_t(sizeof(coil_stats) + 8)
+                  : b < 235 ? uint32_t(offsetof(coil_stats, allocator_calls) + sizeof(uint64_t))
                             : 0;
+  unsigned char* tail = reinterpret_cast<unsigned char*>(&st[1]);
+  if (newer && (b & 1)) std::memset(tail, 0, 8);
+  const bool tail_zero = !newer || (b & 1);
   st[0].struct_size = size;
   Snapshot before = snapshot(r.h);
   coil_status s = FUZZ_CALL(r.h, coil_stats_get(r.h, &st[0]));
   require_unchanged(r.h, before, "coil_stats_get");
-  FUZZ_REQUIRE((s == COIL_OK) == (size >= v1), "coil_stats_get with struct_size %u returned %d",
-               size, (int)s);
-  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(&st[0]);
-  for (size_t i = size; s == COIL_OK && i < sizeof st[0]; ++i)
-    FUZZ_REQUIRE(bytes[i] == 0xAB, "coil_stats_get with struct_size %u wrote byte %zu", size, i);
+  FUZZ_REQUIRE((s == COIL_OK) == (size >= v1 && tail_zero),
+               "coil_stats_get with struct_size %u returned %d", size, (int)s);
   if (s != COIL_OK) {
     FUZZ_REQUIRE(s == COIL_ERR_STRUCT_SIZE, "coil_stats_get: %d", (int)s);
     return;
   }
   FUZZ_REQUIRE(st[0].ticks == r.ticks, "stats.ticks %llu, %llu steps",
                (unsigned long long)st[0].ticks, (unsigned long long)r.ticks);
-  unsigned char* tail = reinterpret_cast<unsigned char*>(&st[1]);
-  for (size_t i = 0; i < sizeof st[1]; ++i)
-    FUZZ_REQUIRE(tail[i] == 0xAB, "coil_stats_get wrote past struct_size");
+  FUZZ_REQUIRE(st[0].struct_size == size, "coil_stats_get changed struct_size to %u",
+               st[0].struct_size);
+  for (size_t i = newer ? 8 : 0; i < sizeof st[1]; ++i)
+    FUZZ_REQUIRE(tail[i] == 0xAB, "coil_stats_get wrote past its struct");
+  for (size_t i = 0; newer && i < 8; ++i)
+    FUZZ_REQUIRE(tail[i] == 0, "coil_stats_get wrote into a newer caller's tail");
 }
 
 void op_channels(Input& in, Run& r) {
