@@ -6,12 +6,17 @@
 #  - pkg-config: shared, and static (`pkg-config --static`, libcoil.a);
 #  - CMake: find_package(coil 1) with coil::coil and coil::coil_static, and
 #    find_package(coil 2) refused (SameMajorVersion).
-# The program is the README's C example (the first ```c block): it declares
-# the Task 1 channels, pushes a scripted demonstration and queries the policy.
+# The program is the README's C example (the first ```c block, which is
+# examples/readme/main.c): it declares the Task 1 channels, watches a scripted
+# expert and prints the learned policy, which must be
+# examples/readme/expected.txt exactly (each of the four builds is compared;
+# a difference fails with diff -u).
 #
 #   scripts/check-install.sh [BUILD_DIR]     (default: build/)
 #
-# COIL_EXAMPLE_SOURCE=file.c checks with another program instead.
+# COIL_EXAMPLE_SOURCE=file.c checks with another program instead, whose
+# output is compared with COIL_EXAMPLE_EXPECTED=file if that is set (and
+# only its exit status is checked if not).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$(cd "${1:-${COIL_BUILD_DIR:-$root/build}}" && pwd)
@@ -58,17 +63,32 @@ else
   awk '/^```c$/ { on = 1; next } /^```$/ { if (on) exit } on' "$root/README.md" >"$work/src/example.c"
 fi
 [[ -s $work/src/example.c ]] || die "no \`\`\`c block in README.md"
+if [[ -n ${COIL_EXAMPLE_SOURCE:-} ]]; then
+  expected=${COIL_EXAMPLE_EXPECTED:-}
+else
+  expected=${COIL_EXAMPLE_EXPECTED:-$root/examples/readme/expected.txt}
+fi
+[[ -z $expected || -f $expected ]] || die "no expected output $expected"
 cflags=(-std=c99 -Wall -Wextra -pedantic -Werror)
 
-# Runs a program and says what it printed; fails if it fails.
+# Runs a program and says what it printed; fails if it fails, or if what it
+# printed on stdout is not $expected exactly.
 run() {
-  local name=$1
+  local name=$1 status=0
   shift
-  "$@" >"$work/$name.out" 2>&1 || {
-    cat "$work/$name.out" >&2
-    die "$name exited with $?"
-  }
-  say "$name ran:"
+  "$@" >"$work/$name.out" 2>"$work/$name.err" || status=$?
+  if [[ $status != 0 ]]; then
+    cat "$work/$name.out" "$work/$name.err" >&2
+    die "$name exited with $status"
+  fi
+  cat "$work/$name.err" >&2
+  if [[ -n $expected ]]; then
+    diff -u --label "${expected#"$root"/}" --label "$name (printed)" "$expected" "$work/$name.out" ||
+      die "$name printed other lines than ${expected#"$root"/} (diff above: - expected, + printed)"
+    say "$name printed ${expected#"$root"/}:"
+  else
+    say "$name ran:"
+  fi
   sed 's/^/    /' "$work/$name.out"
 }
 # Fails if the program loads libcoil.so dynamically.

@@ -1,6 +1,11 @@
 #!/usr/bin/env bash
-# The C, C++, Python and Lua examples read the same demonstration
-# (examples/demo/task1_demo.txt) and must print the same learned policy.
+# The examples against the installed library, each compared with the
+# expected output written beside it (examples/*/expected.txt): the README's
+# (examples/readme, which makes its demonstration itself) and the C, C++,
+# Python and Lua ones, which read examples/demo/task1_demo.txt.  Each must
+# print its expected.txt exactly (diff -u shows the difference); they all
+# print the same learned policy.  The ctest tests example_* do the same
+# against the build tree (examples/CMakeLists.txt).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 command -v luajit >/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" luajit
@@ -9,31 +14,33 @@ libdir=$(coil_libdir "$prefix")
 work=$COIL_CI_DIR/embedding-examples
 rm -rf "$work"
 mkdir -p "$work"
-demo=$COIL_ROOT/examples/demo/task1_demo.txt
+examples=$COIL_ROOT/examples
+demo=$examples/demo/task1_demo.txt
 export COIL_LIBRARY=$libdir/libcoil.so.$(coil_abi_major) PYTHONDONTWRITEBYTECODE=1
 
-for lang in c cpp; do
-  cmake -S "$COIL_ROOT/examples/minimal-$lang" -B "$work/$lang" -DCMAKE_PREFIX_PATH="$prefix" \
-    >"$work/$lang.log" 2>&1 && cmake --build "$work/$lang" >>"$work/$lang.log" 2>&1 ||
-    { cat "$work/$lang.log" >&2; die "examples/minimal-$lang: build"; }
+for example in readme minimal-c minimal-cpp; do
+  cmake -S "$examples/$example" -B "$work/$example" -DCMAKE_PREFIX_PATH="$prefix" \
+    >"$work/$example.log" 2>&1 && cmake --build "$work/$example" >>"$work/$example.log" 2>&1 ||
+    { cat "$work/$example.log" >&2; die "examples/$example: build"; }
 done
-"$work/c/coil_minimal_c" "$demo" >"$work/c.out"
-"$work/cpp/coil_minimal_cpp" "$demo" >"$work/cpp.out"
-PYTHONPATH=$COIL_ROOT/bindings/python python3 "$COIL_ROOT/examples/python/task1.py" "$demo" \
+"$work/readme/coil_readme_example" >"$work/readme.out"
+"$work/minimal-c/coil_minimal_c" "$demo" >"$work/minimal-c.out"
+"$work/minimal-cpp/coil_minimal_cpp" "$demo" >"$work/minimal-cpp.out"
+PYTHONPATH=$COIL_ROOT/bindings/python python3 "$examples/python/task1.py" "$demo" \
   >"$work/python.out"
-LUA_PATH="$COIL_ROOT/bindings/lua/?.lua;;" luajit "$COIL_ROOT/examples/lua/task1.lua" "$demo" \
+LUA_PATH="$COIL_ROOT/bindings/lua/?.lua;;" luajit "$examples/lua/task1.lua" "$demo" \
   >"$work/lua.out"
 
-rows=$(grep -c '^bearing=' "$work/c.out" || true)
-[[ $rows == 4 ]] || { cat "$work/c.out"; die "the C example printed $rows policy rows, not 4"; }
-for lang in cpp python lua; do
-  diff -u "$work/c.out" "$work/$lang.out" || die "the $lang example printed another policy"
+failed=()
+for example in readme minimal-c minimal-cpp python lua; do
+  if diff -u --label "examples/$example/expected.txt" --label "examples/$example (printed)" \
+    "$examples/$example/expected.txt" "$work/$example.out"; then
+    say "examples/$example prints its expected.txt"
+  else
+    failed+=("$example")
+  fi
 done
-say "C, C++, Python and Lua print the same policy:"
-sed 's/^/    /' "$work/c.out"
-# What the demonstration shows (tactic CW); a different choice is the
-# learner's business (the arena scores it), so only a note.
-want=$'-1 -1 0\n0 0 1\n1 1 0\n100 1 0'
-got=$(sed -n 's/^bearing=\([^ ]*\) -> rotation=\([^ ]*\) motion=\([^ ]*\) .*/\1 \2 \3/p' "$work/c.out")
-[[ $got == "$want" ]] && say "the policy is the demonstrated one" ||
-  say "note: the learned policy is not the demonstrated one (bearing rotation motion): $want"
+[[ ${#failed[@]} == 0 ]] ||
+  die "printed other lines than their expected.txt (diff above: - expected, + printed): ${failed[*]}"
+say "every example prints the learned policy:"
+sed 's/^/    /' "$work/readme.out"
