@@ -6,6 +6,7 @@
 
 #include "model/space.hpp"
 #include "support/arena.hpp"
+#include "support/ring.hpp"
 
 namespace coil {
 
@@ -28,8 +29,8 @@ class Mtm {
   // one was evicted.
   bool push(Span a_span, const double* a, Span p_span, const double* p, bool perception_first);
 
-  std::uint32_t size() const { return count_; }
-  std::uint32_t capacity() const { return capacity_; }
+  std::uint32_t size() const { return ring_.size(); }
+  std::uint32_t capacity() const { return ring_.capacity(); }
   std::uint32_t a_dims() const { return a_dims_; }
   std::uint32_t p_dims() const { return p_dims_; }
 
@@ -37,16 +38,11 @@ class Mtm {
   CandidateRef at(std::uint32_t i) const;
   void mark_absorbed(std::uint32_t i);
 
-  void clear() { head_ = count_ = 0; }
+  void clear() { ring_.clear(); }
 
  private:
-  std::uint32_t slot(std::uint32_t i) const {
-    std::uint32_t s = head_ + i;
-    return s >= capacity_ ? s - capacity_ : s;
-  }
-
-  std::uint32_t capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
-  std::uint32_t head_ = 0, count_ = 0;
+  Ring ring_;  // every array below has one entry (or dims values) per slot
+  std::uint32_t a_dims_ = 0, p_dims_ = 0;
   Span* a_span_ = nullptr;
   Span* p_span_ = nullptr;
   double* a_ = nullptr;

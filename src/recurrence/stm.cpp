@@ -6,21 +6,21 @@ namespace coil {
 
 bool Stm::init(Arena& arena, std::uint32_t capacity, std::uint32_t pair_capacity,
                std::uint32_t a_dims, std::uint32_t p_dims) {
-  capacity_ = capacity;
+  ring_.init(capacity);
   pair_capacity_ = pair_capacity;
-  a_dims_ = a_dims;
-  p_dims_ = p_dims;
-  head_ = count_ = 0;
-  std::size_t cells = std::size_t(capacity) * pair_capacity;
-  entries_ = arena.alloc_array<Entry>(capacity);
-  a_span_ = arena.alloc_array<Span>(cells);
-  a_coords_ = arena.alloc_array<double>(cells * a_dims);
-  p_span_ = arena.alloc_array<Span>(cells);
-  p_coords_ = arena.alloc_array<double>(cells * p_dims);
-  pair_a_ = arena.alloc_array<std::uint16_t>(cells);
-  pair_p_ = arena.alloc_array<std::uint16_t>(cells);
-  return arena.measuring_only() ||
-         (entries_ && a_span_ && a_coords_ && p_span_ && p_coords_ && pair_a_ && pair_p_);
+  const std::size_t cells = pair_capacity;  // per slot
+  auto carve_values = [this, &arena, cells](Values& v, std::uint32_t dims) {
+    v.dims = dims;
+    v.span = ring_.carve<Span>(arena, cells);
+    v.coords = ring_.carve<double>(arena, cells * dims);
+    return v.span != nullptr && v.coords != nullptr;
+  };
+  entries_ = ring_.carve<Entry>(arena);
+  const bool a_ok = carve_values(a_, a_dims);
+  const bool p_ok = carve_values(p_, p_dims);
+  pair_a_ = ring_.carve<std::uint16_t>(arena, cells);
+  pair_p_ = ring_.carve<std::uint16_t>(arena, cells);
+  return arena.measuring_only() || (entries_ && a_ok && p_ok && pair_a_ && pair_p_);
 }
 
 std::size_t Stm::scratch_bytes(std::uint32_t subevent_capacity, std::uint32_t pair_capacity) {
@@ -32,12 +32,47 @@ std::size_t Stm::scratch_bytes(std::uint32_t subevent_capacity, std::uint32_t pa
          + 8 * 64;                                    // alignment slack
 }
 
+void Stm::match_values(const SideSpace& space, double threshold, const SubeventSet& x,
+                       const std::uint32_t* used, std::uint32_t count, const Values& values,
+                       std::uint32_t s, std::uint32_t stored, std::uint8_t* match) const {
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const Span span = x.span(used[i]);
+    const double* coords = x.coords(used[i]);
+    for (std::uint32_t j = 0; j < stored; ++j) {
+      const std::size_t c = cell(s, j);
+      match[i * pair_capacity_ + j] =
+          values.span[c] == span && space.distance(span, coords, values.at(c)) <= threshold;
+    }
+  }
+}
+
+std::uint32_t Stm::find_value(const Values& values, std::uint32_t s, std::uint32_t stored,
+                              const SubeventSet& x, std::uint32_t v) const {
+  const Span span = x.span(v);
+  const double* coords = x.coords(v);
+  std::uint32_t i = 0;
+  for (; i < stored; ++i) {
+    const std::size_t c = cell(s, i);
+    if (values.span[c] == span &&
+        std::memcmp(values.at(c), coords, values.dims * sizeof(double)) == 0)
+      break;
+  }
+  return i;
+}
+
+void Stm::store_value(Values& values, std::uint32_t s, std::uint32_t i, const SubeventSet& x,
+                      std::uint32_t v) {
+  const std::size_t c = cell(s, i);
+  values.span[c] = x.span(v);
+  std::memcpy(values.coords + c * values.dims, x.coords(v), values.dims * sizeof(double));
+}
+
 void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const RecurrenceParams& params,
                            const SubeventSet& xa, const SubeventSet& xp, const Triple* triples,
                            std::uint32_t triple_count, Arena& scratch,
                            std::uint8_t* recurred) const {
   std::memset(recurred, 0, triple_count);
-  if (count_ == 0 || triple_count == 0) return;
+  if (ring_.size() == 0 || triple_count == 0) return;
   Arena::Mark mark = scratch.mark();
   // Only the values that appear in X's pairs need comparing.
   // Written before read (only `rec` below relies on being zero-filled).
@@ -67,27 +102,11 @@ void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const Recurre
   std::uint8_t* match_p =
       scratch.alloc_array_uninit<std::uint8_t>(std::size_t(np) * pair_capacity_);
 
-  for (std::uint32_t e = 0; e < count_; ++e) {
-    std::uint32_t s = slot(e);
+  for (std::uint32_t e = 0; e < ring_.size(); ++e) {
+    const std::uint32_t s = ring_.slot(e);
     const Entry& y = entries_[s];
-    for (std::uint32_t i = 0; i < na; ++i) {
-      Span span = xa.span(a_used[i]);
-      const double* x = xa.coords(a_used[i]);
-      for (std::uint32_t j = 0; j < y.a_values; ++j) {
-        std::size_t c = cell(s, j);
-        match_a[i * pair_capacity_ + j] =
-            a_span_[c] == span && a.distance(span, x, a_coords_ + c * a_dims_) <= params.t_a;
-      }
-    }
-    for (std::uint32_t i = 0; i < np; ++i) {
-      Span span = xp.span(p_used[i]);
-      const double* x = xp.coords(p_used[i]);
-      for (std::uint32_t j = 0; j < y.p_values; ++j) {
-        std::size_t c = cell(s, j);
-        match_p[i * pair_capacity_ + j] =
-            p_span_[c] == span && p.distance(span, x, p_coords_ + c * p_dims_) <= params.t_p;
-      }
-    }
+    match_values(a, params.t_a, xa, a_used, na, a_, s, y.a_values, match_a);
+    match_values(p, params.t_p, xp, p_used, np, p_, s, y.p_values, match_p);
     for (std::uint32_t q = 0; q < y.pairs; ++q) {
       std::uint32_t ya = pair_a_[cell(s, q)], yp = pair_p_[cell(s, q)];
       for (std::uint32_t i = 0; i < na; ++i) {
@@ -110,36 +129,14 @@ void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const Recurre
 
 bool Stm::push(const SubeventSet& xa, const SubeventSet& xp, const Triple* triples,
                std::uint32_t triple_count, std::uint64_t* dropped) {
-  bool evicted = false;
-  std::uint32_t s;
-  if (count_ == capacity_) {
-    s = head_;
-    head_ = slot(1);
-    evicted = true;
-  } else {
-    s = slot(count_);
-    ++count_;
-  }
+  const Ring::Taken taken = ring_.push();
+  const std::uint32_t s = taken.slot;
   Entry& y = entries_[s];
   y = Entry{0, 0, 0};
   for (std::uint32_t t = 0; t < triple_count; ++t) {
     // Find or store the A- and P-values of this pair in the entry.
-    std::uint32_t ia = 0, ip = 0;
-    Span as = xa.span(triples[t].a_value), ps = xp.span(triples[t].p_value);
-    const double* ac = xa.coords(triples[t].a_value);
-    const double* pc = xp.coords(triples[t].p_value);
-    for (; ia < y.a_values; ++ia) {
-      std::size_t c = cell(s, ia);
-      if (a_span_[c] == as &&
-          std::memcmp(a_coords_ + c * a_dims_, ac, a_dims_ * sizeof(double)) == 0)
-        break;
-    }
-    for (; ip < y.p_values; ++ip) {
-      std::size_t c = cell(s, ip);
-      if (p_span_[c] == ps &&
-          std::memcmp(p_coords_ + c * p_dims_, pc, p_dims_ * sizeof(double)) == 0)
-        break;
-    }
+    const std::uint32_t ia = find_value(a_, s, y.a_values, xa, triples[t].a_value);
+    const std::uint32_t ip = find_value(p_, s, y.p_values, xp, triples[t].p_value);
     bool known_pair = false;
     if (ia < y.a_values && ip < y.p_values)
       for (std::uint32_t q = 0; q < y.pairs && !known_pair; ++q)
@@ -150,23 +147,13 @@ bool Stm::push(const SubeventSet& xa, const SubeventSet& xp, const Triple* tripl
       ++*dropped;
       continue;
     }
-    if (ia == y.a_values) {
-      std::size_t c = cell(s, ia);
-      a_span_[c] = as;
-      std::memcpy(a_coords_ + c * a_dims_, ac, a_dims_ * sizeof(double));
-      ++y.a_values;
-    }
-    if (ip == y.p_values) {
-      std::size_t c = cell(s, ip);
-      p_span_[c] = ps;
-      std::memcpy(p_coords_ + c * p_dims_, pc, p_dims_ * sizeof(double));
-      ++y.p_values;
-    }
+    if (ia == y.a_values) store_value(a_, s, y.a_values++, xa, triples[t].a_value);
+    if (ip == y.p_values) store_value(p_, s, y.p_values++, xp, triples[t].p_value);
     pair_a_[cell(s, y.pairs)] = static_cast<std::uint16_t>(ia);
     pair_p_[cell(s, y.pairs)] = static_cast<std::uint16_t>(ip);
     ++y.pairs;
   }
-  return evicted;
+  return taken.evicted;
 }
 
 }  // namespace coil

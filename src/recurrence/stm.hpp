@@ -12,6 +12,7 @@
 #include "model/space.hpp"
 #include "segmentation/subevents.hpp"
 #include "support/arena.hpp"
+#include "support/ring.hpp"
 
 namespace coil {
 
@@ -25,8 +26,8 @@ class Stm {
   // `pair_capacity` bounds the distinct pairs (and values) one entry keeps.
   bool init(Arena& arena, std::uint32_t capacity, std::uint32_t pair_capacity, std::uint32_t a_dims,
             std::uint32_t p_dims);
-  void clear() { head_ = count_ = 0; }
-  std::uint32_t size() const { return count_; }
+  void clear() { ring_.clear(); }
+  std::uint32_t size() const { return ring_.size(); }
 
   // Sets recurred[i] to 1 when triple i of X recurs with an entry, else 0.
   void find_recurrences(const SideSpace& a, const SideSpace& p, const RecurrenceParams& params,
@@ -46,21 +47,34 @@ class Stm {
   struct Entry {
     std::uint32_t a_values, p_values, pairs;
   };
-  std::uint32_t slot(std::uint32_t i) const {
-    std::uint32_t s = head_ + i;
-    return s >= capacity_ ? s - capacity_ : s;
-  }
+  // One side's distinct values of every entry: per cell, a span and dims
+  // coordinates.
+  struct Values {
+    std::uint32_t dims = 0;
+    Span* span = nullptr;
+    double* coords = nullptr;
+    const double* at(std::size_t cell) const { return coords + cell * dims; }
+  };
   std::size_t cell(std::uint32_t entry_slot, std::uint32_t i) const {
     return std::size_t(entry_slot) * pair_capacity_ + i;
   }
+  // match[i * pair_capacity_ + j] = whether X's value used[i] (of `count`)
+  // matches value j of the entry in slot s (of `stored`).
+  void match_values(const SideSpace& space, double threshold, const SubeventSet& x,
+                    const std::uint32_t* used, std::uint32_t count, const Values& values,
+                    std::uint32_t s, std::uint32_t stored, std::uint8_t* match) const;
+  // The index of value v of x among the `stored` values of slot s, or stored.
+  std::uint32_t find_value(const Values& values, std::uint32_t s, std::uint32_t stored,
+                           const SubeventSet& x, std::uint32_t v) const;
+  void store_value(Values& values, std::uint32_t s, std::uint32_t i, const SubeventSet& x,
+                   std::uint32_t v);
 
-  std::uint32_t capacity_ = 0, pair_capacity_ = 0, a_dims_ = 0, p_dims_ = 0;
-  std::uint32_t head_ = 0, count_ = 0;
+  // Entries by slot; each slot has pair_capacity_ cells in the arrays
+  // below (a value's span and coordinates, a pair's two value indices).
+  Ring ring_;
+  std::uint32_t pair_capacity_ = 0;
   Entry* entries_ = nullptr;
-  Span* a_span_ = nullptr;
-  double* a_coords_ = nullptr;
-  Span* p_span_ = nullptr;
-  double* p_coords_ = nullptr;
+  Values a_, p_;
   std::uint16_t* pair_a_ = nullptr;
   std::uint16_t* pair_p_ = nullptr;
 };
