@@ -69,15 +69,16 @@ foreach(doc IN LISTS docs)
       endif()
       file(READ ${ROOT}/${path} want)
       if(NOT block STREQUAL want)
-        file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/check_docs.block "${block}")
-        set(difference "")
+        # The difference goes straight to the test's output (message() would rewrap it).
+        set(shown ${CMAKE_CURRENT_BINARY_DIR}/check_docs.block)
+        file(WRITE ${shown} "${block}")
         find_program(COIL_DIFF diff)
         if(COIL_DIFF)
-          execute_process(COMMAND ${COIL_DIFF} -u ${ROOT}/${path}
-            ${CMAKE_CURRENT_BINARY_DIR}/check_docs.block OUTPUT_VARIABLE difference)
+          execute_process(COMMAND ${COIL_DIFF} -u --label "${path}" --label "the block in ${doc}"
+            ${ROOT}/${path} ${shown})
         endif()
         string(APPEND failures "${doc}: the block said to be ${path} differs from it "
-          "(- the file, + the document):\n${difference}\n")
+          "(- the file, + the document)\n")
       else()
         message(STATUS "${doc}: the block is ${path}")
       endif()
