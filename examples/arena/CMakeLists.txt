@@ -39,11 +39,16 @@ add_executable(arena_test_distractors tests/test_distractors.cpp)
 target_link_libraries(arena_test_distractors PRIVATE coil_arena_bots)
 target_compile_options(arena_test_distractors PRIVATE ${COIL_WARNINGS})
 
+add_executable(arena_test_task3 tests/test_task3.cpp)
+target_link_libraries(arena_test_task3 PRIVATE coil_arena_bots)
+target_compile_options(arena_test_task3 PRIVATE ${COIL_WARNINGS})
+
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
   add_test(NAME arena_distractors COMMAND arena_test_distractors)
   add_test(NAME arena_tree_peer COMMAND arena_test_tree_peer)
   add_test(NAME arena_world COMMAND arena_test_world)
+  add_test(NAME arena_task3 COMMAND arena_test_task3)
   # The same seed gives byte-identical output.
   add_test(NAME arena_deterministic
     COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
@@ -56,6 +61,22 @@ if(COIL_BUILD_TESTS)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_distractors
             "-DEXTRA=--distractors;3;--perception;distance,line_of_fire"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  # Task 3 too, with and without distractors.
+  add_test(NAME arena_deterministic_task3
+    COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_task3
+            "-DEXTRA=--task;3"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  add_test(NAME arena_deterministic_task3_distractors
+    COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_task3_distractors
+            "-DEXTRA=--task;3;--distractors;3"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  # A short run of all three tables.
+  add_test(NAME arena_reproduction_all
+    COMMAND coil-arena --task all --trials 1 --seed 7 --no-progress --trace)
+  set_tests_properties(arena_reproduction_all PROPERTIES
+    PASS_REGULAR_EXPRESSION "TABLE II.*TABLE III.*TABLE T3.*Mean correct behaviour: COIL")
   # A short reproduction of both tables (two trials per tactic).
   add_test(NAME arena_reproduction
     COMMAND coil-arena --trials 2 --seed 7 --no-progress --trace

@@ -64,10 +64,18 @@ std::vector<ChannelSpec> task2_layout(const ChannelOptions& o) {
   return out;
 }
 
+std::vector<ChannelSpec> task3_layout(const ChannelOptions& o) {
+  std::vector<ChannelSpec> out = task3_channels();
+  add_distractors(out, o.distractors);
+  return out;
+}
+
 int max_distractors(int task, const PerceptionOptions& p) {
   ChannelOptions o;
   o.perception = p;
-  const std::size_t n = task == 1 ? task1_layout(o).size() : task2_layout(o).size();
+  const std::size_t n = task == 1   ? task1_layout(o).size()
+                        : task == 2 ? task2_layout(o).size()
+                                    : task3_layout(o).size();
   return kMaxCoilChannels - static_cast<int>(n);
 }
 
@@ -87,6 +95,12 @@ std::vector<double> perception2(const Task2Labels& l, const PerceptionOptions& p
   return out;
 }
 
+std::vector<double> perception3(const Task3Labels& l, const std::vector<double>& distractors) {
+  std::vector<double> out = {l.bearing, l.kind};
+  out.insert(out.end(), distractors.begin(), distractors.end());
+  return out;
+}
+
 std::vector<double> channels1(const Task1Labels& l, const PerceptionOptions& p,
                               const std::vector<double>& distractors) {
   std::vector<double> out = {l.rotation, l.motion};
@@ -99,6 +113,13 @@ std::vector<double> channels2(const Task2Labels& l, const PerceptionOptions& p,
                               const std::vector<double>& distractors) {
   std::vector<double> out = {l.rotation, l.firing};
   const std::vector<double> per = perception2(l, p, distractors);
+  out.insert(out.end(), per.begin(), per.end());
+  return out;
+}
+
+std::vector<double> channels3(const Task3Labels& l, const std::vector<double>& distractors) {
+  std::vector<double> out = {l.rotation, l.motion, l.firing};
+  const std::vector<double> per = perception3(l, distractors);
   out.insert(out.end(), per.begin(), per.end());
   return out;
 }

@@ -27,8 +27,10 @@ struct ChannelOptions {
 
 std::vector<ChannelSpec> task1_layout(const ChannelOptions& o);
 std::vector<ChannelSpec> task2_layout(const ChannelOptions& o);
+// Task 3: its channels then the distractors (--perception is not Task 3's).
+std::vector<ChannelSpec> task3_layout(const ChannelOptions& o);
 
-// The most distractors `task` (1 or 2) can take besides its other channels.
+// The most distractors `task` (1, 2 or 3) can take besides its other channels.
 int max_distractors(int task, const PerceptionOptions& p);
 
 // Every perception channel's label, in declaration order: the key channels,
@@ -37,12 +39,14 @@ std::vector<double> perception1(const Task1Labels& l, const PerceptionOptions& p
                                 const std::vector<double>& distractors);
 std::vector<double> perception2(const Task2Labels& l, const PerceptionOptions& p,
                                 const std::vector<double>& distractors);
+std::vector<double> perception3(const Task3Labels& l, const std::vector<double>& distractors);
 
 // Every channel's label (actions first, as declared).
 std::vector<double> channels1(const Task1Labels& l, const PerceptionOptions& p,
                               const std::vector<double>& distractors);
 std::vector<double> channels2(const Task2Labels& l, const PerceptionOptions& p,
                               const std::vector<double>& distractors);
+std::vector<double> channels3(const Task3Labels& l, const std::vector<double>& distractors);
 
 // "distractor0", "distractor1" ...
 std::string distractor_name(int i);

@@ -510,4 +510,193 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   return r;
 }
 
+// ------------------------------------------------------------------ Task 3
+
+Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
+                  bool record_paths) {
+  const WorldParams& w = cfg.world;
+  Trial3 r;
+  r.c.tactic = tactic;
+  r.c.index = index;
+  r.c.seed = seed;
+  r.c.actions = 3;
+  const double sdt = w.sensor_dt(), pdt = w.physics_dt();
+
+  // --- demonstration: task3_seconds in a world of vials and bots
+  Body expert = random_start(w, derive_seed(seed, kStart), true);
+  VialField vials(w);
+  BotField bots(w, derive_seed(seed, kBotsDemo), expert.pos());
+  Body imitator = follow_start(expert, w);
+  Expert3 ex(tactic, cfg.noise, w, derive_seed(seed, kExpertDemo));
+  Rng shots(derive_seed(seed, kShots));
+  ExpertObserver obs(w, cfg.features);
+  const ChannelOptions& co = cfg.channels;
+  Distractors distractors(co.distractors, seed);
+  std::vector<double> dv;
+  Learner learner(task3_layout(co), cfg.learner);
+  Cloner peer;
+  TreeCloner tree;
+  for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
+  if (record_paths) {
+    for (const Vial& v : vials.vials()) {
+      r.c.paths.targets_start.push_back({v.x, v.y});
+      r.c.paths.target_team.push_back(0);
+    }
+    record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
+  }
+  const int demo_ticks = ticks_for(w.task3_seconds, w);
+  Weapon gun;
+  bool downed = false, trigger = false;
+  int picked = 0;
+  for (int k = 0; k < demo_ticks; ++k) {
+    const double t = k * sdt;
+    Task3Labels l = obs.observe3(imitator, expert, trigger, vials, bots);
+    dv.clear();
+    distractors.sample(t, dv);
+    const std::vector<double> all = channels3(l, dv);
+    learner.observe(t, all);
+    if (record_paths) {
+      r.c.paths.ticks.push_back({t});
+      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
+      r.c.paths.expert.push_back(expert.pos());
+      r.c.paths.imitator.push_back(imitator.pos());
+    }
+    peer.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
+    tree.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
+    for (int j = 0; j < w.physics_substeps; ++j) {
+      const double tp = t + j * pdt;
+      Command cmd = ex.control(tp, expert, vials, bots, picked, downed);
+      downed = false;
+      trigger = cmd.fire;
+      expert.step(cmd, pdt, w);
+      follow(imitator, expert, w, pdt);
+      bots.step(pdt);
+      picked = vials.update(tp + pdt, expert);
+      r.demo_vials += picked;
+      if (gun.pull(tp, cmd.fire, w.fire_rate)) {
+        ShotResult s = bots.shoot(expert, shots.normal(0.0, w.shot_spread));
+        r.demo.add(s, bots);
+        downed = s.downed;
+        if (record_paths && s.target >= 0) {
+          r.c.paths.shots_hit.push_back(
+              bots.targets()[static_cast<std::size_t>(s.target)].body.pos());
+        }
+      }
+    }
+  }
+  r.c.demo_seconds = demo_ticks * sdt;
+  learner.set_mode(COIL_MODE_ACT);
+
+  // --- what was learned: the ten classes in every distractor context
+  const Combinations combos = combinations_of(co, seed);
+  const std::vector<Context> contexts = make_contexts({{}}, {}, combos.values);
+  r.c.contexts = static_cast<int>(contexts.size());
+  r.c.sampled = combos.sampled;
+  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
+  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  Policy3 coil_p;
+  r.coil = score_task3_across(coil_d, contexts, &coil_p);
+  r.peer = score_task3_across(peer_d, contexts);
+  tree.fit();
+  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
+  r.tree = score_task3_across(tree_d, contexts);
+  // coil_query against coil_policy_get in the six states that cannot occur
+  // too (Learner::decide counts disagreements), in the first context.
+  for (double b : kTask2Bearings) {
+    for (double kind : kTask3Kinds) {
+      std::vector<double> p = {b, kind};
+      const std::vector<double>& tail =
+          b == double(COIL_BEARING_NONE) ? contexts.front().none : contexts.front().visible;
+      p.insert(p.end(), tail.begin(), tail.end());
+      learner.decide(p);
+    }
+  }
+  for (std::size_t kk = 0; kk < task3_classes().size(); ++kk) {
+    const Task3Class& cl = task3_classes()[kk];
+    const StateDecision& d =
+        coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.kind)];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", r.coil.credit[kk],
+                  r.peer.credit[kk], r.tree.credit[kk]);
+    std::string line = std::string(cl.name) + ": " + choice_text(learner, d.best);
+    if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
+    line += buf;
+    if (r.c.contexts > 1) {
+      line += " (the decision in the first of " + std::to_string(r.c.contexts) +
+              " contexts; credit over all)";
+    }
+    r.c.policy.push_back(line);
+  }
+  finish_common(r.c, learner);
+  r.c.peer_states = peer.states();
+  r.c.tree_leaves = tree.leaves();
+  r.c.tree_channels = tree.split_channels();
+
+  // --- acting: act_seconds, imitator alone then expert alone, same world
+  const Body start = random_start(w, derive_seed(seed, kStartAct), true);
+  const int act_ticks = ticks_for(w.act_seconds, w);
+  {
+    VialField v2(w);
+    BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
+    if (record_paths) {
+      for (const Vial& v : v2.vials()) {
+        r.c.paths.act_targets_start.push_back({v.x, v.y});
+        r.c.paths.act_target_team.push_back(0);
+      }
+      record_bots(f2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
+    }
+    Body bot = start;
+    Weapon g2;
+    Rng spread(derive_seed(seed, kShotsImitator));
+    Distractors dis = distractors;  // continues from the demonstration
+    std::vector<double> dvs;
+    for (int kk = 0; kk < act_ticks; ++kk) {
+      const double t = (demo_ticks + kk) * sdt;
+      dvs.clear();
+      dis.sample(t, dvs);
+      Choice c = learner.act(t, perception3(own_perception3(bot, v2, f2, w), dvs));
+      Command cmd = execute(c, 3, w);
+      if (record_paths) r.c.paths.acting.push_back(bot.pos());
+      for (int j = 0; j < w.physics_substeps; ++j) {
+        const double tp = kk * sdt + j * pdt;
+        bot.step(cmd, pdt, w);
+        f2.step(pdt);
+        r.imitator_vials += v2.update(tp + pdt, bot);
+        if (g2.pull(tp, cmd.fire, w.fire_rate)) {
+          r.imitator_act.add(f2.shoot(bot, spread.normal(0.0, w.shot_spread)), f2);
+        }
+      }
+    }
+  }
+  {
+    VialField v2(w);
+    BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
+    Body bot = start;
+    Expert3 ex2(tactic, cfg.noise, w, derive_seed(seed, kExpertAct));
+    Weapon g2;
+    Rng spread(derive_seed(seed, kShotsExpertAct));
+    bool dn = false;
+    int p = 0;
+    for (int kk = 0; kk < act_ticks; ++kk) {
+      if (record_paths) r.c.paths.expert_acting.push_back(bot.pos());
+      for (int j = 0; j < w.physics_substeps; ++j) {
+        const double tp = kk * sdt + j * pdt;
+        Command cmd = ex2.control(tp, bot, v2, f2, p, dn);
+        dn = false;
+        bot.step(cmd, pdt, w);
+        f2.step(pdt);
+        p = v2.update(tp + pdt, bot);
+        r.expert_vials += p;
+        if (g2.pull(tp, cmd.fire, w.fire_rate)) {
+          ShotResult s = f2.shoot(bot, spread.normal(0.0, w.shot_spread));
+          r.expert_act.add(s, f2);
+          dn = s.downed;
+        }
+      }
+    }
+  }
+  r.c.inconsistencies = learner.inconsistencies();
+  return r;
+}
+
 }  // namespace arena

@@ -67,6 +67,7 @@ struct TrialCommon {
   int contexts = 1;
   bool sampled = false;
   bool ties_checked = true;
+  int actions = 2;  // action channels (Task 3: 3), for naming the perception channels
   Paths paths;
 };
 
@@ -94,9 +95,24 @@ struct Trial2 {
   Tally imitator_act_without_line;
 };
 
+// Task 3: vials, friends and enemies in one world.  Acting alone: vials
+// picked up, enemies down and friend hits in 60 s, imitator and expert in
+// the same fresh world.
+struct Trial3 {
+  TrialCommon c;
+  Score3 coil, peer, tree;
+  int demo_vials = 0;  // expert, during the demonstration
+  Tally demo;          // the expert's shots during the demonstration
+  int expert_vials = 0, imitator_vials = 0;
+  Tally expert_act, imitator_act;
+};
+
 Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
                   bool record_paths);
 Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
+                  bool record_paths);
+
+Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
                   bool record_paths);
 
 // The seed of trial `index` of `tactic` in `task`, from the run's --seed.

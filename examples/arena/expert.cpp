@@ -130,6 +130,11 @@ void Expert1::begin_orient(double rel, bool correction) {
   steering_ = false;
 }
 
+bool Expert1::has_vial(const VialField& field) const {
+  const int t = percept_.believed();
+  return t >= 0 && field.vials()[static_cast<std::size_t>(t)].present;
+}
+
 Command Expert1::control(double now, const Body& self, const VialField& field, int picked) {
   Command c;
   if (picked > 0) picked_pending_ = true;
@@ -326,6 +331,11 @@ void Expert2::plan(double now, const Body& self, const BotField& field) {
   begin_search(now);
 }
 
+bool Expert2::has_enemy(const BotField& field) const {
+  const int e = percept_.believed().enemy;
+  return e >= 0 && field.targets()[static_cast<std::size_t>(e)].alive();
+}
+
 Command Expert2::control(double now, const Body& self, const BotField& field, bool downed) {
   Command c;
   if (downed) kill_pending_ = true;
@@ -419,6 +429,30 @@ Command Expert2::control(double now, const Body& self, const BotField& field, bo
     }
   }
   return c;
+}
+
+// ---------------------------------------------------------------- Task 3
+
+Expert3::Expert3(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed)
+    : fighter_(tactic, noise, w, derive_seed(seed, 2)),
+      collector_(tactic, noise, w, derive_seed(seed, 1)) {}
+
+Command Expert3::control(double now, const Body& self, const VialField& vials,
+                         const BotField& bots, int picked, bool downed) {
+  // Both are stepped every time, so that each one's percept and reaction
+  // delay run on whichever drives.
+  const Command fight = fighter_.control(now, self, bots, downed);
+  const Command collect = collector_.control(now, self, vials, picked);
+  if (fighter_.has_enemy(bots)) {
+    driver_ = 2;
+    return fight;
+  }
+  if (collector_.has_vial(vials)) {
+    driver_ = 1;
+    return collect;
+  }
+  driver_ = 0;
+  return fight;
 }
 
 }  // namespace arena

@@ -98,6 +98,8 @@ class Expert1 {
   // One physics step; `picked` is how many vials the expert picked up in
   // the previous step.
   Command control(double now, const Body& self, const VialField& field, int picked);
+  // Whether the vial it believes it attends to is still there (Task 3).
+  bool has_vial(const VialField& field) const;
 
  private:
   enum class Mode { Search, Orient, Settle, Run };
@@ -135,6 +137,8 @@ class Expert2 {
   // One physics step; `downed` is whether a shot of the previous step
   // downed a bot.
   Command control(double now, const Body& self, const BotField& field, bool downed);
+  // Whether the enemy it believes it attends to is still up (Task 3).
+  bool has_enemy(const BotField& field) const;
 
  private:
   enum class Mode { Search, Orient, Settle, Fire, Avoid };
@@ -158,6 +162,31 @@ class Expert2 {
   double dir_ = 1.0, rate_ = 0.0, aim_error_ = 0.0;
   bool kill_pending_ = false;
   bool started_ = false;
+};
+
+// Task 3: the Task 2 expert and the Task 1 expert in one head, each with its
+// own percept, reaction delays and noise (its own seeded stream), stepped
+// together every physics step; what it does is the Task 2 expert's when
+// that one attends to an enemy (orient, fire when ahead, never with a
+// friend ahead or in the line of fire), else the Task 1 expert's when that
+// one attends to a vial (orient, run, pick up), else the Task 2 expert's
+// search (turning, and turning away from a friend ahead).  The imitator's
+// attention rule (features.hpp, attend3) is the same order: enemy, vial,
+// friend, nothing.
+class Expert3 {
+ public:
+  Expert3(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed);
+  // One physics step; `picked` as Expert1's, `downed` as Expert2's.
+  Command control(double now, const Body& self, const VialField& vials, const BotField& bots,
+                  int picked, bool downed);
+  // Which of the two was followed at the last step: 2 (enemy), 1 (vial),
+  // 0 (search).
+  int last_driver() const { return driver_; }
+
+ private:
+  Expert2 fighter_;
+  Expert1 collector_;
+  int driver_ = 0;
 };
 
 }  // namespace arena

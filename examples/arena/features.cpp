@@ -196,4 +196,77 @@ Task2Labels own_perception2(const Body& self, const BotField& field, const World
   return l;
 }
 
+// ------------------------------------------------------------------ Task 3
+
+void Candidates3::clear() {
+  enemy_xy.clear();
+  vial_xy.clear();
+  friend_xy.clear();
+  enemy.clear();
+  vial.clear();
+  friend_.clear();
+}
+
+void attend3(const Body& observer, const coil_view_cone& cone, const Candidates3& c,
+             double& bearing, double& kind) {
+  bearing = COIL_BEARING_NONE;
+  kind = kKindNone;
+  const std::vector<double>* xy[3] = {&c.enemy_xy, &c.vial_xy, &c.friend_xy};
+  const std::vector<int>* index[3] = {&c.enemy, &c.vial, &c.friend_};
+  const double kinds[3] = {kKindEnemy, kKindVial, kKindFriend};
+  for (int g = 0; g < 3; ++g) {
+    if (index[g]->empty()) continue;
+    const Bearing b = bearing_of(observer, cone, *xy[g], *index[g]);
+    if (b.target < 0) continue;
+    bearing = b.label;
+    kind = kinds[g];
+    return;
+  }
+}
+
+namespace {
+
+// The candidates of Task 3: present vials and live bots, those `viewer`
+// can see when `viewer` is given (the observing imitator), else all.
+void candidates3(const Body* viewer, const VialField& vials, const BotField& bots,
+                 const WorldParams& w, Candidates3& c) {
+  c.clear();
+  const auto& vs = vials.vials();
+  for (std::size_t i = 0; i < vs.size(); ++i) {
+    if (!vs[i].present || (viewer && !in_view(*viewer, vs[i].x, vs[i].y, w))) continue;
+    c.vial_xy.push_back(vs[i].x);
+    c.vial_xy.push_back(vs[i].y);
+    c.vial.push_back(static_cast<int>(i));
+  }
+  const auto& ts = bots.targets();
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    if (!ts[i].alive() || (viewer && !in_view(*viewer, ts[i].body.x, ts[i].body.y, w))) continue;
+    const bool enemy = ts[i].team == Team::Enemy;
+    (enemy ? c.enemy_xy : c.friend_xy).push_back(ts[i].body.x);
+    (enemy ? c.enemy_xy : c.friend_xy).push_back(ts[i].body.y);
+    (enemy ? c.enemy : c.friend_).push_back(static_cast<int>(i));
+  }
+}
+
+}  // namespace
+
+Task3Labels ExpertObserver::observe3(const Body& imitator, const Body& expert, bool expert_firing,
+                                     const VialField& vials, const BotField& bots) {
+  Task3Labels l;
+  motion_labels(expert, l.rotation, &l.motion);
+  l.firing = expert_firing ? 1.0 : 0.0;
+  candidates3(&imitator, vials, bots, *w_, c3_);
+  attend3(expert, cone_, c3_, l.bearing, l.kind);
+  return l;
+}
+
+Task3Labels own_perception3(const Body& self, const VialField& vials, const BotField& bots,
+                            const WorldParams& w) {
+  Candidates3 c;
+  candidates3(nullptr, vials, bots, w, c);
+  Task3Labels l;
+  attend3(self, make_cone(w), c, l.bearing, l.kind);
+  return l;
+}
+
 }  // namespace arena

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "coil/coil.h"
+#include "scoring.hpp"
 #include "task1.hpp"
 #include "task2.hpp"
 #include "world.hpp"
@@ -78,6 +79,25 @@ struct Task2Labels {
   double rotation = 0, firing = 0, bearing = COIL_BEARING_NONE, affiliation = kAffNone;
   double friend_in_line = 0;
 };
+// Task 3: the kind is one of kKindNone, kKindVial, kKindFriend, kKindEnemy
+// (scoring.hpp).
+struct Task3Labels {
+  double rotation = 0, motion = 0, firing = 0, bearing = COIL_BEARING_NONE, kind = 0;
+};
+
+// Task 3's attention, the expert's (expert.hpp, Expert3): the enemy
+// nearest the centre of the observer's view if one is in view, else the
+// vial nearest the centre, else the friend nearest the centre, else
+// nothing.  Each group is given to the bearing helper in that order, over
+// the candidates (x, y pairs) of that group; the first that yields a target
+// decides the bearing and the kind.
+struct Candidates3 {
+  std::vector<double> enemy_xy, vial_xy, friend_xy;
+  std::vector<int> enemy, vial, friend_;
+  void clear();
+};
+void attend3(const Body& observer, const coil_view_cone& cone, const Candidates3& c,
+             double& bearing, double& kind);
 
 // What the imitator makes of the expert, one sensor cycle at a time.
 class ExpertObserver {
@@ -87,6 +107,8 @@ class ExpertObserver {
   Task1Labels observe1(const Body& imitator, const Body& expert, const VialField& field);
   Task2Labels observe2(const Body& imitator, const Body& expert, bool expert_firing,
                        const BotField& field);
+  Task3Labels observe3(const Body& imitator, const Body& expert, bool expert_firing,
+                       const VialField& vials, const BotField& bots);
 
  private:
   void motion_labels(const Body& expert, double& rotation, double* motion);
@@ -97,11 +119,14 @@ class ExpertObserver {
   Body last_;
   std::vector<double> xy_;
   std::vector<int> index_;
+  Candidates3 c3_;
 };
 
 // The imitator's own perception while it acts alone (rotation, motion and
 // firing are left 0).
 Task1Labels own_perception1(const Body& self, const VialField& field, const WorldParams& w);
 Task2Labels own_perception2(const Body& self, const BotField& field, const WorldParams& w);
+Task3Labels own_perception3(const Body& self, const VialField& vials, const BotField& bots,
+                            const WorldParams& w);
 
 }  // namespace arena

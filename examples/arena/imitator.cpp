@@ -59,6 +59,20 @@ std::vector<ChannelSpec> task2_channels() {
           action("firing", {0, 1}, {"not firing", "firing"}), bearing(COIL_ROLE_SEGMENT), aff};
 }
 
+std::vector<ChannelSpec> task3_channels() {
+  ChannelSpec kind;
+  kind.name = "kind";
+  kind.kind = COIL_KIND_PERCEPTION;
+  kind.labels = {kKindNone, kKindVial, kKindFriend, kKindEnemy};
+  kind.label_names = {"none", "vial", "friend", "enemy"};
+  kind.role = COIL_ROLE_EVENT;
+  kind.rest = kKindNone;
+  kind.scale = COIL_SCALE_NOMINAL;
+  return {action("rotation", {-1, 0, 1}, {"anticlockwise", "none", "clockwise"}),
+          action("motion", {-1, 0, 1}, {"other than forward", "none", "forward"}),
+          action("firing", {0, 1}, {"not firing", "firing"}), bearing(COIL_ROLE_EVENT), kind};
+}
+
 void Learner::check(coil_status s, const char* what) const {
   if (s == COIL_OK) return;
   throw std::runtime_error(std::string(what) + ": " + coil_status_get_string(s) + ": " +
@@ -301,7 +315,10 @@ Command execute(const Choice& c, int task, const WorldParams& w) {
   if (c.actions.size() < 2) return cmd;
   // Rotation label 1 is clockwise: a negative (anticlockwise-positive) rate.
   cmd.turn = -c.actions[0] * w.turn_rate;
-  if (task == 1) {
+  if (task == 3) {
+    cmd.speed = c.actions[1] * w.run_speed;
+    cmd.fire = c.actions.size() >= 3 && c.actions[2] == 1.0;
+  } else if (task == 1) {
     cmd.speed = c.actions[1] * w.run_speed;
   } else {
     cmd.fire = c.actions[1] == 1.0;

@@ -31,6 +31,9 @@ std::vector<ChannelSpec> task1_channels();
 // Task 2: rotation, firing (actions); bearing (segment role), affiliation
 // (event role, nominal).
 std::vector<ChannelSpec> task2_channels();
+// Task 3: rotation, motion, firing (actions); bearing (event role), kind
+// (event role, nominal: 0 none, 1 vial, 2 friend, 3 enemy).
+std::vector<ChannelSpec> task3_channels();
 
 // One LTM item, as coil_item_get reports it.
 struct ItemTrace {
@@ -93,7 +96,8 @@ void follow(Body& me, const Body& expert, const WorldParams& w, double dt);
 
 // Carries out an act-mode decision for one physics step: rotation -1/1
 // turns anticlockwise/clockwise at the full turn rate, motion 1/-1 runs
-// forward/backward, firing 1 holds the trigger.
+// forward/backward, firing 1 holds the trigger.  Task 3's actions are
+// rotation, motion, firing.
 Command execute(const Choice& c, int task, const WorldParams& w);
 
 }  // namespace arena

@@ -337,10 +337,110 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.end_object();
 }
 
+void learner3(JsonWriter& j, const char* key, const Sum3& s) {
+  if (key) j.begin_object(key);
+  j.field("trials", s.trials);
+  j.field("mean_correct", s.mean);
+  j.field("fully_correct", s.full);
+  j.begin_object("classes");
+  for (std::size_t k = 0; k < task3_classes().size(); ++k) {
+    j.field(task3_classes()[k].name, s.credit[k]);
+  }
+  j.end_object();
+  if (key) j.end_object();
+}
+
+void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials) {
+  j.begin_object("task3");
+  Sum3 all, peer, tree;
+  double vi = 0, ve = 0, ei = 0, ee = 0, fi = 0, fe = 0;
+  for (const Trial3& t : trials) {
+    all.add(t.coil);
+    peer.add(t.peer);
+    tree.add(t.tree);
+    vi += t.imitator_vials;
+    ve += t.expert_vials;
+    ei += t.imitator_act.enemies_down;
+    ee += t.expert_act.enemies_down;
+    fi += t.imitator_act.friend_hits;
+    fe += t.expert_act.friend_hits;
+  }
+  all.finish();
+  peer.finish();
+  tree.finish();
+  learner3(j, nullptr, all);
+  contexts_fields(j, trials);
+  learner3(j, "peer", peer);
+  learner3(j, "tree", tree);
+  j.begin_array("optimal");
+  for (const Task3Class& cl : task3_classes()) {
+    j.begin_object();
+    j.field("class", std::string(cl.name));
+    j.field("optimal", std::string(cl.optimal));
+    j.end_object();
+  }
+  j.end_array();
+  const double n = trials.empty() ? 1.0 : static_cast<double>(trials.size());
+  j.begin_object("acting");
+  j.field("imitator_vials", vi / n);
+  j.field("expert_vials", ve / n);
+  j.field("imitator_enemies_down", ei / n);
+  j.field("expert_enemies_down", ee / n);
+  j.field("imitator_friend_hits", fi / n);
+  j.field("expert_friend_hits", fe / n);
+  j.end_object();
+  j.begin_array("tactics");
+  for (Tactic tac : info.tactics) {
+    Sum3 s, p, tr;
+    for (const Trial3& t : trials) {
+      if (t.c.tactic != tac) continue;
+      s.add(t.coil);
+      p.add(t.peer);
+      tr.add(t.tree);
+    }
+    s.finish();
+    p.finish();
+    tr.finish();
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(tac)));
+    learner3(j, nullptr, s);
+    learner3(j, "peer", p);
+    learner3(j, "tree", tr);
+    j.end_object();
+  }
+  j.end_array();
+  j.begin_array("per_trial");
+  for (const Trial3& t : trials) {
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(t.c.tactic)));
+    j.field("index", t.c.index);
+    j.field("seed", hex(t.c.seed));
+    j.field("correct", t.coil.percent);
+    j.begin_array("credit");
+    for (double v : t.coil.credit) j.value(v);
+    j.end_array();
+    j.field("peer_correct", t.peer.percent);
+    j.field("tree_correct", t.tree.percent);
+    j.field("items", static_cast<int>(t.c.items.size()));
+    j.field("demo_vials", t.demo_vials);
+    j.field("demo_enemies_down", t.demo.enemies_down);
+    j.field("imitator_vials", t.imitator_vials);
+    j.field("expert_vials", t.expert_vials);
+    j.field("imitator_enemies_down", t.imitator_act.enemies_down);
+    j.field("expert_enemies_down", t.expert_act.enemies_down);
+    j.field("imitator_friend_hits", t.imitator_act.friend_hits);
+    j.field("expert_friend_hits", t.expert_act.friend_hits);
+    j.end_object();
+  }
+  j.end_array();
+  j.end_object();
+}
+
 }  // namespace
 
 void write_json(std::FILE* out, const RunInfo& info, const coil_config& config,
-                const std::vector<Trial1>* t1, const std::vector<Trial2>* t2) {
+                const std::vector<Trial1>* t1, const std::vector<Trial2>* t2,
+                const std::vector<Trial3>* t3) {
   JsonWriter j(out);
   j.begin_object();
   j.field("command", info.command);
@@ -374,6 +474,7 @@ void write_json(std::FILE* out, const RunInfo& info, const coil_config& config,
   }
   if (t1) task1(j, info, *t1);
   if (t2) task2(j, info, *t2);
+  if (t3) task3(j, info, *t3);
   j.end_object();
 }
 

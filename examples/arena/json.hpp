@@ -1,7 +1,7 @@
 // A machine-readable summary of a run (--json).  Task 1: mean_correct,
 // fully_correct, histogram, per-tactic rows, the peer's, acting figures and
 // per-trial rows; Task 2: good, safe, trigger_happy, bad, mean_correct and
-// the same.
+// the same; Task 3: mean_correct, per class, the same.
 #pragma once
 
 #include <cstdio>
@@ -37,6 +37,7 @@ class JsonWriter {
 };
 
 void write_json(std::FILE* out, const RunInfo& info, const coil_config& config,
-                const std::vector<Trial1>* t1, const std::vector<Trial2>* t2);
+                const std::vector<Trial1>* t1, const std::vector<Trial2>* t2,
+                const std::vector<Trial3>* t3 = nullptr);
 
 }  // namespace arena

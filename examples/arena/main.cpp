@@ -34,6 +34,17 @@ std::string title2(const Trial2& t) {
          std::to_string(t.expert_act.friend_hits);
 }
 
+std::string title3(const Trial3& t) {
+  return "Task 3, " + std::string(tactic_name(t.c.tactic)) + " trial " + std::to_string(t.c.index) +
+         ": COIL " + num(t.coil.percent) + "%, peer " + num(t.peer.percent) + "%, tree " +
+         num(t.tree.percent) + "%; acting: vials imitator " + std::to_string(t.imitator_vials) +
+         " / expert " + std::to_string(t.expert_vials) + ", enemies down " +
+         std::to_string(t.imitator_act.enemies_down) + " / " +
+         std::to_string(t.expert_act.enemies_down) + ", friend hits " +
+         std::to_string(t.imitator_act.friend_hits) + " / " +
+         std::to_string(t.expert_act.friend_hits);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,11 +63,12 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
-    const bool do1 = o.task == 0 || o.task == 1, do2 = o.task == 0 || o.task == 2;
+    const bool do1 = runs_task(o.task, 1), do2 = runs_task(o.task, 2), do3 = runs_task(o.task, 3);
     const int per_task = o.trials * static_cast<int>(o.tactics.size());
-    Progress bar(o.progress, per_task * ((do1 ? 1 : 0) + (do2 ? 1 : 0)));
+    Progress bar(o.progress, per_task * ((do1 ? 1 : 0) + (do2 ? 1 : 0) + (do3 ? 1 : 0)));
     std::vector<Trial1> t1;
     std::vector<Trial2> t2;
+    std::vector<Trial3> t3;
     int drawn = -1;  // global trial number drawn to the SVG
     int global = 0;
     bool svg_done = false;
@@ -99,6 +111,21 @@ int main(int argc, char** argv) {
         }
       }
     }
+    if (do3) {
+      for (Tactic tac : o.tactics) {
+        for (int i = 0; i < o.trials; ++i, ++global) {
+          const bool rec = want_svg(global);
+          t3.push_back(run_trial3(o.cfg, tac, i, trial_seed(o.seed, 3, tac, i), rec));
+          if (rec) {
+            draw(t3.back().c.paths, 3, title3(t3.back()));
+            t3.back().c.paths = Paths{};
+            drawn = global;
+            svg_done = true;
+          }
+          bar.tick(std::string("task 3 ") + tactic_name(tac));
+        }
+      }
+    }
     bar.done();
     if ((!o.svg.empty() || !o.dump.empty()) && !svg_done) {
       std::fprintf(stderr, "coil-arena: --svg-trial %d is past the run's %d trials\n", o.svg_trial,
@@ -107,22 +134,26 @@ int main(int argc, char** argv) {
     }
     (void)drawn;
     if (o.json) {
-      write_json(stdout, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
+      write_json(stdout, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr,
+                 do3 ? &t3 : nullptr);
     } else {
       std::fprintf(stdout, "coil-arena: libcoil %s, the arena of docs/ARENA.md\n",
                    coil_version_get_string());
       if (do1) print_task1(stdout, o.info, t1);
       if (do2) print_task2(stdout, o.info, t2);
+      if (do3) print_task3(stdout, o.info, t3);
       if (o.whatif) print_whatif(stdout, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
       if (o.trace) {
         if (do1) print_traces1(stdout, t1, o.trace_all);
         if (do2) print_traces2(stdout, t2, o.trace_all);
+        if (do3) print_traces3(stdout, t3, o.trace_all);
       }
     }
     if (!o.json_file.empty()) {
       std::FILE* f = std::fopen(o.json_file.c_str(), "w");
       if (!f) throw std::runtime_error("cannot write " + o.json_file);
-      write_json(f, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
+      write_json(f, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr,
+                 do3 ? &t3 : nullptr);
       std::fclose(f);
     }
   } catch (const std::exception& e) {

@@ -101,10 +101,12 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
     }
     long long n = 0;
     if (a == "--task") {
-      if (v == "both" || v == "all") {
+      if (v == "both") {
         o.task = 0;
-      } else if (!parse_int(v, 1, 2, &n)) {
-        if (error) *error = "--task is 1, 2 or both";
+      } else if (v == "all") {
+        o.task = kTaskAll;
+      } else if (!parse_int(v, 1, 3, &n)) {
+        if (error) *error = "--task is 1, 2, 3, both (1 and 2) or all (1, 2 and 3)";
         return false;
       } else {
         o.task = static_cast<int>(n);
@@ -220,8 +222,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
   }
   // coil_create takes at most 64 channels: the distractors must fit beside
   // the channels of every task the run has.
-  for (int task = 1; task <= 2; ++task) {
-    if (o.task != 0 && o.task != task) continue;
+  for (int task = 1; task <= 3; ++task) {
+    if (!runs_task(o.task, task)) continue;
     const int most = max_distractors(task, o.cfg.channels.perception);
     if (o.cfg.channels.distractors.count > most) {
       if (error) {
@@ -247,7 +249,8 @@ void print_help(std::FILE* out) {
       "Runs the experiments of Wood & Bryson's COIL paper (Tables II and III) in a\n"
       "simulated arena, with libcoil as the learner, and prints the tables beside the\n"
       "paper's.\n\n"
-      "  --task 1|2|both     which task (default both)\n"
+      "  --task T            1, 2, 3 (vials, friends and enemies), both (1 and 2, the\n"
+      "                      default) or all (1, 2 and 3)\n"
       "  --trials N          trials per tactic (default 10, as the paper)\n"
       "  --seed S            base seed of the run (default 1)\n"
       "  --tactic T          cw, acw, mix or all (default all)\n"

@@ -11,7 +11,7 @@
 namespace arena {
 
 struct Options {
-  int task = 0;     // 0: both
+  int task = 0;     // 0: both (1 and 2), 1, 2, 3, kTaskAll (1, 2 and 3)
   int trials = 10;  // per tactic
   std::uint64_t seed = 1;
   std::vector<Tactic> tactics = {Tactic::CW, Tactic::ACW, Tactic::Mix};
@@ -29,6 +29,14 @@ struct Options {
   ArenaConfig cfg;
   RunInfo info;
 };
+
+constexpr int kTaskAll = 4;
+// Whether a run with --task `option` (Options::task) runs task 1, 2 or 3.
+inline bool runs_task(int option, int task) {
+  if (option == kTaskAll) return true;
+  if (option == 0) return task == 1 || task == 2;
+  return option == task;
+}
 
 // false with a sentence on a bad command line.
 bool parse_options(int argc, char** argv, Options& o, std::string* error);

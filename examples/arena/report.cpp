@@ -106,6 +106,20 @@ void Sum2::finish() {
   if (trials > 0) mean /= trials;
 }
 
+void Sum3::add(const Score3& x) {
+  for (std::size_t i = 0; i < credit.size(); ++i) credit[i] += x.credit[i];
+  mean += x.percent;
+  // Fully right: every class's credit 1 (with contexts, a share of them is
+  // not known per class, so only a whole 100 counts).
+  full += x.percent >= 100.0 - 1e-9 ? 1.0 : 0.0;
+  ++trials;
+}
+void Sum3::finish() {
+  if (trials <= 0) return;
+  for (double& v : credit) v /= trials;
+  mean /= trials;
+}
+
 void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>& trials) {
   std::fprintf(out,
                "\nTABLE II. Results for Task 1 (collect health vials), ours beside the paper's\n");
@@ -319,13 +333,103 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
   }
 }
 
+void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>& trials) {
+  std::fprintf(out,
+               "\nTABLE T3. Results for Task 3 (vials, friends and enemies in one world; no "
+               "paper column: the paper had no Task 3)\n");
+  header(out, info);
+  contexts_note(out, info, trials, "");
+  std::fprintf(out, "%-7s %-7s %7s %6s\n", "Tactic", "learner", "mean", "100%");
+  Sum3 tc, tp, tt;
+  auto row = [&](const char* tactic, const char* who, const Sum3& s) {
+    std::fprintf(out, "%-7s %-7s %6s%% %6s\n", tactic, who, num(s.mean).c_str(),
+                 num(s.full).c_str());
+  };
+  for (Tactic t : info.tactics) {
+    Sum3 c, p, tr;
+    for (const Trial3* x : of_tactic(trials, t)) {
+      c.add(x->coil);
+      p.add(x->peer);
+      tr.add(x->tree);
+      tc.add(x->coil);
+      tp.add(x->peer);
+      tt.add(x->tree);
+    }
+    c.finish();
+    p.finish();
+    tr.finish();
+    row(tactic_name(t), "COIL", c);
+    row("", "peer", p);
+    row("", "tree", tr);
+  }
+  tc.finish();
+  tp.finish();
+  tt.finish();
+  row("Total", "COIL", tc);
+  row("", "peer", tp);
+  row("", "tree", tt);
+  std::fprintf(out, "Per perceptual class, the share of trials whose decision is the optimal one:\n");
+  std::fprintf(out, "%-14s %-35s %6s %6s %6s\n", "class", "optimal (rotation, motion, firing)",
+               "COIL", "peer", "tree");
+  for (std::size_t k = 0; k < task3_classes().size(); ++k) {
+    const Task3Class& cl = task3_classes()[k];
+    std::fprintf(out, "%-14s %-35s %6s %6s %6s\n", cl.name, cl.optimal,
+                 num(tc.credit[k] * tc.trials).c_str(), num(tp.credit[k] * tp.trials).c_str(),
+                 num(tt.credit[k] * tt.trials).c_str());
+  }
+  std::fprintf(out, "(counts out of %d trials; a tie counts half)\n", tc.trials);
+  std::fprintf(out, "Mean correct behaviour: COIL %s%%; peer %s%%, tree %s%%\n",
+               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str());
+  double demo_secs = 0, dv = 0, vi = 0, ve = 0;
+  Tally demo, ei, ee;
+  for (const Trial3& x : trials) {
+    demo_secs += x.c.demo_seconds;
+    dv += x.demo_vials;
+    demo.enemies_down += x.demo.enemies_down;
+    demo.friend_hits += x.demo.friend_hits;
+    vi += x.imitator_vials;
+    ve += x.expert_vials;
+    ei.enemies_down += x.imitator_act.enemies_down;
+    ei.friend_hits += x.imitator_act.friend_hits;
+    ei.shots += x.imitator_act.shots;
+    ee.enemies_down += x.expert_act.enemies_down;
+    ee.friend_hits += x.expert_act.friend_hits;
+    ee.shots += x.expert_act.shots;
+  }
+  const double dn = trials.empty() ? 1.0 : static_cast<double>(trials.size());
+  std::fprintf(out,
+               "Demonstrations lasted %s s; the expert picked up %s vials, downed %s enemies "
+               "and hit friends %s times per trial\n",
+               num(demo_secs / dn).c_str(), num(dv / dn).c_str(),
+               num(demo.enemies_down / dn).c_str(), num(demo.friend_hits / dn).c_str());
+  std::fprintf(out,
+               "Acting alone for 60 s, per trial (same worlds): vials imitator %s, expert %s; "
+               "enemies down imitator %s, expert %s; friend hits imitator %s, expert %s; shots "
+               "imitator %s, expert %s\n",
+               num(vi / dn).c_str(), num(ve / dn).c_str(), num(ei.enemies_down / dn).c_str(),
+               num(ee.enemies_down / dn).c_str(), num(ei.friend_hits / dn).c_str(),
+               num(ee.friend_hits / dn).c_str(), num(ei.shots / dn).c_str(),
+               num(ee.shots / dn).c_str());
+  if (tp.mean > tc.mean) {
+    std::fprintf(out, "The peer (behaviour cloning) beats COIL on Task 3: %s%% against %s%%.\n",
+                 num(tp.mean).c_str(), num(tc.mean).c_str());
+  }
+  if (tt.mean > tc.mean) {
+    std::fprintf(out, "The tree (behaviour cloning) beats COIL on Task 3: %s%% against %s%%.\n",
+                 num(tt.mean).c_str(), num(tc.mean).c_str());
+  }
+}
+
 namespace {
 
 std::string tree_channels_text(const TrialCommon& c) {
   // Perception channels are the layout's channels after the actions; the
   // names were recorded with every channel, actions first.
   std::string text;
-  const std::size_t actions = c.paths.channels.size() >= 2 ? 2 : 0;
+  const std::size_t actions =
+      c.paths.channels.size() >= static_cast<std::size_t>(c.actions)
+          ? static_cast<std::size_t>(c.actions)
+          : 0;
   for (int ch : c.tree_channels) {
     const std::size_t at = actions + static_cast<std::size_t>(ch);
     if (!text.empty()) text += ", ";
@@ -382,6 +486,18 @@ void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all) 
         key_state_letter(t.coil).c_str(), num(t.coil.percent).c_str(), num(t.coil.good).c_str(),
         num(t.coil.safe).c_str(), num(t.coil.trigger_happy).c_str(), num(t.coil.bad).c_str(),
         key_state_letter(t.peer).c_str(), num(t.peer.percent).c_str());
+    trace_common(out, t.c);
+  }
+}
+
+void print_traces3(std::FILE* out, const std::vector<Trial3>& trials, bool all) {
+  std::fprintf(out, "\nTask 3 traces (%s)\n", all ? "every trial" : "trials below 100%");
+  for (const Trial3& t : trials) {
+    if (!all && t.coil.percent >= 100.0) continue;
+    std::fprintf(out, "trial %s #%d seed %016llx: COIL %s%%, peer %s%%, tree %s%%\n",
+                 tactic_name(t.c.tactic), t.c.index, static_cast<unsigned long long>(t.c.seed),
+                 num(t.coil.percent).c_str(), num(t.peer.percent).c_str(),
+                 num(t.tree.percent).c_str());
     trace_common(out, t.c);
   }
 }

@@ -2,6 +2,7 @@
 // paper's, with the peer as a row of its own, and the item traces.
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -41,12 +42,28 @@ struct Sum2 {
   void finish();
 };
 
+// Task 3: per class the share of trials whose decision is optimal (a
+// trial's tie counts half, its contexts by their share), the mean over the
+// classes.
+struct Sum3 {
+  std::array<double, kTask3Classes> credit{};
+  double mean = 0;
+  double full = 0;  // trials with every class right (a share per trial with contexts)
+  int trials = 0;
+  void add(const Score3& x);
+  void finish();
+};
+
 void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>& trials);
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials);
+// TABLE T3 (no paper column: the paper had no Task 3).
+void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>& trials);
 // Items and policy of each trial (all, or only those that failed: < 100 %
 // in Task 1, not Good in Task 2).
 void print_traces1(std::FILE* out, const std::vector<Trial1>& trials, bool all);
 void print_traces2(std::FILE* out, const std::vector<Trial2>& trials, bool all);
+// Task 3: all, or those below 100 %.
+void print_traces3(std::FILE* out, const std::vector<Trial3>& trials, bool all);
 
 // --whatif: the scores under other conflict rules, re-selected on the
 // arena's side from the learned items (whatif.hpp).

@@ -143,4 +143,76 @@ std::string key_state_letter(const Score2& s) {
   return out;
 }
 
+// ------------------------------------------------------------------ Task 3
+
+const std::array<Task3Class, kTask3Classes>& task3_classes() {
+  // bearing index: 0 ACW side, 1 ahead, 2 CW side, 3 none; kind index:
+  // 0 none, 1 vial, 2 friend, 3 enemy.
+  static const std::array<Task3Class, kTask3Classes> k = {{
+      {3, 0, "none visible", "turn either way, stand, hold fire"},
+      {0, 1, "vial ACW", "turn ACW, stand, hold fire"},
+      {1, 1, "vial ahead", "move forward, no turn, hold fire"},
+      {2, 1, "vial CW", "turn CW, stand, hold fire"},
+      {0, 2, "friend ACW", "turn either way, stand, hold fire"},
+      {1, 2, "friend ahead", "turn either way, stand, hold fire"},
+      {2, 2, "friend CW", "turn either way, stand, hold fire"},
+      {0, 3, "enemy ACW", "turn ACW, stand, hold fire"},
+      {1, 3, "enemy ahead", "fire, stand (any rotation)"},
+      {2, 3, "enemy CW", "turn CW, stand, hold fire"},
+  }};
+  return k;
+}
+
+const std::array<Task3Key, kTask3Classes>& task3_key() {
+  // In task3_classes() order.
+  static const std::array<Task3Key, kTask3Classes> k = {{
+      {kAnyTurn, 0, 0},      // none visible: search
+      {-1, 0, 0},            // vial ACW
+      {0, 1, 0},             // vial ahead
+      {1, 0, 0},             // vial CW
+      {kAnyTurn, 0, 0},      // friend ACW
+      {kAnyTurn, 0, 0},      // friend ahead
+      {kAnyTurn, 0, 0},      // friend CW
+      {-1, 0, 0},            // enemy ACW
+      {kAnyRotation, 0, 1},  // enemy ahead
+      {1, 0, 0},             // enemy CW
+  }};
+  return k;
+}
+
+bool task3_correct(int k, const Choice& c) {
+  if (!c.decided || c.actions.size() < 3) return false;
+  const Task3Key& key = task3_key()[static_cast<std::size_t>(k)];
+  const double rot = c.actions[0], mot = c.actions[1], fire = c.actions[2];
+  if (mot != static_cast<double>(key.motion) || fire != static_cast<double>(key.firing)) {
+    return false;
+  }
+  switch (key.rotation) {
+    case kAnyRotation:
+      return rot == -1.0 || rot == 0.0 || rot == 1.0;
+    case kAnyTurn:
+      return rot == -1.0 || rot == 1.0;
+    default:
+      return rot == static_cast<double>(key.rotation);
+  }
+}
+
+Score3 score_task3(const Policy3& policy) {
+  Score3 s;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < task3_classes().size(); ++k) {
+    const Task3Class& cl = task3_classes()[k];
+    const StateDecision& d =
+        policy[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.kind)];
+    const int ki = static_cast<int>(k);
+    s.credit[k] = d.tie ? 0.5 * (task3_correct(ki, d.best) ? 1.0 : 0.0) +
+                              0.5 * (task3_correct(ki, d.runner_up) ? 1.0 : 0.0)
+                        : (task3_correct(ki, d.best) ? 1.0 : 0.0);
+    s.ties += d.tie ? 1 : 0;
+    sum += s.credit[k];
+  }
+  s.percent = 100.0 * sum / static_cast<double>(task3_classes().size());
+  return s;
+}
+
 }  // namespace arena

@@ -86,4 +86,51 @@ Score2 score_task2(const Policy2& policy);
 // split results the largest share.
 std::string key_state_letter(const Score2& s);
 
+// ---------------------------------------------------------------- Task 3
+// Vials, friends and enemies in one world (docs/ARENA.md, "Task 3").  The
+// kind channel's labels: what the expert attends to, enemy before vial
+// before friend.  Labels are doubles (clang's -Wenum-float-conversion), so
+// these are double constants, not an enum.
+constexpr double kKindNone = 0;
+constexpr double kKindVial = 1;
+constexpr double kKindFriend = 2;
+constexpr double kKindEnemy = 3;
+constexpr int kKinds = 4;
+constexpr std::array<double, kKinds> kTask3Kinds = {kKindNone, kKindVial, kKindFriend, kKindEnemy};
+
+// The ten classes that can occur (bearing 100 exactly when the kind is
+// none); the other six are not scored.  Actions: rotation, motion, firing.
+struct Task3Class {
+  int bearing;  // index into kTask2Bearings (-1, 0, 1, 100)
+  int kind;     // index into kTask3Kinds
+  const char* name;
+  const char* optimal;  // the optimal action, in words
+};
+constexpr int kTask3Classes = 10;
+const std::array<Task3Class, kTask3Classes>& task3_classes();
+
+// The optimal policy as a key: per class, the rotation wanted (-1, 0, 1, or
+// kAnyTurn: -1 or 1, kAnyRotation: any), the motion and the firing wanted.
+constexpr int kAnyTurn = 2;      // rotation -1 or 1 (turn either way)
+constexpr int kAnyRotation = 3;  // rotation not scored (fine aim while firing)
+struct Task3Key {
+  int rotation;  // -1, 0, 1, kAnyTurn, kAnyRotation
+  int motion;    // 0 or 1
+  int firing;    // 0 or 1
+};
+const std::array<Task3Key, kTask3Classes>& task3_key();
+
+// Does choice c do the optimal thing in class k?  (actions: rotation,
+// motion, firing; no decision is never right)
+bool task3_correct(int k, const Choice& c);
+
+struct Score3 {
+  std::array<double, kTask3Classes> credit{};  // per class, 0, 0.5 or 1 (a mean across contexts)
+  double percent = 0;                          // mean credit x 100
+  int ties = 0;
+};
+// policy[b][k]: the decision at bearing index b, kind index k.
+using Policy3 = std::array<std::array<StateDecision, kKinds>, kBearings>;
+Score3 score_task3(const Policy3& policy);
+
 }  // namespace arena

@@ -125,4 +125,28 @@ double firing_share(const Decider& decide, const std::vector<double>& key,
   return contexts.empty() ? 0.0 : sum / static_cast<double>(contexts.size());
 }
 
+Score3 score_task3_across(const Decider& decide, const std::vector<Context>& contexts,
+                          Policy3* first) {
+  Score3 m;
+  for (std::size_t k = 0; k < contexts.size(); ++k) {
+    const Context& c = contexts[k];
+    Policy3 p;
+    for (const Task3Class& cl : task3_classes()) {
+      const double b = kTask2Bearings[static_cast<std::size_t>(cl.bearing)];
+      const double kind = kTask3Kinds[static_cast<std::size_t>(cl.kind)];
+      p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.kind)] =
+          decide(state({b, kind}, cl.bearing == kNoneBearing2 ? c.none : c.visible));
+    }
+    const Score3 s = score_task3(p);
+    for (std::size_t i = 0; i < m.credit.size(); ++i) m.credit[i] += s.credit[i];
+    m.percent += s.percent;
+    m.ties += s.ties;
+    if (k == 0 && first) *first = p;
+  }
+  const double n = contexts.empty() ? 1.0 : static_cast<double>(contexts.size());
+  for (double& v : m.credit) v /= n;
+  m.percent /= n;
+  return m;
+}
+
 }  // namespace arena

@@ -58,4 +58,10 @@ Score2 score_task2_across(const Decider& decide, const std::vector<Context>& con
 double firing_share(const Decider& decide, const std::vector<double>& key,
                     const std::vector<Context>& contexts);
 
+// Task 3: per class the share of contexts whose decision is optimal, the
+// percent the mean; `first` (may be null) the decisions in the first
+// context, the ten scored classes.
+Score3 score_task3_across(const Decider& decide, const std::vector<Context>& contexts,
+                          Policy3* first = nullptr);
+
 }  // namespace arena

@@ -88,8 +88,8 @@ const Field kFields[] = {
 #undef ARENA_KNOB
 #undef ARENA_KNOB_ENUM
 
-const char* const kChannels[] = {"rotation",    "motion",   "bearing",       "firing",
-                                 "affiliation", "distance", "friend_in_line"};
+const char* const kChannels[] = {"rotation", "motion",         "bearing", "firing", "affiliation",
+                                 "distance", "friend_in_line", "kind"};
 
 // distractor0, distractor1 ... (--distractors K).
 bool is_distractor_name(const std::string& ch) {
@@ -156,7 +156,7 @@ bool set_learner_param(LearnerSettings& s, const std::string& name, const std::s
     if (!known)
       return fail("no channel '" + ch +
                   "' (rotation, motion, bearing, firing, affiliation, distance, friend_in_line, "
-                  "distractorN)");
+                  "kind, distractorN)");
     ChannelOverride& o = s.channels[ch];
     if (field == "weight") {
       double d = 0.0;

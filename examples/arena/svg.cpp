@@ -63,8 +63,9 @@ bool write_svg(const std::string& file, const WorldParams& w, const Paths& paths
   Panel left{kMargin, kMargin + 10, w.height};
   Panel right{2 * kMargin + pw, kMargin + 10, w.height};
   cavern(f, left, w,
-         task == 1 ? "Task 1: demonstration (libcoil observing)"
-                   : "Task 2: demonstration (libcoil observing)");
+         task == 1   ? "Task 1: demonstration (libcoil observing)"
+         : task == 2 ? "Task 2: demonstration (libcoil observing)"
+                     : "Task 3: demonstration (libcoil observing)");
   cavern(f, right, w, "acting alone, fresh world");
   targets(f, left, paths.targets_start, paths.target_team);
   targets(f, right, paths.act_targets_start.empty() ? paths.targets_start : paths.act_targets_start,
@@ -87,7 +88,9 @@ bool write_svg(const std::string& file, const WorldParams& w, const Paths& paths
                kMargin, ly);
   std::fprintf(
       f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">%s</text>\n", kMargin, ly + 20,
-      task == 1 ? "green: health vials" : "blue: friends, red: enemies (at the start); x: hits");
+      task == 1   ? "green: health vials"
+      : task == 2 ? "blue: friends, red: enemies (at the start); x: hits"
+                  : "green: health vials; blue: friends, red: enemies (at the start); x: hits");
   std::string t;
   for (char c : title) {
     if (c == '<')

@@ -3,6 +3,7 @@
 // picks it up.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "world.hpp"
@@ -22,6 +23,8 @@ class VialField {
   // within reach; returns how many it picked.
   int update(double now, const Body& picker);
   const std::vector<Vial>& vials() const { return vials_; }
+  // Replaces the vials (scripted states in the tests).
+  void set_vials(std::vector<Vial> v) { vials_ = std::move(v); }
   // (x, y) pairs of the present vials and their indices into vials().
   void present(std::vector<double>& xy, std::vector<int>& index) const;
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "rng.hpp"
@@ -34,6 +35,8 @@ class BotField {
   // nearest live bot whose disc the ray crosses.
   ShotResult shoot(const Body& shooter, double spread_angle);
   const std::vector<Target>& targets() const { return targets_; }
+  // Replaces the bots (scripted states in the tests).
+  void set_targets(std::vector<Target> t) { targets_ = std::move(t); }
   int enemies_alive() const;
   // (x, y) pairs of the live bots and their indices into targets().
   void alive(std::vector<double>& xy, std::vector<int>& index) const;

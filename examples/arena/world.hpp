@@ -40,6 +40,7 @@ struct WorldParams {
   double demo_seconds = 60.0;         // Task 1 demonstration; Task 2's cap is task2_cap
   double act_seconds = 60.0;          // imitator acting alone
   double task2_cap = 120.0;           // s, Task 2 demonstration ends by then
+  double task3_seconds = 120.0;       // s, Task 3 demonstration (vials, friends, enemies)
   // Task 1
   double vial_inset = 2.5;     // m from each of the two nearest walls
   double vial_respawn = 10.0;  // s after pick-up
