@@ -1,5 +1,6 @@
--- Minimal libcoil from LuaJIT: watch the Task 1 demonstration, print the
--- learned policy.  Run: LUA_PATH='bindings/lua/?.lua;;' luajit examples/lua/task1.lua
+-- Minimal libcoil from LuaJIT: watch the Task 1 demonstration with the
+-- defaults, print the learned policy (expected.txt, exactly).
+-- Run: LUA_PATH='bindings/lua/?.lua;;' luajit examples/lua/task1.lua
 local coil = require "coil"
 
 local OUTCOME = { [0] = "none", "matched", "repeated", "no match", "random", "held" }

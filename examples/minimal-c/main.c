@@ -1,4 +1,5 @@
-/* Minimal libcoil: watch the Task 1 demonstration, print the learned policy. */
+/* Minimal libcoil: watch the Task 1 demonstration (../demo/task1_demo.txt, or the file named
+   by the first argument) with the defaults, print the learned policy: expected.txt, exactly. */
 #include <coil/coil.h>
 #include <stdio.h>
 

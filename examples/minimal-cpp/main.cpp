@@ -1,5 +1,7 @@
-// Minimal libcoil through the C++ facade: watch the Task 1 demonstration,
-// print the learned policy.  Builds with or without exceptions.
+// Minimal libcoil through the C++ facade: watch the Task 1 demonstration
+// (../demo/task1_demo.txt, or the file named by the first argument) with the
+// defaults, print the learned policy: expected.txt, exactly.  Builds with or
+// without exceptions.
 #include <coil/coil.hpp>
 #include <cstdio>
 #include <fstream>

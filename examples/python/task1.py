@@ -1,5 +1,6 @@
-"""Minimal libcoil from Python: watch the Task 1 demonstration, print the
-learned policy.  Run: PYTHONPATH=bindings/python python3 examples/python/task1.py"""
+"""Minimal libcoil from Python: watch the Task 1 demonstration with the
+defaults, print the learned policy (expected.txt, exactly).
+Run: PYTHONPATH=bindings/python python3 examples/python/task1.py"""
 
 import os
 import sys
