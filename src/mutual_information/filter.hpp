@@ -1,33 +1,19 @@
 // Mutual-information filtering (DESIGN.md step 5): finds the candidate and
 // the pair of radii whose A-unit and P-category have the highest mutual
 // information, makes it an item, absorbs what it covers, and repeats while
-// the best clears the threshold.
+// the best clears the threshold.  Exactly the literal procedure's answer,
+// far faster: docs/MI_FILTER.md.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 
 #include "model/space.hpp"
+#include "mutual_information/mi_score.hpp"
 #include "mutual_information/mtm.hpp"
 #include "support/arena.hpp"
 
 namespace coil {
-
-struct MiParams {
-  double kappa = 10.0;
-  double threshold = 0.0;
-  int smoothing = 0;  // COIL_SMOOTHING_*
-  int measure = 0;    // COIL_MI_*
-  // Never take a P-radius at which the seed's P-category holds every
-  // perceptual state of its span (SideSpace::farthest_pure_distance).
-  bool skip_universal_categories = false;
-};
-
-// The score of one 2x2 table: n11 candidates inside both spheres, n1x inside
-// the A-unit, nx1 inside the P-category, n in all.  Returns -infinity when
-// the configuration is not positively associated (n11 * n <= n1x * nx1).
-double mi_score(std::uint32_t n11, std::uint32_t n1x, std::uint32_t nx1, std::uint32_t n,
-                const MiParams& params);
 
 // One item the filter chose.
 struct NewItem {

@@ -1,12 +1,13 @@
 // The score of one 2x2 table (DESIGN.md step 5): mutual information in bits
 // of the smoothed joint against the observed margins, optionally divided by
-// the smaller margin entropy (the uncertainty coefficient).
+// the smaller margin entropy (COIL_MI_NORMALISED_MIN).
+#include "mutual_information/mi_score.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "coil/coil_experimental.h"  // COIL_SMOOTHING_*
-#include "mutual_information/filter.hpp"
 
 namespace coil {
 
