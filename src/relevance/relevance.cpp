@@ -1,5 +1,6 @@
 #include "relevance/relevance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -95,12 +96,13 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   anchored_onsets_ = arena.alloc_array<double>(total * strata_);
   score_ = arena.alloc_array<double>(np_);
   marginal_ = arena.alloc_array<double>(np_);
-  scratch_ = arena.alloc_array<double>(kMaxLabels);
+  scratch_ = arena.alloc_array<double>(6 * std::size_t(kMaxLabels) + 2);
   for (std::uint32_t c = 0; score_ && marginal_ && c < np_; ++c)
     score_[c] = marginal_[c] = -std::numeric_limits<double>::infinity();
   relevant_ = collected_ = 0;
   capped_ = 0;
   anchor_ = -1;
+  update_credit_ = 0.0;
   return arena.measuring_only() ||
          (pair_offset_ && seconds_ && onsets_ && open_runs_ && run_sums_ && run_label_ &&
           anchored_seconds_ && anchored_onsets_ && score_ && marginal_ && scratch_);
@@ -188,40 +190,66 @@ double Relevance::dispersion(std::uint32_t pair, std::uint32_t x, std::uint32_t 
 double Relevance::onset_g(std::uint32_t pair, std::uint32_t la, std::uint32_t lc,
                           const double* seconds, const double* onsets, std::size_t row,
                           std::size_t column, double* df) const {
+  // Per x: the onsets into x, the time x could have started (a not x), the
+  // labels of c with such time, and G.  The time at (x, y) is the column's
+  // total without row x, from prefix and suffix sums (no cancellation), so
+  // one table costs O(la lc): a linear function of Relevance::cells, the
+  // bound checked at create.
+  double* onsets_x = scratch_;
+  double* time_x = scratch_ + kMaxLabels;
+  double* seen_x = scratch_ + 2 * kMaxLabels;
+  double* g_x = scratch_ + 3 * kMaxLabels;
+  double* prefix = scratch_ + 4 * kMaxLabels;      // la + 1
+  double* suffix = scratch_ + 5 * kMaxLabels + 1;  // la + 1
+  auto open_times = [&](std::uint32_t y) {
+    prefix[0] = 0.0;
+    for (std::uint32_t x = 0; x < la; ++x) {
+      const double v = seconds[x * row + y * column];
+      prefix[x + 1] = prefix[x] + (v > 0.0 ? v : 0.0);  // the open record may owe a tick
+    }
+    suffix[la] = 0.0;
+    for (std::uint32_t x = la; x-- > 0;) {
+      const double v = seconds[x * row + y * column];
+      suffix[x] = suffix[x + 1] + (v > 0.0 ? v : 0.0);
+    }
+  };
+  for (std::uint32_t x = 0; x < la; ++x) onsets_x[x] = time_x[x] = seen_x[x] = g_x[x] = 0.0;
+  for (std::uint32_t y = 0; y < lc; ++y) {
+    open_times(y);
+    for (std::uint32_t x = 0; x < la; ++x) {
+      const double open = prefix[x] + suffix[x + 1];
+      time_x[x] += open;
+      seen_x[x] += open > 0.0;
+      onsets_x[x] += onsets[x * row + y * column];
+    }
+  }
+  for (std::uint32_t y = 0; y < lc; ++y) {
+    open_times(y);
+    for (std::uint32_t x = 0; x < la; ++x) {
+      const double n = onsets[x * row + y * column];
+      const double open = prefix[x] + suffix[x + 1];
+      if (n > 0.0 && open > 0.0 && time_x[x] > 0.0)
+        g_x[x] += 2.0 * n * std::log(n * time_x[x] / (onsets_x[x] * open));
+    }
+  }
   double g = 0.0;
   for (std::uint32_t x = 0; x < la; ++x) {
-    // Time x could have started at each label of c: while a was not x.
-    double onsets_x = 0.0, time_x = 0.0;
-    std::uint32_t seen = 0;
-    for (std::uint32_t y = 0; y < lc; ++y) {
-      double open = 0.0;
-      for (std::uint32_t other = 0; other < la; ++other)
-        if (other != x) {
-          const double v = seconds[other * row + y * column];
-          open += v > 0.0 ? v : 0.0;  // the record now open may owe a tick
-        }
-      scratch_[y] = open;
-      time_x += open;
-      onsets_x += onsets[x * row + y * column];
-      seen += open > 0.0;
-    }
-    if (!(onsets_x > 0.0) || !(time_x > 0.0) || seen < 2) continue;
-    double gx = 0.0;
-    for (std::uint32_t y = 0; y < lc; ++y) {
-      const double n = onsets[x * row + y * column];
-      if (n > 0.0 && scratch_[y] > 0.0)
-        gx += 2.0 * n * std::log(n * time_x / (onsets_x * scratch_[y]));
-    }
+    if (!(onsets_x[x] > 0.0) || !(time_x[x] > 0.0) || seen_x[x] < 2.0) continue;
     // Onsets clustered in runs of c count as fewer: G is divided by the
     // dispersion of the counts across c's runs (the marginal one, in the
     // strata too), at least 1.
-    g += (gx > 0.0 ? gx : 0.0) / dispersion(pair, x, lc);
-    *df += double(seen - 1);
+    g += (g_x[x] > 0.0 ? g_x[x] : 0.0) / dispersion(pair, x, lc);
+    *df += seen_x[x] - 1.0;
   }
   return g;
 }
 
 void Relevance::update() {
+  const double cost = double(cells_) * (1.0 + double(strata_));
+  update_credit_ =
+      std::min(update_credit_ + kUpdateCellsPerCall, std::max(kUpdateCellsPerCall, cost));
+  if (update_credit_ < cost) return;
+  update_credit_ -= cost;
   const SideSpace& as = channels_->actions();
   const SideSpace& ps = channels_->perceptions();
   const double none = -std::numeric_limits<double>::infinity();

@@ -69,7 +69,11 @@ class Relevance {
   // Called once per change record.
   void observe(const Label* held, double seconds, const Label* next, double tick);
 
-  // Recomputes the relevant set from the evidence so far.
+  // Recomputes the relevant set from the evidence so far, called at each
+  // closing A-event.  A recomputation visits every cell; with large label
+  // counts (millions of cells) it runs only once enough calls have paid for
+  // it at kUpdateCellsPerCall each, so its cost per A-event stays bounded
+  // on average whatever the channels (small tables: every call).
   void update();
 
   // Perception-side mask of the relevant channels: those that clear the
@@ -92,6 +96,7 @@ class Relevance {
   std::int32_t anchor() const { return anchor_; }
 
   static constexpr std::uint32_t kAnchorLabels = 16;
+  static constexpr double kUpdateCellsPerCall = 8192.0;
   // Channels collected on trial, beyond the relevant ones: learning gathers
   // their candidates so that a channel that proves relevant late finds
   // them, but every collected channel splits P-segments and widens the
@@ -146,7 +151,8 @@ class Relevance {
   std::int32_t anchor_ = -1;
   double* score_ = nullptr;     // per perception channel: the larger test
   double* marginal_ = nullptr;  // per perception channel: the marginal test
-  double* scratch_ = nullptr;   // kMaxLabels doubles
+  double* scratch_ = nullptr;   // 6 kMaxLabels + 2 doubles (onset_g)
+  double update_credit_ = 0.0;  // cells' worth of recomputation paid for
   Span relevant_ = 0, collected_ = 0;
   std::uint32_t capped_ = 0;
 };
