@@ -5,7 +5,7 @@
 #    coil::coil, then coil::coil_static; minimal-cpp also with -fno-exceptions;
 #  - the C++ facade tests (tests/cpp) against the installed coil.hpp, with
 #    each compiler there is (g++, clang++).
-# Every program must print the same policy.
+# Every program must print its example's expected.txt exactly.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 prefix=$(coil_install_prefix)
@@ -70,10 +70,14 @@ run cm-cpp-shared "$work/cm-cpp-shared/coil_minimal_cpp"
 run cm-cpp-static "$work/cm-cpp-static/coil_minimal_cpp"
 run cm-cpp-noexcept "$work/cm-cpp-noexcept/coil_minimal_cpp"
 
-for name in pc-static cm-c-shared cm-c-static cm-cpp-shared cm-cpp-static cm-cpp-noexcept; do
-  diff -u "$work/pc-shared.out" "$work/$name.out" || die "$name printed another policy"
+for name in pc-shared pc-static cm-c-shared cm-c-static cm-cpp-shared cm-cpp-static cm-cpp-noexcept; do
+  example=minimal-c
+  [[ $name != cm-cpp-* ]] || example=minimal-cpp
+  diff -u --label "examples/$example/expected.txt" --label "$name (printed)" \
+    "$COIL_ROOT/examples/$example/expected.txt" "$work/$name.out" ||
+    die "$name printed other lines than examples/$example/expected.txt (- expected, + printed)"
 done
-say "all consumers print the same policy:"
+say "all consumers print their example's expected.txt:"
 sed 's/^/    /' "$work/pc-shared.out"
 
 # --- the C++ facade tests against the installed header, per compiler
