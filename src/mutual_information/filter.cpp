@@ -18,7 +18,9 @@
 // configuration never changes while items are made: it is computed once,
 // and the repetition becomes a greedy pass by (score desc, seed asc) that
 // skips seeds absorbed meanwhile.  Only seeds whose best clears the
-// threshold can ever be chosen, so only those are ranked.
+// threshold can ever be chosen, so only those are ranked.  Bought (every
+// seed searched again after each item against this, instructions in
+// mi_filter_run): 2.83-7.52x on bench_mi's MTMs, 1.62x on the arena's.
 //
 // docs/MI_FILTER.md has the argument for each step and what each
 // optimisation bought.

@@ -19,7 +19,11 @@
 //   of its AP-bucket (both buckets its own).  Everything else counts in N
 //   and is never looked at.
 //
-// What each bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought (switched off / on, instructions in mi_filter_run; bench_mi's
+// MTMs, then the arena's): groups 1.72-134x (the most where prototypes
+// repeat most, 10000 candidates of mostly pure labels), 1.40x; classes
+// 1.05-2.44x, 1.19x; buckets 1.02-1.32x, 1.13x.  docs/MI_FILTER.md has
+// every figure.
 #pragma once
 
 #include <cstddef>

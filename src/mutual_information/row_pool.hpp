@@ -4,7 +4,10 @@
 // N entries keeps their rows as they are met, so (while it lasts) those
 // too are computed once.
 //
-// What it bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought (switched off / on, instructions in mi_filter_run): 1.00-1.04x on
+// bench_mi's MTMs, 1.02x on the arena's; no CPU time difference above the
+// noise (0.79-1.03).  Kept for MTMs whose inner rows are dear (many
+// nominal channels); docs/MI_FILTER.md.
 #pragma once
 
 #include <cstddef>

@@ -2,7 +2,9 @@
 // and again (at other seeds, other radii), and mi_score is pure, so a
 // small direct-mapped memo of it saves the logarithms of tables met before.
 //
-// What it bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought (switched off / on, instructions in mi_filter_run): 0.98-1.39x on
+// bench_mi's MTMs (CPU time 1.00-1.58x), 1.13x on the arena's;
+// docs/MI_FILTER.md.
 #pragma once
 
 #include <cstddef>

@@ -3,9 +3,10 @@
 //
 // Every array of a run is indexed by candidate, group or class, and holds
 // counts of candidates, so one index type I serves them all: 16-bit while
-// N <= kSmall (the default MTM holds 384 candidates), 32-bit above.  That
-// halves most of the scratch and the memory the search streams through;
-// what it bought is in docs/MI_FILTER.md ("What each optimisation bought").
+// N <= kSmall (the default MTM holds 384 candidates), 32-bit above.
+// Bought: a quarter of the scratch (67,776 bytes against 90,048 at N = 384,
+// so of coil_memory_estimate); no CPU time difference above the noise
+// (32-bit / 16-bit 0.97-1.07 on bench_mi).  docs/MI_FILTER.md.
 #pragma once
 
 #include <cstddef>

@@ -60,7 +60,6 @@ Best best_of_seed(Work<I>& w, const SideSpace& a, const SideSpace& p, const MiPa
 
   for (std::uint32_t k = 0; k < levels_a; ++k) count[k] = 0;
   std::uint32_t lowest = levels_a;  // counts below this A-level are zero
-  std::uint32_t inside = 0;         // candidates of the AP-bucket inside the P-category
   const std::uint32_t n = w.n;
   const double universal = sp.universal;
   const bool bounded = w.bound.on();
@@ -73,7 +72,6 @@ Best best_of_seed(Work<I>& w, const SideSpace& a, const SideSpace& p, const MiPa
     for (std::uint32_t i = start[kp]; i < start[kp + 1]; ++i) {
       const std::uint32_t level = w.sweep.level[i];
       count[level] = narrow<I>(count[level] + w.sweep.weight[i]);
-      inside += w.sweep.weight[i];
       if (level < lowest) lowest = level;
     }
     const std::uint32_t nx1 = sp.within[kp];
@@ -81,9 +79,8 @@ Best best_of_seed(Work<I>& w, const SideSpace& a, const SideSpace& p, const MiPa
     for (std::uint32_t k = lowest; k < levels_a; ++k) {
       n11 += count[k];
       const std::uint32_t n1x = sa.within[k];
-      // n11 <= inside from here on while n1x only grows: no larger r_a is
-      // positively associated (and mi_score would say -infinity).
-      if (std::uint64_t(inside) * n <= std::uint64_t(n1x) * nx1) break;
+      // (No early exit once no larger r_a can be positively associated: it
+      // cost more than it saved, docs/MI_FILTER.md.)
       if (std::uint64_t(n11) * n <= std::uint64_t(n1x) * nx1) continue;  // -infinity
       // A table that cannot reach the floor cannot be the best (strict >),
       // nor matter when the best stays below the threshold.

@@ -5,9 +5,12 @@
 // its A-level when its P-level is reached, and a prefix over the A-levels
 // then gives n11 for every r_a at once.  Per seed: O(|A-bucket| +
 // |P-bucket| + |AP-bucket| + L_p L_a), against the literal O(N) count per
-// (r_a, r_p); the inner loop stops as soon as no larger r_a can be
-// positively associated, and the bound of table_bound.hpp skips the
-// logarithms of tables that cannot matter.
+// (r_a, r_p); the bound of table_bound.hpp skips the logarithms of tables
+// that cannot matter.
+//
+// Bought (switched off / on, instructions in mi_filter_run on bench_mi's
+// MTMs): 1.20-4.72x, the most on the continuous ones (many radii); the
+// arena's small MTMs 1.00x.  docs/MI_FILTER.md has every figure.
 //
 // Scores come from mi_score on the same integer counts, and the radii are
 // the same doubles the literal procedure compares with the same <=, so the

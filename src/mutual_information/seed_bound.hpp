@@ -7,7 +7,11 @@
 // 1/2)) in bits, lambda_max for COIL_MI_NORMALISED_MIN; it holds for
 // kappa >= 0.
 //
-// What it bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought: nothing measured (switched off / on, instructions in
+// mi_filter_run: 0.98-1.00x on bench_mi's MTMs, also at a 0.2-bit
+// threshold, 0.99x on the arena's): it prunes only with COIL_MI_BITS and
+// AP-buckets of a few candidates, and never with the default measure
+// (whose bound is lambda, about 1).  Kept for those; docs/MI_FILTER.md.
 #pragma once
 
 #include <cstdint>

@@ -3,7 +3,9 @@
 // kept in the pool (row_pool.hpp).  The side chosen is the one whose rows
 // cost more, by a rough count of the distance work.
 //
-// What it bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought (seeds in group order and no pool against this, instructions in
+// mi_filter_run): 1.01-1.19x on bench_mi's MTMs, 1.01x on the arena's;
+// docs/MI_FILTER.md.
 #pragma once
 
 #include <cstdint>

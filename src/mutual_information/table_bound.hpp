@@ -7,7 +7,9 @@
 // (N - nx1)) and d = n11 N - n1x nx1; COIL_MI_NORMALISED_MIN's at most that
 // divided by min(h(n1x / N), h(nx1 / N)).  It holds for kappa >= 0.
 //
-// What it bought: docs/MI_FILTER.md ("What each optimisation bought").
+// Bought (switched off / on, instructions in mi_filter_run): 1.34-2.53x on
+// bench_mi's MTMs (CPU time 1.46-3.02x), 0.98x on the arena's small ones;
+// docs/MI_FILTER.md.
 #pragma once
 
 #include <cmath>
