@@ -1,122 +1,316 @@
 --- libcoil for LuaJIT: learn a task by watching an expert play it.
 --
---   local coil = require "coil"
+--   local coil = require("coil").load("/path/to/libcoil.so.1")  -- or load() / no call
 --   local learner = coil.new{
 --     coil.action("rotation", {-1, 0, 1}, {rest = 0}),
 --     coil.action("motion", {-1, 0, 1}, {rest = 0}),
 --     coil.perception("bearing", {-1, 0, 1, 100}, {role = coil.ROLE.EVENT, initial = 100}),
 --   }
 --
--- The FFI declarations are not a copy: at load time the module reads the
--- COIL_CDEF block of the real header (coil/coil.h) and hands it to
--- ffi.cdef, so the Lua view of every struct, function and constant is the
--- header's.  Where things are looked for (first found wins):
---   library: $COIL_LIBRARY (a path), else libcoil.so.1, else "coil";
---   header:  $COIL_HEADER, else <prefix>/include/coil/coil.h next to the
---            library named by $COIL_LIBRARY, else relative to this file
---            (<prefix>/share/lua/5.1/ or the source tree's bindings/lua/),
---            else /usr/local/include, /usr/include.
+-- One file, no other file read at run time: the C declarations are shipped
+-- below (generated from include/coil/coil.h by gen_cdef.lua, checked against
+-- it by the tests).  The library is the path given to coil.load (or as
+-- `library` when this file is run as a chunk, see below), else
+-- $COIL_LIBRARY, else libcoil.so.1 through the dynamic loader; it is loaded
+-- on first use when coil.load was not called.
 --
--- The research knobs of coil/coil_experimental.h (which may change in any
--- release) are read from that header beside coil.h when it is there:
--- config = { experimental = { kappa = 1, item_prototype = coil.PROTOTYPE.SEED } }.
+-- In a sandbox with no `require` (Minetest's mod security), run the file as
+-- a chunk and hand it the FFI:
+--   local ie = minetest.request_insecure_environment()  -- in init.lua's main scope
+--   local coil = loadfile(modpath .. "/coil.lua")({ffi = ie.require("ffi"),
+--                                                   library = modpath .. "/libcoil.so.1"})
 --
--- Errors are raised as coil.Error tables {status, name, message, func}
--- (message is coil_error_get); tostring() gives one line.  Channel and
--- item indices are 1-based here (C's are 0-based).  As in C, one learner
--- belongs to one thread (Lua state) at a time; distinct ones are
--- independent.
-local ffi = require "ffi"
+-- Errors are raised as strings "coil_xxx: <sentence>" (level 0: no position
+-- prefix); coil.error_status(message) gives the status of the last one.
+-- Channel and item indices are 1-based here (C's are 0-based).  As in C, one
+-- learner belongs to one thread (Lua state) at a time.
+--
+-- Hot path: push, step, query and the feature helpers allocate nothing.
+-- step and query return the learner's own Decision table, overwritten by
+-- the next step or query (decision:copy() keeps one).
+local args = ...
+local opts = type(args) == "table" and args or {}
+local ffi = opts.ffi or require("ffi")
+local bit = opts.bit or bit or require("bit")
+local jit = opts.jit or jit  -- jit.off only; absent in some sandboxes
+local getenv = opts.getenv or (os and os.getenv)
 
 local M = { ABI_MAJOR = 1 }
 
-local function read_file(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read("*a")
-  f:close()
-  return s
-end
+-- BEGIN GENERATED DECLARATIONS (luajit bindings/lua/gen_cdef.lua, from include/coil/coil.h and
+-- coil_experimental.h's COIL_CDEF blocks: do not edit by hand)
+local CDEF = [==[
+typedef int32_t coil_status;
+enum {
+  COIL_OK = 0,
+  COIL_ERR_NULL_ARGUMENT = -1,
+  COIL_ERR_STRUCT_SIZE = -2,
+  COIL_ERR_INVALID_ARGUMENT = -3,
+  COIL_ERR_OUT_OF_MEMORY = -4,
+  COIL_ERR_UNKNOWN_CHANNEL = -5,
+  COIL_ERR_BAD_VALUE = -6,
+  COIL_ERR_TIMESTAMP = -7,
+  COIL_ERR_BUFFER_TOO_SMALL = -8,
+  COIL_ERR_WRONG_LENGTH = -9,
+  COIL_ERR_OUT_OF_RANGE = -10,
+  COIL_ERR_INTERNAL = -11,
+  COIL_ERR_NOT_FOUND = -12
+};
+enum {
+  COIL_MAX_CHANNELS = 64,
+  COIL_MAX_LABELS = 255,
+  COIL_MAX_NAME_BYTES = 255,
+  COIL_MAX_LABEL_NAMES_BYTES = 65536,
+  COIL_MAX_STRUCT_SIZE = 4096,
+  COIL_MAX_POLICY_ROWS = 1048576
+};
+enum { COIL_NO_ITEM = 0 };
+enum { COIL_KIND_ACTION = 0, COIL_KIND_PERCEPTION = 1 };
+enum {
+  COIL_ROLE_EVENT = 0,
+  COIL_ROLE_SEGMENT = 1
+};
+enum {
+  COIL_SCALE_ORDINAL = 0,
+  COIL_SCALE_NOMINAL = 1
+};
+enum { COIL_MODE_OBSERVE = 0, COIL_MODE_ACT = 1 };
+enum {
+  COIL_NO_MATCH_NONE = 0,
+  COIL_NO_MATCH_HOLD = 1,
+  COIL_NO_MATCH_RANDOM = 2
+};
+enum {
+  COIL_MI_BITS = 0,
+  COIL_MI_NORMALISED_MIN = 1
+};
+enum {
+  COIL_CONFLICT_HIGHEST_MI = 0,
+  COIL_CONFLICT_MOST_SPECIFIC = 1,
+  COIL_CONFLICT_NARROWEST = 2
+};
+enum {
+  COIL_ITEM_NONE = -1,
+  COIL_ITEM_MOTIVATION = 0,
+  COIL_ITEM_EXPECTATION = 1
+};
+enum {
+  COIL_OUTCOME_NONE = 0,
+  COIL_OUTCOME_MATCHED = 1,
+  COIL_OUTCOME_REPEATED = 2,
+  COIL_OUTCOME_NO_MATCH = 3,
+  COIL_OUTCOME_RANDOM = 4,
+  COIL_OUTCOME_HELD = 5
+};
+enum { COIL_LOG_DEBUG = 0, COIL_LOG_INFO = 1, COIL_LOG_WARNING = 2 };
+enum {
+  COIL_BEARING_ANTICLOCKWISE = -1,
+  COIL_BEARING_AHEAD = 0,
+  COIL_BEARING_CLOCKWISE = 1,
+  COIL_BEARING_NONE = 100
+};
+typedef struct coil_allocator {
+  void* (*alloc)(void* user, size_t size, size_t align);
+  void (*free)(void* user, void* ptr, size_t size, size_t align);
+  void* user;
+} coil_allocator;
+typedef void (*coil_log_fn)(void* user, int32_t level, const char* message);
+typedef struct coil_config {
+  uint32_t struct_size;
+  uint32_t stm_capacity;
+  uint32_t mtm_capacity;
+  uint32_t mtm_min;
+  uint32_t ltm_capacity;
+  uint32_t timeline_capacity;
+  uint32_t max_segments_per_subevent;
+  uint32_t max_span_channels;
+  uint32_t max_pairs_per_ap_event;
+  uint32_t max_subevents_per_event;
+  uint32_t max_relevant_channels;
+  int32_t expectation_fallback;
+  int32_t no_match_policy;
+  int32_t mi_measure;
+  int32_t conflict_rule;
+  int32_t log_level;
+  double t_a;
+  double t_p;
+  double mi_threshold;
+  double max_a_event_seconds;
+  double min_a_subevent_seconds;
+  double relevance_alpha;
+  uint64_t seed;
+  uint64_t memory_budget;
+  double experimental[8];
+  coil_allocator allocator;
+  coil_log_fn log;
+  void* log_user;
+} coil_config;
+typedef struct coil_channel_def {
+  uint32_t struct_size;
+  int32_t kind;
+  const char* name;
+  const double* labels;
+  const char* const* label_names;
+  uint32_t label_count;
+  int32_t role;
+  double rest;
+  int32_t scale;
+  int32_t snap;
+  double weight;
+} coil_channel_def;
+typedef struct coil_decision {
+  uint32_t struct_size;
+  int32_t outcome;
+  uint32_t item_id;
+  int32_t item_kind;
+  double mutual_information;
+  double* actions;
+  uint32_t actions_capacity;
+  uint32_t action_count;
+} coil_decision;
+typedef struct coil_policy_table {
+  uint32_t struct_size;
+  uint32_t row_capacity;
+  uint32_t row_count;
+  uint32_t perception_count;
+  uint32_t action_count;
+  uint32_t reserved0;
+  double* perception;
+  double* actions;
+  int32_t* outcome;
+  uint32_t* item_id;
+  double* mutual_information;
+  double* runner_up_actions;
+  uint32_t* runner_up_item_id;
+  double* runner_up_mutual_information;
+} coil_policy_table;
+typedef struct coil_item_info {
+  uint32_t struct_size;
+  uint32_t id;
+  int32_t kind;
+  uint32_t support;
+  uint64_t a_span;
+  uint64_t p_span;
+  double radius_a;
+  double radius_p;
+  double mutual_information;
+  double created_at;
+  double* prototype;
+  uint32_t prototype_capacity;
+  uint32_t prototype_count;
+} coil_item_info;
+typedef struct coil_stats {
+  uint32_t struct_size;
+  uint32_t reserved0;
+  uint64_t ticks;
+  uint64_t a_events;
+  uint64_t a_events_cut;
+  uint64_t p_events;
+  uint64_t ap_events;
+  uint64_t stm_evicted;
+  uint64_t candidates;
+  uint64_t candidates_evicted;
+  uint64_t mi_runs;
+  uint64_t items;
+  uint64_t items_merged;
+  uint64_t items_evicted;
+  uint64_t timeline_evicted;
+  uint64_t subevents_dropped;
+  uint64_t pairs_dropped;
+  uint64_t decisions;
+  uint64_t arena_bytes;
+  uint64_t arena_bytes_in_use;
+  uint64_t arena_high_water;
+  uint64_t allocator_calls;
+  uint64_t relevant_channels;
+  uint64_t relevant_capped;
+  uint64_t span_sizes_dropped;
+  uint64_t clock_resets;
+} coil_stats;
+typedef struct coil_view_cone {
+  uint32_t struct_size;
+  uint32_t reserved0;
+  double half_angle;
+  double ahead_half_angle;
+  double range;
+} coil_view_cone;
+typedef struct coil_t coil_t;
+uint32_t coil_version_get(void);
+const char* coil_version_get_string(void);
+const char* coil_status_get_string(coil_status status);
+const char* coil_error_get(const coil_t* coil);
+coil_status coil_config_init(coil_config* config, uint32_t struct_size);
+coil_status coil_channel_def_init(coil_channel_def* def, uint32_t struct_size);
+coil_status coil_memory_estimate(const coil_config* config,
+                                          const coil_channel_def* channels, uint32_t channel_count,
+                                          uint64_t* out_bytes);
+coil_status coil_create(const coil_config* config, const coil_channel_def* channels,
+                                 uint32_t channel_count, coil_t** out);
+coil_status coil_destroy(coil_t* coil);
+coil_status coil_channel_count(const coil_t* coil, uint32_t* out_count);
+coil_status coil_channel_find(const coil_t* coil, const char* name, uint32_t* out_index);
+coil_status coil_channel_get_kind(const coil_t* coil, uint32_t index, int32_t* out_kind);
+coil_status coil_channel_get_label_count(const coil_t* coil, uint32_t index,
+                                                  uint32_t* out_count);
+coil_status coil_channel_get_name(const coil_t* coil, uint32_t index,
+                                           const char** out_name);
+coil_status coil_channel_get_labels(const coil_t* coil, uint32_t index, double* labels,
+                                             uint32_t capacity, uint32_t* out_count);
+coil_status coil_channel_get_label_name(const coil_t* coil, uint32_t index,
+                                                 uint32_t label_index, const char** out_name);
+coil_status coil_channel_push(coil_t* coil, uint32_t channel, double value);
+coil_status coil_step(coil_t* coil, double timestamp, coil_decision* decision);
+coil_status coil_clock_reset(coil_t* coil);
+coil_status coil_mode_set(coil_t* coil, int32_t mode);
+coil_status coil_mode_get(const coil_t* coil, int32_t* out_mode);
+coil_status coil_query(const coil_t* coil, const double* perception,
+                                uint32_t perception_count, coil_decision* decision);
+coil_status coil_policy_get(const coil_t* coil, coil_policy_table* table);
+coil_status coil_item_count(const coil_t* coil, uint32_t* out_count);
+coil_status coil_item_get(const coil_t* coil, uint32_t index, coil_item_info* out);
+coil_status coil_item_find(const coil_t* coil, uint32_t id, coil_item_info* out);
+coil_status coil_stats_get(const coil_t* coil, coil_stats* out);
+coil_status coil_feature_wrap_angle(double angle, double* out);
+coil_status coil_feature_classify_turn(double heading_before, double heading_after,
+                                                double dt, double dead_band, double* out_label);
+coil_status coil_feature_classify_motion(double dx, double dy, double dt, double heading,
+                                                  double dead_band, double forward_half_angle,
+                                                  double* out_label);
+coil_status coil_feature_classify_bearing(double x, double y, double heading,
+                                                   const coil_view_cone* cone,
+                                                   const double* targets_xy, uint32_t target_count,
+                                                   double* out_label, int32_t* out_target_index);
+]==]
+local EXPERIMENTAL_CDEF = [==[
+enum {
+  COIL_EXPERIMENTAL_KAPPA = 1000,
+  COIL_EXPERIMENTAL_MI_SMOOTHING = 1001,
+  COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES = 1002,
+  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003
+};
+enum {
+  COIL_SMOOTHING_GLOBAL = 0,
+  COIL_SMOOTHING_SUPPORT = 1
+};
+enum {
+  COIL_PROTOTYPE_SEED = 0,
+  COIL_PROTOTYPE_CENTROID = 1,
+  COIL_PROTOTYPE_MAJORITY = 2
+};
+coil_status coil_config_set_experimental(coil_config* config, int32_t knob, double value);
+coil_status coil_config_get_experimental(const coil_config* config, int32_t knob,
+                                                  double* out_value);
+]==]
+-- END GENERATED DECLARATIONS
 
-local function dirname(path)
-  return path:match("^(.*)/[^/]*$") or "."
-end
-
---- The declarations of a coil.h text, as ffi.cdef takes them (end_marker:
--- "/* COIL_CDEF_END */" unless given, as for coil_experimental.h).
-function M.extract_cdef(header, end_marker)
-  local first = header:find("COIL_CDEF_BEGIN", 1, true)
-  local last = header:find(end_marker or "/* COIL_CDEF_END */", 1, true)
-  assert(first and last, "coil: no COIL_CDEF_BEGIN/COIL_CDEF_END block in the header")
-  local _, close = header:find("*/", first, true)  -- end of the marker comment
-  return (header:sub(close + 1, last - 1):gsub("COIL_API", ""))
-end
-
-local function header_candidates(libpath)
-  local list = {}
-  local env = os.getenv("COIL_HEADER")
-  if env and env ~= "" then list[#list + 1] = env end
-  if libpath and libpath:find("/", 1, true) then
-    local libdir = dirname(libpath)  -- <prefix>/lib or <prefix>/lib/<multiarch>
-    list[#list + 1] = dirname(libdir) .. "/include/coil/coil.h"
-    list[#list + 1] = dirname(dirname(libdir)) .. "/include/coil/coil.h"
-  end
-  local source = debug.getinfo(1, "S").source
-  if source:sub(1, 1) == "@" then
-    local here = dirname(source:sub(2))
-    list[#list + 1] = here .. "/../../../include/coil/coil.h"  -- <prefix>/share/lua/5.1
-    list[#list + 1] = here .. "/../../include/coil/coil.h"     -- bindings/lua in the tree
-  end
-  list[#list + 1] = "/usr/local/include/coil/coil.h"
-  list[#list + 1] = "/usr/include/coil/coil.h"
-  return list
-end
-
-local function load_library()
-  local env = os.getenv("COIL_LIBRARY")
-  local names = (env and env ~= "") and { env } or { "libcoil.so." .. M.ABI_MAJOR, "coil" }
-  local errors = {}
-  for _, name in ipairs(names) do
-    local ok, lib = pcall(ffi.load, name)
-    if ok then return lib, name end
-    errors[#errors + 1] = tostring(lib)
-  end
-  error("coil: cannot load the libcoil shared library (set COIL_LIBRARY to its path): " ..
-        table.concat(errors, "; "), 0)
-end
-
-local lib, libname = load_library()
-local header_path, header
-for _, path in ipairs(header_candidates(libname)) do
-  header = read_file(path)
-  if header then header_path = path break end
-end
-if not header then
-  error("coil: cannot find coil/coil.h (set COIL_HEADER to its path)", 0)
-end
-M.cdef = M.extract_cdef(header)
-M.header_path = header_path
-M.library_name = libname
-if not pcall(ffi.typeof, "struct coil_config") then  -- another module may have declared it
-  ffi.cdef(M.cdef)
-end
-M.lib = lib
-
--- The experimental header, when it is installed beside coil.h.
-M.experimental_header_path = header_path:gsub("coil%.h$", "coil_experimental.h")
-do
-  local text = read_file(M.experimental_header_path)
-  if text then
-    M.experimental_cdef = M.extract_cdef(text, "/* COIL_CDEF_END (experimental) */")
-    -- Fails only when another module declared the same already.
-    pcall(ffi.cdef, M.experimental_cdef)
-  else
-    M.experimental_header_path = nil
-  end
+M.cdef, M.experimental_cdef = CDEF, EXPERIMENTAL_CDEF
+if not pcall(ffi.typeof, "struct coil_config") then  -- another copy may have declared them
+  ffi.cdef(CDEF)
+  ffi.cdef(EXPERIMENTAL_CDEF)
 end
 
 -- ------------------------------------------------------------------
--- Constants, read from the header's enums: coil.STATUS.BAD_VALUE == -6 ...
+-- Constants, from the shipped enums: coil.STATUS.BAD_VALUE == -6 ...
 -- ------------------------------------------------------------------
 local GROUPS = {
   { "STATUS", "COIL_ERR_" }, { "KIND", "COIL_KIND_" }, { "ROLE", "COIL_ROLE_" },
@@ -124,14 +318,13 @@ local GROUPS = {
   { "MI", "COIL_MI_" }, { "CONFLICT", "COIL_CONFLICT_" },
   { "ITEM", "COIL_ITEM_" }, { "OUTCOME", "COIL_OUTCOME_" }, { "LOG", "COIL_LOG_" },
   { "BEARING", "COIL_BEARING_" }, { "MAX", "COIL_MAX_" },
-  -- coil_experimental.h (empty tables without it)
   { "EXPERIMENTAL", "COIL_EXPERIMENTAL_" }, { "SMOOTHING", "COIL_SMOOTHING_" },
   { "PROTOTYPE", "COIL_PROTOTYPE_" },
 }
 M.constants = {}
-for _, block in ipairs({ M.cdef, M.experimental_cdef or "" }) do
+for _, block in ipairs({ CDEF, EXPERIMENTAL_CDEF }) do
   for name in block:gmatch("(COIL_[%u%d_]+)%s*=") do
-    M.constants[name] = tonumber(lib[name])
+    M.constants[name] = tonumber(ffi.C[name])  -- enum constants need no library
   end
 end
 for _, g in ipairs(GROUPS) do
@@ -150,40 +343,84 @@ M.STATUS.OK = M.constants.COIL_OK
 M.STATUS_NAME[M.STATUS.OK] = "OK"
 M.NO_ITEM = M.constants.COIL_NO_ITEM  -- item ids count up from 1
 
-function M.version() return tonumber(lib.coil_version_get()) end
-function M.version_string() return ffi.string(lib.coil_version_get_string()) end
-if math.floor(M.version() / 10000) ~= M.ABI_MAJOR then
-  error(("coil: %s is libcoil %s; this module needs ABI %d"):format(libname, M.version_string(),
-        M.ABI_MAJOR), 0)
+-- ------------------------------------------------------------------
+-- Errors: strings "coil_xxx: <sentence>".
+-- ------------------------------------------------------------------
+local last_message, last_status
+
+local function fail(message, status)
+  last_message, last_status = message, status
+  error(message, 0)
 end
 
--- ------------------------------------------------------------------
--- Errors.
--- ------------------------------------------------------------------
-local Error = {}
-Error.__index = Error
-Error.__tostring = function(e)
-  local text = e.name .. (e.message ~= "" and (": " .. e.message) or "")
-  return e.func and (e.func .. ": " .. text) or text
+--- The status (a coil.STATUS value) of the error `message` raised by this
+-- module, or nil (a message not raised here, or one older than the last).
+function M.error_status(message)
+  if type(message) ~= "string" or last_message == nil then return nil end
+  if message == last_message or message:sub(-#last_message) == last_message then
+    return last_status
+  end
+  return nil
 end
-M.Error = Error
 
-function M.is_error(value) return getmetatable(value) == Error end
+local lib  -- the loaded library (a clib); set by M.load
 
 local function raise(status, handle, func)
   status = tonumber(status)
-  local e = setmetatable({
-    status = status,
-    name = M.STATUS_NAME[status] or tostring(status),
-    message = ffi.string(lib.coil_error_get(handle)),
-    func = func,
-  }, Error)
-  error(e, 3)
+  local sentence = ffi.string(lib.coil_error_get(handle))
+  if sentence == "" then
+    sentence = func .. ": " .. (M.STATUS_NAME[status] or tostring(status))
+  elseif sentence:sub(1, #func + 2) ~= func .. ": " then  -- the C sentences name their call
+    sentence = func .. ": " .. sentence
+  end
+  fail(sentence, status)
 end
 
 local function check(status, handle, func)
   if status ~= 0 then raise(status, handle, func) end
 end
+
+-- ------------------------------------------------------------------
+-- The library.
+-- ------------------------------------------------------------------
+--- Load the shared library: `path` (a file path or a name the dynamic
+-- loader finds), else $COIL_LIBRARY, else libcoil.so.1.  Returns the module.
+-- Called by itself on first use; a second call with another path fails.
+function M.load(path)
+  if lib then
+    if path and path ~= M.library_name then
+      fail(("coil.load: the library is loaded already (%s), not %s"):format(M.library_name, path))
+    end
+    return M
+  end
+  local env = getenv and getenv("COIL_LIBRARY")
+  local names = path and { path } or ((env and env ~= "") and { env } or
+                                      { "libcoil.so." .. M.ABI_MAJOR, "coil" })
+  local errors = {}
+  for _, name in ipairs(names) do
+    local ok, loaded = pcall(ffi.load, name)
+    if ok then
+      local version = tonumber(loaded.coil_version_get())
+      if math.floor(version / 10000) ~= M.ABI_MAJOR then
+        fail(("coil.load: %s is libcoil %s; this module needs ABI %d"):format(
+          name, ffi.string(loaded.coil_version_get_string()), M.ABI_MAJOR))
+      end
+      lib, M.lib, M.library_name = loaded, loaded, name
+      return M
+    end
+    errors[#errors + 1] = tostring(loaded)
+  end
+  fail("coil.load: cannot load the libcoil shared library (pass its path to coil.load, or set " ..
+       "COIL_LIBRARY): " .. table.concat(errors, "; "))
+end
+
+local function need()
+  if not lib then M.load() end
+  return lib
+end
+
+function M.version() return tonumber(need().coil_version_get()) end
+function M.version_string() return ffi.string(need().coil_version_get_string()) end
 
 -- ------------------------------------------------------------------
 -- Configuration: a Lua table of coil_config fields over the C defaults.
@@ -193,56 +430,59 @@ local HIDDEN = { struct_size = true, allocator = true, log = true, log_user = tr
 
 local function config_fields()
   local names = {}
-  local block = M.cdef:match("typedef struct coil_config {(.-)} coil_config;")
-  for decl in block:gsub("/%*.-%*/", ""):gmatch("([^;]+);") do
-    local name = decl:match("([%w_]+)%s*$")
+  local block = CDEF:match("typedef struct coil_config {(.-)} coil_config;")
+  for decl in block:gmatch("([^;]+);") do
+    local name = decl:match("([%w_]+)%s*$") or decl:match("([%w_]+)%s*%[%d+%]%s*$")
     if name and not HIDDEN[name] and not name:find("^reserved") then names[#names + 1] = name end
   end
   return names
 end
 M.CONFIG_FIELDS = config_fields()
+local IS_FIELD = {}
+for _, name in ipairs(M.CONFIG_FIELDS) do IS_FIELD[name] = true end
 
 -- fields.experimental: a table of coil_experimental.h knobs by lower-case
 -- name (kappa, mi_smoothing, ...), set with coil_config_set_experimental.
-local function make_config(fields)
+local function make_config(fields, func)
+  need()
   local raw = ffi.new("coil_config")
   check(lib.coil_config_init(raw, ffi.sizeof(raw)), nil, "coil_config_init")
   for k, v in pairs(fields or {}) do
     if k == "experimental" then
-      if not M.experimental_cdef then
-        error("coil: experimental knobs need coil/coil_experimental.h beside coil.h", 3)
-      end
       for name, value in pairs(v) do
         local knob = M.EXPERIMENTAL[tostring(name):upper()]
-        if not knob then error("coil: no experimental knob '" .. tostring(name) .. "'", 3) end
+        if not knob then
+          fail(("%s: no experimental knob '%s'"):format(func, tostring(name)))
+        end
         if type(value) == "boolean" then value = value and 1 or 0 end
-        local status = lib.coil_config_set_experimental(raw, knob, value)
-        if status ~= 0 then raise(status, nil, "coil_config_set_experimental") end
+        check(lib.coil_config_set_experimental(raw, knob, value), nil,
+              "coil_config_set_experimental")
       end
     else
-      if HIDDEN[k] or not pcall(function() return raw[k] end) then
-        error("coil: no config field '" .. tostring(k) .. "'", 3)
+      if not IS_FIELD[k] then
+        fail(("%s: no config field '%s' (fields: %s)"):format(func, tostring(k),
+                                                               table.concat(M.CONFIG_FIELDS, ", ")))
       end
       if type(v) == "boolean" then v = v and 1 or 0 end
+      if type(v) ~= "number" then
+        fail(("%s: config field '%s' takes a number, not %s"):format(func, k, type(v)))
+      end
       raw[k] = v
     end
   end
   return raw
 end
 
---- The defaults coil_config_init gives, as a Lua table (with the
--- experimental knobs' under .experimental when that header is there).
+--- The defaults coil_config_init gives, as a Lua table (the experimental
+-- knobs' under .experimental).
 function M.default_config()
-  local raw, t = make_config(), {}
+  local raw, t = make_config(nil, "coil.default_config"), {}
   for _, name in ipairs(M.CONFIG_FIELDS) do t[name] = tonumber(raw[name]) end
-  if M.experimental_cdef then
-    t.experimental = {}
-    local out = ffi.new("double[1]")
-    for name, knob in pairs(M.EXPERIMENTAL) do
-      check(lib.coil_config_get_experimental(raw, knob, out), nil,
-            "coil_config_get_experimental")
-      t.experimental[name:lower()] = out[0]
-    end
+  t.experimental = {}
+  local out = ffi.new("double[1]")
+  for name, knob in pairs(M.EXPERIMENTAL) do
+    check(lib.coil_config_get_experimental(raw, knob, out), nil, "coil_config_get_experimental")
+    t.experimental[name:lower()] = out[0]
   end
   return t
 end
@@ -250,18 +490,30 @@ end
 -- ------------------------------------------------------------------
 -- Channels.
 -- ------------------------------------------------------------------
-local function channel(kind, name, labels, opts)
-  assert(type(name) == "string", "coil: a channel needs a name")
-  assert(type(labels) == "table", "coil: a channel needs a table of labels")
-  return { kind = kind, name = name, labels = labels, opts = opts or {} }
+local CHANNEL_OPTS = {
+  [0] = { rest = true, scale = true, snap = true, weight = true, label_names = true },
+  [1] = { role = true, initial = true, scale = true, snap = true, weight = true,
+          label_names = true },
+}
+
+local function channel(kind, func, name, labels, o)
+  if type(name) ~= "string" then fail(func .. ": a channel needs a name (a string)") end
+  if type(labels) ~= "table" then fail(func .. ": channel '" .. name .. "' needs a table of labels") end
+  o = o or {}
+  for k in pairs(o) do
+    if not CHANNEL_OPTS[kind][k] then
+      fail(("%s: channel '%s' has no option '%s'"):format(func, name, tostring(k)))
+    end
+  end
+  return { kind = kind, name = name, labels = labels, opts = o }
 end
 
 --- An action channel; opts: rest, scale, snap, weight, label_names.
-function M.action(name, labels, opts) return channel(M.KIND.ACTION, name, labels, opts) end
+function M.action(name, labels, o) return channel(M.KIND.ACTION, "coil.action", name, labels, o) end
 
 --- A perception channel; opts: role, initial, scale, snap, weight, label_names.
-function M.perception(name, labels, opts)
-  return channel(M.KIND.PERCEPTION, name, labels, opts)
+function M.perception(name, labels, o)
+  return channel(M.KIND.PERCEPTION, "coil.perception", name, labels, o)
 end
 
 local function channel_defs(channels, keep)
@@ -310,6 +562,15 @@ Decision.__tostring = function(d)
 end
 M.Decision = Decision
 
+--- A snapshot of a Decision (a new table: the learner's own is overwritten).
+function Decision:copy()
+  local c = setmetatable({ outcome = self.outcome, item_id = self.item_id,
+                           item_kind = self.item_kind, mutual_information = self.mutual_information,
+                           actions = {}, action_names = self.action_names }, Decision)
+  for k, v in pairs(self.actions) do c.actions[k] = v end
+  return c
+end
+
 local Item = { __name = "coil.Item" }
 Item.__index = Item
 Item.__tostring = function(it)
@@ -318,14 +579,12 @@ Item.__tostring = function(it)
 end
 M.Item = Item
 
+local NO_ITEM = M.NO_ITEM
+
 local function id_or_nil(v)  -- COIL_NO_ITEM is nil
   v = tonumber(v)
-  return v ~= M.NO_ITEM and v or nil
-end
-
-local function kind_or_nil(v)  -- COIL_ITEM_NONE is nil
-  v = tonumber(v)
-  return v >= 0 and v or nil
+  if v == NO_ITEM then return nil end
+  return v
 end
 
 -- ------------------------------------------------------------------
@@ -335,21 +594,33 @@ local Coil = {}
 Coil.__index = Coil
 M.Coil = Coil
 
+local closed_sentence = "the learner is closed"
+
+local function handle(self, func)
+  local h = self._h
+  if h == nil then fail(func .. ": " .. closed_sentence) end
+  return h
+end
+
 --- A new learner.  channels: an array of coil.action / coil.perception;
 -- config: a table of coil_config fields; opts.log(level, message) and
 -- opts.log_level.  A learner with a log function holds one of LuaJIT's
 -- few callback slots until close() (not freed by garbage collection).
-function M.new(channels, config, opts)
-  opts = opts or {}
-  local raw = make_config(config)
+function M.new(channels, config, o)
+  o = o or {}
+  for k in pairs(o) do
+    if k ~= "log" and k ~= "log_level" then fail("coil.new: no option '" .. tostring(k) .. "'") end
+  end
+  if type(channels) ~= "table" then fail("coil.new: channels must be a table") end
+  local raw = make_config(config, "coil.new")
   local self = setmetatable({}, Coil)
-  if opts.log then
-    local fn = opts.log
+  if o.log then
+    local fn = o.log
     self._log = ffi.cast("coil_log_fn", function(_, level, message)
       fn(tonumber(level), ffi.string(message))
     end)
     raw.log = self._log
-    raw.log_level = opts.log_level or M.LOG.INFO
+    raw.log_level = o.log_level or M.LOG.INFO
   end
   local keep = {}
   local defs, n = channel_defs(channels, keep)
@@ -361,22 +632,23 @@ function M.new(channels, config, opts)
   end
   self._h = ffi.gc(out[0], lib.coil_destroy)
   self:_describe()
+  if self._log then
+    -- The calls that may log run interpreted: LuaJIT forbids a callback
+    -- from C code called by compiled code ("bad callback").
+    self.step, self.set_mode, self.reset_clock, self.close =
+      Coil._step_logged, Coil._set_mode_logged, Coil._reset_clock_logged, Coil._close_logged
+  end
   return self
 end
 
 --- Bytes coil_create would ask the allocator for.
 function M.memory_estimate(channels, config)
-  local raw = make_config(config)
+  local raw = make_config(config, "coil.memory_estimate")
   local keep = {}
   local defs, n = channel_defs(channels, keep)
   local out = ffi.new("uint64_t[1]")
   check(lib.coil_memory_estimate(raw, defs, n, out), nil, "coil_memory_estimate")
   return tonumber(out[0])
-end
-
-function Coil:_handle()
-  if self._h == nil then error("coil: the learner is closed", 3) end
-  return self._h
 end
 
 function Coil:_describe()
@@ -410,10 +682,41 @@ function Coil:_describe()
     local list = info.kind == M.KIND.ACTION and self.action_names or self.perception_names
     list[#list + 1] = info.name
   end
-  local na = math.max(#self.action_names, 1)
-  self._actions = ffi.new("double[?]", na)
-  self._decision = ffi.new("coil_decision")
-  self._perception = ffi.new("double[?]", math.max(#self.perception_names, 1))
+  self._nchannels = #self.channels
+  self._nperception = #self.perception_names
+  self._perception = ffi.new("double[?]", self._nperception + 1)  -- +1: a long state
+  self._out = self:decision()
+end
+
+--- A new Decision for step(t, decision) / query(state, decision): each one
+-- holds its own C buffers, so a host can keep several.
+function Coil:decision()
+  local na = #self.action_names
+  local raw = ffi.new("coil_decision")
+  local buf = ffi.new("double[?]", math.max(na, 1))
+  raw.struct_size = ffi.sizeof(raw)
+  raw.actions = buf
+  raw.actions_capacity = na
+  local actions = {}
+  for _, name in ipairs(self.action_names) do actions[name] = 0 end
+  return setmetatable({ outcome = 0, item_id = nil, item_kind = nil, mutual_information = 0,
+                        actions = actions, action_names = self.action_names,
+                        _raw = raw, _buf = buf, _n = na }, Decision)
+end
+
+local function fill(d)  -- the C decision into the Lua table, allocating nothing
+  local raw, buf = d._raw, d._buf
+  d.outcome = raw.outcome
+  local id = raw.item_id
+  if id == NO_ITEM then d.item_id = nil else d.item_id = id end
+  local kind = raw.item_kind
+  if kind < 0 then d.item_kind = nil else d.item_kind = kind end
+  d.mutual_information = raw.mutual_information
+  local names, actions = d.action_names, d.actions
+  local n = raw.action_count
+  if n > d._n then n = d._n end
+  for i = 1, n do actions[names[i]] = buf[i - 1] end
+  return d
 end
 
 --- Destroy the instance now (it is also destroyed when collected).
@@ -433,98 +736,86 @@ end
 function Coil:is_closed() return self._h == nil end
 
 --- The raw coil_t* (still owned by the learner).
-function Coil:handle() return self:_handle() end
+function Coil:handle() return handle(self, "Coil:handle") end
 
-function Coil:last_error() return ffi.string(lib.coil_error_get(self:_handle())) end
+function Coil:last_error() return ffi.string(lib.coil_error_get(handle(self, "Coil:last_error"))) end
 
 --- 1-based index of a channel name.
 function Coil:channel_index(name)
-  local h = self:_handle()
+  local i = self._index[name]
+  if i then return i + 1 end
+  local h = handle(self, "coil_channel_find")
   local out = ffi.new("uint32_t[1]")
-  check(lib.coil_channel_find(h, name, out), h, "coil_channel_find")
+  check(lib.coil_channel_find(h, tostring(name), out), h, "coil_channel_find")
   return out[0] + 1
-end
-
-local function c_index(self, channel)
-  if type(channel) == "string" then
-    local i = self._index[channel]
-    if i then return i end
-    return self:channel_index(channel) - 1  -- raises UNKNOWN_CHANNEL
-  end
-  return channel - 1
 end
 
 --- Set a channel (name or 1-based index) for the tick being built.
 function Coil:push(channel, value)
-  local h = self:_handle()
-  check(lib.coil_channel_push(h, c_index(self, channel), value), h, "coil_channel_push")
+  local h = self._h
+  if h == nil then fail("coil_channel_push: " .. closed_sentence) end
+  local i
+  if type(channel) == "number" then i = channel - 1 else i = self._index[channel] end
+  if i == nil then i = self:channel_index(channel) - 1 end  -- raises UNKNOWN_CHANNEL
+  local status = lib.coil_channel_push(h, i, value)
+  if status ~= 0 then raise(status, h, "coil_channel_push") end
 end
 
-function Coil:_prepare()
-  local d = self._decision
-  d.struct_size = ffi.sizeof("coil_decision")
-  d.actions = self._actions
-  d.actions_capacity = #self.action_names
-  return d
+--- Close the tick starting at `timestamp`; returns the learner's Decision
+-- (outcome NONE in observe mode), or fills `decision` (from
+-- learner:decision()) and returns it.
+function Coil:step(timestamp, decision)
+  local h = self._h
+  if h == nil then fail("coil_step: " .. closed_sentence) end
+  local d = decision or self._out
+  local status = lib.coil_step(h, timestamp, d._raw)
+  if status ~= 0 then raise(status, h, "coil_step") end
+  return fill(d)
 end
 
-function Coil:_result()
-  local d = self._decision
-  local out = setmetatable({
-    outcome = tonumber(d.outcome),
-    item_id = id_or_nil(d.item_id),
-    item_kind = kind_or_nil(d.item_kind),
-    mutual_information = tonumber(d.mutual_information),
-    actions = {},
-    action_names = self.action_names,
-  }, Decision)
-  for i = 1, math.min(tonumber(d.action_count), #self.action_names) do
-    out.actions[self.action_names[i]] = self._actions[i - 1]
+--- The act-mode decision for a state: an array with one label per
+-- perception channel (declaration order) or a table name -> label.
+-- Returns the learner's Decision, or fills `decision`.
+function Coil:query(state, decision)
+  local h = self._h
+  if h == nil then fail("coil_query: " .. closed_sentence) end
+  local p = self._perception
+  local n = #state
+  if n == 0 and next(state) ~= nil then  -- by name
+    local names = self.perception_names
+    n = self._nperception
+    for i = 1, n do
+      local v = state[names[i]]
+      if v == nil then fail("coil_query: the state has no value for '" .. names[i] .. "'") end
+      p[i - 1] = v
+    end
+  else
+    if n > self._nperception then n = self._nperception + 1 end  -- WRONG_LENGTH below
+    for i = 1, math.min(n, self._nperception) do p[i - 1] = state[i] end
   end
-  return out
-end
-
---- Close the tick starting at `timestamp`; returns the Decision (outcome
--- NONE in observe mode).
-function Coil:step(timestamp)
-  local h = self:_handle()
-  check(lib.coil_step(h, timestamp, self:_prepare()), h, "coil_step")
-  return self:_result()
+  local d = decision or self._out
+  local status = lib.coil_query(h, p, n, d._raw)
+  if status ~= 0 then raise(status, h, "coil_query") end
+  return fill(d)
 end
 
 --- Switching mode also restarts the clock (coil_mode_set).
 function Coil:set_mode(mode)
-  local h = self:_handle()
+  local h = handle(self, "coil_mode_set")
   check(lib.coil_mode_set(h, mode), h, "coil_mode_set")
 end
 
 --- The next step may carry any finite timestamp (coil_clock_reset).
 function Coil:reset_clock()
-  local h = self:_handle()
+  local h = handle(self, "coil_clock_reset")
   check(lib.coil_clock_reset(h), h, "coil_clock_reset")
 end
 
 function Coil:mode()
-  local h = self:_handle()
+  local h = handle(self, "coil_mode_get")
   local out = ffi.new("int32_t[1]")
   check(lib.coil_mode_get(h, out), h, "coil_mode_get")
   return tonumber(out[0])
-end
-
---- The act-mode decision for a state: an array with one label per
--- perception channel (declaration order) or a table name -> label.
-function Coil:query(state)
-  local h = self:_handle()
-  local n = #state
-  if n == 0 and next(state) ~= nil then  -- by name
-    local ordered = {}
-    for i, name in ipairs(self.perception_names) do ordered[i] = state[name] end
-    state, n = ordered, #self.perception_names
-  end
-  local p = ffi.new("double[?]", math.max(n, 1))
-  for i = 1, n do p[i - 1] = state[i] end
-  check(lib.coil_query(h, p, n, self:_prepare()), h, "coil_query")
-  return self:_result()
 end
 
 --- The whole policy: an array of rows in odometer order, each
@@ -532,7 +823,7 @@ end
 --  item_id, mutual_information, runner_up_actions, runner_up_item_id,
 --  runner_up_mutual_information}.
 function Coil:policy()
-  local h = self:_handle()
+  local h = handle(self, "coil_policy_get")
   local t = ffi.new("coil_policy_table")
   t.struct_size = ffi.sizeof(t)
   local status = lib.coil_policy_get(h, t)
@@ -569,7 +860,7 @@ function Coil:policy()
 end
 
 function Coil:item_count()
-  local h = self:_handle()
+  local h = handle(self, "coil_item_count")
   local out = ffi.new("uint32_t[1]")
   check(lib.coil_item_count(h, out), h, "coil_item_count")
   return tonumber(out[0])
@@ -583,14 +874,14 @@ local function span_names(self, mask)
   return names
 end
 
-function Coil:_item(read, func)
-  local h = self:_handle()
-  local n = #self.channels
+function Coil:_item(read, arg, func)
+  local h = handle(self, func)
+  local n = self._nchannels
   local values = ffi.new("double[?]", math.max(n, 1))
   local info = ffi.new("coil_item_info")
   info.struct_size = ffi.sizeof(info)
   info.prototype, info.prototype_capacity = values, n
-  check(read(h, info), h, func)
+  check(read(h, arg, info), h, func)
   local it = setmetatable({
     id = tonumber(info.id), kind = tonumber(info.kind), support = tonumber(info.support),
     a_span = span_names(self, info.a_span), p_span = span_names(self, info.p_span),
@@ -607,14 +898,15 @@ end
 --- Item `index` of LTM (1 = the oldest held): a snapshot order that a later
 -- step may shift; follow an item by its id (find_item).
 function Coil:item(index)
-  return self:_item(function(h, info) return lib.coil_item_get(h, index - 1, info) end,
-                    "coil_item_get")
+  if type(index) ~= "number" or index < 1 then
+    fail("coil_item_get: index " .. tostring(index) .. " is not a 1-based item index")
+  end
+  return self:_item(lib.coil_item_get, index - 1, "coil_item_get")
 end
 
 --- The item with this id; raises NOT_FOUND once LTM no longer holds it.
 function Coil:find_item(id)
-  return self:_item(function(h, info) return lib.coil_item_find(h, id, info) end,
-                    "coil_item_find")
+  return self:_item(lib.coil_item_find, id, "coil_item_find")
 end
 
 --- All of LTM, oldest first.
@@ -624,28 +916,65 @@ function Coil:items()
   return list
 end
 
+local STATS_FIELDS = {}
+for name in CDEF:match("typedef struct coil_stats {(.-)} coil_stats;"):gmatch(
+    "uint64_t%s+([%w_]+)%s*;") do
+  STATS_FIELDS[#STATS_FIELDS + 1] = name
+end
+M.STATS_FIELDS = STATS_FIELDS
+
 --- The counters of coil_stats, as a table of numbers.
 function Coil:stats()
-  local h = self:_handle()
+  local h = handle(self, "coil_stats_get")
   local s = ffi.new("coil_stats")
   s.struct_size = ffi.sizeof(s)
   check(lib.coil_stats_get(h, s), h, "coil_stats_get")
   local out = {}
-  local block = M.cdef:match("typedef struct coil_stats {(.-)} coil_stats;")
-  for name in block:gsub("/%*.-%*/", ""):gmatch("uint64_t%s+([%w_]+)%s*;") do
-    out[name] = tonumber(s[name])
-  end
+  for _, name in ipairs(STATS_FIELDS) do out[name] = tonumber(s[name]) end
   return out
 end
 
--- The calls that may invoke the log callback run interpreted: LuaJIT
--- forbids a callback from a C function called by JIT-compiled code ("bad
--- callback").  Their cost is the C work, not the Lua around it.
-jit.off(M.new)
-jit.off(Coil.step)
-jit.off(Coil.set_mode)
-jit.off(Coil.reset_clock)
-jit.off(Coil.close)
+-- The interpreted twins of the calls that may log (see M.new): copies, not
+-- wrappers, so that no compiled trace of the plain ones is entered.
+function Coil._step_logged(self, timestamp, decision)
+  local h = self._h
+  if h == nil then fail("coil_step: " .. closed_sentence) end
+  local d = decision or self._out
+  local status = lib.coil_step(h, timestamp, d._raw)
+  if status ~= 0 then raise(status, h, "coil_step") end
+  return fill(d)
+end
+
+function Coil._set_mode_logged(self, mode)
+  local h = handle(self, "coil_mode_set")
+  check(lib.coil_mode_set(h, mode), h, "coil_mode_set")
+end
+
+function Coil._reset_clock_logged(self)
+  local h = handle(self, "coil_clock_reset")
+  check(lib.coil_clock_reset(h), h, "coil_clock_reset")
+end
+
+function Coil._close_logged(self)
+  if self._h ~= nil then
+    local h = self._h
+    self._h = nil
+    ffi.gc(h, nil)
+    lib.coil_destroy(h)
+  end
+  if self._log then
+    self._log:free()
+    self._log = nil
+  end
+end
+
+if jit then
+  jit.off(Coil._step_logged)
+  jit.off(Coil._set_mode_logged)
+  jit.off(Coil._reset_clock_logged)
+  jit.off(Coil._close_logged)
+end
+if jit then jit.off(M.new) end
 
 Coil.__tostring = function(self)
   if self._h == nil then return "coil.Coil(closed)" end
@@ -655,41 +984,68 @@ Coil.__tostring = function(self)
 end
 
 -- ------------------------------------------------------------------
--- Feature extraction helpers.  Radians, anticlockwise.
+-- Feature extraction helpers.  Radians, anticlockwise.  None allocates.
 -- ------------------------------------------------------------------
 local out1 = ffi.new("double[1]")
+local out_index = ffi.new("int32_t[1]")
+local cone_c = ffi.new("coil_view_cone")
+local xy_capacity = 64
+local xy = ffi.new("double[?]", 2 * xy_capacity)
 
 function M.wrap_angle(angle)
-  check(lib.coil_feature_wrap_angle(angle, out1), nil, "coil_feature_wrap_angle")
+  local status = (lib or need()).coil_feature_wrap_angle(angle, out1)
+  if status ~= 0 then raise(status, nil, "coil_feature_wrap_angle") end
   return out1[0]
 end
 
 function M.turn(before, after, dt, dead_band)
-  check(lib.coil_feature_classify_turn(before, after, dt, dead_band, out1), nil, "coil_feature_classify_turn")
+  local status = (lib or need()).coil_feature_classify_turn(before, after, dt, dead_band, out1)
+  if status ~= 0 then raise(status, nil, "coil_feature_classify_turn") end
   return out1[0]
 end
 
 function M.motion(dx, dy, dt, heading, dead_band, forward_half_angle)
-  check(lib.coil_feature_classify_motion(dx, dy, dt, heading, dead_band, forward_half_angle, out1), nil,
-        "coil_feature_classify_motion")
+  local status = (lib or need()).coil_feature_classify_motion(dx, dy, dt, heading, dead_band,
+                                                              forward_half_angle, out1)
+  if status ~= 0 then raise(status, nil, "coil_feature_classify_motion") end
   return out1[0]
 end
 
 --- label, index (1-based, nil when none is visible) of the target nearest
--- the centre of view.  targets: array of {x, y}; cone: {half_angle,
--- ahead_half_angle, range}.
-function M.bearing(x, y, heading, targets, cone)
-  local c = ffi.new("coil_view_cone")
-  c.struct_size = ffi.sizeof(c)
-  c.half_angle, c.ahead_half_angle, c.range = cone.half_angle, cone.ahead_half_angle,
-                                              cone.range or 0
-  local xy = ffi.new("double[?]", math.max(2 * #targets, 1))
-  for i, t in ipairs(targets) do xy[2 * i - 2], xy[2 * i - 1] = t[1], t[2] end
-  local label, index = ffi.new("double[1]"), ffi.new("int32_t[1]")
-  check(lib.coil_feature_classify_bearing(x, y, heading, c, xy, #targets, label, index), nil,
-        "coil_feature_classify_bearing")
-  local i = tonumber(index[0])
-  return label[0], i >= 0 and i + 1 or nil
+-- the centre of view.  targets: an array of {x, y}, or an array of numbers
+-- x1, y1, x2, y2, ... with `count` given; cone: {half_angle,
+-- ahead_half_angle, range}.  Allocates nothing (more than 64 targets grow
+-- a buffer once).
+function M.bearing(x, y, heading, targets, cone, count)
+  local l = lib or need()
+  local n
+  if count then
+    n = count
+    if n > xy_capacity then
+      xy_capacity = n
+      xy = ffi.new("double[?]", 2 * n)
+    end
+    for i = 0, 2 * n - 1 do xy[i] = targets[i + 1] end
+  else
+    n = #targets
+    if n > xy_capacity then
+      xy_capacity = n
+      xy = ffi.new("double[?]", 2 * n)
+    end
+    for i = 1, n do
+      local t = targets[i]
+      xy[2 * i - 2], xy[2 * i - 1] = t[1], t[2]
+    end
+  end
+  cone_c.struct_size = ffi.sizeof(cone_c)
+  cone_c.half_angle, cone_c.ahead_half_angle = cone.half_angle, cone.ahead_half_angle
+  cone_c.range = cone.range or 0
+  local status = l.coil_feature_classify_bearing(x, y, heading, cone_c, xy, n, out1, out_index)
+  if status ~= 0 then raise(status, nil, "coil_feature_classify_bearing") end
+  local i = out_index[0]
+  if i < 0 then return out1[0], nil end
+  return out1[0], i + 1
 end
 
+if opts.library then M.load(opts.library) end
 return M

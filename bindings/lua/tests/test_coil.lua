@@ -1,11 +1,16 @@
 -- Tests of the LuaJIT binding over the real shared library.
--- Run from anywhere: luajit bindings/lua/tests/test_coil.lua
+-- Run from anywhere: luajit bindings/lua/tests/test_coil.lua [LIBRARY [INCLUDE_DIR]]
+-- LIBRARY defaults to $COIL_LIBRARY, then libcoil.so.1; INCLUDE_DIR (the
+-- headers the shipped declarations must be) to $COIL_INCLUDE, then the
+-- source tree's include/.
 local here = debug.getinfo(1, "S").source:sub(2):match("^(.*)/[^/]*$") or "."
 package.path = here .. "/../?.lua;" .. package.path
-local coil = require "coil"
+local LIBRARY = arg[1] or os.getenv("COIL_LIBRARY")
+local INCLUDE = arg[2] or os.getenv("COIL_INCLUDE") or (here .. "/../../../include")
+local coil = require("coil").load(LIBRARY)
+local gen = require("gen_cdef")
 
 local DEMO = here .. "/../../../examples/demo/task1_demo.txt"
-local REPO_HEADER = here .. "/../../../include/coil/coil.h"
 
 local failures, count = 0, 0
 local function test(name, fn)
@@ -25,11 +30,13 @@ local function eq(a, b, what)
   end
 end
 
+-- fn(...) must fail with a coil error string of this status; returns it.
 local function raises(status, fn, ...)
   local ok, e = pcall(fn, ...)
   if ok then error("expected an error " .. tostring(coil.STATUS_NAME[status]), 2) end
-  if not coil.is_error(e) then error("not a coil.Error: " .. tostring(e), 2) end
-  eq(e.status, status, "status")
+  if type(e) ~= "string" then error("not a string: " .. tostring(e), 2) end
+  if not e:find("^coil[_.%w:]+: ") then error("not 'coil_xxx: <sentence>': " .. e, 2) end
+  eq(coil.error_status(e), status, "status of " .. e)
   return e
 end
 
@@ -53,35 +60,71 @@ local function feed_demo(learner, offset)
   end
 end
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read("*a")
-  f:close()
-  return s
-end
-
-test("the cdef is the header's COIL_CDEF block", function()
-  local header = assert(read(coil.header_path))
-  eq(coil.cdef, coil.extract_cdef(header), "cdef")
+test("the shipped declarations are the headers' COIL_CDEF blocks", function()
+  local given = arg[2] or os.getenv("COIL_INCLUDE")
+  local problem = gen.check(here .. "/../coil.lua", INCLUDE,
+                            "luajit bindings/lua/gen_cdef.lua" .. (given and (" " .. given) or ""))
+  if problem then error(problem, 0) end
   assert(coil.cdef:find("coil_create", 1, true))
   assert(not coil.cdef:find("COIL_API", 1, true))
-  local repo = read(REPO_HEADER)
-  if repo and coil.extract_cdef(repo) ~= coil.cdef then
-    error("the header loaded (" .. coil.header_path .. ") is not the source tree's " ..
-          REPO_HEADER .. ": install the current tree or set COIL_HEADER")
-  end
+  assert(coil.experimental_cdef:find("coil_config_set_experimental", 1, true))
+end)
+
+test("the extractor takes whole marker lines only", function()
+  local text = table.concat({
+    "/* COIL_CDEF_BEGIN: everything from here to COIL_CDEF_END below",
+    " * COIL_CDEF_END (that text in a comment is not the marker) */",
+    "COIL_API int coil_a(void); /* a comment */",
+    "", "   ", "int coil_b(int x);   ",
+    "/* COIL_CDEF_END */", "int coil_c(void);" }, "\n")
+  eq(gen.extract(text, "/* COIL_CDEF_END */"), "int coil_a(void);\nint coil_b(int x);\n")
+  assert(not pcall(gen.extract, "int x;", "/* COIL_CDEF_END */"), "no block: an error")
+  local problem = gen.compare("int coil_a(void);\n", "int coil_a(void);\nint coil_b(int x);\n",
+                              "test")
+  assert(problem and problem:find("in the header only: coil_b", 1, true), problem)
 end)
 
 test("every declared function resolves in the library", function()
   local n = 0
-  for name in coil.cdef:gmatch("(coil_[%w_]+)%s*%(") do
-    if not name:find("_fn$") then
+  for _, block in ipairs({ coil.cdef, coil.experimental_cdef }) do
+    for name in block:gmatch("(coil_[%w_]+)%s*%(") do
       assert(pcall(function() return coil.lib[name] end), "missing symbol " .. name)
       n = n + 1
     end
   end
   assert(n > 20, "too few functions found: " .. n)
+end)
+
+test("no file is read at run time: the module loads with io and debug gone", function()
+  local chunk = assert(loadfile(here .. "/../coil.lua"))
+  local env = { ffi = require("ffi") }  -- what a sandbox hands over (see below)
+  for _, k in ipairs({ "assert", "error", "ipairs", "next", "pairs", "pcall", "rawget", "select",
+                       "setmetatable", "getmetatable", "tonumber", "tostring", "type", "unpack",
+                       "xpcall", "string", "table", "math", "bit" }) do
+    env[k] = _G[k]
+  end
+  env.jit = { off = jit.off, on = jit.on }
+  env.os = { getenv = function() return nil end }
+  setfenv(chunk, env)  -- no require, io, debug, package, loadfile in its globals
+  local m = chunk({ ffi = env.ffi, library = coil.library_name })
+  eq(m.library_name, coil.library_name, "library from the argument")
+  eq(m.STATUS.BAD_VALUE, -6)
+  local l = m.new{ m.action("a", { 0, 1 }, { rest = 0 }),
+                   m.perception("p", { 0, 1 }, { initial = 0 }) }
+  l:push("a", 1)
+  l:step(0)
+  local ok, e = pcall(l.push, l, "a", 0.5)
+  assert(not ok and e:find("^coil_channel_push: "), tostring(e))
+  l:close()
+end)
+
+test("coil.load: an argument, then COIL_LIBRARY, and one library", function()
+  eq(coil.load(coil.library_name), coil, "the same path again")
+  local e = select(2, pcall(coil.load, "/nowhere/libcoil.so.1"))
+  assert(type(e) == "string" and e:find("^coil%.load: the library is loaded already"), e)
+  local chunk = assert(loadfile(here .. "/../coil.lua"))
+  local ok, err = pcall(chunk, { library = "/nowhere/libcoil.so.1" })
+  assert(not ok and err:find("^coil%.load: cannot load"), err)
 end)
 
 test("constants come from the header", function()
@@ -91,6 +134,21 @@ test("constants come from the header", function()
   eq(coil.BEARING.NONE, 100)
   eq(coil.ROLE.SEGMENT, 1)
   eq(coil.STATUS_NAME[-8], "BUFFER_TOO_SMALL")
+end)
+
+test("errors are strings naming the call", function()
+  local l = task1()
+  local e = raises(coil.STATUS.BAD_VALUE, l.push, l, "rotation", 0.5)
+  assert(e:find("^coil_channel_push: value 0%.5 is not a declared label"), e)
+  eq(coil.error_status("something else"), nil, "not ours")
+  eq(coil.error_status("mod/init.lua:3: " .. e), coil.STATUS.BAD_VALUE, "re-raised with a position")
+  l:close()
+  e = select(2, pcall(l.step, l, 1))
+  eq(e, "coil_step: the learner is closed")
+  e = select(2, pcall(coil.action, "a", { 0, 1 }, { intial = 0 }))
+  eq(e, "coil.action: channel 'a' has no option 'intial'")
+  e = select(2, pcall(coil.new, {}, { stm_capacty = 3 }))
+  assert(e:find("^coil%.new: no config field 'stm_capacty'"), e)
 end)
 
 test("version", function()
@@ -104,8 +162,8 @@ test("config defaults come from the library", function()
   eq(d.kappa, nil, "kappa is experimental, not a stable field")
   eq(d.experimental.kappa, 1, "experimental kappa")
   eq(d.experimental.item_prototype, coil.PROTOTYPE.SEED, "experimental item_prototype")
-  local ok, e = pcall(coil.new, {}, { no_such_field = 1 })  -- a Lua error, not a coil.Error
-  assert(not ok and tostring(e):find("no config field"), tostring(e))
+  local ok, e = pcall(coil.new, {}, { no_such_field = 1 })
+  assert(not ok and e:find("no config field"), tostring(e))
 end)
 
 test("create failure carries coil_error_get", function()
@@ -113,9 +171,7 @@ test("create failure carries coil_error_get", function()
     coil.action("", { -1, 0, 1 }, { rest = 0 }),
     coil.perception("p", { 0, 1 }, { initial = 0 }),
   })
-  assert(#e.message > 0, "empty message")
-  assert(tostring(e):find(e.message, 1, true))
-  assert(tostring(e):find("coil_create", 1, true))
+  assert(e:find("^coil_create: .+"), e)
 end)
 
 test("channels", function()
@@ -134,8 +190,7 @@ end)
 test("push and step errors", function()
   local l = task1()
   local e = raises(coil.STATUS.BAD_VALUE, l.push, l, "rotation", 0.5)
-  eq(e.message, l:last_error(), "message")
-  assert(#e.message > 0)
+  eq(e, l:last_error(), "message")
   raises(coil.STATUS.UNKNOWN_CHANNEL, l.push, l, 17, 0)
   raises(coil.STATUS.UNKNOWN_CHANNEL, l.push, l, "nope", 0)
   eq(l:step(0).outcome, coil.OUTCOME.NONE, "observe-mode outcome")
@@ -154,7 +209,7 @@ test("experimental knobs", function()
     coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
     coil.perception("bearing", { -1, 0, 1, 100 }, { initial = 100 }),
   }, { experimental = { item_prototype = 7 } })
-  assert(e.message:find("COIL_EXPERIMENTAL_ITEM_PROTOTYPE", 1, true), e.message)
+  assert(e:find("COIL_EXPERIMENTAL_ITEM_PROTOTYPE", 1, true), e)
   local ok, err = pcall(coil.new, {}, { experimental = { no_such_knob = 1 } })
   assert(not ok and tostring(err):find("no experimental knob"), tostring(err))
 end)
@@ -173,7 +228,7 @@ test("clock restart", function()
   local l = task1()
   feed_demo(l)
   local e = raises(coil.STATUS.TIMESTAMP, l.step, l, 0)
-  assert(e.message:find("coil_clock_reset", 1, true), e.message)
+  assert(e:find("coil_clock_reset", 1, true), e)
   l:reset_clock()
   l:step(0)
   l:set_mode(coil.MODE.ACT)  -- restarts it too
@@ -274,6 +329,114 @@ test("feature helpers", function()
   label, index = coil.bearing(0, 0, 0, {}, cone)
   eq(label, coil.BEARING.NONE)
   eq(index, nil)
+end)
+
+-- KB the Lua heap grew by over `n` calls of fn(i), after as many to warm up
+-- (and compile), with the collector stopped; the largest of two runs: one
+-- interpreted (where no allocation is sunk by the compiler: any allocation
+-- shows) and one compiled (where a trace's own records may add a few KB, but
+-- an allocation per call would add n x 16 bytes or more).
+local function heap_growth(n, fn)
+  local worst = 0
+  for _, compiled in ipairs({ false, true }) do
+    if compiled then jit.on() else jit.off() end
+    jit.flush()
+    for i = 1, n do fn(i) end
+    collectgarbage()
+    collectgarbage("stop")
+    local before = collectgarbage("count")
+    for i = n + 1, 2 * n do fn(i) end
+    local grown = collectgarbage("count") - before
+    collectgarbage("restart")
+    if not compiled then assert(grown < 1, ("interpreted: %.1f KB"):format(grown)) end
+    worst = math.max(worst, grown)
+  end
+  jit.on()
+  return worst
+end
+local HEAP_LIMIT_KB = 16  -- 20000 calls: under a byte a call
+
+test("the hot path allocates nothing (push, step, query, helpers)", function()
+  local l = task1()
+  feed_demo(l)
+  local observe = task1()
+  local values = { -1, 0, 1 }
+  local tick = 0  -- the runs repeat i: the clock must go on
+  local grown = heap_growth(20000, function(i)
+    tick = tick + 1
+    observe:push("rotation", values[i % 3 + 1])
+    observe:push(2, values[(i + 1) % 3 + 1])
+    observe:push("bearing", 100)
+    observe:step(tick * 0.1)
+  end)
+  assert(grown < HEAP_LIMIT_KB, ("observe: push/step grew the heap by %.1f KB"):format(grown))
+  l:set_mode(coil.MODE.ACT)
+  local bearings, state, named = { -1, 0, 1, 100 }, { 0 }, { bearing = 0 }
+  local sum = 0
+  grown = heap_growth(20000, function(i)
+    tick = tick + 1
+    l:push("bearing", bearings[i % 4 + 1])
+    local d = l:step(tick * 0.1)
+    sum = sum + d.actions.rotation
+    state[1] = bearings[(i + 1) % 4 + 1]
+    sum = sum + l:query(state).actions.motion
+    named.bearing = bearings[(i + 2) % 4 + 1]
+    sum = sum + (l:query(named).item_id or 0)
+  end)
+  assert(grown < HEAP_LIMIT_KB, ("act: push/step/query grew the heap by %.1f KB"):format(grown))
+  local cone = { half_angle = 1, ahead_half_angle = 0.1 }
+  local targets = { { 10, 0 }, { 10, -5 }, { -3, 2 } }
+  local flat = { 10, 0, 10, -5, -3, 2 }
+  grown = heap_growth(20000, function(i)
+    local label, index = coil.bearing(0, 0, i * 0.001, targets, cone)
+    sum = sum + label + (index or 0)
+    sum = sum + coil.bearing(0, 0, i * 0.001, flat, cone, 3)
+    sum = sum + coil.turn(0, 0.5, 0.1, 0.1) + coil.motion(1, 0, 1, 0, 0.01, 0.5)
+    sum = sum + coil.wrap_angle(i)
+  end)
+  assert(grown < HEAP_LIMIT_KB, ("helpers grew the heap by %.1f KB"):format(grown))
+  l:close()
+  observe:close()
+end)
+
+test("step and query reuse the learner's Decision; copy() and decision() keep one", function()
+  local l = task1()
+  feed_demo(l)
+  l:set_mode(coil.MODE.ACT)
+  local a = l:query{ 1 }
+  local kept = a:copy()
+  local b = l:query{ -1 }
+  assert(rawequal(a, b), "the same table")
+  eq(kept.actions.rotation, 1, "the copy kept the first answer")
+  eq(b.actions.rotation, -1, "overwritten")
+  local mine = l:decision()
+  assert(rawequal(l:query({ 1 }, mine), mine), "filled the caller's")
+  eq(mine.actions.rotation, 1)
+  eq(b.actions.rotation, -1, "the learner's untouched")
+  l:push("bearing", 0)
+  assert(rawequal(l:step(2000, mine), mine))
+  eq(mine.actions.motion, 1, "ahead: walk")
+  assert(tostring(mine):find("^Decision%(MATCHED"), tostring(mine))
+  l:close()
+end)
+
+test("a learner with a log function steps in compiled loops", function()
+  local lines = 0
+  local l = coil.new({
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { initial = 100 }),
+  }, nil, { log = function() lines = lines + 1 end, log_level = coil.LOG.DEBUG })
+  local plain = task1()
+  for i = 1, 3000 do  -- hot loops: both learners' steps run from compiled code
+    plain:push(1, (i % 7 < 3) and 1 or 0)
+    plain:step(i * 0.1)
+    l:push(1, (i % 7 < 3) and 1 or 0)
+    l:push(2, (i % 11 < 4) and 0 or 100)
+    l:step(i * 0.1)
+  end
+  l:set_mode(coil.MODE.ACT)
+  l:close()
+  plain:close()
 end)
 
 print(("%d tests, %d failed"):format(count, failures))
