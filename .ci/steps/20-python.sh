@@ -1,13 +1,35 @@
 #!/usr/bin/env bash
-# The Python binding's tests (unittest) against the installed library, and
-# the package found through the dynamic loader (no COIL_LIBRARY).
+# The Python binding: its tests (unittest) against the installed library and
+# headers; the package installed offline with pip (`pip install
+# ./bindings/python`: its in-tree build backend needs nothing from an index)
+# into a fresh virtual environment and imported by soname from there; and the
+# per-tick overhead of push x3 + step against raw ctypes in the same run.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 command -v python3 >/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" python3
+python3 -c 'import venv, ensurepip' 2>/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" python3-venv
 prefix=$(coil_install_prefix)
 libdir=$(coil_libdir "$prefix")
+library=$libdir/libcoil.so.$(coil_abi_major)
 export PYTHONDONTWRITEBYTECODE=1
-COIL_LIBRARY=$libdir/libcoil.so.$(coil_abi_major) \
+unset COIL_LIBRARY
+
+COIL_LIBRARY=$library COIL_HEADER=$prefix/include/coil/coil.h \
   python3 -m unittest discover -s "$COIL_ROOT/bindings/python/tests" -v
-LD_LIBRARY_PATH=$libdir PYTHONPATH=$COIL_ROOT/bindings/python \
-  python3 -c 'import coil; print("20-python: import coil by soname:", coil.version_string())'
+
+venv=$COIL_CI_DIR/python-venv
+rm -rf "$venv"
+python3 -m venv "$venv"
+"$venv/bin/python" -m pip install --no-index --disable-pip-version-check --quiet \
+  "$COIL_ROOT/bindings/python"
+(
+  cd /
+  LD_LIBRARY_PATH=$libdir "$venv/bin/python" -c '
+import coil, sys
+assert coil.__file__.startswith(sys.prefix), coil.__file__
+c = coil.Config(conflict_rule="narrowest")
+print("20-python: pip-installed coil from", coil.__file__, "by soname:", coil.version_string(),
+      "conflict_rule", repr(c.conflict_rule))'
+)
+
+COIL_LIBRARY=$library python3 "$COIL_ROOT/bindings/python/bench/overhead.py" --max-ratio 2

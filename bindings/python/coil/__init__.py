@@ -5,37 +5,65 @@
     learner = coil.Coil([
         coil.Action("rotation", [-1, 0, 1], rest=0),
         coil.Action("motion", [-1, 0, 1], rest=0),
-        coil.Perception("bearing", [-1, 0, 1, 100], role=coil.Role.EVENT, initial=100),
-    ])
+        coil.Perception("bearing", [-1, 0, 1, 100], role="event", initial=100),
+    ], coil.Config(conflict_rule="narrowest"))
     learner.push("rotation", 1)
     learner.step(0.0)
     ...
     learner.mode = coil.Mode.ACT
     for state, row in learner.policy().items(): ...
 
-A thin layer over the C API through ctypes (see coil._capi for how the
-shared library is found).  Every failed call raises CoilError carrying the
-status and the library's coil_error_get() sentence.  As in C, one Coil
-instance belongs to one thread at a time; distinct instances are
+A thin layer over the C API through ctypes (coil._capi holds the
+declarations).  The shared library is the one given to coil.load(path), else
+$COIL_LIBRARY, else libcoil.so.1 through the dynamic loader; it is loaded on
+first use when coil.load was not called.  Every failed call raises CoilError
+carrying the status and the library's coil_error_get() sentence.  As in C,
+one Coil instance belongs to one thread at a time; distinct instances are
 independent.
+
+Hot path: push, step and query make no ctypes buffer and no result object.
+step and query return the learner's own Decision, whose fields read the C
+decision of the last step or query (decision.copy() keeps one), or fill the
+Decision given as `into` (learner.decision() makes one).
 """
 
 import ctypes
 import enum
 import math
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass
 from typing import Dict, Optional, Sequence, Tuple
 
 from . import _capi
 
 __all__ = [
-    "Action", "Bearing", "Coil", "CoilError", "Config", "ConflictRule", "Decision", "Experimental",
-    "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode", "NO_ITEM", "NoMatch",
-    "Outcome", "Perception", "PolicyRow", "Prototype", "Role", "Scale", "Smoothing", "Stats",
-    "Status", "bearing", "motion", "turn", "version", "version_string", "wrap_angle",
+    "Action", "Bearing", "ChannelInfo", "Coil", "CoilError", "Config", "ConflictRule", "Decision",
+    "Experimental", "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode",
+    "NO_ITEM", "NoMatch", "Outcome", "Perception", "PolicyRow", "Prototype", "Role", "Scale",
+    "Smoothing", "Stats", "Status", "bearing", "load", "motion", "turn", "version",
+    "version_string", "wrap_angle",
 ]
 
-_lib = _capi.load()
+_lib = None  # the loaded library (ctypes.CDLL), set by load()
+
+
+def load(path: Optional[str] = None):
+    """Load the shared library: `path` (a file path, or a name the dynamic
+    loader finds), else $COIL_LIBRARY, else libcoil.so.1.  Called by itself
+    on first use; a second call with another path raises RuntimeError.
+    Returns the ctypes.CDLL."""
+    global _lib
+    if _lib is not None:
+        if path is not None and path != _lib._name:
+            raise RuntimeError("coil.load: the library is loaded already (%s), not %s"
+                               % (_lib._name, path))
+        return _lib
+    _lib = _capi.load(path)
+    return _lib
+
+
+def _need():
+    return _lib if _lib is not None else load()
 
 
 # ------------------------------------------------------------------
@@ -159,17 +187,43 @@ class Prototype(enum.IntEnum):
 
 
 def _enum(cls, value):
+    """A value the library wrote, as `cls` when it is one of its members."""
     try:
         return cls(value)
     except ValueError:  # a value from a newer library
         return value
 
 
+def _member(cls, value, where, keyword):
+    """A value the user wrote for `keyword` (a member, its name in any case,
+    or its number) as `cls`; ValueError naming `where` and `keyword` otherwise."""
+    if isinstance(value, cls):
+        return value
+    if isinstance(value, str):
+        try:
+            return cls[value.upper()]
+        except KeyError:
+            pass
+    elif isinstance(value, (int, float)) and not isinstance(value, bool) and value == int(value):
+        try:
+            return cls(int(value))
+        except ValueError:
+            pass
+    raise ValueError("%s: %s=%r is not a coil.%s (%s)" % (
+        where, keyword, value, cls.__name__, ", ".join(m.name.lower() for m in cls)))
+
+
+def _unexpected(public, keyword, accepted):
+    return TypeError("%s got an unexpected keyword argument %r (it takes %s)" % (
+        public, keyword, ", ".join(accepted)))
+
+
 # ------------------------------------------------------------------
 # Errors.
 # ------------------------------------------------------------------
 class CoilError(Exception):
-    """A failed libcoil call: .status (Status) and .message (coil_error_get)."""
+    """A failed libcoil call: .status (Status), .message (coil_error_get)
+    and .function (the C function)."""
 
     def __init__(self, status, message, function=None):
         self.status = _enum(Status, status)
@@ -188,11 +242,11 @@ def _check(status, handle, function):
 
 def version() -> int:
     """The library's version number, major * 10000 + minor * 100 + patch."""
-    return _lib.coil_version_get()
+    return _need().coil_version_get()
 
 
 def version_string() -> str:
-    return _lib.coil_version_get_string().decode()
+    return _need().coil_version_get_string().decode()
 
 
 # ------------------------------------------------------------------
@@ -201,38 +255,63 @@ def version_string() -> str:
 class Config:
     """The instance parameters, starting from coil_config_init's defaults.
 
-    Config(stm_capacity=30, no_match_policy=coil.NoMatch.HOLD); attributes
-    read and write the fields of coil_config (the allocator, the log
-    callback and the private experimental storage are not exposed: pass
-    log= to Coil).  Research knobs of coil/coil_experimental.h, which may
+    Config(stm_capacity=30, no_match_policy="hold"); attributes read and
+    write the fields of coil_config (the allocator, the log callback and the
+    private experimental storage are not exposed: pass log= to Coil).  The
+    enumeration fields take a member, its name (any case) or its number and
+    read back as the member: no_match_policy (NoMatch), mi_measure
+    (MiMeasure), conflict_rule (ConflictRule); expectation_fallback reads
+    back as a bool.  Research knobs of coil/coil_experimental.h, which may
     change in any release: Config(experimental={"kappa": 1.0}) or
-    config.set_experimental("item_prototype", coil.Prototype.CENTROID),
-    with the names of Experimental in lower case.
+    config.set_experimental("item_prototype", "centroid"), with the names of
+    Experimental in lower case.
     """
 
     FIELDS = tuple(n for n, _ in _capi.coil_config._fields_ if n not in (
         "struct_size", "allocator", "log", "log_user", "log_level", "experimental"))
+    ENUMS = {"no_match_policy": NoMatch, "mi_measure": MiMeasure, "conflict_rule": ConflictRule}
+    BOOLS = ("expectation_fallback",)
     EXPERIMENTAL = tuple(k.name.lower() for k in Experimental)
+    EXPERIMENTAL_ENUMS = {"mi_smoothing": Smoothing, "item_prototype": Prototype}
 
     def __init__(self, experimental=None, **fields):
         raw = _capi.coil_config()
-        _check(_lib.coil_config_init(ctypes.byref(raw), ctypes.sizeof(raw)), None,
+        _check(_need().coil_config_init(ctypes.byref(raw), ctypes.sizeof(raw)), None,
                "coil_config_init")
         object.__setattr__(self, "_raw", raw)
         for name, value in fields.items():
-            setattr(self, name, value)
+            if name not in Config.FIELDS:
+                raise _unexpected("coil.Config()", name, Config.FIELDS + ("experimental",))
+            self._set(name, value, "coil.Config()")
         for name, value in (experimental or {}).items():
             self.set_experimental(name, value)
 
+    def _set(self, name, value, where):
+        if name in Config.ENUMS:
+            value = int(_member(Config.ENUMS[name], value, where, name))
+        elif isinstance(value, bool):
+            value = int(value)
+        elif not isinstance(value, (int, float)):
+            raise TypeError("%s: %s=%r is not a number" % (where, name, value))
+        try:
+            setattr(self._raw, name, value)
+        except TypeError:
+            raise TypeError("%s: %s=%r is not an integer" % (where, name, value)) from None
+
     def __getattr__(self, name):
         if name in Config.FIELDS:
-            return getattr(self._raw, name)
-        raise AttributeError(name)
+            value = getattr(self._raw, name)
+            if name in Config.ENUMS:
+                return _enum(Config.ENUMS[name], value)
+            if name in Config.BOOLS:
+                return bool(value)
+            return value
+        raise AttributeError("coil.Config has no field %r" % name)
 
     def __setattr__(self, name, value):
         if name not in Config.FIELDS:
             raise AttributeError("coil.Config has no field %r" % name)
-        setattr(self._raw, name, int(value) if isinstance(value, (bool, enum.IntEnum)) else value)
+        self._set(name, value, "coil.Config")
 
     @staticmethod
     def _knob(name):
@@ -247,23 +326,30 @@ class Config:
     def set_experimental(self, name, value):
         """Set a research knob (coil_config_set_experimental; may change in any release)."""
         knob = Config._knob(name)
-        _check(_lib.coil_config_set_experimental(ctypes.byref(self._raw), int(knob),
-                                                 float(value)), None,
+        kind = Config.EXPERIMENTAL_ENUMS.get(knob.name.lower())
+        if kind is not None:
+            value = _member(kind, value, "coil.Config.set_experimental", knob.name.lower())
+        _check(_need().coil_config_set_experimental(ctypes.byref(self._raw), int(knob),
+                                                    float(value)), None,
                "coil_config_set_experimental")
 
-    def get_experimental(self, name) -> float:
+    def get_experimental(self, name):
+        """A knob's value: a float, or the member for mi_smoothing and item_prototype."""
         knob = Config._knob(name)
         out = ctypes.c_double()
-        _check(_lib.coil_config_get_experimental(ctypes.byref(self._raw), int(knob),
-                                                 ctypes.byref(out)), None,
+        _check(_need().coil_config_get_experimental(ctypes.byref(self._raw), int(knob),
+                                                    ctypes.byref(out)), None,
                "coil_config_get_experimental")
+        kind = Config.EXPERIMENTAL_ENUMS.get(knob.name.lower())
+        if kind is not None and out.value == int(out.value):
+            return _enum(kind, int(out.value))
         return out.value
 
     def as_dict(self) -> Dict[str, object]:
         """The stable fields (experimental knobs: experimental_dict)."""
-        return {n: getattr(self._raw, n) for n in Config.FIELDS}
+        return {n: getattr(self, n) for n in Config.FIELDS}
 
-    def experimental_dict(self) -> Dict[str, float]:
+    def experimental_dict(self) -> Dict[str, object]:
         return {n: self.get_experimental(n) for n in Config.EXPERIMENTAL}
 
     def __repr__(self):
@@ -275,17 +361,39 @@ class Config:
 # ------------------------------------------------------------------
 class _Channel:
     kind = None
+    _public = None
+    _options = ()
 
-    def __init__(self, name: str, labels: Sequence[float], *, scale=None, snap=None, weight=None,
-                 label_names: Optional[Sequence[str]] = None):
+    def __init__(self, name, labels, options):
         self.name = name
         self.labels = tuple(float(x) for x in labels)
-        self.scale = scale
-        self.snap = snap
-        self.weight = weight
-        self.label_names = tuple(label_names) if label_names is not None else None
-        self._rest = None
+        where = "%s(%r)" % (self._public, name)
+        for keyword in options:
+            if keyword not in self._options:
+                raise _unexpected(where, keyword, self._options)
+        self.scale = None if options.get("scale") is None else _member(
+            Scale, options["scale"], where, "scale")
+        self.snap = options.get("snap")
+        self.weight = options.get("weight")
+        names = options.get("label_names")
+        self.label_names = tuple(names) if names is not None else None
         self._role = None
+        self._rest = None
+
+    def _rest_value(self, keyword, value):
+        """The rest or initial label: given (a declared label), or 0 when
+        omitted and 0 is a label; otherwise the keyword is required."""
+        where = "%s(%r)" % (self._public, self.name)
+        labels = ", ".join("%g" % x for x in self.labels)
+        if value is None:
+            if 0.0 in self.labels:
+                return 0.0
+            raise TypeError("%s: missing keyword argument %r (one of its labels: %s; 0, the "
+                            "default, is not one)" % (where, keyword, labels))
+        if float(value) not in self.labels:
+            raise ValueError("%s: %s=%r is not one of its labels (%s)" % (
+                where, keyword, value, labels))
+        return float(value)
 
     def _to_c(self, keep):
         d = _capi.coil_channel_def()
@@ -293,14 +401,14 @@ class _Channel:
                "coil_channel_def_init")
         d.kind = int(self.kind)
         name = self.name.encode("utf-8")
-        labels = (ctypes.c_double * len(self.labels))(*self.labels)
+        labels = (ctypes.c_double * max(1, len(self.labels)))(*self.labels)
         keep += [name, labels]
         d.name = name
         d.labels = labels
         d.label_count = len(self.labels)
         if self.label_names is not None:
             encoded = [s.encode("utf-8") for s in self.label_names]
-            names = (ctypes.c_char_p * len(encoded))(*encoded)
+            names = (ctypes.c_char_p * max(1, len(encoded)))(*encoded)
             keep += [encoded, names]
             d.label_names = names
         for attr, value in (("rest", self._rest), ("role", self._role), ("scale", self.scale),
@@ -311,13 +419,17 @@ class _Channel:
 
 
 class Action(_Channel):
-    """An action channel; rest is the "not doing this" label."""
+    """An action channel: Action(name, labels, rest=, scale=, snap=, weight=,
+    label_names=).  rest is the "not doing this" label; it may be omitted
+    when 0 is a label (then it is 0)."""
 
     kind = Kind.ACTION
+    _public = "coil.Action"
+    _options = ("rest", "scale", "snap", "weight", "label_names")
 
-    def __init__(self, name, labels, *, rest=None, **kw):
-        super().__init__(name, labels, **kw)
-        self._rest = rest
+    def __init__(self, name, labels, **options):
+        super().__init__(name, labels, options)
+        self._rest = self._rest_value("rest", options.get("rest"))
 
     rest = property(lambda self: self._rest)
 
@@ -326,14 +438,20 @@ class Action(_Channel):
 
 
 class Perception(_Channel):
-    """A perception channel; initial is its value before the first push."""
+    """A perception channel: Perception(name, labels, initial=, role=,
+    scale=, snap=, weight=, label_names=).  initial is its value before the
+    first push; it may be omitted when 0 is a label (then it is 0)."""
 
     kind = Kind.PERCEPTION
+    _public = "coil.Perception"
+    _options = ("initial", "role", "scale", "snap", "weight", "label_names")
 
-    def __init__(self, name, labels, *, role=None, initial=None, **kw):
-        super().__init__(name, labels, **kw)
-        self._role = role
-        self._rest = initial
+    def __init__(self, name, labels, **options):
+        super().__init__(name, labels, options)
+        where = "%s(%r)" % (self._public, name)
+        self._role = None if options.get("role") is None else _member(Role, options["role"],
+                                                                       where, "role")
+        self._rest = self._rest_value("initial", options.get("initial"))
 
     role = property(lambda self: self._role)
     initial = property(lambda self: self._rest)
@@ -345,7 +463,7 @@ class Perception(_Channel):
 
 def _defs(channels, keep):
     defs = [c._to_c(keep) for c in channels]
-    array = (_capi.coil_channel_def * len(defs))(*defs)
+    array = (_capi.coil_channel_def * max(1, len(defs)))(*defs)
     keep.append(array)
     return array, len(defs)
 
@@ -353,13 +471,95 @@ def _defs(channels, keep):
 # ------------------------------------------------------------------
 # Value types.
 # ------------------------------------------------------------------
-@dataclass(frozen=True)
+_OUTCOMES = {int(m): m for m in Outcome}
+_ITEM_KINDS = {int(m): m for m in ItemKind if m >= 0}
+
+
+class _Actions(Mapping):
+    """A decision's actions: action channel name -> label, read from the
+    decision's C buffer (a view: it follows the decision)."""
+
+    __slots__ = ("_raw", "_buf", "_names", "_index")
+
+    def __init__(self, raw, buf, names):
+        self._raw, self._buf, self._names = raw, buf, names
+        self._index = {n: i for i, n in enumerate(names)}
+
+    def __getitem__(self, name):
+        i = self._index[name]
+        if i >= self._raw.action_count:
+            raise KeyError(name)
+        return self._buf[i]
+
+    def __iter__(self):
+        return iter(self._names[:self._raw.action_count])
+
+    def __len__(self):
+        return min(self._raw.action_count, len(self._names))
+
+    def __repr__(self):
+        return repr(dict(self))
+
+
 class Decision:
-    outcome: Outcome
-    item_id: Optional[int]         # None when no item was used
-    item_kind: Optional[ItemKind]
-    mutual_information: float
-    actions: Dict[str, float]      # action channel name -> label, in order
+    """A decision: outcome (Outcome), item_id (None when no item was used),
+    item_kind (ItemKind or None), mutual_information, actions (a mapping
+    action channel name -> label, in declaration order).  Its fields read
+    its C decision, so a learner's own Decision shows the last step or
+    query; copy() gives one that keeps its values."""
+
+    __slots__ = ("_raw", "_buf", "_ptr", "actions")
+
+    def __init__(self, action_names):
+        n = len(action_names)
+        self._buf = (ctypes.c_double * max(1, n))()
+        self._raw = _capi.coil_decision(struct_size=ctypes.sizeof(_capi.coil_decision),
+                                        actions=self._buf, actions_capacity=n)
+        self._ptr = ctypes.pointer(self._raw)
+        self.actions = _Actions(self._raw, self._buf, tuple(action_names))
+
+    @property
+    def outcome(self):
+        value = self._raw.outcome
+        return _OUTCOMES.get(value, value)
+
+    @property
+    def item_id(self):
+        value = self._raw.item_id
+        return None if value == NO_ITEM else value
+
+    @property
+    def item_kind(self):
+        value = self._raw.item_kind
+        return None if value < 0 else _ITEM_KINDS.get(value, value)
+
+    @property
+    def mutual_information(self):
+        return self._raw.mutual_information
+
+    def copy(self) -> "Decision":
+        """A Decision with this one's values, which no later call changes."""
+        other = Decision(self.actions._names)
+        ctypes.memmove(other._buf, self._buf, ctypes.sizeof(self._buf))
+        for name in ("outcome", "item_id", "item_kind", "mutual_information", "action_count"):
+            setattr(other._raw, name, getattr(self._raw, name))
+        return other
+
+    def _key(self):
+        return (self.outcome, self.item_id, self.item_kind, self.mutual_information,
+                dict(self.actions))
+
+    def __eq__(self, other):
+        return isinstance(other, Decision) and self._key() == other._key()
+
+    __hash__ = None
+
+    def __repr__(self):
+        outcome = self.outcome
+        return "coil.Decision(outcome=%s, item_id=%r, item_kind=%s, mutual_information=%r, " \
+               "actions=%r)" % (getattr(outcome, "name", outcome), self.item_id,
+                                getattr(self.item_kind, "name", self.item_kind),
+                                self.mutual_information, self.actions)
 
 
 @dataclass(frozen=True)
@@ -415,11 +615,18 @@ def _index(value):
 # The learner.
 # ------------------------------------------------------------------
 class Coil:
-    """One libcoil instance (coil_t).  Use as a context manager or call close()."""
+    """One libcoil instance (coil_t): Coil(channels, config=None, log=None,
+    log_level=LogLevel.INFO).  Use as a context manager or call close()."""
 
     def __init__(self, channels, config: Optional[Config] = None, *, log=None,
                  log_level=LogLevel.INFO):
+        lib = _need()
+        self._handle = None
+        self._hv = None
+        self._index = {}
         config = config if config is not None else Config()
+        if not isinstance(config, Config):
+            raise TypeError("coil.Coil(config=%r): a coil.Config" % (config,))
         raw = _capi.coil_config.from_buffer_copy(config._raw)
         self._log = None
         if log is not None:
@@ -427,34 +634,45 @@ class Coil:
                 log(_enum(LogLevel, level), message.decode("utf-8", "replace"))
             self._log = _capi.coil_log_fn(trampoline)  # kept alive with the instance
             raw.log = self._log
-            raw.log_level = int(log_level)
+            raw.log_level = int(_member(LogLevel, log_level, "coil.Coil()", "log_level"))
         keep = []
         defs, count = _defs(channels, keep)
         handle = ctypes.c_void_p()
-        self._handle = None
-        _check(_lib.coil_create(ctypes.byref(raw), defs, count, ctypes.byref(handle)), None,
+        _check(lib.coil_create(ctypes.byref(raw), defs, count, ctypes.byref(handle)), None,
                "coil_create")
         self._handle = handle
+        self._hv = handle.value
         self.channels = tuple(self._channel_info(i) for i in range(self._count()))
         self._actions = tuple(c.name for c in self.channels if c.kind == Kind.ACTION)
         self._perceptions = tuple(c.name for c in self.channels if c.kind == Kind.PERCEPTION)
+        # Channel names and indices -> index, for push.
+        self._index = {c.name: c.index for c in self.channels}
+        self._index.update({c.index: c.index for c in self.channels})
+        self._np = len(self._perceptions)
+        self._state = (ctypes.c_double * (self._np + 1))()  # +1: a state too long
+        self._out = Decision(self._actions)
+        self._push = lib.coil_channel_push
+        self._step = lib.coil_step
+        self._query = lib.coil_query
 
     @staticmethod
     def memory_estimate(channels, config: Optional[Config] = None) -> int:
         """Bytes coil_create would ask the allocator for."""
+        lib = _need()
         config = config if config is not None else Config()
         keep = []
         defs, count = _defs(channels, keep)
         out = ctypes.c_uint64()
-        _check(_lib.coil_memory_estimate(ctypes.byref(config._raw), defs, count,
-                                         ctypes.byref(out)), None, "coil_memory_estimate")
+        _check(lib.coil_memory_estimate(ctypes.byref(config._raw), defs, count,
+                                        ctypes.byref(out)), None, "coil_memory_estimate")
         return out.value
 
     # -- lifetime ------------------------------------------------------
     def close(self):
         """Destroy the instance; further calls raise ValueError."""
         if self._handle is not None:
-            handle, self._handle = self._handle, None
+            handle, self._handle, self._hv = self._handle, None, None
+            self._index = {}
             _lib.coil_destroy(handle)
 
     def __enter__(self):
@@ -474,12 +692,17 @@ class Coil:
 
     @property
     def last_error(self) -> str:
+        """coil_error_get: the sentence of the last failed call on this instance."""
         return _lib.coil_error_get(self._h()).decode("utf-8", "replace")
 
     def _h(self):
         if self._handle is None:
             raise ValueError("coil: the instance is closed")
         return self._handle
+
+    def _fail(self, status, function):
+        self._h()
+        _check(status, self._handle, function)
 
     # -- channels ------------------------------------------------------
     def _count(self):
@@ -497,7 +720,7 @@ class Coil:
                "coil_channel_get_label_count")
         name = ctypes.c_char_p()
         _check(_lib.coil_channel_get_name(h, index, ctypes.byref(name)), h, "coil_channel_get_name")
-        labels = (ctypes.c_double * count.value)()
+        labels = (ctypes.c_double * max(1, count.value))()
         _check(_lib.coil_channel_get_labels(h, index, labels, count.value, ctypes.byref(count)), h,
                "coil_channel_get_labels")
         names = []
@@ -511,30 +734,48 @@ class Coil:
                            tuple(labels[:count.value]), tuple(names) if names else None)
 
     def channel_index(self, name: str) -> int:
+        """The 0-based index of the channel called `name` (coil_channel_find)."""
         out = ctypes.c_uint32()
-        _check(_lib.coil_channel_find(self._h(), name.encode("utf-8"), ctypes.byref(out)),
+        _check(_lib.coil_channel_find(self._h(), str(name).encode("utf-8"), ctypes.byref(out)),
                self._handle, "coil_channel_find")
         return out.value
 
-    def _index(self, channel):
-        return self.channel_index(channel) if isinstance(channel, str) else int(channel)
-
     # -- the tick ------------------------------------------------------
     def push(self, channel, value: float):
-        """Set a channel (name or index) for the tick being built."""
-        h = self._h()
-        _check(_lib.coil_channel_push(h, self._index(channel), float(value)), h,
-               "coil_channel_push")
+        """Set a channel (name or 0-based index) for the tick being built."""
+        try:
+            status = self._push(self._hv, self._index[channel], value)
+        except KeyError:
+            self._h()
+            if isinstance(channel, str):
+                self.channel_index(channel)  # raises UNKNOWN_CHANNEL with the sentence
+            status = _lib.coil_channel_push(self._hv, int(channel) & 0xFFFFFFFF, float(value))
+        except ctypes.ArgumentError:
+            raise TypeError("coil.Coil.push(%r, %r): the value must be a number" % (
+                channel, value)) from None
+        if status:
+            self._fail(status, "coil_channel_push")
 
-    def step(self, timestamp: float) -> Decision:
-        """Close the tick starting at timestamp; in act mode, the decision."""
-        h = self._h()
-        raw, buf = self._decision_buffer()
-        _check(_lib.coil_step(h, float(timestamp), ctypes.byref(raw)), h, "coil_step")
-        return self._decision(raw, buf)
+    def step(self, timestamp: float, into: Optional[Decision] = None) -> Decision:
+        """Close the tick starting at timestamp.  Returns the learner's
+        Decision (outcome NONE in observe mode), or fills and returns `into`."""
+        d = self._out if into is None else into
+        try:
+            status = self._step(self._hv, timestamp, d._ptr)
+        except ctypes.ArgumentError:
+            raise TypeError("coil.Coil.step(%r): the timestamp must be a number" % (
+                timestamp,)) from None
+        if status:
+            self._fail(status, "coil_step")
+        return d
+
+    def decision(self) -> Decision:
+        """A new Decision to pass as step(t, into=) or query(state, into=)."""
+        return Decision(self._actions)
 
     @property
     def mode(self) -> Mode:
+        """Mode.OBSERVE or Mode.ACT; set it with a member or a name ("act")."""
         out = ctypes.c_int32()
         _check(_lib.coil_mode_get(self._h(), ctypes.byref(out)), self._handle, "coil_mode_get")
         return _enum(Mode, out.value)
@@ -543,7 +784,9 @@ class Coil:
     def mode(self, mode):
         """Switching mode also restarts the clock (coil_mode_set)."""
         h = self._h()
-        _check(_lib.coil_mode_set(h, int(mode)), h, "coil_mode_set")
+        value = mode if isinstance(mode, int) and not isinstance(mode, Mode) else int(
+            _member(Mode, mode, "coil.Coil", "mode"))
+        _check(_lib.coil_mode_set(h, value), h, "coil_mode_set")
 
     def reset_clock(self):
         """The next step may carry any finite timestamp (coil_clock_reset)."""
@@ -551,16 +794,28 @@ class Coil:
         _check(_lib.coil_clock_reset(h), h, "coil_clock_reset")
 
     # -- what was learned ----------------------------------------------
-    def query(self, perception) -> Decision:
+    def query(self, perception, into: Optional[Decision] = None) -> Decision:
         """The act-mode decision for a state: a sequence with one label per
-        perception channel (declaration order), or a dict name -> label."""
+        perception channel (declaration order), or a dict name -> label.
+        Returns the learner's Decision, or fills and returns `into`."""
+        state = self._state
         if isinstance(perception, dict):
-            perception = [perception[n] for n in self._perceptions]
-        values = (ctypes.c_double * len(perception))(*[float(x) for x in perception])
-        h = self._h()
-        raw, buf = self._decision_buffer()
-        _check(_lib.coil_query(h, values, len(perception), ctypes.byref(raw)), h, "coil_query")
-        return self._decision(raw, buf)
+            n = self._np
+            try:
+                for i, name in enumerate(self._perceptions):
+                    state[i] = perception[name]
+            except KeyError as e:
+                raise KeyError("coil.Coil.query: the state has no value for %s" % e) from None
+        else:
+            n = len(perception)
+            for i in range(min(n, self._np + 1)):
+                state[i] = perception[i]
+            n = min(n, self._np + 1)
+        d = self._out if into is None else into
+        status = self._query(self._hv, state, n, d._ptr)
+        if status:
+            self._fail(status, "coil_query")
+        return d
 
     def policy(self) -> Dict[Tuple[float, ...], PolicyRow]:
         """The whole policy: perception labels (a tuple, one per perception
@@ -599,6 +854,7 @@ class Coil:
         return table
 
     def item_count(self) -> int:
+        """Items in long-term memory now."""
         out = ctypes.c_uint32()
         _check(_lib.coil_item_count(self._h(), ctypes.byref(out)), self._handle,
                "coil_item_count")
@@ -633,29 +889,15 @@ class Coil:
                                if not math.isnan(values[i])})
 
     def items(self):
-        """All of LTM, oldest first."""
+        """All of LTM, oldest first (a list of Item)."""
         return [self.item(i) for i in range(self.item_count())]
 
     def stats(self) -> "Stats":
+        """The counters of coil_stats, as a Stats."""
         h = self._h()
         raw = _capi.coil_stats(struct_size=ctypes.sizeof(_capi.coil_stats))
         _check(_lib.coil_stats_get(h, ctypes.byref(raw)), h, "coil_stats_get")
         return Stats(**{n: getattr(raw, n) for n in Stats.__annotations__})
-
-    # -- helpers -------------------------------------------------------
-    def _decision_buffer(self):
-        n = len(self._actions)
-        buf = (ctypes.c_double * max(1, n))()
-        raw = _capi.coil_decision(struct_size=ctypes.sizeof(_capi.coil_decision), actions=buf,
-                                  actions_capacity=n)
-        return raw, buf
-
-    def _decision(self, raw, buf):
-        count = min(raw.action_count, len(self._actions))
-        return Decision(outcome=_enum(Outcome, raw.outcome), item_id=_id(raw.item_id),
-                        item_kind=None if raw.item_kind < 0 else _enum(ItemKind, raw.item_kind),
-                        mutual_information=raw.mutual_information,
-                        actions=dict(zip(self._actions[:count], buf[:count])))
 
     def __repr__(self):
         if self._handle is None:
@@ -666,27 +908,26 @@ class Coil:
 # ------------------------------------------------------------------
 # Feature extraction helpers (DESIGN.md step 1).  Radians, anticlockwise.
 # ------------------------------------------------------------------
-def _feature(fn, name, *args):
+def _feature(name, *args):
     out = ctypes.c_double()
-    _check(fn(*[float(a) for a in args], ctypes.byref(out)), None, name)
+    _check(getattr(_need(), name)(*[float(a) for a in args], ctypes.byref(out)), None, name)
     return out.value
 
 
 def wrap_angle(angle: float) -> float:
     """angle wrapped into (-pi, pi]."""
-    return _feature(_lib.coil_feature_wrap_angle, "coil_feature_wrap_angle", angle)
+    return _feature("coil_feature_wrap_angle", angle)
 
 
 def turn(heading_before, heading_after, dt, dead_band) -> float:
     """1 clockwise, -1 anticlockwise, 0 within the dead band (rad/s)."""
-    return _feature(_lib.coil_feature_classify_turn, "coil_feature_classify_turn", heading_before, heading_after,
-                    dt, dead_band)
+    return _feature("coil_feature_classify_turn", heading_before, heading_after, dt, dead_band)
 
 
 def motion(dx, dy, dt, heading, dead_band, forward_half_angle) -> float:
     """0 still, 1 forward, -1 other than forward."""
-    return _feature(_lib.coil_feature_classify_motion, "coil_feature_classify_motion", dx, dy, dt, heading,
-                    dead_band, forward_half_angle)
+    return _feature("coil_feature_classify_motion", dx, dy, dt, heading, dead_band,
+                    forward_half_angle)
 
 
 def bearing(x, y, heading, targets, *, half_angle, ahead_half_angle, range=0.0):
@@ -698,7 +939,8 @@ def bearing(x, y, heading, targets, *, half_angle, ahead_half_angle, range=0.0):
     flat = [float(c) for xy in targets for c in xy]
     xy = (ctypes.c_double * max(1, len(flat)))(*flat)
     label, index = ctypes.c_double(), ctypes.c_int32()
-    _check(_lib.coil_feature_classify_bearing(float(x), float(y), float(heading), ctypes.byref(cone), xy,
-                                     len(flat) // 2, ctypes.byref(label), ctypes.byref(index)),
+    _check(_need().coil_feature_classify_bearing(float(x), float(y), float(heading),
+                                                 ctypes.byref(cone), xy, len(flat) // 2,
+                                                 ctypes.byref(label), ctypes.byref(index)),
            None, "coil_feature_classify_bearing")
     return label.value, _index(index.value)

@@ -4,9 +4,10 @@ Hand-written, and checked against the header's COIL_CDEF block by
 tests/test_header.py (every struct field, function signature and enum value),
 so that a change to the header that is not made here fails the tests.
 
-The shared library is the one named by the environment variable
-COIL_LIBRARY (a path), else the one the dynamic loader finds as
-libcoil.so.<ABI major> (or what ctypes.util.find_library("coil") finds).
+The shared library is the path given to coil.load(), else the one named by
+the environment variable COIL_LIBRARY (a path), else the one the dynamic
+loader finds as libcoil.so.<ABI major> (or what ctypes.util.find_library("coil")
+finds).
 """
 
 import ctypes
@@ -192,8 +193,11 @@ EXPERIMENTAL_FUNCTIONS = {
 }
 
 
-def library_candidates():
-    """Where the shared library is looked for, in order."""
+def library_candidates(path=None):
+    """Where the shared library is looked for, in order: `path`, else
+    $COIL_LIBRARY, else libcoil.so.<ABI major> and what find_library finds."""
+    if path:
+        return [path]
     named = os.environ.get("COIL_LIBRARY")
     if named:
         return [named]
@@ -204,17 +208,17 @@ def library_candidates():
     return names
 
 
-def load():
+def load(path=None):
     errors = []
-    for name in library_candidates():
+    for name in library_candidates(path):
         try:
             lib = ctypes.CDLL(name)
             break
         except OSError as e:
             errors.append(str(e))
     else:
-        raise ImportError("coil: cannot load the libcoil shared library (set COIL_LIBRARY to "
-                          "its path): " + "; ".join(errors))
+        raise ImportError("coil: cannot load the libcoil shared library (pass its path to "
+                          "coil.load, or set COIL_LIBRARY): " + "; ".join(errors))
     for fname, (restype, argtypes) in list(FUNCTIONS.items()) + list(
             EXPERIMENTAL_FUNCTIONS.items()):
         fn = getattr(lib, fname)

@@ -4,10 +4,13 @@ import gc
 import math
 import os
 import sys
+import tracemalloc
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 import coil  # noqa: E402
+
+coil.load(os.environ.get("COIL_LIBRARY") or None)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEMO = os.path.join(HERE, "..", "..", "..", "examples", "demo", "task1_demo.txt")
@@ -45,10 +48,68 @@ class Basics(unittest.TestCase):
         self.assertEqual(config.no_match_policy, coil.NoMatch.HOLD)
         self.assertNotIn("kappa", config.as_dict())  # experimental, not a stable field
         self.assertEqual(config.get_experimental("kappa"), 1.0)
-        with self.assertRaises(AttributeError):
+        with self.assertRaises(TypeError):
             coil.Config(no_such_field=1)
-        with self.assertRaises(AttributeError):
+        with self.assertRaises(TypeError):
             coil.Config(kappa=1.0)
+        with self.assertRaises(AttributeError):
+            config.no_such_field = 1
+
+    def test_enums_by_name_read_back_as_enums(self):
+        config = coil.Config(conflict_rule="narrowest", no_match_policy="HOLD", mi_measure=0)
+        self.assertIs(config.conflict_rule, coil.ConflictRule.NARROWEST)
+        self.assertIs(config.no_match_policy, coil.NoMatch.HOLD)
+        self.assertIs(config.mi_measure, coil.MiMeasure.BITS)
+        self.assertIs(coil.Config().conflict_rule, coil.ConflictRule.NARROWEST)  # the default
+        self.assertIs(coil.Config().expectation_fallback, True)
+        config.conflict_rule = "highest_mi"
+        self.assertIs(config.conflict_rule, coil.ConflictRule.HIGHEST_MI)
+        with self.assertRaises(ValueError) as cm:
+            coil.Config(conflict_rule="widest")
+        self.assertIn("conflict_rule='widest'", str(cm.exception))
+        self.assertIn("narrowest", str(cm.exception))
+        with self.assertRaises(TypeError):
+            coil.Config(stm_capacity="many")
+        config = coil.Config(experimental={"item_prototype": "centroid"})
+        self.assertIs(config.get_experimental("item_prototype"), coil.Prototype.CENTROID)
+        p = coil.Perception("bearing", [0, 1], role="segment", initial=0, scale="nominal")
+        self.assertIs(p.role, coil.Role.SEGMENT)
+        self.assertIs(p.scale, coil.Scale.NOMINAL)
+        with coil.Coil([coil.Action("a", [0, 1]), p]) as learner:
+            learner.mode = "act"
+            self.assertIs(learner.mode, coil.Mode.ACT)
+
+    def test_errors_name_the_keyword(self):
+        with self.assertRaises(TypeError) as cm:
+            coil.Action("rotation", [-1, 0, 1], intial=0)
+        self.assertIn("coil.Action('rotation') got an unexpected keyword argument 'intial'",
+                      str(cm.exception))
+        self.assertNotIn("_Channel", str(cm.exception))
+        with self.assertRaises(TypeError) as cm:
+            coil.Perception("bearing", [0, 1], rest=0)
+        self.assertIn("coil.Perception('bearing') got an unexpected keyword argument 'rest'",
+                      str(cm.exception))
+        with self.assertRaises(TypeError) as cm:
+            coil.Config(stm_capacty=3)
+        self.assertIn("coil.Config() got an unexpected keyword argument 'stm_capacty'",
+                      str(cm.exception))
+        with self.assertRaises(TypeError) as cm:  # 0 is not a label: initial is required
+            coil.Perception("bearing", [-1, 1, 100])
+        self.assertIn("missing keyword argument 'initial'", str(cm.exception))
+        self.assertNotIn("rest", str(cm.exception))
+        with self.assertRaises(TypeError) as cm:
+            coil.Action("speed", [1, 2])
+        self.assertIn("missing keyword argument 'rest'", str(cm.exception))
+        with self.assertRaises(ValueError) as cm:
+            coil.Perception("bearing", [-1, 0, 1, 100], initial=5)
+        self.assertIn("initial=5 is not one of its labels", str(cm.exception))
+        self.assertEqual(coil.Perception("p", [-1, 0, 1]).initial, 0.0)  # 0 is a label
+
+    def test_load_takes_a_path(self):
+        lib = coil.load()
+        self.assertIs(coil.load(lib._name), lib)
+        with self.assertRaises(RuntimeError):
+            coil.load("/nowhere/libcoil.so.1")
 
     def test_experimental_knobs(self):
         config = coil.Config(experimental={"kappa": 2.5,
@@ -140,7 +201,7 @@ class Instance(unittest.TestCase):
         for state, row in policy.items():
             self.assertEqual(list(row.actions), ["rotation", "motion"])
             self.assertIsInstance(row.outcome, coil.Outcome)
-            d = self.learner.query(state)
+            d = self.learner.query(state).copy()
             self.assertEqual(d.actions, row.actions)
             self.assertEqual(d.item_id, row.item_id)
             self.assertEqual(self.learner.query({"bearing": state[0]}), d)
@@ -202,6 +263,56 @@ class Instance(unittest.TestCase):
         self.assertNotEqual(d.outcome, coil.Outcome.NONE)
         self.assertEqual(list(d.actions), ["rotation", "motion"])
 
+    def test_step_and_query_reuse_the_decision(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        first = self.learner.query([1])
+        kept = first.copy()
+        second = self.learner.query([-1])
+        self.assertIs(first, second)
+        self.assertEqual(kept.actions["rotation"], 1.0)
+        self.assertEqual(second.actions["rotation"], -1.0)
+        mine = self.learner.decision()
+        self.assertIs(self.learner.query([1], into=mine), mine)
+        self.assertEqual(mine.actions["rotation"], 1.0)
+        self.assertEqual(second.actions["rotation"], -1.0)
+        self.learner.push("bearing", 0)
+        self.assertIs(self.learner.step(2000.0, into=mine), mine)
+        self.assertEqual(dict(mine.actions), {"rotation": 0.0, "motion": 1.0})
+        self.assertIs(mine.outcome, coil.Outcome.MATCHED)
+        self.assertIn("MATCHED", repr(mine))
+
+    def test_hot_path_makes_no_objects(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        state, named = [0.0], {"bearing": 0.0}
+        bearings = [-1.0, 0.0, 1.0, 100.0]
+
+        def run(t0):
+            for i in range(2000):
+                self.learner.push("bearing", bearings[i % 4])
+                self.learner.push(0, 0)
+                self.learner.step(t0 + i * 0.1)
+                state[0] = bearings[(i + 1) % 4]
+                self.learner.query(state)
+                named["bearing"] = bearings[(i + 2) % 4]
+                self.learner.query(named)
+
+        run(1000.0)
+        gc.collect()
+        tracemalloc.start()
+        try:
+            before = tracemalloc.take_snapshot()
+            run(2000.0)
+            after = tracemalloc.take_snapshot()
+        finally:
+            tracemalloc.stop()
+        # A buffer or a result made per call would be 2000 blocks or more
+        # (12000 calls); the interpreter's own caches are a few.
+        grown = [s for s in after.compare_to(before, "lineno")
+                 if s.count_diff >= 10 and "coil" in s.traceback[0].filename]
+        self.assertEqual(grown, [], "memory the binding kept over 2000 ticks")
+
     def test_close(self):
         self.learner.close()
         self.learner.close()  # twice is fine
@@ -233,6 +344,14 @@ class Lifetime(unittest.TestCase):
         learner.close()
         for level, msg in seen:
             self.assertIsInstance(msg, str)
+
+    def test_a_closed_instance_says_so(self):
+        learner = coil.Coil(task1_channels())
+        learner.close()
+        for call in (lambda: learner.push("rotation", 0), lambda: learner.push(0, 0),
+                     lambda: learner.step(1.0), lambda: learner.query([0])):
+            with self.assertRaises(ValueError):
+                call()
 
     def test_memory_estimate(self):
         self.assertGreater(coil.Coil.memory_estimate(task1_channels()), 0)

@@ -22,9 +22,17 @@ EXPERIMENTAL_HEADER = os.path.join(os.path.dirname(HEADER), "coil_experimental.h
 
 
 def cdef_block(text, end_marker="/* COIL_CDEF_END */"):
-    begin = text.index("COIL_CDEF_BEGIN")
-    begin = text.index("*/", begin) + 2
-    end = text.index(end_marker)
+    """The declarations after the comment that opens with /* COIL_CDEF_BEGIN,
+    up to the line that is exactly end_marker (whole lines: a marker's text
+    quoted in a comment is not a marker)."""
+    begin = re.search(r"^/\* COIL_CDEF_BEGIN", text, re.M)
+    if begin is None:
+        raise AssertionError("no line starts with /* COIL_CDEF_BEGIN")
+    begin = text.index("*/", begin.start()) + 2
+    end = re.compile(r"^%s[ \t]*$" % re.escape(end_marker), re.M).search(text, begin)
+    if end is None:
+        raise AssertionError("no line %s after COIL_CDEF_BEGIN" % end_marker)
+    end = end.start()
     block = re.sub(r"/\*.*?\*/", " ", text[begin:end], flags=re.S)
     return block.replace("COIL_API", "")
 
@@ -118,6 +126,39 @@ def c_spelling(ctype):
     return ctype
 
 
+PY_NAMES = {"uint32_t": "_u32", "int32_t": "_i32", "uint64_t": "_u64", "double": "_dbl",
+            "coil_status": "c_status", "char*": "ctypes.c_char_p", "coil_t*": "_h",
+            "void*": "ctypes.c_void_p", "size_t": "ctypes.c_size_t", "void": "None"}
+
+
+def py_type(ctype):
+    """The coil._capi spelling of a header type (for the fix a failure asks for)."""
+    t = ctype.replace("const", "").replace(" ", "")
+    if t in PY_NAMES:
+        return PY_NAMES[t]
+    if t.endswith("*"):
+        return "_P(%s)" % py_type(t[:-1])
+    return t  # a struct or a callback type: its coil._capi class
+
+
+def fix_for(declared, names):
+    return "\n".join('    "%s": (%s, [%s]),' % (n, py_type(declared[n][0]),
+                                                ", ".join(py_type(a) for a in declared[n][1]))
+                     for n in names)
+
+
+def what_to_do(missing, extra, declared, table):
+    """The sentence of a failure: what to add to or drop from coil/_capi.py."""
+    lines = ["bindings/python/coil/_capi.py's %s is not the header's." % table]
+    if missing:
+        lines.append("In the header, not in %s (add these lines, and the binding's wrappers "
+                     "if they are public):\n%s" % (table, fix_for(declared, missing)))
+    if extra:
+        lines.append("In %s, not in the header (remove them): %s" % (table, ", ".join(extra)))
+    lines.append("Then rerun: python3 -m unittest discover -s bindings/python/tests")
+    return "\n".join(lines)
+
+
 class HeaderAgreement(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -137,7 +178,10 @@ class HeaderAgreement(unittest.TestCase):
     def test_structs(self):
         declared = structs(self.block)
         mine = {name: getattr(_capi, name) for name in declared if hasattr(_capi, name)}
-        self.assertEqual(sorted(declared), sorted(mine), "a header struct has no ctypes twin")
+        missing = sorted(set(declared) - set(mine))
+        self.assertEqual(missing, [], "header structs with no ctypes.Structure in "
+                         "bindings/python/coil/_capi.py (add one per struct, its fields in the "
+                         "header's order): " + ", ".join(missing))
         for name, fields in declared.items():
             ours = [(n, ctypes_spelling(t)) for n, t in mine[name]._fields_]
             theirs = [(n, c_spelling(t)) for t, n in fields]
@@ -146,8 +190,10 @@ class HeaderAgreement(unittest.TestCase):
     def test_functions(self):
         declared = functions(self.block)
         self.assertGreater(len(declared), 20)
-        self.assertEqual(sorted(declared), sorted(_capi.FUNCTIONS),
-                         "header functions and coil._capi.FUNCTIONS differ")
+        missing = sorted(set(declared) - set(_capi.FUNCTIONS))
+        extra = sorted(set(_capi.FUNCTIONS) - set(declared))
+        if missing or extra:
+            self.fail(what_to_do(missing, extra, declared, "FUNCTIONS"))
         for name, (ret, args) in declared.items():
             restype, argtypes = _capi.FUNCTIONS[name]
             self.assertEqual(c_spelling(ret), ctypes_spelling(restype), name + " return type")
@@ -156,7 +202,10 @@ class HeaderAgreement(unittest.TestCase):
 
     def test_experimental_functions(self):
         declared = functions(self.experimental)
-        self.assertEqual(sorted(declared), sorted(_capi.EXPERIMENTAL_FUNCTIONS))
+        missing = sorted(set(declared) - set(_capi.EXPERIMENTAL_FUNCTIONS))
+        extra = sorted(set(_capi.EXPERIMENTAL_FUNCTIONS) - set(declared))
+        if missing or extra:
+            self.fail(what_to_do(missing, extra, declared, "EXPERIMENTAL_FUNCTIONS"))
         for name, (ret, args) in declared.items():
             restype, argtypes = _capi.EXPERIMENTAL_FUNCTIONS[name]
             self.assertEqual(c_spelling(ret), ctypes_spelling(restype), name + " return type")
@@ -205,7 +254,8 @@ class HeaderAgreement(unittest.TestCase):
             ours = {name: int(m) for name, m in cls.__members__.items()
                     if not (cls is coil.Status and name == "OK")}
             self.assertEqual(theirs, ours, cls.__name__)
-        self.assertEqual(sorted(set(values) - seen), [], "header constants with no Python enum")
+        self.assertEqual(sorted(set(values) - seen), [], "header constants with no Python enum "
+                         "(add them to their enum.IntEnum in bindings/python/coil/__init__.py)")
 
 
 if __name__ == "__main__":
