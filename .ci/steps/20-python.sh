@@ -3,7 +3,8 @@
 # headers; the package installed offline with pip (`pip install
 # ./bindings/python`: its in-tree build backend needs nothing from an index)
 # into a fresh virtual environment and imported by soname from there; and the
-# per-tick overhead of push x3 + step against raw ctypes in the same run.
+# per-tick overhead of push x3 + step against raw ctypes (at most 2x) and C
+# (bindings/bench/c_tick.c) in the same run.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 command -v python3 >/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" python3
@@ -32,4 +33,9 @@ print("20-python: pip-installed coil from", coil.__file__, "by soname:", coil.ve
       "conflict_rule", repr(c.conflict_rule))'
 )
 
-COIL_LIBRARY=$library python3 "$COIL_ROOT/bindings/python/bench/overhead.py" --max-ratio 2
+work=$COIL_CI_DIR/python-bench
+mkdir -p "$work"
+cc -O2 -I"$prefix/include" "$COIL_ROOT/bindings/bench/c_tick.c" -L"$libdir" -lcoil \
+  -Wl,-rpath,"$libdir" -o "$work/c_tick"
+COIL_LIBRARY=$library python3 "$COIL_ROOT/bindings/python/bench/overhead.py" --c "$work/c_tick" \
+  --max-ratio 2

@@ -1,12 +1,16 @@
 """Per-tick overhead of the Python binding against raw ctypes, in one run.
 
-    python3 bindings/python/bench/overhead.py [--ticks N] [--rounds R] [--max-ratio X]
+    python3 bindings/python/bench/overhead.py [--ticks N] [--rounds R] [--c ./c_tick]
+                                              [--max-ratio X]
 
 Two learners with the Task 1 channels, in observe mode and then in act
 mode, each tick three pushes and a step: one through coil.Coil.push/step,
 one through the same C functions called straight through ctypes (argtypes
-set, the status checked, a decision struct made once).  The rounds
-alternate between the two, and the medians of the rounds are compared.
+set, the status checked, a decision struct made once).  Each round runs
+both, back to back, in alternating order; the ratio is the median of the
+rounds' ratios (a burst of load on a shared machine skews a round or two,
+not the median), and the ns per tick are the fastest round's.
+With --c PATH (bindings/bench/c_tick.c built), the same ticks in C too.
 Prints ns per tick of each and their ratio; exits 1 when a ratio is over
 --max-ratio (if given).
 """
@@ -15,6 +19,7 @@ import argparse
 import ctypes
 import os
 import statistics
+import subprocess
 import sys
 import time
 
@@ -44,8 +49,14 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--ticks", type=int, default=600)
     parser.add_argument("--rounds", type=int, default=41)
+    parser.add_argument("--c", help="bindings/bench/c_tick.c, built")
     parser.add_argument("--max-ratio", type=float)
     options = parser.parse_args()
+    c = {}
+    if options.c:
+        lines = subprocess.run([options.c, DEMO, str(options.ticks), str(options.rounds)],
+                               check=True, capture_output=True, text=True).stdout.split("\n")
+        c = {mode: float(ns) for mode, ns in (line.split() for line in lines if line.strip())}
     lib = coil.load()
     ticks = demo()
     values = [ticks[i % len(ticks)][1:] for i in range(options.ticks)]
@@ -92,10 +103,15 @@ def main():
                 start = time.perf_counter_ns()
                 fn()
                 samples[name].append((time.perf_counter_ns() - start) / options.ticks)
-        b, r = statistics.median(samples["binding"]), statistics.median(samples["raw"])
-        results[mode.name.lower()] = b / r
-        print("%-7s push x3 + step: binding %6.0f ns/tick, raw ctypes %6.0f ns/tick, ratio %.2f"
-              % (mode.name.lower(), b, r, b / r))
+        b, r = min(samples["binding"]), min(samples["raw"])
+        ratio = statistics.median(x / y for x, y in zip(samples["binding"], samples["raw"]))
+        results[mode.name.lower()] = ratio
+        line = "%-7s push x3 + step: binding %6.0f ns/tick, raw ctypes %6.0f ns/tick, ratio %.2f" % (
+            mode.name.lower(), b, r, ratio)
+        if mode.name.lower() in c:
+            ns = c[mode.name.lower()]
+            line += "; C %.0f ns/tick: binding - C = %.0f ns/tick" % (ns, b - ns)
+        print(line)
         binding.close()
         raw.close()
     worst = max(results.values())

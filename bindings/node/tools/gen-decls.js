@@ -1,0 +1,187 @@
+#!/usr/bin/env node
+// Writes (or checks) bindings/node/lib/decls.js: the declarations of the
+// COIL_CDEF blocks of coil/coil.h and coil/coil_experimental.h, parsed into
+// plain data (constants, typedefs, structs, callbacks, functions) that
+// lib/index.js hands to koffi.
+//
+//   node bindings/node/tools/gen-decls.js [INCLUDE_DIR]          rewrite decls.js
+//   node bindings/node/tools/gen-decls.js --check [INCLUDE_DIR]  exit 1 if stale
+//
+// INCLUDE_DIR holds coil/coil.h (default: the source tree's include/).
+'use strict';
+
+const fs = require('node:fs');
+const path = require('node:path');
+
+const HERE = __dirname;
+const DECLS = path.join(HERE, '..', 'lib', 'decls.js');
+const DEFAULT_INCLUDE = path.join(HERE, '..', '..', '..', 'include');
+
+// The declarations after the comment that opens with "/* COIL_CDEF_BEGIN",
+// up to the line that is exactly endLine; comments, COIL_API and blank
+// lines removed.  Both markers are whole lines: a marker's text quoted
+// inside a comment is not one.
+function extract(text, endLine, what) {
+  const lines = text.replace(/\r\n/g, '\n').split('\n');
+  let first = -1;
+  let last = -1;
+  for (let i = 0; i < lines.length; i++) {
+    if (/^\/\* COIL_CDEF_BEGIN/.test(lines[i])) {
+      if (first >= 0) throw new Error(`${what}: two lines open a COIL_CDEF_BEGIN comment`);
+      first = i;
+    } else if (first >= 0 && lines[i].trimEnd() === endLine) {
+      last = i;
+      break;
+    }
+  }
+  if (first < 0) throw new Error(`${what}: no line starts with /* COIL_CDEF_BEGIN`);
+  if (last < 0) throw new Error(`${what}: no line ${endLine} after COIL_CDEF_BEGIN`);
+  let body = lines.slice(first, last).join('\n');
+  body = body.slice(body.indexOf('*/') + 2);
+  body = body.replace(/\/\*[\s\S]*?\*\//g, '').replace(/COIL_API\s+/g, '');
+  return body.split('\n').map((l) => l.trimEnd()).filter((l) => l !== '').join('\n') + '\n';
+}
+
+// 'const char *const *' -> 'const char* const*'.
+function normType(t) {
+  return t.replace(/\s+/g, ' ').replace(/\s*\*\s*/g, '* ').replace(/\* $/, '*').replace(/\*\s+\*/g, '**').trim();
+}
+
+// 'const double* labels' -> ['const double*', 'labels']; arrays and
+// function pointers too.
+function splitDecl(decl) {
+  decl = decl.replace(/\s+/g, ' ').trim();
+  let m = decl.match(/^(.*?)\(\s*\*\s*(\w+)\s*\)\s*\((.*)\)$/);
+  if (m) return [`${normType(m[1])}(*)(${params(m[3]).map((p) => p.join(' ')).join(', ')})`, m[2]];
+  m = decl.match(/^(.*?)(\w+)\s*\[\s*(\d+)\s*\]$/);
+  if (m) return [`${normType(m[1])}[${m[3]}]`, m[2]];
+  m = decl.match(/^(.*?)(\w+)$/);
+  if (!m) throw new Error(`cannot read the declaration "${decl}"`);
+  return [normType(m[1]), m[2]];
+}
+
+function params(text) {
+  text = text.trim();
+  if (text === '' || text === 'void') return [];
+  return text.split(',').map(splitDecl);
+}
+
+// Statements at brace depth 0.
+function statements(block) {
+  const out = [];
+  let depth = 0;
+  let start = 0;
+  for (let i = 0; i < block.length; i++) {
+    const c = block[i];
+    if (c === '{') depth++;
+    else if (c === '}') depth--;
+    else if (c === ';' && depth === 0) {
+      out.push(block.slice(start, i).replace(/\s+/g, ' ').trim());
+      start = i + 1;
+    }
+  }
+  if (block.slice(start).trim() !== '') throw new Error(`unterminated: ${block.slice(start).trim()}`);
+  return out;
+}
+
+function parse(block) {
+  const decls = { constants: {}, typedefs: {}, opaque: [], structs: {}, callbacks: {}, functions: {} };
+  for (const s of statements(block)) {
+    let m;
+    if ((m = s.match(/^enum \{(.*)\}$/))) {
+      for (const item of m[1].split(',')) {
+        const [name, value] = item.split('=').map((x) => x.trim());
+        if (!/^-?\d+$/.test(value)) throw new Error(`enum value not a number: ${item}`);
+        decls.constants[name] = Number(value);
+      }
+    } else if ((m = s.match(/^typedef struct (\w+) \{(.*)\} (\w+)$/))) {
+      decls.structs[m[1]] = m[2].split(';').filter((f) => f.trim() !== '').map(splitDecl);
+    } else if ((m = s.match(/^typedef struct (\w+) (\w+)$/))) {
+      decls.opaque.push(m[1]);
+    } else if ((m = s.match(/^typedef (.*?)\(\s*\*\s*(\w+)\s*\)\s*\((.*)\)$/))) {
+      decls.callbacks[m[2]] = { result: normType(m[1]), params: params(m[3]) };
+    } else if ((m = s.match(/^typedef (.*?)(\w+)$/))) {
+      decls.typedefs[m[2]] = normType(m[1]);
+    } else if ((m = s.match(/^(.*?)\b(coil_\w+)\s*\((.*)\)$/))) {
+      decls.functions[m[2]] = { result: normType(m[1]), params: params(m[3]) };
+    } else {
+      throw new Error(`cannot read the statement "${s}"`);
+    }
+  }
+  return decls;
+}
+
+function fromHeaders(include) {
+  const read = (name, end) => {
+    const file = path.join(include, 'coil', name);
+    return parse(extract(fs.readFileSync(file, 'utf8'), end, file));
+  };
+  return {
+    stable: read('coil.h', '/* COIL_CDEF_END */'),
+    experimental: read('coil_experimental.h', '/* COIL_CDEF_END (experimental) */'),
+  };
+}
+
+function render(decls) {
+  return '// Generated by `node bindings/node/tools/gen-decls.js` from the COIL_CDEF blocks of\n' +
+    '// include/coil/coil.h and coil_experimental.h: do not edit by hand (the tests check it\n' +
+    '// against the headers).\n' +
+    "'use strict';\n\nmodule.exports = " + JSON.stringify(decls, null, 1) + ';\n';
+}
+
+function names(d) {
+  return new Set([...Object.keys(d.constants), ...Object.keys(d.typedefs), ...d.opaque,
+    ...Object.keys(d.structs), ...Object.keys(d.callbacks), ...Object.keys(d.functions)]);
+}
+
+// null when `shipped` is the headers' declarations, else what to do.
+function check(shipped, wanted, command) {
+  const problems = [];
+  for (const part of ['stable', 'experimental']) {
+    const a = shipped[part];
+    const b = wanted[part];
+    if (JSON.stringify(a) === JSON.stringify(b)) continue;
+    const have = names(a);
+    const want = names(b);
+    const missing = [...want].filter((n) => !have.has(n)).sort();
+    const extra = [...have].filter((n) => !want.has(n)).sort();
+    const changed = [...want].filter((n) => have.has(n)).filter((n) => {
+      for (const k of ['constants', 'typedefs', 'structs', 'callbacks', 'functions']) {
+        if (n in b[k]) return JSON.stringify(a[k][n]) !== JSON.stringify(b[k][n]);
+      }
+      return false;
+    }).sort();
+    const what = [];
+    if (missing.length) what.push(`in the header only: ${missing.join(', ')}`);
+    if (extra.length) what.push(`in the binding only: ${extra.join(', ')}`);
+    if (changed.length) what.push(`declared otherwise: ${changed.join(', ')}`);
+    const header = part === 'stable' ? 'coil.h' : 'coil_experimental.h';
+    problems.push(`bindings/node/lib/decls.js's declarations of ${header} differ from the header's (${what.join('; ')})`);
+  }
+  if (!problems.length) return null;
+  return problems.join('\n') + `\nRegenerate them from the repository's root: ${command} ` +
+    '(then commit bindings/node/lib/decls.js and rerun the tests: cd bindings/node && npm test)';
+}
+
+function main(argv) {
+  const isCheck = argv[0] === '--check';
+  const given = argv[isCheck ? 1 : 0];
+  const include = given || DEFAULT_INCLUDE;
+  const wanted = fromHeaders(include);
+  const command = 'node bindings/node/tools/gen-decls.js' + (given ? ` ${given}` : '');
+  if (isCheck) {
+    delete require.cache[require.resolve(DECLS)];
+    const problem = check(require(DECLS), wanted, command);
+    if (problem) {
+      process.stderr.write(problem + '\n');
+      process.exit(1);
+    }
+    console.log(`gen-decls: bindings/node/lib/decls.js's declarations are ${include}'s`);
+    return;
+  }
+  fs.writeFileSync(DECLS, render(wanted));
+  console.log(`gen-decls: wrote the declarations of ${include}/coil into ${DECLS}`);
+}
+
+module.exports = { extract, parse, fromHeaders, check, render };
+if (require.main === module) main(process.argv.slice(2));
