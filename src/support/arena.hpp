@@ -43,38 +43,27 @@ class Arena {
       return nullptr;
     }
     std::size_t end = start + bytes;
-    if (base_ == nullptr) {
-      used_ = end;
-      if (used_ > high_water_) high_water_ = used_;
-      return nullptr;
-    }
-    if (end > size_) {
+    if (base_ != nullptr && end > size_) {
       exhausted_ = true;
       return nullptr;
     }
     used_ = end;
     if (used_ > high_water_) high_water_ = used_;
-    return base_ + start;
+    return base_ == nullptr ? nullptr : base_ + start;
   }
 
+  // count zero-filled Ts; nullptr when measuring or exhausted (a count
+  // whose bytes overflow size_t exhausts the arena).
   template <class T>
   T* alloc_array(std::size_t count) {
-    if (count > SIZE_MAX / sizeof(T)) {
-      exhausted_ = true;
-      return nullptr;
-    }
-    return static_cast<T*>(alloc_bytes(count * sizeof(T), alignof(T)));
+    return alloc_array_as<T>(count, /*zero=*/true);
   }
 
   // As alloc_array, without zero-filling (see alloc_bytes_uninit); for
   // trivially constructible types.
   template <class T>
   T* alloc_array_uninit(std::size_t count) {
-    if (count > SIZE_MAX / sizeof(T)) {
-      exhausted_ = true;
-      return nullptr;
-    }
-    return static_cast<T*>(alloc_bytes_uninit(count * sizeof(T), alignof(T)));
+    return alloc_array_as<T>(count, /*zero=*/false);
   }
 
   using Mark = std::size_t;
@@ -94,6 +83,17 @@ class Arena {
   std::size_t used_ = 0;
   std::size_t high_water_ = 0;
   bool exhausted_ = false;
+
+  template <class T>
+  T* alloc_array_as(std::size_t count, bool zero) {
+    if (count > SIZE_MAX / sizeof(T)) {
+      exhausted_ = true;
+      return nullptr;
+    }
+    const std::size_t bytes = count * sizeof(T);
+    return static_cast<T*>(zero ? alloc_bytes(bytes, alignof(T))
+                                : alloc_bytes_uninit(bytes, alignof(T)));
+  }
 };
 
 }  // namespace coil
