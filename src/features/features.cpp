@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 
 #include "api/guarded.hpp"
 #include "api/struct_size.hpp"
@@ -84,45 +83,69 @@ using coil::thread_error;
 
 constexpr double kHalfTurn = 3.14159265358979323846;
 
-// The C boundary's one guard (api/guarded.hpp), with the thread's sentence.
-template <class Body>
-coil_status guarded(const char* function, Body&& body) noexcept {
-  return coil::api::guarded(thread_error(), function, std::forward<Body>(body));
-}
+// The argument checks of one call, in the order they are made: the first
+// that fails says what was wrong in the thread's sentence and its status is
+// kept; the checks after it do nothing.
+class Checks {
+ public:
+  explicit Checks(const char* function) : fn_(function) {}
+  bool ok() const { return status_ == COIL_OK; }
+  coil_status status() const { return status_; }
 
-coil_status null_argument(const char* function, const char* argument) {
-  return thread_error().set(COIL_ERR_NULL_ARGUMENT, "{}: {} is NULL (must point to a {})", function,
-                            argument, "writable result");
-}
+  // Finite, else COIL_ERR_BAD_VALUE.
+  Checks& finite(const char* argument, double value) {
+    if (ok() && !std::isfinite(value))
+      status_ = thread_error().set(COIL_ERR_BAD_VALUE, "{}: {} is {} (must be finite)", fn_,
+                                   argument, value);
+    return *this;
+  }
 
-// COIL_OK if value is finite, else COIL_ERR_BAD_VALUE with a sentence.
-coil_status check_finite(const char* function, const char* argument, double value) {
-  if (std::isfinite(value)) return COIL_OK;
-  return thread_error().set(COIL_ERR_BAD_VALUE, "{}: {} is {} (must be finite)", function, argument,
-                            value);
-}
+  // A time step: finite and > 0.
+  Checks& dt(double value) {
+    if (finite("dt", value).ok() && !(value > 0.0))
+      status_ = thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: dt is {} (must be > 0 seconds)",
+                                   fn_, value);
+    return *this;
+  }
 
-coil_status check_dt(const char* function, double dt) {
-  if (coil_status s = check_finite(function, "dt", dt); s != COIL_OK) return s;
-  if (dt > 0.0) return COIL_OK;
-  return thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: dt is {} (must be > 0 seconds)",
-                            function, dt);
-}
+  // A dead band: finite and >= 0.
+  Checks& dead_band(double value) {
+    if (finite("dead_band", value).ok() && !(value >= 0.0))
+      status_ = thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: dead_band is {} (must be >= 0)",
+                                   fn_, value);
+    return *this;
+  }
 
-coil_status check_dead_band(const char* function, double dead_band) {
-  if (coil_status s = check_finite(function, "dead_band", dead_band); s != COIL_OK) return s;
-  if (dead_band >= 0.0) return COIL_OK;
-  return thread_error().set(COIL_ERR_INVALID_ARGUMENT, "{}: dead_band is {} (must be >= 0)",
-                            function, dead_band);
-}
+  // A half angle of a cone: finite, in [0, pi].
+  Checks& half_angle(const char* argument, double value) {
+    if (finite(argument, value).ok() && !(value >= 0.0 && value <= kHalfTurn))
+      status_ = thread_error().set(COIL_ERR_INVALID_ARGUMENT,
+                                   "{}: {} is {} (must be between 0 and pi radians)", fn_, argument,
+                                   value);
+    return *this;
+  }
 
-// A half angle of a cone: finite, in [0, pi].
-coil_status check_half_angle(const char* function, const char* argument, double value) {
-  if (coil_status s = check_finite(function, argument, value); s != COIL_OK) return s;
-  if (value >= 0.0 && value <= kHalfTurn) return COIL_OK;
-  return thread_error().set(COIL_ERR_INVALID_ARGUMENT,
-                            "{}: {} is {} (must be between 0 and pi radians)", function, argument,
-                            value);
+ private:
+  const char* fn_;
+  coil_status status_ = COIL_OK;
+};
+
+// The C boundary's one guard (api/guarded.hpp), with the thread's sentence,
+// for a helper that writes its result through `out`: a NULL `out` is
+// refused first, naming `out_name`; then body(checks) runs with the call's
+// Checks.
+template <class Out, class Body>
+coil_status guarded(const char* function, const Out* out, const char* out_name,
+                    Body&& body) noexcept {
+  return coil::api::guarded(thread_error(), function, [&]() -> coil_status {
+    if (out == nullptr) {
+      return thread_error().set(COIL_ERR_NULL_ARGUMENT,
+                                "{}: {} is NULL (must point to a writable result)", function,
+                                out_name);
+    }
+    Checks checks(function);
+    return body(checks);
+  });
 }
 
 }  // namespace
@@ -130,10 +153,8 @@ coil_status check_half_angle(const char* function, const char* argument, double 
 extern "C" {
 
 COIL_API coil_status coil_feature_wrap_angle(double angle, double* out) {
-  return guarded("coil_feature_wrap_angle", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_wrap_angle";
-    if (out == nullptr) return null_argument(fn, "out");
-    if (coil_status s = check_finite(fn, "angle", angle); s != COIL_OK) return s;
+  return guarded("coil_feature_wrap_angle", out, "out", [&](Checks& check) -> coil_status {
+    if (!check.finite("angle", angle).ok()) return check.status();
     *out = coil::features::wrap_angle(angle);
     return COIL_OK;
   });
@@ -141,44 +162,42 @@ COIL_API coil_status coil_feature_wrap_angle(double angle, double* out) {
 
 COIL_API coil_status coil_feature_classify_turn(double heading_before, double heading_after,
                                                 double dt, double dead_band, double* out_label) {
-  return guarded("coil_feature_classify_turn", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_classify_turn";
-    if (out_label == nullptr) return null_argument(fn, "out_label");
-    if (coil_status s = check_finite(fn, "heading_before", heading_before); s != COIL_OK) return s;
-    if (coil_status s = check_finite(fn, "heading_after", heading_after); s != COIL_OK) return s;
-    if (coil_status s = check_dt(fn, dt); s != COIL_OK) return s;
-    if (coil_status s = check_dead_band(fn, dead_band); s != COIL_OK) return s;
-    *out_label = coil::features::turn_label(heading_before, heading_after, dt, dead_band);
-    return COIL_OK;
-  });
+  return guarded(
+      "coil_feature_classify_turn", out_label, "out_label", [&](Checks& check) -> coil_status {
+        check.finite("heading_before", heading_before)
+            .finite("heading_after", heading_after)
+            .dt(dt)
+            .dead_band(dead_band);
+        if (!check.ok()) return check.status();
+        *out_label = coil::features::turn_label(heading_before, heading_after, dt, dead_band);
+        return COIL_OK;
+      });
 }
 
 COIL_API coil_status coil_feature_classify_motion(double dx, double dy, double dt, double heading,
                                                   double dead_band, double forward_half_angle,
                                                   double* out_label) {
-  return guarded("coil_feature_classify_motion", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_classify_motion";
-    if (out_label == nullptr) return null_argument(fn, "out_label");
-    if (coil_status s = check_finite(fn, "dx", dx); s != COIL_OK) return s;
-    if (coil_status s = check_finite(fn, "dy", dy); s != COIL_OK) return s;
-    if (coil_status s = check_dt(fn, dt); s != COIL_OK) return s;
-    if (coil_status s = check_finite(fn, "heading", heading); s != COIL_OK) return s;
-    if (coil_status s = check_dead_band(fn, dead_band); s != COIL_OK) return s;
-    if (coil_status s = check_half_angle(fn, "forward_half_angle", forward_half_angle);
-        s != COIL_OK)
-      return s;
-    *out_label = coil::features::motion_label(dx, dy, dt, heading, dead_band, forward_half_angle);
-    return COIL_OK;
-  });
+  return guarded(
+      "coil_feature_classify_motion", out_label, "out_label", [&](Checks& check) -> coil_status {
+        check.finite("dx", dx)
+            .finite("dy", dy)
+            .dt(dt)
+            .finite("heading", heading)
+            .dead_band(dead_band)
+            .half_angle("forward_half_angle", forward_half_angle);
+        if (!check.ok()) return check.status();
+        *out_label =
+            coil::features::motion_label(dx, dy, dt, heading, dead_band, forward_half_angle);
+        return COIL_OK;
+      });
 }
 
 COIL_API coil_status coil_feature_classify_bearing(double x, double y, double heading,
                                                    const coil_view_cone* cone,
                                                    const double* targets_xy, uint32_t target_count,
                                                    double* out_label, int32_t* out_target_index) {
-  return guarded("coil_feature_classify_bearing", [&]() -> coil_status {
-    constexpr const char* fn = "coil_feature_classify_bearing";
-    if (out_label == nullptr) return null_argument(fn, "out_label");
+  constexpr const char* fn = "coil_feature_classify_bearing";
+  return guarded(fn, out_label, "out_label", [&](Checks& check) -> coil_status {
     if (cone == nullptr) {
       return thread_error().set(COIL_ERR_NULL_ARGUMENT,
                                 "{}: cone is NULL (must point to a coil_view_cone)", fn);
@@ -203,15 +222,13 @@ COIL_API coil_status coil_feature_classify_bearing(double x, double y, double he
                                 "{}: target_count is {} (must be at most {})", fn, target_count,
                                 INT32_MAX);
     }
-    if (coil_status s = check_finite(fn, "x", x); s != COIL_OK) return s;
-    if (coil_status s = check_finite(fn, "y", y); s != COIL_OK) return s;
-    if (coil_status s = check_finite(fn, "heading", heading); s != COIL_OK) return s;
-    if (coil_status s = check_half_angle(fn, "cone->half_angle", cone->half_angle); s != COIL_OK)
-      return s;
-    if (coil_status s = check_half_angle(fn, "cone->ahead_half_angle", cone->ahead_half_angle);
-        s != COIL_OK)
-      return s;
-    if (coil_status s = check_finite(fn, "cone->range", cone->range); s != COIL_OK) return s;
+    check.finite("x", x)
+        .finite("y", y)
+        .finite("heading", heading)
+        .half_angle("cone->half_angle", cone->half_angle)
+        .half_angle("cone->ahead_half_angle", cone->ahead_half_angle)
+        .finite("cone->range", cone->range);
+    if (!check.ok()) return check.status();
     for (uint32_t i = 0; i < target_count; ++i) {
       for (int k = 0; k < 2; ++k) {
         double v = targets_xy[2 * static_cast<size_t>(i) + static_cast<size_t>(k)];
