@@ -1,6 +1,7 @@
 /* Shared by the public-API tests: the paper's channel sets, a scripted
  * Task-1-like expert, snapshots of what an instance learned, and the
- * assertion that an error sentence names an argument.  Header-only (static
+ * assertion that an error sentence names an argument, result structs and
+ * a generator.  Header-only (static
  * inline, so a test that uses part of it does not warn about the rest). */
 #ifndef COIL_TESTS_API_SUPPORT_H
 #define COIL_TESTS_API_SUPPORT_H
@@ -54,6 +55,58 @@ static inline void assert_error_names_at(const coil_t* h, const char* word, cons
       fail();                                                                                \
     }                                                                                        \
   } while (0)
+
+/* ------------------------------------------------------------------ */
+/* Result structs and a generator.                                     */
+/* ------------------------------------------------------------------ */
+
+/* The counters of an instance (asserting that coil_stats_get succeeds). */
+static inline coil_stats stats_of(const coil_t* h) {
+  coil_stats st;
+  memset(&st, 0, sizeof st);
+  st.struct_size = (uint32_t)sizeof st;
+  assert_ok(h, coil_stats_get(h, &st));
+  return st;
+}
+
+/* An empty decision that takes up to `capacity` actions into `actions`. */
+static inline coil_decision decision_into(double* actions, uint32_t capacity) {
+  coil_decision d;
+  memset(&d, 0, sizeof d);
+  d.struct_size = (uint32_t)sizeof d;
+  d.actions = actions;
+  d.actions_capacity = capacity;
+  return d;
+}
+
+/* An empty item info that takes up to `capacity` prototype values. */
+static inline coil_item_info item_info_into(double* prototype, uint32_t capacity) {
+  coil_item_info it;
+  memset(&it, 0, sizeof it);
+  it.struct_size = (uint32_t)sizeof it;
+  it.prototype = prototype;
+  it.prototype_capacity = capacity;
+  return it;
+}
+
+/* A small deterministic generator (splitmix64). */
+static inline uint64_t splitmix64(uint64_t* s) {
+  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+/* Uniform in [lo, hi]. */
+static inline uint32_t uniform(uint64_t* s, uint32_t lo, uint32_t hi) {
+  return lo + (uint32_t)(splitmix64(s) % (uint64_t)(hi - lo + 1));
+}
+
+/* A label index other than `current`, among `count`. */
+static inline uint32_t other_label(uint64_t* s, uint32_t current, uint32_t count) {
+  uint32_t v = uniform(s, 0, count - 2);
+  return v >= current ? v + 1 : v;
+}
 
 /* ------------------------------------------------------------------ */
 /* Channels.                                                           */
@@ -265,9 +318,7 @@ static inline void snapshot_take(const coil_t* h, snapshot* s) {
   s->prototype = (double*)calloc((size_t)(s->items + 1) * s->channels, sizeof(double));
   for (uint32_t i = 0; i < s->items; ++i) {
     coil_item_info* it = &s->info[i];
-    it->struct_size = (uint32_t)sizeof *it;
-    it->prototype = s->prototype + (size_t)i * s->channels;
-    it->prototype_capacity = s->channels;
+    *it = item_info_into(s->prototype + (size_t)i * s->channels, s->channels);
     assert_ok(h, coil_item_get(h, i, it));
     assert_int_equal(it->prototype_count, s->channels);
     it->prototype = NULL;
@@ -344,11 +395,7 @@ static inline void print_items(const coil_t* h, const char* title) {
   assert_ok(h, coil_channel_count(h, &channels));
   printf("%s: %u items\n", title, n);
   for (uint32_t i = 0; i < n; ++i) {
-    coil_item_info it;
-    memset(&it, 0, sizeof it);
-    it.struct_size = (uint32_t)sizeof it;
-    it.prototype = means;
-    it.prototype_capacity = 64;
+    coil_item_info it = item_info_into(means, 64);
     assert_ok(h, coil_item_get(h, i, &it));
     printf("  item %u (id %u) %-11s I=%.4f support=%u r_a=%.4f r_p=%.4f t=%.1f  ", i, it.id,
            kinds[it.kind == COIL_ITEM_EXPECTATION], it.mutual_information, it.support,
@@ -368,11 +415,7 @@ static inline void print_items(const coil_t* h, const char* title) {
 
 /* The decision for one perceptual state (Task 1: one perception channel). */
 static inline coil_decision query1(const coil_t* h, double bearing, double actions[2]) {
-  coil_decision d;
-  memset(&d, 0, sizeof d);
-  d.struct_size = (uint32_t)sizeof d;
-  d.actions = actions;
-  d.actions_capacity = 2;
+  coil_decision d = decision_into(actions, 2);
   assert_ok(h, coil_query(h, &bearing, 1, &d));
   assert_int_equal(d.action_count, 2);
   return d;

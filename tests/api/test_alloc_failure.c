@@ -188,14 +188,6 @@ static void assert_balanced(const counting* c) {
   assert_int_equal(c->calls - c->failures, c->frees);
 }
 
-static coil_stats stats_of(const coil_t* h) {
-  coil_stats st;
-  memset(&st, 0, sizeof st);
-  st.struct_size = (uint32_t)sizeof st;
-  assert_ok(h, coil_stats_get(h, &st));
-  return st;
-}
-
 /* ------------------------------------------------------------------ */
 /* Failure at every allocation point.                                  */
 /* ------------------------------------------------------------------ */
@@ -308,11 +300,7 @@ static void every_read(const coil_t* h) {
   assert_ok(h, coil_policy_get(h, &t));
   assert_ok(h, coil_item_count(h, &n));
   for (uint32_t i = 0; i < n; ++i) {
-    coil_item_info info;
-    memset(&info, 0, sizeof info);
-    info.struct_size = (uint32_t)sizeof info;
-    info.prototype = means;
-    info.prototype_capacity = 3;
+    coil_item_info info = item_info_into(means, 3);
     assert_ok(h, coil_item_get(h, i, &info));
   }
   (void)stats_of(h);

@@ -7,23 +7,6 @@
 #define COIL_EXPERIMENTAL_API
 #include "coil/coil_experimental.h"
 
-static coil_decision decision_for(double* actions, uint32_t capacity) {
-  coil_decision d;
-  memset(&d, 0, sizeof d);
-  d.struct_size = (uint32_t)sizeof d;
-  d.actions = actions;
-  d.actions_capacity = capacity;
-  return d;
-}
-
-static coil_stats stats_now(const coil_t* h) {
-  coil_stats s;
-  memset(&s, 0, sizeof s);
-  s.struct_size = (uint32_t)sizeof s;
-  assert_ok(h, coil_stats_get(h, &s));
-  return s;
-}
-
 /* ------------------------------------------------------------------ */
 /* struct_size and strides.                                            */
 /* ------------------------------------------------------------------ */
@@ -285,7 +268,7 @@ static void test_clock_precision_exhausted(void** state) {
   assert_ok(h, coil_clock_reset(h));
   assert_ok(h, coil_step(h, 0.0, NULL));
   assert_ok(h, coil_step(h, 0.1, NULL));
-  assert_int_equal(stats_now(h).ticks, 3);
+  assert_int_equal(stats_of(h).ticks, 3);
   assert_ok(h, coil_destroy(h));
 }
 
@@ -304,11 +287,11 @@ static void test_clock_reset_mid_event(void** state) {
   /* Open an A-event: rotate for three ticks. */
   demo_hold(h, &c, 1, 0, 100, 3);
   demo_hold(control, &cc, 1, 0, 100, 3);
-  before = stats_now(h);
+  before = stats_of(h);
   assert_ok(h, coil_clock_reset(h));
   assert_ok(control, coil_mode_set(control, COIL_MODE_ACT));
   assert_ok(control, coil_mode_set(control, COIL_MODE_OBSERVE));
-  assert_int_equal(stats_now(h).a_events, before.a_events + 1); /* filed */
+  assert_int_equal(stats_of(h).a_events, before.a_events + 1); /* filed */
   snapshot_take(h, &mine);
   snapshot_take(control, &theirs);
   assert_same_learning(&mine, &theirs);
@@ -345,7 +328,7 @@ static void test_clock_reset_after_one_step(void** state) {
   assert_ok(h, coil_channel_push(h, T1_ROTATION, 1.0));
   assert_ok(h, coil_step(h, 7.0, NULL));
   assert_ok(h, coil_clock_reset(h));
-  s = stats_now(h);
+  s = stats_of(h);
   assert_int_equal(s.a_events, 0);
   assert_int_equal(s.clock_resets, 2);
   assert_ok(h, coil_step(h, 0.0, NULL));
@@ -359,7 +342,7 @@ static void test_clock_reset_in_act_mode(void** state) {
   coil_t* h = create_task1(NULL, COIL_SCALE_NOMINAL);
   demo_clock c = demo_start();
   double a[2];
-  coil_decision d = decision_for(a, 2);
+  coil_decision d = decision_into(a, 2);
   snapshot before, after;
   (void)state;
   demo_run(h, &c, 3, 40.0);
@@ -430,7 +413,7 @@ static void test_policy_cap(void** state) {
   /* A query for one state still works. */
   {
     double p[6] = {0, 0, 0, 0, 0, 1}, a[1];
-    coil_decision d = decision_for(a, 1);
+    coil_decision d = decision_into(a, 1);
     assert_ok(h, coil_query(h, p, 6, &d));
   }
   free(outcome);
@@ -527,8 +510,8 @@ static void test_item_ids(void** state) {
   assert_fails(h, coil_item_find(h, 1, &info), COIL_ERR_NOT_FOUND, "id 1");
   assert_fails(h, coil_item_find(h, 1, NULL), COIL_ERR_NULL_ARGUMENT, "out");
   assert_fails(NULL, coil_item_find(NULL, 1, &info), COIL_ERR_NULL_ARGUMENT, "coil");
-  while (stats_now(h).items_evicted == 0 && c.tick < 20000) demo_run(h, &c, c.tick + 1, 20.0);
-  assert_true(stats_now(h).items_evicted > 0);
+  while (stats_of(h).items_evicted == 0 && c.tick < 20000) demo_run(h, &c, c.tick + 1, 20.0);
+  assert_true(stats_of(h).items_evicted > 0);
   assert_ok(h, coil_item_count(h, &n));
   assert_true(n >= 1 && n <= 2);
   for (uint32_t i = 0; i < n; ++i) {
@@ -553,9 +536,7 @@ static void test_item_ids(void** state) {
   for (uint32_t id = 1; id <= max_id; ++id) {
     int held = 0;
     for (uint32_t i = 0; i < n; ++i) {
-      coil_item_info it;
-      memset(&it, 0, sizeof it);
-      it.struct_size = (uint32_t)sizeof it;
+      coil_item_info it = item_info_into(NULL, 0);
       assert_ok(h, coil_item_get(h, i, &it));
       held |= it.id == id;
     }

@@ -8,23 +8,6 @@
 
 #include "api_support.h"
 
-static coil_stats stats_of(const coil_t* h) {
-  coil_stats st;
-  memset(&st, 0, sizeof st);
-  st.struct_size = (uint32_t)sizeof st;
-  assert_ok(h, coil_stats_get(h, &st));
-  return st;
-}
-
-static coil_decision decision_into(double* actions, uint32_t capacity) {
-  coil_decision d;
-  memset(&d, 0, sizeof d);
-  d.struct_size = (uint32_t)sizeof d;
-  d.actions = actions;
-  d.actions_capacity = capacity;
-  return d;
-}
-
 /* ------------------------------------------------------------------ */
 /* Memory.                                                             */
 /* ------------------------------------------------------------------ */
@@ -437,9 +420,7 @@ static void test_observe_step_decision(void** state) {
 }
 
 static int32_t kind_of_item(const coil_t* h, uint32_t id) {
-  coil_item_info it;
-  memset(&it, 0, sizeof it);
-  it.struct_size = (uint32_t)sizeof it;
+  coil_item_info it = item_info_into(NULL, 0);
   assert_ok(h, coil_item_find(h, id, &it));
   assert_int_equal(it.id, id);
   return it.kind;

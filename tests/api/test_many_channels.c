@@ -35,32 +35,6 @@
 /* Shared helpers.                                                     */
 /* ------------------------------------------------------------------ */
 
-static uint64_t splitmix64(uint64_t* s) {
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-/* Uniform in [lo, hi]. */
-static uint32_t uniform(uint64_t* s, uint32_t lo, uint32_t hi) {
-  return lo + (uint32_t)(splitmix64(s) % (uint64_t)(hi - lo + 1));
-}
-
-/* A label index other than `current`, among `count`. */
-static uint32_t other_label(uint64_t* s, uint32_t current, uint32_t count) {
-  uint32_t v = uniform(s, 0, count - 2);
-  return v >= current ? v + 1 : v;
-}
-
-static coil_stats stats_of(const coil_t* h) {
-  coil_stats st;
-  memset(&st, 0, sizeof st);
-  st.struct_size = (uint32_t)sizeof st;
-  assert_ok(h, coil_stats_get(h, &st));
-  return st;
-}
-
 /* Counts the allocator's calls and the size asked for. */
 typedef struct counting_allocator {
   uint32_t allocs, frees;
@@ -111,11 +85,7 @@ static void assert_items_well_formed(const coil_t* h, const coil_channel_def* ch
   }
   assert_ok(h, coil_item_count(h, &n));
   for (uint32_t i = 0; i < n; ++i) {
-    coil_item_info it;
-    memset(&it, 0, sizeof it);
-    it.struct_size = (uint32_t)sizeof it;
-    it.prototype = means;
-    it.prototype_capacity = 64;
+    coil_item_info it = item_info_into(means, 64);
     assert_ok(h, coil_item_get(h, i, &it));
     assert_int_equal(it.prototype_count, channels);
     assert_true(it.kind == COIL_ITEM_MOTIVATION || it.kind == COIL_ITEM_EXPECTATION);
@@ -174,12 +144,10 @@ static void assert_decision_well_formed(const coil_decision* d, const coil_chann
   }
 }
 
-static coil_decision decision_into(double* actions, uint32_t capacity) {
-  coil_decision d;
-  memset(&d, 0, sizeof d);
-  d.struct_size = (uint32_t)sizeof d;
-  d.actions = actions;
-  d.actions_capacity = capacity;
+/* decision_into, with the outputs poisoned so that a field the call leaves
+ * unwritten shows. */
+static coil_decision poisoned_decision(double* actions, uint32_t capacity) {
+  coil_decision d = decision_into(actions, capacity);
   d.item_id = 7777;
   for (uint32_t k = 0; k < capacity; ++k) actions[k] = -99.0;
   return d;
@@ -218,7 +186,7 @@ static void check_policy(const coil_t* h, const coil_channel_def* ch, uint32_t c
     if (ch[c].kind == COIL_KIND_PERCEPTION) pidx[k++] = c;
   for (uint32_t r = 0; r < rows; ++r) {
     double a[64];
-    coil_decision d = decision_into(a, 64);
+    coil_decision d = poisoned_decision(a, 64);
     uint32_t digits = r;
     /* Odometer: the last perception channel varies fastest. */
     for (uint32_t k = perceptions; k-- > 0;) {
@@ -355,7 +323,7 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
   assert_ok(m->h, coil_mode_set(m->h, COIL_MODE_ACT));
   for (uint32_t k = 0; k < ticks; ++k) {
     double a[1], qa[1], p[MC_MAX_PERCEPTIONS];
-    coil_decision d = decision_into(a, 1), q = decision_into(qa, 1);
+    coil_decision d = poisoned_decision(a, 1), q = poisoned_decision(qa, 1);
     const int changes = k % 5 == 0;
     if (changes) {
       m->value[1] = other_label(&rng, m->value[1], 3);
@@ -432,7 +400,7 @@ static void many_check_and_destroy(many* m, uint64_t observed, const char* title
     for (uint32_t t = 0; t < 3; ++t) {
       for (int zero = 0; zero < 2; ++zero) {
         double a[1], b[1], p[MC_MAX_PERCEPTIONS];
-        coil_decision d = decision_into(a, 1), e = decision_into(b, 1);
+        coil_decision d = poisoned_decision(a, 1), e = poisoned_decision(b, 1);
         p[0] = kTarget3[t];
         for (uint32_t c = 2; c < m->channels; ++c) p[c - 1] = zero ? 0.0 : kBinary[m->value[c]];
         assert_ok(m->h, coil_query(m->h, p, m->perceptions, &d));
@@ -457,7 +425,7 @@ static void many_check_and_destroy(many* m, uint64_t observed, const char* title
   /* A query of the wrong length is refused. */
   {
     double a[1], p[64] = {0};
-    coil_decision d = decision_into(a, 1);
+    coil_decision d = poisoned_decision(a, 1);
     assert_int_equal(coil_query(m->h, p, m->perceptions + 1, &d), COIL_ERR_WRONG_LENGTH);
   }
 
@@ -607,7 +575,7 @@ static void test_long_p_event(void** state) {
   for (uint32_t b = 0; b < 3; ++b) {
     const double p[2] = {0.0, kBearing3[b]};
     double a[2], want[2];
-    coil_decision d = decision_into(a, 2);
+    coil_decision d = poisoned_decision(a, 2);
     assert_ok(h, coil_query(h, p, 2, &d));
     assert_decision_well_formed(&d, ch, LP_CHANNELS, 2);
     expert_bearing(b, want);
@@ -673,7 +641,7 @@ static void unusual(const double* odd, uint32_t odd_count, double odd_rest, uint
     for (uint32_t j = 0; j < 3; ++j) {
       const double p[2] = {odd[i], kMoves[j]};
       double a[2], want[2];
-      coil_decision d = decision_into(a, 2);
+      coil_decision d = poisoned_decision(a, 2);
       int ok;
       assert_ok(h, coil_query(h, p, 2, &d));
       assert_decision_well_formed(&d, ch, US_CHANNELS, 2);

@@ -31,26 +31,8 @@
 #include "api_support.h"
 
 /* ------------------------------------------------------------------ */
-/* A small deterministic generator and held random values.             */
+/* Held random values.                                                 */
 /* ------------------------------------------------------------------ */
-
-static uint64_t splitmix64(uint64_t* s) {
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-/* Uniform in [lo, hi]. */
-static uint32_t uniform(uint64_t* s, uint32_t lo, uint32_t hi) {
-  return lo + (uint32_t)(splitmix64(s) % (uint64_t)(hi - lo + 1));
-}
-
-/* A label index other than `current`, among `count`. */
-static uint32_t other_label(uint64_t* s, uint32_t current, uint32_t count) {
-  uint32_t v = uniform(s, 0, count - 2);
-  return v >= current ? v + 1 : v;
-}
 
 /* A value that holds for 0.5-3 s (5-30 ticks), then changes. */
 typedef struct held {
@@ -80,14 +62,6 @@ static coil_channel_def nominal(int32_t kind, const char* name, const double* la
   d.scale = COIL_SCALE_NOMINAL;
   d.role = role;
   return d;
-}
-
-static coil_stats stats_of(const coil_t* h) {
-  coil_stats st;
-  memset(&st, 0, sizeof st);
-  st.struct_size = (uint32_t)sizeof st;
-  assert_ok(h, coil_stats_get(h, &st));
-  return st;
 }
 
 static void print_stats(const char* title, const coil_t* h) {

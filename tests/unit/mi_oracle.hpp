@@ -23,6 +23,16 @@
 namespace coil {
 namespace oracle {
 
+// The filter's parameters the MI tests vary.
+inline MiParams params_of(double kappa, int smoothing, int measure, double threshold = 0.0) {
+  MiParams p;
+  p.kappa = kappa;
+  p.smoothing = smoothing;
+  p.measure = measure;
+  p.threshold = threshold;
+  return p;
+}
+
 inline double distance_a(const SideSpace& a, const CandidateRef& x, const CandidateRef& y) {
   if (x.a_span != y.a_span || x.perception_first != y.perception_first)
     return std::numeric_limits<double>::infinity();

@@ -29,14 +29,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-MiParams params_of(double kappa, int smoothing, int measure, double threshold = 0.0) {
-  MiParams p;
-  p.kappa = kappa;
-  p.smoothing = smoothing;
-  p.measure = measure;
-  p.threshold = threshold;
-  return p;
-}
+using oracle::params_of;
 
 bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
 
