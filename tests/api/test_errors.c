@@ -446,6 +446,22 @@ static void test_bad_channels(void** state) {
   assert_bad_channels(ch, T1_CHANNELS, COIL_ERR_INVALID_ARGUMENT, "channels[2].name");
   ch[2].name = "\x80x"; /* stray continuation byte */
   assert_bad_channels(ch, T1_CHANNELS, COIL_ERR_INVALID_ARGUMENT, "channels[2].name");
+  /* Longer than COIL_MAX_NAME_BYTES: refused, with the limit; at it, fine. */
+  {
+    char name[COIL_MAX_NAME_BYTES + 2];
+    coil_t* h = NULL;
+    uint32_t index = 9;
+    memset(name, 'b', COIL_MAX_NAME_BYTES + 1);
+    name[COIL_MAX_NAME_BYTES + 1] = '\0';
+    ch[2].name = name;
+    assert_bad_channels(ch, T1_CHANNELS, COIL_ERR_INVALID_ARGUMENT, "channels[2].name");
+    assert_error_names(NULL, "255");
+    name[COIL_MAX_NAME_BYTES] = '\0';
+    assert_ok(NULL, coil_create(NULL, ch, T1_CHANNELS, &h));
+    assert_ok(h, coil_channel_find(h, name, &index));
+    assert_int_equal(index, 2);
+    assert_ok(h, coil_destroy(h));
+  }
   /* Valid multi-byte UTF-8 is fine. */
   {
     coil_t* h = NULL;
@@ -651,6 +667,9 @@ EDIT(conflict_2, c->conflict_rule = 3)
 EDIT(prototype_3, c->experimental[3] = 3)
 EDIT(min_sub_neg, c->min_a_subevent_seconds = -0.1)
 EDIT(min_sub_nan, c->min_a_subevent_seconds = NAN)
+EDIT(alpha_negative, c->relevance_alpha = -0.1)
+EDIT(alpha_above_one, c->relevance_alpha = 1.5)
+EDIT(alpha_nan, c->relevance_alpha = NAN)
 EDIT(unused_slot_set, c->experimental[5] = 1)
 EDIT(skip_half, c->experimental[2] = 0.5)
 EDIT(only_alloc, c->allocator.alloc = dummy_alloc)
@@ -710,6 +729,10 @@ static void test_bad_config(void** state) {
        "config->min_a_subevent_seconds"},
       {"min_a_subevent_seconds NaN", min_sub_nan, COIL_ERR_INVALID_ARGUMENT,
        "config->min_a_subevent_seconds"},
+      {"relevance_alpha < 0", alpha_negative, COIL_ERR_INVALID_ARGUMENT, "config->relevance_alpha"},
+      {"relevance_alpha > 1", alpha_above_one, COIL_ERR_INVALID_ARGUMENT,
+       "config->relevance_alpha"},
+      {"relevance_alpha NaN", alpha_nan, COIL_ERR_INVALID_ARGUMENT, "config->relevance_alpha"},
       {"unused experimental slot", unused_slot_set, COIL_ERR_INVALID_ARGUMENT,
        "config->experimental[5]"},
       {"skip_universal_categories 0.5", skip_half, COIL_ERR_INVALID_ARGUMENT,

@@ -1,11 +1,7 @@
 /* The feature-extraction helpers (DESIGN.md step 1) through the public API:
  * wrap-around, turning across the +-pi seam, dead bands, motion relative to
  * heading, bearing in a view cone, and every error path with its sentence. */
-#include <math.h>
-#include <string.h>
-
-#include "cmocka_all.h"
-#include "coil/coil.h"
+#include "api_support.h"
 
 #define PI 3.14159265358979323846
 
@@ -14,17 +10,6 @@
 static void assert_near_at(double a, double b, double eps, const char* file, int line) {
   if (!(fabs(a - b) <= eps)) {
     print_error("%s:%d: %.17g is not within %g of %.17g\n", file, line, a, eps, b);
-    fail();
-  }
-}
-
-/* The thread's error sentence is not empty and names `word`. */
-static void assert_error_names(const char* word) {
-  const char* text = coil_error_get(NULL);
-  assert_non_null(text);
-  assert_true(strlen(text) > 0);
-  if (strstr(text, word) == NULL) {
-    print_error("error sentence \"%s\" does not name \"%s\"\n", text, word);
     fail();
   }
 }
@@ -76,14 +61,14 @@ static void test_wrap_angle_errors(void** state) {
   double out = 42.0;
   (void)state;
   assert_int_equal(coil_feature_wrap_angle(1.0, NULL), COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("out");
-  assert_error_names("coil_feature_wrap_angle");
+  assert_error_names(NULL, "out");
+  assert_error_names(NULL, "coil_feature_wrap_angle");
   assert_int_equal(coil_feature_wrap_angle(NAN, &out), COIL_ERR_BAD_VALUE);
-  assert_error_names("angle");
+  assert_error_names(NULL, "angle");
   assert_int_equal(coil_feature_wrap_angle(INFINITY, &out), COIL_ERR_BAD_VALUE);
-  assert_error_names("angle");
+  assert_error_names(NULL, "angle");
   assert_int_equal(coil_feature_wrap_angle(-INFINITY, &out), COIL_ERR_BAD_VALUE);
-  assert_error_names("angle");
+  assert_error_names(NULL, "angle");
   assert_true(out == 42.0); /* a failed call writes nothing */
 }
 
@@ -137,27 +122,27 @@ static void test_turn_errors(void** state) {
   double label = 42.0;
   (void)state;
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, 0.0, NULL), COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("out_label");
+  assert_error_names(NULL, "out_label");
   assert_int_equal(coil_feature_classify_turn(NAN, 0.1, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
-  assert_error_names("heading_before");
+  assert_error_names(NULL, "heading_before");
   assert_int_equal(coil_feature_classify_turn(0.0, INFINITY, 0.1, 0.0, &label), COIL_ERR_BAD_VALUE);
-  assert_error_names("heading_after");
+  assert_error_names(NULL, "heading_after");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.0, 0.0, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dt");
-  assert_error_names("coil_feature_classify_turn");
+  assert_error_names(NULL, "dt");
+  assert_error_names(NULL, "coil_feature_classify_turn");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, -0.1, 0.0, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, NAN, 0.0, &label), COIL_ERR_BAD_VALUE);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, INFINITY, 0.0, &label), COIL_ERR_BAD_VALUE);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, -0.01, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dead_band");
+  assert_error_names(NULL, "dead_band");
   assert_int_equal(coil_feature_classify_turn(0.0, 0.1, 0.1, NAN, &label), COIL_ERR_BAD_VALUE);
-  assert_error_names("dead_band");
+  assert_error_names(NULL, "dead_band");
   assert_true(label == 42.0);
 }
 
@@ -210,41 +195,41 @@ static void test_motion_errors(void** state) {
   (void)state;
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, 0.5, NULL),
                    COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("out_label");
-  assert_error_names("coil_feature_classify_motion");
+  assert_error_names(NULL, "out_label");
+  assert_error_names(NULL, "coil_feature_classify_motion");
   assert_int_equal(coil_feature_classify_motion(NAN, 0.0, 1.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("dx");
+  assert_error_names(NULL, "dx");
   assert_int_equal(coil_feature_classify_motion(0.0, -INFINITY, 1.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("dy");
+  assert_error_names(NULL, "dy");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 0.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, -1.0, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, NAN, 0.0, 0.1, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("dt");
+  assert_error_names(NULL, "dt");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, NAN, 0.1, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names(": heading is nan");
+  assert_error_names(NULL, ": heading is nan");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, -0.1, 0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("dead_band");
+  assert_error_names(NULL, "dead_band");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, INFINITY, 0.5, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("dead_band");
+  assert_error_names(NULL, "dead_band");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, -0.5, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("forward_half_angle");
+  assert_error_names(NULL, "forward_half_angle");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, 4.0, &label),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("forward_half_angle");
+  assert_error_names(NULL, "forward_half_angle");
   assert_int_equal(coil_feature_classify_motion(1.0, 0.0, 1.0, 0.0, 0.1, NAN, &label),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("forward_half_angle");
+  assert_error_names(NULL, "forward_half_angle");
   assert_true(label == 42.0);
 }
 
@@ -455,8 +440,8 @@ static void test_bearing_larger_struct(void** state) {
     assert_int_equal(
         coil_feature_classify_bearing(0.0, 0.0, 0.0, &bigger.cone, target, 1, &label, NULL),
         COIL_ERR_STRUCT_SIZE);
-    assert_error_names("cone->struct_size");
-    assert_error_names("not zero at offset");
+    assert_error_names(NULL, "cone->struct_size");
+    assert_error_names(NULL, "not zero at offset");
   }
   /* Past COIL_MAX_STRUCT_SIZE: refused before the tail is read. */
   bigger.cone.struct_size = COIL_MAX_STRUCT_SIZE + 1;
@@ -465,7 +450,7 @@ static void test_bearing_larger_struct(void** state) {
     assert_int_equal(
         coil_feature_classify_bearing(0.0, 0.0, 0.0, &bigger.cone, target, 1, &label, NULL),
         COIL_ERR_STRUCT_SIZE);
-    assert_error_names("COIL_MAX_STRUCT_SIZE");
+    assert_error_names(NULL, "COIL_MAX_STRUCT_SIZE");
   }
 }
 
@@ -480,79 +465,87 @@ static void test_bearing_errors(void** state) {
 
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, target, 1, NULL, &index),
                    COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("out_label");
-  assert_error_names("coil_feature_classify_bearing");
+  assert_error_names(NULL, "out_label");
+  assert_error_names(NULL, "coil_feature_classify_bearing");
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, NULL, target, 1, &label, &index),
                    COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("cone");
+  assert_error_names(NULL, "cone");
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, NULL, 1, &label, &index),
                    COIL_ERR_NULL_ARGUMENT);
-  assert_error_names("targets_xy");
+  assert_error_names(NULL, "targets_xy");
+  /* A target count past INT32_MAX (the target index is an int32_t) is
+   * refused before any target is read: the one pair here is never
+   * touched. */
+  assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, target, (uint32_t)INT32_MAX + 1u,
+                                                 &label, &index),
+                   COIL_ERR_INVALID_ARGUMENT);
+  assert_error_names(NULL, "target_count is 2147483648");
+  assert_error_names(NULL, "2147483647");
 
   bad = cone;
   bad.struct_size = 0;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_STRUCT_SIZE);
-  assert_error_names("struct_size");
+  assert_error_names(NULL, "struct_size");
   bad.struct_size = (uint32_t)sizeof(coil_view_cone) - 8;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_STRUCT_SIZE);
-  assert_error_names("struct_size");
+  assert_error_names(NULL, "struct_size");
 
   bad = cone;
   bad.reserved0 = 1;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("reserved0");
+  assert_error_names(NULL, "reserved0");
 
   assert_int_equal(coil_feature_classify_bearing(NAN, 0, 0, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names(": x is nan");
+  assert_error_names(NULL, ": x is nan");
   assert_int_equal(coil_feature_classify_bearing(0, INFINITY, 0, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names(": y is inf");
+  assert_error_names(NULL, ": y is inf");
   assert_int_equal(coil_feature_classify_bearing(0, 0, -INFINITY, &cone, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("heading");
+  assert_error_names(NULL, "heading");
 
   bad = cone;
   bad.half_angle = -0.1;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("half_angle");
+  assert_error_names(NULL, "half_angle");
   bad.half_angle = 3.5;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("half_angle");
+  assert_error_names(NULL, "half_angle");
   bad.half_angle = NAN;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("half_angle");
+  assert_error_names(NULL, "half_angle");
 
   bad = cone;
   bad.ahead_half_angle = -0.1;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_INVALID_ARGUMENT);
-  assert_error_names("ahead_half_angle");
+  assert_error_names(NULL, "ahead_half_angle");
   bad.ahead_half_angle = INFINITY;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("ahead_half_angle");
+  assert_error_names(NULL, "ahead_half_angle");
 
   bad = cone;
   bad.range = NAN;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &bad, target, 1, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("range");
+  assert_error_names(NULL, "range");
 
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("targets_xy[3]");
+  assert_error_names(NULL, "targets_xy[3]");
   targets[3] = 0.0;
   targets[0] = -INFINITY;
   assert_int_equal(coil_feature_classify_bearing(0, 0, 0, &cone, targets, 2, &label, &index),
                    COIL_ERR_BAD_VALUE);
-  assert_error_names("targets_xy[0]");
+  assert_error_names(NULL, "targets_xy[0]");
 
   /* Nothing was written by any failed call. */
   assert_true(label == 42.0);

@@ -201,9 +201,18 @@ void check_item(const coil_item_info& it, int kind, std::uint64_t a_span, std::u
   assert_int_equal(it.support, support);
 }
 
-void demo_task1(double relevance_alpha) {
+// Item prototypes (COIL_EXPERIMENTAL_ITEM_PROTOTYPE): every item above has
+// r_a = 0, and distances across spans or flags are +inf, so the candidates
+// inside both of an item's spheres all carry its seed's action (c1, c3, c5:
+// rotation 1; c2: motion 1; c4, c6: rotation 1).  Their centroid, and the
+// label most of them are nearest to, is the seed's value: the LTM, merges
+// included, is the same with COIL_PROTOTYPE_CENTROID and _MAJORITY.
+void demo_task1(double relevance_alpha, int prototype = COIL_PROTOTYPE_SEED) {
   coil_config cfg = base_config();
   cfg.relevance_alpha = relevance_alpha;
+  assert_int_equal(
+      coil_config_set_experimental(&cfg, COIL_EXPERIMENTAL_ITEM_PROTOTYPE, double(prototype)),
+      COIL_OK);
   cfg.stm_capacity = 3;
   cfg.t_a = 0.0;
   cfg.t_p = 0.0;
@@ -346,6 +355,8 @@ void demo_task1(double relevance_alpha) {
 
 void test_demo_task1(void**) { demo_task1(1.0); }
 void test_demo_gate_waits(void**) { demo_task1(0.3); }
+void test_demo_task1_centroid(void**) { demo_task1(1.0, COIL_PROTOTYPE_CENTROID); }
+void test_demo_task1_majority(void**) { demo_task1(1.0, COIL_PROTOTYPE_MAJORITY); }
 
 // ------------------------------------------------------------ demo 2
 
@@ -576,6 +587,8 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_demo_task1),
       cmocka_unit_test(test_demo_gate_waits),
+      cmocka_unit_test(test_demo_task1_centroid),
+      cmocka_unit_test(test_demo_task1_majority),
       cmocka_unit_test(test_demo_candidates_per_arrival),
       cmocka_unit_test(test_demo_same_a_event_recurs),
       cmocka_unit_test(test_demo_cut_and_mode_switch),
