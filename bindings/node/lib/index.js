@@ -305,6 +305,16 @@ function memoryEstimate(channels, config) {
 // ------------------------------------------------------------------
 let decisionLayout = null;
 
+// Native memory is the binding's: a Decision's is freed when the Decision
+// is collected (never earlier: a view into freed memory would read garbage),
+// a learner's instance by close() or, if it was never closed, when the
+// learner is collected.
+const decisionMemory = new FinalizationRegistry((pointers) => pointers.forEach((p) => koffi.free(p)));
+const learnerMemory = new FinalizationRegistry(({ h, log }) => {
+  lib.fn.coil_destroy(h);
+  if (log) koffi.unregister(log);
+});
+
 class Decision {
   // outcome (a coil.Outcome value), outcomeName, itemId (null: no item),
   // itemKind (null: none), mutualInformation, actions (name -> label,
@@ -325,6 +335,7 @@ class Decision {
     });
     this._view = new DataView(koffi.view(this._ptr, koffi.sizeof(T)));
     this._values = new Float64Array(koffi.view(this._actionsPtr, 8 * Math.max(n, 1)));
+    decisionMemory.register(this, [this._ptr, this._actionsPtr]);
     this.actionNames = actionNames;
     const values = this._values;
     const actions = {};
@@ -361,11 +372,6 @@ class Decision {
     const acts = Object.entries(this.actions).map(([k, v]) => `${k}=${v}`).join(' ');
     return `Decision(${this.outcomeName}, item ${this.itemId}, I=${this.mutualInformation.toFixed(4)}, ${acts})`;
   }
-
-  _free() {
-    koffi.free(this._ptr);
-    koffi.free(this._actionsPtr);
-  }
 }
 
 const idOrNull = (v) => (v === NO_ITEM ? null : v);
@@ -398,6 +404,7 @@ class Coil {
       throw new CoilError(status, fn.coil_error_get(null), 'coil_create');
     }
     this._h = out[0];
+    learnerMemory.register(this, { h: this._h, log: this._log }, this);
     this._describe();
     this._push = fn.coil_channel_push;
     this._step = fn.coil_step;
@@ -459,15 +466,15 @@ class Coil {
     throw new CoilError(status, lib.fn.coil_error_get(this._h), func);
   }
 
-  // Destroy the instance now (twice is fine).  A learner not closed keeps
-  // its native memory until the process ends.
+  // Destroy the instance now (twice is fine); a learner never closed is
+  // destroyed when it is collected.
   close() {
     if (this._h !== null) {
       const h = this._h;
       this._h = null;
       this._index = new Map();
+      learnerMemory.unregister(this);
       lib.fn.coil_destroy(h);
-      this._out._free();
     }
     if (this._log) {
       koffi.unregister(this._log);
@@ -507,8 +514,8 @@ class Coil {
     return d;
   }
 
-  // A new Decision to pass as step(t, into) or query(state, into); free it
-  // with decision.free() is not needed: it lives as long as it is referenced.
+  // A new Decision to pass as step(t, into) or query(state, into); its
+  // native memory is freed when it is collected.
   decision() { return new Decision(this.actionNames); }
 
   get mode() {

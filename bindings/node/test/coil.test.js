@@ -191,6 +191,19 @@ test("step and query reuse the learner's Decision; copy() and decision() keep on
   l.close();
 });
 
+test('learners and decisions dropped without close() are collected', async () => {
+  const gc = globalThis.gc || require('node:vm').runInNewContext('gc', Object.assign(
+    Object.create(null), (require('node:v8').setFlagsFromString('--expose-gc'), {})));
+  for (let i = 0; i < 200; i++) {
+    const l = task1();
+    l.decision();
+    l.step(0);
+  }
+  gc();
+  await new Promise((resolve) => setTimeout(resolve, 10));
+  gc();
+});
+
 test('log callback', () => {
   let lines = 0;
   const l = new coil.Coil([coil.action('rotation', [-1, 0, 1]), coil.perception('bearing', [-1, 0, 1, 100], { initial: 100 })],
