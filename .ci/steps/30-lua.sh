@@ -4,7 +4,8 @@
 # the installed library (the path given as an argument, no COIL_LIBRARY),
 # and the module from an installed layout (<prefix>/share/lua/5.1/coil.lua)
 # loaded with the library's path and nothing else: no environment variable,
-# no header on disk.
+# no header on disk; and the per-tick overhead against raw FFI calls and C
+# (bindings/bench/c_tick.c) in the same run.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 command -v luajit >/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" luajit
@@ -33,3 +34,11 @@ trap 'mv "$prefix/include.hidden" "$prefix/include"' EXIT
     print("30-lua: require(\"coil\").load(path) from the installed layout: libcoil " ..
           coil.version_string() .. ", no header read; errors read \"" .. e .. "\"")'
 )
+mv "$prefix/include.hidden" "$prefix/include"
+trap - EXIT
+
+work=$COIL_CI_DIR/lua-bench
+mkdir -p "$work"
+cc -O2 -I"$prefix/include" "$COIL_ROOT/bindings/bench/c_tick.c" -L"$libdir" -lcoil \
+  -Wl,-rpath,"$libdir" -o "$work/c_tick"
+luajit "$COIL_ROOT/bindings/lua/bench/overhead.lua" "$library" 600 "$work/c_tick"

@@ -715,7 +715,13 @@ local function fill(d)  -- the C decision into the Lua table, allocating nothing
   local names, actions = d.action_names, d.actions
   local n = raw.action_count
   if n > d._n then n = d._n end
-  for i = 1, n do actions[names[i]] = buf[i - 1] end
+  -- The first four unrolled: a loop of a few iterations inside the host's
+  -- tick loop makes LuaJIT abort the trace ("loop unroll limit reached").
+  if n > 0 then actions[names[1]] = buf[0] end
+  if n > 1 then actions[names[2]] = buf[1] end
+  if n > 2 then actions[names[3]] = buf[2] end
+  if n > 3 then actions[names[4]] = buf[3] end
+  for i = 5, n do actions[names[i]] = buf[i - 1] end
   return d
 end
 
