@@ -505,6 +505,19 @@ local function channel(kind, func, name, labels, o)
       fail(("%s: channel '%s' has no option '%s'"):format(func, name, tostring(k)))
     end
   end
+  local key = kind == 0 and "rest" or "initial"
+  local rest, found, zero = o[key], false, false
+  for _, v in ipairs(labels) do
+    if v == rest then found = true end
+    if v == 0 then zero = true end
+  end
+  if rest == nil and not zero then
+    fail(("%s: channel '%s' needs option '%s' (one of its labels: %s; 0, the default, is not one)")
+      :format(func, name, key, table.concat(labels, ", ")))
+  elseif rest ~= nil and not found then
+    fail(("%s: channel '%s': %s=%s is not one of its labels (%s)"):format(func, name, key,
+      tostring(rest), table.concat(labels, ", ")))
+  end
   return { kind = kind, name = name, labels = labels, opts = o }
 end
 
