@@ -120,10 +120,16 @@ function paramType(ctype, name) {
   return t;
 }
 
-function bind(handle, part) {
+// Every declared function; one the library lacks (a library older than
+// the declarations) throws when called, not when loaded.
+function bind(handle, part, path) {
   const out = {};
   for (const [name, f] of Object.entries(part.functions)) {
-    out[name] = handle.func(name, koffiType(f.result), f.params.map(([t, n]) => paramType(t, n)));
+    try {
+      out[name] = handle.func(name, koffiType(f.result), f.params.map(([t, n]) => paramType(t, n)));
+    } catch (e) {
+      out[name] = () => { throw new Error(`${name}: not in ${path} (${e.message})`); };
+    }
   }
   return out;
 }
@@ -150,13 +156,7 @@ function load(path) {
       errors.push(e.message);
       continue;
     }
-    let fn;
-    try {
-      fn = { ...bind(handle, decls.stable), ...bind(handle, decls.experimental) };
-    } catch (e) {
-      throw new Error(`coil.load: ${name} lacks a function the binding declares (${e.message}); ` +
-        'the library is older than bindings/node/lib/decls.js');
-    }
+    const fn = { ...bind(handle, decls.stable, name), ...bind(handle, decls.experimental, name) };
     const version = fn.coil_version_get();
     if (Math.floor(version / 10000) !== ABI_MAJOR) {
       throw new Error(`coil.load: ${name} is libcoil ${fn.coil_version_get_string()}; this package needs ABI ${ABI_MAJOR}`);
