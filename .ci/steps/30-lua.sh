@@ -4,11 +4,14 @@
 # the installed library (the path given as an argument, no COIL_LIBRARY),
 # and the module from an installed layout (<prefix>/share/lua/5.1/coil.lua)
 # loaded with the library's path and nothing else: no environment variable,
-# no header on disk; and the per-tick overhead against raw FFI calls and C
-# (bindings/bench/c_tick.c) in the same run.
+# no header on disk; inside a Minetest server with mod security
+# (bindings/lua/tests/minetest/run.sh); and the per-tick overhead against
+# raw FFI calls and C (bindings/bench/c_tick.c) in the same run.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
 command -v luajit >/dev/null || "$COIL_ROOT/scripts/setup-debian.sh" luajit
+minetest=$(command -v minetestserver || echo /usr/games/minetestserver)
+[[ -x $minetest ]] || "$COIL_ROOT/scripts/setup-debian.sh" minetest-server
 prefix=$(coil_install_prefix)
 libdir=$(coil_libdir "$prefix")
 library=$libdir/libcoil.so.$(coil_abi_major)
@@ -36,6 +39,11 @@ trap 'mv "$prefix/include.hidden" "$prefix/include"' EXIT
 )
 mv "$prefix/include.hidden" "$prefix/include"
 trap - EXIT
+
+# In a real host's sandbox: Minetest with mod security, the mod loading the
+# binding as docs/BINDINGS.md says (no environment variable), an error in a
+# callback printed with its sentence.
+"$COIL_ROOT/bindings/lua/tests/minetest/run.sh" "$library" "$minetest"
 
 work=$COIL_CI_DIR/lua-bench
 mkdir -p "$work"
