@@ -615,6 +615,92 @@ COIL_API coil_status coil_feature_classify_bearing(double x, double y, double he
 
 /* COIL_CDEF_END */
 
+/* ------------------------------------------------------------------ */
+/* Model files (docs/FORMAT.md): what an instance learned, kept.        */
+/* A model holds the channels, the configuration (less the allocator   */
+/* and log callbacks) and every piece of learning state: a loaded      */
+/* instance answers every query as the saved one did and, observing    */
+/* on, learns exactly what the saved one would have.  The file is      */
+/* little-endian and versioned, with a CRC-32C over the whole of it.   */
+/* ------------------------------------------------------------------ */
+
+/* Outside the COIL_CDEF block for now, on purpose: the Python and Lua
+ * bindings are generated from and checked against that block, and they
+ * carry model files in a later change (issue 10, part 6), which moves
+ * these declarations above COIL_CDEF_END.  They are plain C like the rest
+ * and part of the ABI all the same (docs/ABI.md). */
+
+/* Statuses of the model calls (pinned like the ones above). */
+enum {
+  COIL_ERR_IO = -13,            /* a file could not be opened, read or
+                                   written, or a read/write callback
+                                   failed                               */
+  COIL_ERR_BAD_MODEL = -14,     /* not a model file, or a truncated or
+                                   corrupted one                        */
+  COIL_ERR_MODEL_VERSION = -15, /* the model needs a newer libcoil       */
+  COIL_ERR_MODEL_SCHEMA = -16   /* the model's channels are not the ones
+                                   coil_load_options.channels expects   */
+};
+
+/* Writes `size` bytes of a model; returns 0 when they were all written,
+ * anything else to stop the save (COIL_ERR_IO). */
+typedef int32_t (*coil_write_fn)(void* user, const void* data, uint64_t size);
+/* Reads up to `size` bytes of a model into `buffer` and sets *out_read to
+ * how many it read (fewer than `size` only at the end of the stream);
+ * returns 0, or anything else on a failure (COIL_ERR_IO).  The loader asks
+ * for exactly the model's bytes and never reads past its end. */
+typedef int32_t (*coil_read_fn)(void* user, void* buffer, uint64_t size, uint64_t* out_read);
+
+/* How a model is loaded.  Fill with coil_load_options_init, then edit;
+ * NULL options are the defaults. */
+typedef struct coil_load_options {
+  uint32_t struct_size;
+  /* 0 and channels NULL: take the model's channels, whatever they are
+   * [0].  Otherwise the channels the caller expects (read as coil_create
+   * reads its array); a model declaring others is refused with
+   * COIL_ERR_MODEL_SCHEMA and a sentence naming the first difference. */
+  uint32_t channel_count;
+  const coil_channel_def* channels;
+  /* The new instance's memory, as coil_config.allocator; also used for
+   * the load's own buffers [all NULL]. */
+  coil_allocator allocator;
+  /* The new instance's log callback and its user pointer [NULL]. */
+  coil_log_fn log;
+  void* log_user;
+} coil_load_options;
+
+/* Fill with the defaults (as coil_config_init does).  Thread: any. */
+COIL_API coil_status coil_load_options_init(coil_load_options* options, uint32_t struct_size);
+
+/* Save the instance's model into the caller's buffer.  *out_size is set to
+ * the model's size in bytes; if capacity is smaller (buffer may then be
+ * NULL) nothing is written and the call returns COIL_ERR_BUFFER_TOO_SMALL,
+ * which makes a size query.  The same state always saves to the same
+ * bytes.  Nothing of the instance changes.  Thread: instance. */
+COIL_API coil_status coil_save(const coil_t* coil, void* buffer, uint64_t capacity,
+                               uint64_t* out_size);
+/* Save to a file (created or replaced).  Thread: instance. */
+COIL_API coil_status coil_save_file(const coil_t* coil, const char* path);
+/* Save through a write callback, in chunks of at most 4096 bytes.
+ * Thread: instance. */
+COIL_API coil_status coil_save_stream(const coil_t* coil, coil_write_fn write, void* user);
+
+/* Make a new instance from a model of `size` bytes.  A truncated,
+ * corrupted, newer-version (COIL_ERR_MODEL_VERSION) or other-schema
+ * (COIL_ERR_MODEL_SCHEMA) model is refused, coil_error_get(NULL) says
+ * which, and *out is NULL with nothing left allocated.  The allocator is
+ * called as coil_create calls it, and for the label copies of the load.
+ * Thread: any (the new instance then belongs to the calling thread). */
+COIL_API coil_status coil_load(const void* data, uint64_t size, const coil_load_options* options,
+                               coil_t** out);
+/* The same from a file (read whole into a buffer from the allocator). */
+COIL_API coil_status coil_load_file(const char* path, const coil_load_options* options,
+                                    coil_t** out);
+/* The same through a read callback (the model's bytes into a buffer from
+ * the allocator). */
+COIL_API coil_status coil_load_stream(coil_read_fn read, void* user,
+                                      const coil_load_options* options, coil_t** out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -31,20 +31,6 @@ coil_status internal_error(ErrorText& error, const char* fn) noexcept {
   }
 }
 
-// A call on an instance: coil == NULL is COIL_ERR_NULL_ARGUMENT in the
-// thread's sentence; otherwise the body runs guarded, with the instance's
-// sentence.  The body gets the engine (const for a const handle).
-template <class Handle, class Body>
-coil_status guarded(Handle* h, const char* fn, Body&& body) noexcept {
-  using E = std::conditional_t<std::is_const_v<Handle>, const Engine, Engine>;
-  if (h == nullptr)
-    return guarded(thread_error(), fn, [&] {
-      return thread_error().set(COIL_ERR_NULL_ARGUMENT, "{}: coil is NULL", fn);
-    });
-  E& e = *reinterpret_cast<E*>(h);
-  return guarded(e.error(), fn, [&]() -> coil_status { return body(e); });
-}
-
 }  // namespace coil::api
 
 using coil::api::check_struct_size;
@@ -260,6 +246,14 @@ COIL_API const char* coil_status_get_string(coil_status status) {
       return "internal error";
     case COIL_ERR_NOT_FOUND:
       return "no item has that id";
+    case COIL_ERR_IO:
+      return "a file or a read/write callback failed";
+    case COIL_ERR_BAD_MODEL:
+      return "not a model file, or a truncated or corrupted one";
+    case COIL_ERR_MODEL_VERSION:
+      return "the model needs a newer libcoil";
+    case COIL_ERR_MODEL_SCHEMA:
+      return "the model's channels are not the ones expected";
     default:
       return "unknown status";
   }

@@ -1,10 +1,13 @@
 // The one way a C entry point runs its body: whatever it throws becomes
 // COIL_ERR_INTERNAL with a sentence, so no exception crosses into C.
-// coil_api.cpp adds the form that takes an instance handle (the NULL check,
-// then this, with the instance's sentence).
+// The form that takes an instance handle does the NULL check, then this,
+// with the instance's sentence.
 #pragma once
 
+#include <type_traits>
+
 #include "coil/coil.h"
+#include "engine/engine.hpp"
 #include "support/error.hpp"
 
 namespace coil::api {
@@ -19,6 +22,20 @@ coil_status guarded(ErrorText& error, const char* fn, Body&& body) noexcept {
   } catch (...) {
     return internal_error(error, fn);
   }
+}
+
+// A call on an instance: coil == NULL is COIL_ERR_NULL_ARGUMENT in the
+// thread's sentence; otherwise the body runs guarded, with the instance's
+// sentence.  The body gets the engine (const for a const handle).
+template <class Handle, class Body>
+coil_status guarded(Handle* h, const char* fn, Body&& body) noexcept {
+  using E = std::conditional_t<std::is_const_v<Handle>, const Engine, Engine>;
+  if (h == nullptr)
+    return guarded(thread_error(), fn, [&] {
+      return thread_error().set(COIL_ERR_NULL_ARGUMENT, "{}: coil is NULL", fn);
+    });
+  E& e = *reinterpret_cast<E*>(h);
+  return guarded(e.error(), fn, [&]() -> coil_status { return body(e); });
 }
 
 }  // namespace coil::api

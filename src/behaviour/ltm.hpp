@@ -47,6 +47,11 @@ class Ltm {
   // The position of the item with this id, or -1.
   std::int32_t find(std::uint32_t id) const;
 
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (ltm_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar, const SideSpace& a, const SideSpace& p);
+
  private:
   std::uint32_t take_id();
 

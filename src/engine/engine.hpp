@@ -54,6 +54,14 @@ class Engine {
   const Ltm& ltm() const { return ltm_; }
   void stats(coil_stats* out) const;
 
+  // Model files (engine_persist.cpp, docs/FORMAT.md): the state of the
+  // section with this tag (persist/format.hpp), written to a
+  // persist::Writer or read from a persist::Reader into an engine just
+  // built from the file's channels and configuration.  Returns false for a
+  // tag that holds no engine state.
+  template <class Archive>
+  bool persist(std::uint32_t tag, Archive& ar);
+
  private:
   Engine() = default;
   bool carve(Arena& arena, const coil_channel_def* defs, std::uint32_t count);

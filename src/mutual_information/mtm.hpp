@@ -40,6 +40,11 @@ class Mtm {
 
   void clear() { ring_.clear(); }
 
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (mtm_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar, const SideSpace& a, const SideSpace& p);
+
  private:
   Ring ring_;  // every array below has one entry (or dims values) per slot
   std::uint32_t a_dims_ = 0, p_dims_ = 0;

@@ -43,6 +43,11 @@ class Stm {
   // `subevent_capacity` values.
   static std::size_t scratch_bytes(std::uint32_t subevent_capacity, std::uint32_t pair_capacity);
 
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (stm_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar, const SideSpace& a, const SideSpace& p);
+
  private:
   struct Entry {
     std::uint32_t a_values, p_values, pairs;

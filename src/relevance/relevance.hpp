@@ -105,6 +105,11 @@ class Relevance {
   static constexpr std::uint32_t kTrialChannels = 2;
   static constexpr double kAnchorHysteresis = 1.0;
 
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (relevance_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar);
+
  private:
   // Picks the anchor from the marginal scores; a new anchor's tables start
   // empty.

@@ -49,6 +49,11 @@ class Segmenter {
 
   bool active(const Label* labels) const;
 
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (segmenter_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar);
+
  private:
   bool changed(const Label* labels) const;
   bool event_role_changed(const Label* labels) const;

@@ -11,6 +11,8 @@
 
 namespace coil {
 
+class ChannelSet;
+
 using Label = std::uint8_t;  // index of a declared label (at most 255)
 
 class Timeline {
@@ -34,6 +36,11 @@ class Timeline {
 
   // Appends a record; returns true when the oldest had to be dropped.
   bool append(double start, const Label* labels, bool p_event_start);
+
+  // Model files: this state written to a persist::Writer or read from a
+  // persist::Reader, which checks it (timeline_persist.cpp, docs/FORMAT.md).
+  template <class Archive>
+  void persist(Archive& ar, const ChannelSet& channels);
 
  private:
   std::uint32_t slot(std::uint64_t seq) const {

@@ -1,0 +1,331 @@
+// The C entry points of model files (docs/FORMAT.md): argument checks,
+// then src/persist/model.cpp.  Saves report in the instance's sentence;
+// loads, which have no instance yet, in the thread's.
+#include <cerrno>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+
+#include "api/guarded.hpp"
+#include "api/struct_size.hpp"
+#include "coil/coil.h"
+#include "engine/engine.hpp"
+#include "model/channels.hpp"
+#include "persist/format.hpp"
+#include "persist/model.hpp"
+#include "support/error.hpp"
+
+using coil::Engine;
+using coil::ErrorText;
+using coil::api::check_struct_size;
+using coil::api::guarded;
+
+namespace {
+
+constexpr std::uint32_t kLoadOptionsV1 =
+    static_cast<std::uint32_t>(offsetof(coil_load_options, log_user) + sizeof(void*));
+constexpr std::uint32_t kChannelDefV1 =
+    static_cast<std::uint32_t>(offsetof(coil_channel_def, weight) + sizeof(double));
+
+// --- Saving ---------------------------------------------------------------
+
+struct BufferTarget {
+  unsigned char* at;
+};
+bool emit_buffer(void* user, const unsigned char* data, std::size_t n) {
+  BufferTarget* t = static_cast<BufferTarget*>(user);
+  std::memcpy(t->at, data, n);
+  t->at += n;
+  return true;
+}
+
+struct FileTarget {
+  std::FILE* f;
+  int error;
+};
+bool emit_file(void* user, const unsigned char* data, std::size_t n) {
+  FileTarget* t = static_cast<FileTarget*>(user);
+  if (std::fwrite(data, 1, n, t->f) == n) return true;
+  t->error = errno;
+  return false;
+}
+
+struct StreamTarget {
+  coil_write_fn write;
+  void* user;
+  std::int32_t result;
+};
+bool emit_stream(void* user, const unsigned char* data, std::size_t n) {
+  StreamTarget* t = static_cast<StreamTarget*>(user);
+  t->result = t->write(t->user, data, n);
+  return t->result == 0;
+}
+
+// --- Loading --------------------------------------------------------------
+
+// The options, read as their struct_size says, and the expected channels
+// copied at their stride into full-size definitions (as coil_create reads
+// its array).
+coil_status read_options(const coil_load_options* in, coil::persist::LoadSetup* setup,
+                         coil_channel_def* expected, ErrorText& err, const char* fn) {
+  if (in == nullptr) return COIL_OK;
+  if (coil_status s =
+          check_struct_size(in, in->struct_size, kLoadOptionsV1, sizeof(coil_load_options),
+                            "options->", "coil_load_options", err, fn))
+    return s;
+  coil_load_options o;
+  std::memset(&o, 0, sizeof o);
+  std::memcpy(&o, in, in->struct_size < sizeof o ? in->struct_size : sizeof o);
+  if ((o.allocator.alloc == nullptr) != (o.allocator.free == nullptr))
+    return err.set(COIL_ERR_INVALID_ARGUMENT,
+                   "{}: options->allocator has alloc or free but not both (both or neither)", fn);
+  setup->allocator = o.allocator;
+  setup->log = o.log;
+  setup->log_user = o.log_user;
+  if (o.channel_count == 0 && o.channels == nullptr) return COIL_OK;
+  if (o.channels == nullptr)
+    return err.set(COIL_ERR_NULL_ARGUMENT,
+                   "{}: options->channels is NULL but options->channel_count is {}", fn,
+                   o.channel_count);
+  if (o.channel_count == 0 || o.channel_count > coil::kMaxChannels)
+    return err.set(COIL_ERR_INVALID_ARGUMENT,
+                   "{}: options->channel_count is {} (1..COIL_MAX_CHANNELS, {}, with channels)", fn,
+                   o.channel_count, coil::kMaxChannels);
+  const unsigned char* base = reinterpret_cast<const unsigned char*>(o.channels);
+  const std::uint32_t stride = o.channels[0].struct_size;
+  for (std::uint32_t i = 0; i < o.channel_count; ++i) {
+    const unsigned char* at = base + std::size_t(i) * stride;
+    std::uint32_t size = 0;
+    std::memcpy(&size, at, sizeof size);
+    if (i > 0 && size != stride)
+      return err.set(COIL_ERR_STRUCT_SIZE,
+                     "{}: options->channels[{}].struct_size is {} but channels[0].struct_size "
+                     "is {} (the array's stride: one array, one size)",
+                     fn, i, size, stride);
+    char what[40];
+    std::snprintf(what, sizeof what, "options->channels[%u].", i);
+    if (coil_status s = check_struct_size(at, size, kChannelDefV1, sizeof(coil_channel_def), what,
+                                          "coil_channel_def", err, fn))
+      return s;
+    std::memset(&expected[i], 0, sizeof expected[i]);
+    std::memcpy(&expected[i], at, stride < sizeof expected[i] ? stride : sizeof expected[i]);
+  }
+  setup->expected = expected;
+  setup->expected_count = o.channel_count;
+  return COIL_OK;
+}
+
+// A model read whole into a buffer from the load's allocator.
+class FileBuffer {
+ public:
+  explicit FileBuffer(const coil_allocator& a) : a_(a) {}
+  ~FileBuffer() { coil::persist::load_free(a_, data_, size_); }
+  FileBuffer(const FileBuffer&) = delete;
+  FileBuffer& operator=(const FileBuffer&) = delete;
+  bool allocate(std::size_t n) {
+    size_ = n;
+    data_ = static_cast<unsigned char*>(coil::persist::load_alloc(a_, n));
+    return data_ != nullptr;
+  }
+  unsigned char* data() const { return data_; }
+
+ private:
+  coil_allocator a_;
+  unsigned char* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// Reads a model from `read(buffer, n) -> bytes read, or -1 on an error`:
+// the header first, then the rest into a buffer of the size it says.
+template <class Read>
+coil_status load_from(Read&& read, const coil::persist::LoadSetup& setup, coil_t** out,
+                      ErrorText& err, const char* fn, const char* source) {
+  unsigned char header[coil::persist::kHeaderBytes];
+  const long long got = read(header, sizeof header);
+  if (got < 0) return err.set(COIL_ERR_IO, "{}: reading {} failed", fn, source);
+  coil::persist::Header h{};
+  if (coil_status s =
+          coil::persist::read_header(header, static_cast<std::size_t>(got), &h, err, fn))
+    return s;
+  if (h.file_bytes > SIZE_MAX)
+    return err.set(COIL_ERR_OUT_OF_MEMORY, "{}: the model is {} bytes, more than memory holds", fn,
+                   h.file_bytes);
+  const std::size_t size = static_cast<std::size_t>(h.file_bytes);
+  FileBuffer buffer(setup.allocator);
+  if (!buffer.allocate(size))
+    return err.set(COIL_ERR_OUT_OF_MEMORY,
+                   "{}: the allocator returned NULL for the model's {} bytes", fn, size);
+  std::memcpy(buffer.data(), header, sizeof header);
+  const std::size_t rest = size - sizeof header;
+  const long long more = read(buffer.data() + sizeof header, rest);
+  if (more < 0) return err.set(COIL_ERR_IO, "{}: reading {} failed", fn, source);
+  if (static_cast<std::size_t>(more) < rest)
+    return err.set(COIL_ERR_BAD_MODEL,
+                   "{}: the model is truncated: {} bytes of the {} its header says", fn,
+                   sizeof header + static_cast<std::size_t>(more), size);
+  return coil::persist::load_model(buffer.data(), size, setup, out, err, fn);
+}
+
+}  // namespace
+
+extern "C" {
+
+COIL_API coil_status coil_load_options_init(coil_load_options* options, uint32_t struct_size) {
+  ErrorText& err = coil::thread_error();
+  constexpr const char* fn = "coil_load_options_init";
+  return guarded(err, fn, [&]() -> coil_status {
+    if (options == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: options is NULL", fn);
+    if (struct_size < kLoadOptionsV1 || struct_size > COIL_MAX_STRUCT_SIZE)
+      return err.set(COIL_ERR_STRUCT_SIZE,
+                     "{}: struct_size is {} (expected sizeof(coil_load_options): at least {}, at "
+                     "most COIL_MAX_STRUCT_SIZE, {})",
+                     fn, struct_size, kLoadOptionsV1, static_cast<int>(COIL_MAX_STRUCT_SIZE));
+    std::memset(options, 0, struct_size);
+    options->struct_size = struct_size;
+    return COIL_OK;
+  });
+}
+
+COIL_API coil_status coil_save(const coil_t* h, void* buffer, uint64_t capacity,
+                               uint64_t* out_size) {
+  constexpr const char* fn = "coil_save";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    ErrorText& err = e.error();
+    if (out_size == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out_size is NULL", fn);
+    const std::uint64_t size = coil::persist::model_bytes(e);
+    *out_size = size;
+    if (buffer == nullptr && capacity != 0)
+      return err.set(COIL_ERR_NULL_ARGUMENT, "{}: buffer is NULL but capacity is {}", fn, capacity);
+    if (capacity < size)
+      return err.set(COIL_ERR_BUFFER_TOO_SMALL,
+                     "{}: capacity is {} but the model is {} bytes (*out_size)", fn, capacity,
+                     size);
+    BufferTarget target{static_cast<unsigned char*>(buffer)};
+    coil::persist::Writer w(emit_buffer, &target);
+    coil::persist::write_model(e, w);
+    return COIL_OK;
+  });
+}
+
+COIL_API coil_status coil_save_file(const coil_t* h, const char* path) {
+  constexpr const char* fn = "coil_save_file";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    ErrorText& err = e.error();
+    if (path == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: path is NULL", fn);
+    std::FILE* f = std::fopen(path, "wb");
+    if (f == nullptr)
+      return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\" for writing: {}", fn, path,
+                     std::strerror(errno));
+    FileTarget target{f, 0};
+    coil::persist::Writer w(emit_file, &target);
+    coil::persist::write_model(e, w);
+    const bool written = w.ok();
+    const bool closed = std::fclose(f) == 0;
+    if (!written || !closed) {
+      const int code = written ? errno : target.error;
+      std::remove(path);
+      return err.set(COIL_ERR_IO, "{}: writing \"{:.128}\" failed: {}", fn, path,
+                     std::strerror(code));
+    }
+    return COIL_OK;
+  });
+}
+
+COIL_API coil_status coil_save_stream(const coil_t* h, coil_write_fn write, void* user) {
+  constexpr const char* fn = "coil_save_stream";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    ErrorText& err = e.error();
+    if (write == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: write is NULL", fn);
+    StreamTarget target{write, user, 0};
+    coil::persist::Writer w(emit_stream, &target);
+    coil::persist::write_model(e, w);
+    if (!w.ok())
+      return err.set(COIL_ERR_IO, "{}: the write callback returned {}", fn, target.result);
+    return COIL_OK;
+  });
+}
+
+COIL_API coil_status coil_load(const void* data, uint64_t size, const coil_load_options* options,
+                               coil_t** out) {
+  ErrorText& err = coil::thread_error();
+  constexpr const char* fn = "coil_load";
+  return guarded(err, fn, [&]() -> coil_status {
+    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+    *out = nullptr;
+    if (data == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: data is NULL", fn);
+    coil::persist::LoadSetup setup;
+    coil_channel_def expected[coil::kMaxChannels];
+    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+    if (size > SIZE_MAX)
+      return err.set(COIL_ERR_BAD_MODEL, "{}: size is {}, more than memory holds", fn, size);
+    return coil::persist::load_model(static_cast<const unsigned char*>(data),
+                                     static_cast<std::size_t>(size), setup, out, err, fn);
+  });
+}
+
+COIL_API coil_status coil_load_file(const char* path, const coil_load_options* options,
+                                    coil_t** out) {
+  ErrorText& err = coil::thread_error();
+  constexpr const char* fn = "coil_load_file";
+  return guarded(err, fn, [&]() -> coil_status {
+    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+    *out = nullptr;
+    if (path == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: path is NULL", fn);
+    coil::persist::LoadSetup setup;
+    coil_channel_def expected[coil::kMaxChannels];
+    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+    std::FILE* f = std::fopen(path, "rb");
+    if (f == nullptr)
+      return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\": {}", fn, path,
+                     std::strerror(errno));
+    bool failed = false;
+    auto read = [&](unsigned char* p, std::size_t n) -> long long {
+      const std::size_t got = std::fread(p, 1, n, f);
+      if (got < n && std::ferror(f)) failed = true;
+      return failed ? -1 : static_cast<long long>(got);
+    };
+    coil_status s = load_from(read, setup, out, err, fn, "the file");
+    // A model file is the model alone.
+    if (s == COIL_OK && std::fgetc(f) != EOF) {
+      coil_destroy(*out);
+      *out = nullptr;
+      s = err.set(COIL_ERR_BAD_MODEL,
+                  "{}: \"{:.128}\" holds more bytes after the model (not a model file alone)", fn,
+                  path);
+    }
+    std::fclose(f);
+    return s;
+  });
+}
+
+COIL_API coil_status coil_load_stream(coil_read_fn read_fn, void* user,
+                                      const coil_load_options* options, coil_t** out) {
+  ErrorText& err = coil::thread_error();
+  constexpr const char* fn = "coil_load_stream";
+  return guarded(err, fn, [&]() -> coil_status {
+    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+    *out = nullptr;
+    if (read_fn == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: read is NULL", fn);
+    coil::persist::LoadSetup setup;
+    coil_channel_def expected[coil::kMaxChannels];
+    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+    std::int32_t result = 0;
+    auto read = [&](unsigned char* p, std::size_t n) -> long long {
+      std::size_t total = 0;
+      while (total < n) {
+        std::uint64_t got = 0;
+        result = read_fn(user, p + total, n - total, &got);
+        if (result != 0 || got > n - total) return -1;
+        if (got == 0) break;  // the end of the stream
+        total += static_cast<std::size_t>(got);
+      }
+      return static_cast<long long>(total);
+    };
+    coil_status s = load_from(read, setup, out, err, fn, "the stream");
+    if (s == COIL_ERR_IO)
+      return err.set(COIL_ERR_IO, "{}: the read callback returned {}", fn, result);
+    return s;
+  });
+}
+
+}  // extern "C"
