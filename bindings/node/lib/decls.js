@@ -67,470 +67,137 @@ module.exports = {
   ],
   "structs": {
    "coil_allocator": [
-    [
-     "void*(*)(void* user, size_t size, size_t align)",
-     "alloc"
-    ],
-    [
-     "void(*)(void* user, void* ptr, size_t size, size_t align)",
-     "free"
-    ],
-    [
-     "void*",
-     "user"
-    ]
+    ["void*(*)(void* user, size_t size, size_t align)", "alloc"],
+    ["void(*)(void* user, void* ptr, size_t size, size_t align)", "free"],
+    ["void*", "user"]
    ],
    "coil_config": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "uint32_t",
-     "stm_capacity"
-    ],
-    [
-     "uint32_t",
-     "mtm_capacity"
-    ],
-    [
-     "uint32_t",
-     "mtm_min"
-    ],
-    [
-     "uint32_t",
-     "ltm_capacity"
-    ],
-    [
-     "uint32_t",
-     "timeline_capacity"
-    ],
-    [
-     "uint32_t",
-     "max_segments_per_subevent"
-    ],
-    [
-     "uint32_t",
-     "max_span_channels"
-    ],
-    [
-     "uint32_t",
-     "max_pairs_per_ap_event"
-    ],
-    [
-     "uint32_t",
-     "max_subevents_per_event"
-    ],
-    [
-     "uint32_t",
-     "max_relevant_channels"
-    ],
-    [
-     "int32_t",
-     "expectation_fallback"
-    ],
-    [
-     "int32_t",
-     "no_match_policy"
-    ],
-    [
-     "int32_t",
-     "mi_measure"
-    ],
-    [
-     "int32_t",
-     "conflict_rule"
-    ],
-    [
-     "int32_t",
-     "log_level"
-    ],
-    [
-     "double",
-     "t_a"
-    ],
-    [
-     "double",
-     "t_p"
-    ],
-    [
-     "double",
-     "mi_threshold"
-    ],
-    [
-     "double",
-     "max_a_event_seconds"
-    ],
-    [
-     "double",
-     "min_a_subevent_seconds"
-    ],
-    [
-     "double",
-     "relevance_alpha"
-    ],
-    [
-     "uint64_t",
-     "seed"
-    ],
-    [
-     "uint64_t",
-     "memory_budget"
-    ],
-    [
-     "double[8]",
-     "experimental"
-    ],
-    [
-     "coil_allocator",
-     "allocator"
-    ],
-    [
-     "coil_log_fn",
-     "log"
-    ],
-    [
-     "void*",
-     "log_user"
-    ]
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "stm_capacity"],
+    ["uint32_t", "mtm_capacity"],
+    ["uint32_t", "mtm_min"],
+    ["uint32_t", "ltm_capacity"],
+    ["uint32_t", "timeline_capacity"],
+    ["uint32_t", "max_segments_per_subevent"],
+    ["uint32_t", "max_span_channels"],
+    ["uint32_t", "max_pairs_per_ap_event"],
+    ["uint32_t", "max_subevents_per_event"],
+    ["uint32_t", "max_relevant_channels"],
+    ["int32_t", "expectation_fallback"],
+    ["int32_t", "no_match_policy"],
+    ["int32_t", "mi_measure"],
+    ["int32_t", "conflict_rule"],
+    ["int32_t", "log_level"],
+    ["double", "t_a"],
+    ["double", "t_p"],
+    ["double", "mi_threshold"],
+    ["double", "max_a_event_seconds"],
+    ["double", "min_a_subevent_seconds"],
+    ["double", "relevance_alpha"],
+    ["uint64_t", "seed"],
+    ["uint64_t", "memory_budget"],
+    ["double[8]", "experimental"],
+    ["coil_allocator", "allocator"],
+    ["coil_log_fn", "log"],
+    ["void*", "log_user"]
    ],
    "coil_channel_def": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "int32_t",
-     "kind"
-    ],
-    [
-     "const char*",
-     "name"
-    ],
-    [
-     "const double*",
-     "labels"
-    ],
-    [
-     "const char* const*",
-     "label_names"
-    ],
-    [
-     "uint32_t",
-     "label_count"
-    ],
-    [
-     "int32_t",
-     "role"
-    ],
-    [
-     "double",
-     "rest"
-    ],
-    [
-     "int32_t",
-     "scale"
-    ],
-    [
-     "int32_t",
-     "snap"
-    ],
-    [
-     "double",
-     "weight"
-    ]
+    ["uint32_t", "struct_size"],
+    ["int32_t", "kind"],
+    ["const char*", "name"],
+    ["const double*", "labels"],
+    ["const char* const*", "label_names"],
+    ["uint32_t", "label_count"],
+    ["int32_t", "role"],
+    ["double", "rest"],
+    ["int32_t", "scale"],
+    ["int32_t", "snap"],
+    ["double", "weight"]
    ],
    "coil_decision": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "int32_t",
-     "outcome"
-    ],
-    [
-     "uint32_t",
-     "item_id"
-    ],
-    [
-     "int32_t",
-     "item_kind"
-    ],
-    [
-     "double",
-     "mutual_information"
-    ],
-    [
-     "double*",
-     "actions"
-    ],
-    [
-     "uint32_t",
-     "actions_capacity"
-    ],
-    [
-     "uint32_t",
-     "action_count"
-    ]
+    ["uint32_t", "struct_size"],
+    ["int32_t", "outcome"],
+    ["uint32_t", "item_id"],
+    ["int32_t", "item_kind"],
+    ["double", "mutual_information"],
+    ["double*", "actions"],
+    ["uint32_t", "actions_capacity"],
+    ["uint32_t", "action_count"]
    ],
    "coil_policy_table": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "uint32_t",
-     "row_capacity"
-    ],
-    [
-     "uint32_t",
-     "row_count"
-    ],
-    [
-     "uint32_t",
-     "perception_count"
-    ],
-    [
-     "uint32_t",
-     "action_count"
-    ],
-    [
-     "uint32_t",
-     "reserved0"
-    ],
-    [
-     "double*",
-     "perception"
-    ],
-    [
-     "double*",
-     "actions"
-    ],
-    [
-     "int32_t*",
-     "outcome"
-    ],
-    [
-     "uint32_t*",
-     "item_id"
-    ],
-    [
-     "double*",
-     "mutual_information"
-    ],
-    [
-     "double*",
-     "runner_up_actions"
-    ],
-    [
-     "uint32_t*",
-     "runner_up_item_id"
-    ],
-    [
-     "double*",
-     "runner_up_mutual_information"
-    ]
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "row_capacity"],
+    ["uint32_t", "row_count"],
+    ["uint32_t", "perception_count"],
+    ["uint32_t", "action_count"],
+    ["uint32_t", "reserved0"],
+    ["double*", "perception"],
+    ["double*", "actions"],
+    ["int32_t*", "outcome"],
+    ["uint32_t*", "item_id"],
+    ["double*", "mutual_information"],
+    ["double*", "runner_up_actions"],
+    ["uint32_t*", "runner_up_item_id"],
+    ["double*", "runner_up_mutual_information"]
    ],
    "coil_item_info": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "uint32_t",
-     "id"
-    ],
-    [
-     "int32_t",
-     "kind"
-    ],
-    [
-     "uint32_t",
-     "support"
-    ],
-    [
-     "uint64_t",
-     "a_span"
-    ],
-    [
-     "uint64_t",
-     "p_span"
-    ],
-    [
-     "double",
-     "radius_a"
-    ],
-    [
-     "double",
-     "radius_p"
-    ],
-    [
-     "double",
-     "mutual_information"
-    ],
-    [
-     "double",
-     "created_at"
-    ],
-    [
-     "double*",
-     "prototype"
-    ],
-    [
-     "uint32_t",
-     "prototype_capacity"
-    ],
-    [
-     "uint32_t",
-     "prototype_count"
-    ]
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "id"],
+    ["int32_t", "kind"],
+    ["uint32_t", "support"],
+    ["uint64_t", "a_span"],
+    ["uint64_t", "p_span"],
+    ["double", "radius_a"],
+    ["double", "radius_p"],
+    ["double", "mutual_information"],
+    ["double", "created_at"],
+    ["double*", "prototype"],
+    ["uint32_t", "prototype_capacity"],
+    ["uint32_t", "prototype_count"]
    ],
    "coil_stats": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "uint32_t",
-     "reserved0"
-    ],
-    [
-     "uint64_t",
-     "ticks"
-    ],
-    [
-     "uint64_t",
-     "a_events"
-    ],
-    [
-     "uint64_t",
-     "a_events_cut"
-    ],
-    [
-     "uint64_t",
-     "p_events"
-    ],
-    [
-     "uint64_t",
-     "ap_events"
-    ],
-    [
-     "uint64_t",
-     "stm_evicted"
-    ],
-    [
-     "uint64_t",
-     "candidates"
-    ],
-    [
-     "uint64_t",
-     "candidates_evicted"
-    ],
-    [
-     "uint64_t",
-     "mi_runs"
-    ],
-    [
-     "uint64_t",
-     "items"
-    ],
-    [
-     "uint64_t",
-     "items_merged"
-    ],
-    [
-     "uint64_t",
-     "items_evicted"
-    ],
-    [
-     "uint64_t",
-     "timeline_evicted"
-    ],
-    [
-     "uint64_t",
-     "subevents_dropped"
-    ],
-    [
-     "uint64_t",
-     "pairs_dropped"
-    ],
-    [
-     "uint64_t",
-     "decisions"
-    ],
-    [
-     "uint64_t",
-     "arena_bytes"
-    ],
-    [
-     "uint64_t",
-     "arena_bytes_in_use"
-    ],
-    [
-     "uint64_t",
-     "arena_high_water"
-    ],
-    [
-     "uint64_t",
-     "allocator_calls"
-    ],
-    [
-     "uint64_t",
-     "relevant_channels"
-    ],
-    [
-     "uint64_t",
-     "relevant_capped"
-    ],
-    [
-     "uint64_t",
-     "span_sizes_dropped"
-    ],
-    [
-     "uint64_t",
-     "clock_resets"
-    ]
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "reserved0"],
+    ["uint64_t", "ticks"],
+    ["uint64_t", "a_events"],
+    ["uint64_t", "a_events_cut"],
+    ["uint64_t", "p_events"],
+    ["uint64_t", "ap_events"],
+    ["uint64_t", "stm_evicted"],
+    ["uint64_t", "candidates"],
+    ["uint64_t", "candidates_evicted"],
+    ["uint64_t", "mi_runs"],
+    ["uint64_t", "items"],
+    ["uint64_t", "items_merged"],
+    ["uint64_t", "items_evicted"],
+    ["uint64_t", "timeline_evicted"],
+    ["uint64_t", "subevents_dropped"],
+    ["uint64_t", "pairs_dropped"],
+    ["uint64_t", "decisions"],
+    ["uint64_t", "arena_bytes"],
+    ["uint64_t", "arena_bytes_in_use"],
+    ["uint64_t", "arena_high_water"],
+    ["uint64_t", "allocator_calls"],
+    ["uint64_t", "relevant_channels"],
+    ["uint64_t", "relevant_capped"],
+    ["uint64_t", "span_sizes_dropped"],
+    ["uint64_t", "clock_resets"]
    ],
    "coil_view_cone": [
-    [
-     "uint32_t",
-     "struct_size"
-    ],
-    [
-     "uint32_t",
-     "reserved0"
-    ],
-    [
-     "double",
-     "half_angle"
-    ],
-    [
-     "double",
-     "ahead_half_angle"
-    ],
-    [
-     "double",
-     "range"
-    ]
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "reserved0"],
+    ["double", "half_angle"],
+    ["double", "ahead_half_angle"],
+    ["double", "range"]
    ]
   },
   "callbacks": {
    "coil_log_fn": {
     "result": "void",
     "params": [
-     [
-      "void*",
-      "user"
-     ],
-     [
-      "int32_t",
-      "level"
-     ],
-     [
-      "const char*",
-      "message"
-     ]
+     ["void*", "user"],
+     ["int32_t", "level"],
+     ["const char*", "message"]
     ]
    }
   },
@@ -546,494 +213,233 @@ module.exports = {
    "coil_status_get_string": {
     "result": "const char*",
     "params": [
-     [
-      "coil_status",
-      "status"
-     ]
+     ["coil_status", "status"]
     ]
    },
    "coil_error_get": {
     "result": "const char*",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ]
+     ["const coil_t*", "coil"]
     ]
    },
    "coil_config_init": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_config*",
-      "config"
-     ],
-     [
-      "uint32_t",
-      "struct_size"
-     ]
+     ["coil_config*", "config"],
+     ["uint32_t", "struct_size"]
     ]
    },
    "coil_channel_def_init": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_channel_def*",
-      "def"
-     ],
-     [
-      "uint32_t",
-      "struct_size"
-     ]
+     ["coil_channel_def*", "def"],
+     ["uint32_t", "struct_size"]
     ]
    },
    "coil_memory_estimate": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_config*",
-      "config"
-     ],
-     [
-      "const coil_channel_def*",
-      "channels"
-     ],
-     [
-      "uint32_t",
-      "channel_count"
-     ],
-     [
-      "uint64_t*",
-      "out_bytes"
-     ]
+     ["const coil_config*", "config"],
+     ["const coil_channel_def*", "channels"],
+     ["uint32_t", "channel_count"],
+     ["uint64_t*", "out_bytes"]
     ]
    },
    "coil_create": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_config*",
-      "config"
-     ],
-     [
-      "const coil_channel_def*",
-      "channels"
-     ],
-     [
-      "uint32_t",
-      "channel_count"
-     ],
-     [
-      "coil_t**",
-      "out"
-     ]
+     ["const coil_config*", "config"],
+     ["const coil_channel_def*", "channels"],
+     ["uint32_t", "channel_count"],
+     ["coil_t**", "out"]
     ]
    },
    "coil_destroy": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_t*",
-      "coil"
-     ]
+     ["coil_t*", "coil"]
     ]
    },
    "coil_channel_count": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t*",
-      "out_count"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t*", "out_count"]
     ]
    },
    "coil_channel_find": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "const char*",
-      "name"
-     ],
-     [
-      "uint32_t*",
-      "out_index"
-     ]
+     ["const coil_t*", "coil"],
+     ["const char*", "name"],
+     ["uint32_t*", "out_index"]
     ]
    },
    "coil_channel_get_kind": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "int32_t*",
-      "out_kind"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["int32_t*", "out_kind"]
     ]
    },
    "coil_channel_get_label_count": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "uint32_t*",
-      "out_count"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["uint32_t*", "out_count"]
     ]
    },
    "coil_channel_get_name": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "const char**",
-      "out_name"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["const char**", "out_name"]
     ]
    },
    "coil_channel_get_labels": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "double*",
-      "labels"
-     ],
-     [
-      "uint32_t",
-      "capacity"
-     ],
-     [
-      "uint32_t*",
-      "out_count"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["double*", "labels"],
+     ["uint32_t", "capacity"],
+     ["uint32_t*", "out_count"]
     ]
    },
    "coil_channel_get_label_name": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "uint32_t",
-      "label_index"
-     ],
-     [
-      "const char**",
-      "out_name"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["uint32_t", "label_index"],
+     ["const char**", "out_name"]
     ]
    },
    "coil_channel_push": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "channel"
-     ],
-     [
-      "double",
-      "value"
-     ]
+     ["coil_t*", "coil"],
+     ["uint32_t", "channel"],
+     ["double", "value"]
     ]
    },
    "coil_step": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_t*",
-      "coil"
-     ],
-     [
-      "double",
-      "timestamp"
-     ],
-     [
-      "coil_decision*",
-      "decision"
-     ]
+     ["coil_t*", "coil"],
+     ["double", "timestamp"],
+     ["coil_decision*", "decision"]
     ]
    },
    "coil_clock_reset": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_t*",
-      "coil"
-     ]
+     ["coil_t*", "coil"]
     ]
    },
    "coil_mode_set": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_t*",
-      "coil"
-     ],
-     [
-      "int32_t",
-      "mode"
-     ]
+     ["coil_t*", "coil"],
+     ["int32_t", "mode"]
     ]
    },
    "coil_mode_get": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "int32_t*",
-      "out_mode"
-     ]
+     ["const coil_t*", "coil"],
+     ["int32_t*", "out_mode"]
     ]
    },
    "coil_query": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "const double*",
-      "perception"
-     ],
-     [
-      "uint32_t",
-      "perception_count"
-     ],
-     [
-      "coil_decision*",
-      "decision"
-     ]
+     ["const coil_t*", "coil"],
+     ["const double*", "perception"],
+     ["uint32_t", "perception_count"],
+     ["coil_decision*", "decision"]
     ]
    },
    "coil_policy_get": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "coil_policy_table*",
-      "table"
-     ]
+     ["const coil_t*", "coil"],
+     ["coil_policy_table*", "table"]
     ]
    },
    "coil_item_count": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t*",
-      "out_count"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t*", "out_count"]
     ]
    },
    "coil_item_get": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "index"
-     ],
-     [
-      "coil_item_info*",
-      "out"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["coil_item_info*", "out"]
     ]
    },
    "coil_item_find": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "uint32_t",
-      "id"
-     ],
-     [
-      "coil_item_info*",
-      "out"
-     ]
+     ["const coil_t*", "coil"],
+     ["uint32_t", "id"],
+     ["coil_item_info*", "out"]
     ]
    },
    "coil_stats_get": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_t*",
-      "coil"
-     ],
-     [
-      "coil_stats*",
-      "out"
-     ]
+     ["const coil_t*", "coil"],
+     ["coil_stats*", "out"]
     ]
    },
    "coil_feature_wrap_angle": {
     "result": "coil_status",
     "params": [
-     [
-      "double",
-      "angle"
-     ],
-     [
-      "double*",
-      "out"
-     ]
+     ["double", "angle"],
+     ["double*", "out"]
     ]
    },
    "coil_feature_classify_turn": {
     "result": "coil_status",
     "params": [
-     [
-      "double",
-      "heading_before"
-     ],
-     [
-      "double",
-      "heading_after"
-     ],
-     [
-      "double",
-      "dt"
-     ],
-     [
-      "double",
-      "dead_band"
-     ],
-     [
-      "double*",
-      "out_label"
-     ]
+     ["double", "heading_before"],
+     ["double", "heading_after"],
+     ["double", "dt"],
+     ["double", "dead_band"],
+     ["double*", "out_label"]
     ]
    },
    "coil_feature_classify_motion": {
     "result": "coil_status",
     "params": [
-     [
-      "double",
-      "dx"
-     ],
-     [
-      "double",
-      "dy"
-     ],
-     [
-      "double",
-      "dt"
-     ],
-     [
-      "double",
-      "heading"
-     ],
-     [
-      "double",
-      "dead_band"
-     ],
-     [
-      "double",
-      "forward_half_angle"
-     ],
-     [
-      "double*",
-      "out_label"
-     ]
+     ["double", "dx"],
+     ["double", "dy"],
+     ["double", "dt"],
+     ["double", "heading"],
+     ["double", "dead_band"],
+     ["double", "forward_half_angle"],
+     ["double*", "out_label"]
     ]
    },
    "coil_feature_classify_bearing": {
     "result": "coil_status",
     "params": [
-     [
-      "double",
-      "x"
-     ],
-     [
-      "double",
-      "y"
-     ],
-     [
-      "double",
-      "heading"
-     ],
-     [
-      "const coil_view_cone*",
-      "cone"
-     ],
-     [
-      "const double*",
-      "targets_xy"
-     ],
-     [
-      "uint32_t",
-      "target_count"
-     ],
-     [
-      "double*",
-      "out_label"
-     ],
-     [
-      "int32_t*",
-      "out_target_index"
-     ]
+     ["double", "x"],
+     ["double", "y"],
+     ["double", "heading"],
+     ["const coil_view_cone*", "cone"],
+     ["const double*", "targets_xy"],
+     ["uint32_t", "target_count"],
+     ["double*", "out_label"],
+     ["int32_t*", "out_target_index"]
     ]
    }
   }
@@ -1058,35 +464,17 @@ module.exports = {
    "coil_config_set_experimental": {
     "result": "coil_status",
     "params": [
-     [
-      "coil_config*",
-      "config"
-     ],
-     [
-      "int32_t",
-      "knob"
-     ],
-     [
-      "double",
-      "value"
-     ]
+     ["coil_config*", "config"],
+     ["int32_t", "knob"],
+     ["double", "value"]
     ]
    },
    "coil_config_get_experimental": {
     "result": "coil_status",
     "params": [
-     [
-      "const coil_config*",
-      "config"
-     ],
-     [
-      "int32_t",
-      "knob"
-     ],
-     [
-      "double*",
-      "out_value"
-     ]
+     ["const coil_config*", "config"],
+     ["int32_t", "knob"],
+     ["double*", "out_value"]
     ]
    }
   }
