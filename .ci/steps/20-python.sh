@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The Python binding: its tests (unittest) against the installed library and
-# headers; the package installed offline with pip (`pip install
+# The Python binding: its generated declarations (coil/_decls.py) checked
+# against the tree's headers (gen_decls.py --check says what to regenerate);
+# its tests (unittest) against the installed library and headers; the package installed offline with pip (`pip install
 # ./bindings/python`: its in-tree build backend needs nothing from an index)
 # into a fresh virtual environment and imported by soname from there; and the
 # per-tick overhead of push x3 + step against raw ctypes (at most 2x) and C
@@ -15,6 +16,7 @@ library=$libdir/libcoil.so.$(coil_abi_major)
 export PYTHONDONTWRITEBYTECODE=1
 unset COIL_LIBRARY
 
+python3 "$COIL_ROOT/bindings/python/gen_decls.py" --check # against the tree's include/
 COIL_LIBRARY=$library COIL_HEADER=$prefix/include/coil/coil.h \
   python3 -m unittest discover -s "$COIL_ROOT/bindings/python/tests" -v
 

@@ -67,123 +67,38 @@ def _need():
 
 
 # ------------------------------------------------------------------
-# Enumerations (values pinned to the header; tests/test_header.py checks).
+# Enumerations, from the header's constants (coil/_decls.py, generated).
 # ------------------------------------------------------------------
-class Status(enum.IntEnum):
-    OK = 0
-    NULL_ARGUMENT = -1
-    STRUCT_SIZE = -2
-    INVALID_ARGUMENT = -3
-    OUT_OF_MEMORY = -4
-    UNKNOWN_CHANNEL = -5
-    BAD_VALUE = -6
-    TIMESTAMP = -7
-    BUFFER_TOO_SMALL = -8
-    WRONG_LENGTH = -9
-    OUT_OF_RANGE = -10
-    INTERNAL = -11
-    NOT_FOUND = -12
+def _group(name, prefix, doc, extra=None):
+    members = dict(extra or {})
+    members.update((k[len(prefix):], v) for k, v in _capi.CONSTANTS.items() if k.startswith(prefix))
+    cls = enum.IntEnum(name, members, module=__name__)
+    cls.__doc__ = doc
+    return cls
 
 
-class Limit(enum.IntEnum):
-    """The header's COIL_MAX_* limits."""
-    CHANNELS = 64
-    LABELS = 255
-    NAME_BYTES = 255
-    LABEL_NAMES_BYTES = 65536
-    STRUCT_SIZE = 4096
-    POLICY_ROWS = 1048576
-
-
-NO_ITEM = 0  # COIL_NO_ITEM: item ids count up from 1
-
-
-class Kind(enum.IntEnum):
-    ACTION = 0
-    PERCEPTION = 1
-
-
-class Role(enum.IntEnum):
-    EVENT = 0
-    SEGMENT = 1
-
-
-class Scale(enum.IntEnum):
-    ORDINAL = 0
-    NOMINAL = 1
-
-
-class Mode(enum.IntEnum):
-    OBSERVE = 0
-    ACT = 1
-
-
-class NoMatch(enum.IntEnum):
-    NONE = 0
-    HOLD = 1
-    RANDOM = 2
-
-
-class MiMeasure(enum.IntEnum):
-    BITS = 0
-    NORMALISED_MIN = 1
-
-
-class ConflictRule(enum.IntEnum):
-    HIGHEST_MI = 0
-    MOST_SPECIFIC = 1
-    NARROWEST = 2
-
-
-class ItemKind(enum.IntEnum):
-    NONE = -1
-    MOTIVATION = 0
-    EXPECTATION = 1
-
-
-class Outcome(enum.IntEnum):
-    NONE = 0
-    MATCHED = 1
-    REPEATED = 2
-    NO_MATCH = 3
-    RANDOM = 4
-    HELD = 5
-
-
-class LogLevel(enum.IntEnum):
-    DEBUG = 0
-    INFO = 1
-    WARNING = 2
-
-
-class Bearing(enum.IntEnum):
-    ANTICLOCKWISE = -1
-    AHEAD = 0
-    CLOCKWISE = 1
-    NONE = 100
-
-
+Status = _group("Status", "COIL_ERR_", "coil_status values (COIL_OK, COIL_ERR_*).", {"OK": 0})
+Limit = _group("Limit", "COIL_MAX_", "The header's COIL_MAX_* limits.")
+Kind = _group("Kind", "COIL_KIND_", "Channel kinds (COIL_KIND_*).")
+Role = _group("Role", "COIL_ROLE_", "Perception channel roles (COIL_ROLE_*).")
+Scale = _group("Scale", "COIL_SCALE_", "Channel scales (COIL_SCALE_*).")
+Mode = _group("Mode", "COIL_MODE_", "Modes (COIL_MODE_*).")
+NoMatch = _group("NoMatch", "COIL_NO_MATCH_", "No-match policies (COIL_NO_MATCH_*).")
+MiMeasure = _group("MiMeasure", "COIL_MI_", "What the MI filter maximises (COIL_MI_*).")
+ConflictRule = _group("ConflictRule", "COIL_CONFLICT_", "How matching items rank (COIL_CONFLICT_*).")
+ItemKind = _group("ItemKind", "COIL_ITEM_", "Item kinds (COIL_ITEM_*).")
+Outcome = _group("Outcome", "COIL_OUTCOME_", "Decision outcomes (COIL_OUTCOME_*).")
+LogLevel = _group("LogLevel", "COIL_LOG_", "Log levels (COIL_LOG_*).")
+Bearing = _group("Bearing", "COIL_BEARING_", "The bearing helper's labels (COIL_BEARING_*).")
+NO_ITEM = _capi.CONSTANTS["COIL_NO_ITEM"]  # item ids count up from 1
 # Experimental (coil/coil_experimental.h): research knobs outside the ABI
 # promise.  Their numbers, names and ranges may change in any release.
-class Experimental(enum.IntEnum):
-    """The knobs of Config(experimental={...}); may change in any release."""
-    KAPPA = 1000
-    MI_SMOOTHING = 1001
-    SKIP_UNIVERSAL_CATEGORIES = 1002
-    ITEM_PROTOTYPE = 1003
-
-
-class Smoothing(enum.IntEnum):
-    """Values of Experimental.MI_SMOOTHING (may change in any release)."""
-    GLOBAL = 0
-    SUPPORT = 1
-
-
-class Prototype(enum.IntEnum):
-    """Values of Experimental.ITEM_PROTOTYPE (may change in any release)."""
-    SEED = 0
-    CENTROID = 1
-    MAJORITY = 2
+Experimental = _group("Experimental", "COIL_EXPERIMENTAL_",
+                      "The knobs of Config(experimental={...}); may change in any release.")
+Smoothing = _group("Smoothing", "COIL_SMOOTHING_",
+                   "Values of Experimental.MI_SMOOTHING (may change in any release).")
+Prototype = _group("Prototype", "COIL_PROTOTYPE_",
+                   "Values of Experimental.ITEM_PROTOTYPE (may change in any release).")
 
 
 def _enum(cls, value):
