@@ -2,12 +2,11 @@
 # Line and branch coverage of src/ by the test suite (scripts/coverage.sh:
 # a gcc --coverage build of its own, ctest, gcovr), printed with the
 # uncovered lines; docs/COVERAGE.md has the last recorded figures.
-# The 98 % line goal of issue 8 is not enforced yet: set
-# COIL_COVERAGE_MIN_LINES=98 to fail below it.
+# Fails below issue 8's goal, 98 % of src/'s lines (COIL_COVERAGE_MIN_LINES
+# sets another bar; 0 only reports); branch coverage is printed beside it.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.bash"
-args=()
-[[ -z ${COIL_COVERAGE_MIN_LINES:-} ]] || args+=(--min-lines "$COIL_COVERAGE_MIN_LINES")
+args=(--min-lines "${COIL_COVERAGE_MIN_LINES:-98}")
 log=$COIL_CI_DIR/coverage.log
 mkdir -p "$COIL_CI_DIR"
 status=0
