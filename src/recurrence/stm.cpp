@@ -1,5 +1,6 @@
 #include "recurrence/stm.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace coil {
@@ -25,25 +26,46 @@ bool Stm::init(Arena& arena, std::uint32_t capacity, std::uint32_t pair_capacity
 
 std::size_t Stm::scratch_bytes(std::uint32_t subevent_capacity, std::uint32_t pair_capacity) {
   std::size_t s = subevent_capacity;
-  return 2 * s * sizeof(std::int32_t)                 // value -> compact index maps
-         + 2 * s * sizeof(std::uint32_t)              // compact -> value lists
-         + (s * s + 63) / 64 * sizeof(std::uint64_t)  // recurred (a, p) bits
-         + 2 * s * pair_capacity                      // match matrices
-         + 8 * 64;                                    // alignment slack
+  return 2 * s * sizeof(std::int32_t)                       // value -> compact index maps
+         + 2 * s * sizeof(std::uint32_t)                    // compact -> value lists
+         + (s * s + 63) / 64 * sizeof(std::uint64_t)        // recurred (a, p) bits
+         + 2 * s * (sizeof(std::uint32_t) + sizeof(Span))   // X's values by span
+         + 2 * (pair_capacity + 1) * sizeof(std::uint32_t)  // match list starts
+         + 2 * s * pair_capacity * sizeof(std::uint16_t)    // match lists
+         + 10 * 64;                                         // alignment slack
+}
+
+void Stm::order_by_span(const SubeventSet& x, const std::uint32_t* used, std::uint32_t count,
+                        BySpan& out) {
+  for (std::uint32_t i = 0; i < count; ++i) out.order[i] = i;
+  std::sort(out.order, out.order + count, [&](std::uint32_t l, std::uint32_t r) {
+    const Span sl = x.span(used[l]), sr = x.span(used[r]);
+    return sl != sr ? sl < sr : l < r;
+  });
+  for (std::uint32_t k = 0; k < count; ++k) out.spans[k] = x.span(used[out.order[k]]);
+  out.count = count;
 }
 
 void Stm::match_values(const SideSpace& space, double threshold, const SubeventSet& x,
-                       const std::uint32_t* used, std::uint32_t count, const Values& values,
-                       std::uint32_t s, std::uint32_t stored, std::uint8_t* match) const {
-  for (std::uint32_t i = 0; i < count; ++i) {
-    const Span span = x.span(used[i]);
-    const double* coords = x.coords(used[i]);
-    for (std::uint32_t j = 0; j < stored; ++j) {
-      const std::size_t c = cell(s, j);
-      match[i * pair_capacity_ + j] =
-          values.span[c] == span && space.distance(span, coords, values.at(c)) <= threshold;
+                       const std::uint32_t* used, const BySpan& by_span, const Values& values,
+                       std::uint32_t s, std::uint32_t stored, Matches& out) const {
+  // Different spans never match, so entry value j is compared only with X's
+  // values of its span: a binary search in X's values ordered by span, then a
+  // distance per value of that span (the dense count x stored comparisons
+  // were most of a closing tick with 16 perception channels).
+  std::uint32_t n = 0;
+  for (std::uint32_t j = 0; j < stored; ++j) {
+    out.start[j] = n;
+    const std::size_t c = cell(s, j);
+    const Span span = values.span[c];
+    const Span* first = std::lower_bound(by_span.spans, by_span.spans + by_span.count, span);
+    for (const Span* k = first; k != by_span.spans + by_span.count && *k == span; ++k) {
+      const std::uint32_t i = by_span.order[k - by_span.spans];
+      if (space.distance(span, x.coords(used[i]), values.at(c)) <= threshold)
+        out.list[n++] = static_cast<std::uint16_t>(i);
     }
   }
+  out.start[stored] = n;
 }
 
 std::uint32_t Stm::find_value(const Values& values, std::uint32_t s, std::uint32_t stored,
@@ -95,25 +117,31 @@ void Stm::find_recurrences(const SideSpace& a, const SideSpace& p, const Recurre
   }
   std::size_t rec_words = (std::size_t(na) * np + 63) / 64;
   std::uint64_t* rec = scratch.alloc_array<std::uint64_t>(rec_words);  // zero: bits are or-ed in
-  // Row i: entry y's values 0..y.a_values-1 (or p_values), written for each
-  // entry before its pairs read them.
-  std::uint8_t* match_a =
-      scratch.alloc_array_uninit<std::uint8_t>(std::size_t(na) * pair_capacity_);
-  std::uint8_t* match_p =
-      scratch.alloc_array_uninit<std::uint8_t>(std::size_t(np) * pair_capacity_);
+  BySpan a_by_span{scratch.alloc_array_uninit<std::uint32_t>(na),
+                   scratch.alloc_array_uninit<Span>(na), 0};
+  BySpan p_by_span{scratch.alloc_array_uninit<std::uint32_t>(np),
+                   scratch.alloc_array_uninit<Span>(np), 0};
+  order_by_span(xa, a_used, na, a_by_span);
+  order_by_span(xp, p_used, np, p_by_span);
+  // An entry's matches, rewritten for each entry before its pairs read them:
+  // X's values (compact indices) matching entry value j are
+  // list[start[j] .. start[j + 1]).
+  Matches match_a{scratch.alloc_array_uninit<std::uint32_t>(pair_capacity_ + 1),
+                  scratch.alloc_array_uninit<std::uint16_t>(std::size_t(na) * pair_capacity_)};
+  Matches match_p{scratch.alloc_array_uninit<std::uint32_t>(pair_capacity_ + 1),
+                  scratch.alloc_array_uninit<std::uint16_t>(std::size_t(np) * pair_capacity_)};
 
   for (std::uint32_t e = 0; e < ring_.size(); ++e) {
     const std::uint32_t s = ring_.slot(e);
     const Entry& y = entries_[s];
-    match_values(a, params.t_a, xa, a_used, na, a_, s, y.a_values, match_a);
-    match_values(p, params.t_p, xp, p_used, np, p_, s, y.p_values, match_p);
+    match_values(a, params.t_a, xa, a_used, a_by_span, a_, s, y.a_values, match_a);
+    match_values(p, params.t_p, xp, p_used, p_by_span, p_, s, y.p_values, match_p);
     for (std::uint32_t q = 0; q < y.pairs; ++q) {
-      std::uint32_t ya = pair_a_[cell(s, q)], yp = pair_p_[cell(s, q)];
-      for (std::uint32_t i = 0; i < na; ++i) {
-        if (!match_a[i * pair_capacity_ + ya]) continue;
-        for (std::uint32_t j = 0; j < np; ++j) {
-          if (!match_p[j * pair_capacity_ + yp]) continue;
-          std::size_t bit = std::size_t(i) * np + j;
+      const std::uint32_t ya = pair_a_[cell(s, q)], yp = pair_p_[cell(s, q)];
+      for (std::uint32_t k = match_a.start[ya]; k < match_a.start[ya + 1]; ++k) {
+        const std::size_t row = std::size_t(match_a.list[k]) * np;
+        for (std::uint32_t m = match_p.start[yp]; m < match_p.start[yp + 1]; ++m) {
+          const std::size_t bit = row + match_p.list[m];
           rec[bit / 64] |= std::uint64_t(1) << (bit % 64);
         }
       }

@@ -63,11 +63,26 @@ class Stm {
   std::size_t cell(std::uint32_t entry_slot, std::uint32_t i) const {
     return std::size_t(entry_slot) * pair_capacity_ + i;
   }
-  // match[i * pair_capacity_ + j] = whether X's value used[i] (of `count`)
-  // matches value j of the entry in slot s (of `stored`).
+  // X's used values (compact indices 0..count-1) ordered by span, and
+  // their spans in that order.
+  struct BySpan {
+    std::uint32_t* order;
+    Span* spans;
+    std::uint32_t count;
+  };
+  // Which of X's values match each value j of one entry: compact indices
+  // list[start[j] .. start[j + 1]).
+  struct Matches {
+    std::uint32_t* start;
+    std::uint16_t* list;
+  };
+  static void order_by_span(const SubeventSet& x, const std::uint32_t* used, std::uint32_t count,
+                            BySpan& out);
+  // X's values used[i] (of by_span.count) matching each of the `stored`
+  // values of the entry in slot s: same span, distance <= threshold.
   void match_values(const SideSpace& space, double threshold, const SubeventSet& x,
-                    const std::uint32_t* used, std::uint32_t count, const Values& values,
-                    std::uint32_t s, std::uint32_t stored, std::uint8_t* match) const;
+                    const std::uint32_t* used, const BySpan& by_span, const Values& values,
+                    std::uint32_t s, std::uint32_t stored, Matches& out) const;
   // The index of value v of x among the `stored` values of slot s, or stored.
   std::uint32_t find_value(const Values& values, std::uint32_t s, std::uint32_t stored,
                            const SubeventSet& x, std::uint32_t v) const;
