@@ -35,8 +35,7 @@ class StmBox {
  public:
   StmBox(const Channels& ch, std::uint32_t capacity, std::uint32_t pair_capacity)
       : ch_(ch),
-        mem_(std::size_t(capacity) * pair_capacity * (64 + 8 * (ch.a().dims + ch.p().dims)) +
-             4096),
+        mem_(std::size_t(capacity) * pair_capacity * (64 + 8 * (ch.a().dims + ch.p().dims)) + 4096),
         scratch_(Stm::scratch_bytes(32, pair_capacity) + 4096) {
     if (!stm.init(mem_.arena(), capacity, pair_capacity, ch.a().dims, ch.p().dims)) std::abort();
   }
@@ -259,6 +258,79 @@ void test_pair_capacity(void**) {
   assert_true(r[0] == 1 && r[1] == 1 && r[2] == 0 && r[3] == 0);
 }
 
+// The fast search (values compared only within their span, match lists)
+// against the definition, literally: triple (a, p) of X recurs when some
+// pair (a', p') kept by an STM entry has span(a') = span(a), span(p') =
+// span(p), d_a <= t_a and d_p <= t_p.  Random AP-events over Task 2's
+// channels with every span and coarse random values, so that equal values,
+// near values and different spans all occur; STM wraps (capacity 3 of 7
+// pushed) and no entry drops a pair (pair capacity 32 > 6 pairs).
+void test_against_definition(void**) {
+  Channels ch(task2_specs());
+  std::uint64_t seed = 12345;
+  auto next = [&seed](std::uint32_t n) {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::uint32_t>((seed >> 33) % n);
+  };
+  auto random_value = [&](const SideSpace& side, Span& span) {
+    span = 1 + next(3);  // {0}, {1} or {0, 1}
+    Value v(side);
+    for (std::uint32_t k = 0; k < 2; ++k) {
+      if (!(span >> k & 1)) continue;
+      const ChannelSlot& c = side.slots[k];
+      if (c.scale == Scale::ordinal) {
+        v.mean(k, next(5) / 4.0);
+      } else {
+        const double f = next(3) / 2.0;
+        std::vector<double> fr(c.dims, 0.0);
+        fr[next(c.dims)] += f;
+        fr[next(c.dims)] += 1.0 - f;
+        v.fractions(k, fr);
+      }
+    }
+    return v;
+  };
+  struct Pair {
+    Span as, ps;
+    std::vector<double> a, p;
+  };
+  for (int round = 0; round < 40; ++round) {
+    const double t_a = next(3) / 4.0, t_p = next(3) / 4.0;
+    StmBox s(ch, 3, 32);
+    std::vector<std::vector<Pair>> pushed;
+    std::vector<Pair> xs;
+    for (int e = 0; e < 8; ++e) {
+      Ap ap(ch);
+      std::vector<Pair> pairs;
+      const std::uint32_t n = 1 + next(6);
+      for (std::uint32_t q = 0; q < n; ++q) {
+        Pair pr;
+        Value av = random_value(ch.a(), pr.as);
+        Value pv = random_value(ch.p(), pr.ps);
+        pr.a.assign(av.data(), av.data() + ch.a().dims);
+        pr.p.assign(pv.data(), pv.data() + ch.p().dims);
+        ap.pair(pr.as, av, pr.ps, pv, next(2) == 0);
+        pairs.push_back(pr);
+      }
+      if (e < 7) {
+        s.push(ap);
+        pushed.push_back(pairs);
+        continue;
+      }
+      std::vector<std::uint8_t> got = s.recurred(ap, t_a, t_p);
+      for (std::size_t t = 0; t < pairs.size(); ++t) {
+        bool want = false;
+        for (std::size_t y = pushed.size() - 3; y < pushed.size(); ++y)
+          for (const Pair& q : pushed[y])
+            want = want || (q.as == pairs[t].as && q.ps == pairs[t].ps &&
+                            ch.a().distance(q.as, q.a.data(), pairs[t].a.data()) <= t_a &&
+                            ch.p().distance(q.ps, q.p.data(), pairs[t].p.data()) <= t_p);
+        assert_int_equal(got[t], want ? 1 : 0);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 int main(void) {
@@ -271,6 +343,7 @@ int main(void) {
       cmocka_unit_test(test_matches_any_entry),
       cmocka_unit_test(test_eviction_of_oldest),
       cmocka_unit_test(test_pair_capacity),
+      cmocka_unit_test(test_against_definition),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
