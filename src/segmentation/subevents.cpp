@@ -8,9 +8,11 @@ bool SubeventSet::init(Arena& scratch, std::uint32_t capacity, std::uint32_t dim
   capacity_ = capacity;
   dims_ = dims;
   values_ = occurrences_ = 0;
-  spans_ = scratch.alloc_array<Span>(capacity);
-  coords_ = scratch.alloc_array<double>(std::size_t(capacity) * dims);
-  occ_ = scratch.alloc_array<Occurrence>(capacity);
+  // Written by add() before anything reads them, so not zero-filled (the
+  // fill was a twentieth of a closing tick with 16 perception channels).
+  spans_ = scratch.alloc_array_uninit<Span>(capacity);
+  coords_ = scratch.alloc_array_uninit<double>(std::size_t(capacity) * dims);
+  occ_ = scratch.alloc_array_uninit<Occurrence>(capacity);
   return scratch.measuring_only() || (spans_ && coords_ && occ_);
 }
 
