@@ -74,7 +74,7 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   max_relevant_ = max_relevant;
   admit_all_ = !(alpha < 1.0);
   // Each channel is tested twice (marginally and given the anchor).
-  const double tests = (std::getenv("POOL") ? 2.0 : 2.0 * double(na_)) * double(np_ > 0 ? np_ : 1);
+  const double tests = 2.0 * double(na_) * double(np_ > 0 ? np_ : 1);
   z_critical_ = admit_all_ ? -std::numeric_limits<double>::infinity()
                            : normal_quantile(1.0 - alpha / (tests > 0 ? tests : 1.0));
   std::size_t total = 0;
@@ -256,16 +256,12 @@ void Relevance::update() {
   for (std::uint32_t c = 0; c < np_; ++c) {
     const std::uint32_t lc = ps.slots[c].label_count;
     double marginal = none, anchored = none;
-    static const bool pool = std::getenv("POOL") != nullptr;
-    double pg = 0, pdf = 0, pgs = 0, pdfs = 0;
     for (std::uint32_t a = 0; a < na_; ++a) {
       const std::uint32_t la = as.slots[a].label_count;
       const std::uint32_t pair = a * np_ + c;
       const std::size_t offset = pair_offset_[pair];
       double df = 0.0;
       const double g = onset_g(pair, la, lc, seconds_ + offset, onsets_ + offset, lc, 1, &df);
-      pg += g;
-      pdf += df;
       if (df >= 1.0) {
         const double z = chi_square_z(g, df);
         if (z > marginal) marginal = z;
@@ -277,16 +273,10 @@ void Relevance::update() {
         gs += onset_g(pair, la, lc, anchored_seconds_ + offset * strata_ + s,
                       anchored_onsets_ + offset * strata_ + s, std::size_t(lc) * strata_, strata_,
                       &dfs);
-      pgs += gs;
-      pdfs += dfs;
       if (dfs >= 1.0) {
         const double z = chi_square_z(gs, dfs);
         if (z > anchored) anchored = z;
       }
-    }
-    if (pool) {
-      marginal = pdf >= 1 ? chi_square_z(pg, pdf) : none;
-      anchored = pdfs >= 1 ? chi_square_z(pgs, pdfs) : none;
     }
     marginal_[c] = marginal;
     score_[c] = marginal > anchored ? marginal : anchored;
