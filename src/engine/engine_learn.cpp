@@ -154,7 +154,7 @@ void Engine::filter_candidates(double now) {
   const bool copy = included < mtm_.size();
   bool ok = made != nullptr && representative != nullptr;
   if (copy) {
-    ok = view.init(scratch_, included, mtm_.a_dims(), mtm_.p_dims()) && ok;
+    ok = view.init(scratch_, included, mtm_.a_dims(), mtm_.p_dims(), false) && ok;
     full_index = scratch_.alloc_array_uninit<std::uint32_t>(included);
     ok = ok && full_index != nullptr;
   }

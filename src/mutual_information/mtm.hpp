@@ -22,8 +22,11 @@ struct CandidateRef {
 
 class Mtm {
  public:
-  // Carves storage for `capacity` candidates (measuring arenas only count).
-  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims);
+  // Carves storage for `capacity` candidates (measuring arenas only count),
+  // zero-filled unless `zero_fill` is false (a scratch copy that push()
+  // fills before anything reads it).
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims,
+            bool zero_fill = true);
 
   // Appends a candidate, evicting the oldest when full.  Returns true when
   // one was evicted.
@@ -34,9 +37,18 @@ class Mtm {
   std::uint32_t a_dims() const { return a_dims_; }
   std::uint32_t p_dims() const { return p_dims_; }
 
-  // i = 0 is the oldest candidate.
-  CandidateRef at(std::uint32_t i) const;
-  void mark_absorbed(std::uint32_t i);
+  // i = 0 is the oldest candidate.  Inline: the filter and the engine's
+  // relevance view call it once per candidate per run.
+  CandidateRef at(std::uint32_t i) const {
+    const std::uint32_t s = ring_.slot(i);
+    return CandidateRef{a_span_[s],
+                        p_span_[s],
+                        a_ + std::size_t(s) * a_dims_,
+                        p_ + std::size_t(s) * p_dims_,
+                        (flags_[s] & kPerceptionFirst) != 0,
+                        (flags_[s] & kAbsorbed) != 0};
+  }
+  void mark_absorbed(std::uint32_t i) { flags_[ring_.slot(i)] |= kAbsorbed; }
 
   void clear() { ring_.clear(); }
 
@@ -46,6 +58,8 @@ class Mtm {
   void persist(Archive& ar, const SideSpace& a, const SideSpace& p);
 
  private:
+  static constexpr std::uint8_t kPerceptionFirst = 1;
+  static constexpr std::uint8_t kAbsorbed = 2;
   Ring ring_;  // every array below has one entry (or dims values) per slot
   std::uint32_t a_dims_ = 0, p_dims_ = 0;
   Span* a_span_ = nullptr;

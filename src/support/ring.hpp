@@ -31,6 +31,12 @@ class Ring {
   T* carve(Arena& arena, std::size_t per_slot = 1) const {
     return arena.alloc_array<T>(std::size_t(capacity_) * per_slot);
   }
+  // The same, not zero-filled: for a ring whose slots are written before
+  // they are read (a scratch copy filled by push()).
+  template <class T>
+  T* carve_uninit(Arena& arena, std::size_t per_slot = 1) const {
+    return arena.alloc_array_uninit<T>(std::size_t(capacity_) * per_slot);
+  }
 
   std::uint32_t capacity() const { return capacity_; }
   std::uint32_t size() const { return count_; }
