@@ -24,6 +24,7 @@ mkdir -p "$work"
 result=$work/result.txt
 rm -f "$result"
 COILARENA_DEMO_SECONDS=60 COILARENA_ACT_SECONDS=60 COILARENA_TIMEOUT=240 MINETESTSERVER=$minetest \
+  COILARENA_LOG=$work/server.log \
   "$COIL_ROOT/examples/minetest/run.sh" "$library" "$result" >"$work/run.txt" 2>&1 ||
   { cat "$work/run.txt" >&2; die "examples/minetest/run.sh"; }
 

@@ -10,7 +10,8 @@
 #   env: MINETESTSERVER (default: minetestserver on PATH, else
 #        /usr/games/minetestserver), COILARENA_DEMO_SECONDS (60),
 #        COILARENA_ACT_SECONDS (60), COILARENA_SEED (1),
-#        COILARENA_TIMEOUT (wall seconds, default DEMO + ACT + 60)
+#        COILARENA_TIMEOUT (wall seconds, default DEMO + ACT + 60),
+#        COILARENA_LOG (a file to copy the server's log to)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 library=${1:?usage: run.sh LIBRARY [RESULT]}
@@ -54,6 +55,7 @@ start=$(date +%s)
   --config "$work/minetest.conf" --world "$work/world" --gameid coilarena) \
   >"$work/server.log" 2>&1 || status=$?
 wall=$(($(date +%s) - start))
+[[ -z ${COILARENA_LOG:-} ]] || cp "$work/server.log" "$COILARENA_LOG"
 if [[ $status != 0 || ! -s $work/result.txt ]]; then
   tail -n 60 "$work/server.log" >&2
   [[ $status == 124 ]] && echo "minetest: the server did not stop within $limit s" >&2

@@ -274,7 +274,7 @@ local outcomes = {}
 local restarts, rest_since = 0, nil
 local blocks = {}
 
-local minp, maxp = to_node(1, -1, -1), to_node(ARENAS, W + 1, H + 1)
+local minp, maxp = to_node(1, 0, 0), to_node(ARENAS, W, H) -- x 1 .. 85, z 1 .. 15
 minp.y, maxp.y = 0, 15
 for bx = math.floor(minp.x / 16), math.floor(maxp.x / 16) do
   for bz = math.floor(minp.z / 16), math.floor(maxp.z / 16) do
