@@ -125,7 +125,7 @@ void hist(JsonWriter& j, const char* key, const Hist1& h) {
   j.end_object();
 }
 
-void learner1(JsonWriter& j, const char* key, const Hist1& h) {
+void learner(JsonWriter& j, const char* key, const Hist1& h) {
   if (key) j.begin_object(key);
   j.field("trials", h.trials);
   j.field("mean_correct", h.mean);
@@ -137,7 +137,7 @@ void learner1(JsonWriter& j, const char* key, const Hist1& h) {
   if (key) j.end_object();
 }
 
-void learner2(JsonWriter& j, const char* key, const Sum2& s) {
+void learner(JsonWriter& j, const char* key, const Sum2& s) {
   if (key) j.begin_object(key);
   j.field("trials", s.trials);
   j.field("good", s.g);
@@ -164,30 +164,93 @@ void contexts_fields(JsonWriter& j, const std::vector<T>& trials) {
   j.field("ties_split", std::string(ties ? "yes" : "no"));
 }
 
+void learner(JsonWriter& j, const char* key, const Sum3& s) {
+  if (key) j.begin_object(key);
+  j.field("trials", s.trials);
+  j.field("mean_correct", s.mean);
+  j.field("fully_correct", s.full);
+  j.begin_object("classes");
+  for (std::size_t k = 0; k < task3_classes().size(); ++k) {
+    j.field(task3_classes()[k].name, s.credit[k]);
+  }
+  j.end_object();
+  if (key) j.end_object();
+}
+
 std::string hex(std::uint64_t v) {
   char buf[24];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
   return buf;
 }
 
+// COIL's, the peer's and the tree's scores over some trials of one task;
+// Sum is that task's summary (Hist1, Sum2 or Sum3).
+template <class Sum>
+struct LearnerSums {
+  Sum coil, peer, tree;
+};
+
+// Sums the trials that `keep` accepts, in their order, so that the means
+// are those the tables print.
+template <class Sum, class Trial, class Keep>
+LearnerSums<Sum> sum_learners(const std::vector<Trial>& trials, Keep keep) {
+  LearnerSums<Sum> s;
+  for (const Trial& t : trials) {
+    if (!keep(t)) continue;
+    s.coil.add(t.coil);
+    s.peer.add(t.peer);
+    s.tree.add(t.tree);
+  }
+  s.coil.finish();
+  s.peer.finish();
+  s.tree.finish();
+  return s;
+}
+
+// A task's whole-run learners: COIL's fields at the task's top level (where
+// they have always been), what they are means over, then "peer" and "tree".
+template <class Sum, class Trial>
+void run_learners(JsonWriter& j, const std::vector<Trial>& trials) {
+  const LearnerSums<Sum> s = sum_learners<Sum>(trials, [](const Trial&) { return true; });
+  learner(j, nullptr, s.coil);
+  contexts_fields(j, trials);
+  learner(j, "peer", s.peer);
+  learner(j, "tree", s.tree);
+}
+
+// The "tactics" array: the three learners over each tactic's trials.
+template <class Sum, class Trial>
+void tactics_array(JsonWriter& j, const RunInfo& info, const std::vector<Trial>& trials) {
+  j.begin_array("tactics");
+  for (Tactic tac : info.tactics) {
+    const LearnerSums<Sum> s =
+        sum_learners<Sum>(trials, [tac](const Trial& t) { return t.c.tactic == tac; });
+    j.begin_object();
+    j.field("tactic", std::string(tactic_name(tac)));
+    learner(j, nullptr, s.coil);
+    learner(j, "peer", s.peer);
+    learner(j, "tree", s.tree);
+    j.end_object();
+  }
+  j.end_array();
+}
+
+// The fields that open every "per_trial" object: which trial this is.
+template <class Trial>
+void trial_identity(JsonWriter& j, const Trial& t) {
+  j.field("tactic", std::string(tactic_name(t.c.tactic)));
+  j.field("index", t.c.index);
+  j.field("seed", hex(t.c.seed));
+}
+
 void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials) {
   j.begin_object("task1");
-  Hist1 all, peer, tree;
   double vi = 0, ve = 0;
   for (const Trial1& t : trials) {
-    all.add(t.coil);
-    peer.add(t.peer);
-    tree.add(t.tree);
     vi += t.imitator_per_min;
     ve += t.expert_per_min;
   }
-  all.finish();
-  peer.finish();
-  tree.finish();
-  learner1(j, nullptr, all);
-  contexts_fields(j, trials);
-  learner1(j, "peer", peer);
-  learner1(j, "tree", tree);
+  run_learners<Hist1>(j, trials);
   j.begin_object("paper");
   j.field("mean_correct", 85.0);
   j.field("fully_correct", 14);
@@ -198,32 +261,11 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
   j.field("imitator_vials_per_min", vi / n);
   j.field("expert_vials_per_min", ve / n);
   j.end_object();
-  j.begin_array("tactics");
-  for (Tactic tac : info.tactics) {
-    Hist1 h, p, tr;
-    for (const Trial1& t : trials) {
-      if (t.c.tactic != tac) continue;
-      h.add(t.coil);
-      p.add(t.peer);
-      tr.add(t.tree);
-    }
-    h.finish();
-    p.finish();
-    tr.finish();
-    j.begin_object();
-    j.field("tactic", std::string(tactic_name(tac)));
-    learner1(j, nullptr, h);
-    learner1(j, "peer", p);
-    learner1(j, "tree", tr);
-    j.end_object();
-  }
-  j.end_array();
+  tactics_array<Hist1>(j, info, trials);
   j.begin_array("per_trial");
   for (const Trial1& t : trials) {
     j.begin_object();
-    j.field("tactic", std::string(tactic_name(t.c.tactic)));
-    j.field("index", t.c.index);
-    j.field("seed", hex(t.c.seed));
+    trial_identity(j, t);
     j.field("correct", t.coil.percent);
     j.field("closest_policy", std::string(table1_policy_name(t.coil.best_policy)));
     j.begin_array("learned");
@@ -243,24 +285,14 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
 
 void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials) {
   j.begin_object("task2");
-  Sum2 all, peer, tree;
   double ei = 0, ee = 0, fi = 0, fe = 0;
   for (const Trial2& t : trials) {
-    all.add(t.coil);
-    peer.add(t.peer);
-    tree.add(t.tree);
     ei += t.imitator_act.enemies_down;
     ee += t.expert_act.enemies_down;
     fi += t.imitator_act.friend_hits;
     fe += t.expert_act.friend_hits;
   }
-  all.finish();
-  peer.finish();
-  tree.finish();
-  learner2(j, nullptr, all);
-  contexts_fields(j, trials);
-  learner2(j, "peer", peer);
-  learner2(j, "tree", tree);
+  run_learners<Sum2>(j, trials);
   j.begin_object("paper");
   j.field("good", 21.5);
   j.field("safe", 7.0);
@@ -290,32 +322,11 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.field("tree_fires_with_friend_in_line", lt);
   }
   j.end_object();
-  j.begin_array("tactics");
-  for (Tactic tac : info.tactics) {
-    Sum2 s, p, tr;
-    for (const Trial2& t : trials) {
-      if (t.c.tactic != tac) continue;
-      s.add(t.coil);
-      p.add(t.peer);
-      tr.add(t.tree);
-    }
-    s.finish();
-    p.finish();
-    tr.finish();
-    j.begin_object();
-    j.field("tactic", std::string(tactic_name(tac)));
-    learner2(j, nullptr, s);
-    learner2(j, "peer", p);
-    learner2(j, "tree", tr);
-    j.end_object();
-  }
-  j.end_array();
+  tactics_array<Sum2>(j, info, trials);
   j.begin_array("per_trial");
   for (const Trial2& t : trials) {
     j.begin_object();
-    j.field("tactic", std::string(tactic_name(t.c.tactic)));
-    j.field("index", t.c.index);
-    j.field("seed", hex(t.c.seed));
+    trial_identity(j, t);
     j.field("key_states", key_state_letter(t.coil));
     j.field("good", t.coil.good);
     j.field("safe", t.coil.safe);
@@ -337,27 +348,10 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.end_object();
 }
 
-void learner3(JsonWriter& j, const char* key, const Sum3& s) {
-  if (key) j.begin_object(key);
-  j.field("trials", s.trials);
-  j.field("mean_correct", s.mean);
-  j.field("fully_correct", s.full);
-  j.begin_object("classes");
-  for (std::size_t k = 0; k < task3_classes().size(); ++k) {
-    j.field(task3_classes()[k].name, s.credit[k]);
-  }
-  j.end_object();
-  if (key) j.end_object();
-}
-
 void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials) {
   j.begin_object("task3");
-  Sum3 all, peer, tree;
   double vi = 0, ve = 0, ei = 0, ee = 0, fi = 0, fe = 0;
   for (const Trial3& t : trials) {
-    all.add(t.coil);
-    peer.add(t.peer);
-    tree.add(t.tree);
     vi += t.imitator_vials;
     ve += t.expert_vials;
     ei += t.imitator_act.enemies_down;
@@ -365,13 +359,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     fi += t.imitator_act.friend_hits;
     fe += t.expert_act.friend_hits;
   }
-  all.finish();
-  peer.finish();
-  tree.finish();
-  learner3(j, nullptr, all);
-  contexts_fields(j, trials);
-  learner3(j, "peer", peer);
-  learner3(j, "tree", tree);
+  run_learners<Sum3>(j, trials);
   j.begin_array("optimal");
   for (const Task3Class& cl : task3_classes()) {
     j.begin_object();
@@ -389,32 +377,11 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
   j.field("imitator_friend_hits", fi / n);
   j.field("expert_friend_hits", fe / n);
   j.end_object();
-  j.begin_array("tactics");
-  for (Tactic tac : info.tactics) {
-    Sum3 s, p, tr;
-    for (const Trial3& t : trials) {
-      if (t.c.tactic != tac) continue;
-      s.add(t.coil);
-      p.add(t.peer);
-      tr.add(t.tree);
-    }
-    s.finish();
-    p.finish();
-    tr.finish();
-    j.begin_object();
-    j.field("tactic", std::string(tactic_name(tac)));
-    learner3(j, nullptr, s);
-    learner3(j, "peer", p);
-    learner3(j, "tree", tr);
-    j.end_object();
-  }
-  j.end_array();
+  tactics_array<Sum3>(j, info, trials);
   j.begin_array("per_trial");
   for (const Trial3& t : trials) {
     j.begin_object();
-    j.field("tactic", std::string(tactic_name(t.c.tactic)));
-    j.field("index", t.c.index);
-    j.field("seed", hex(t.c.seed));
+    trial_identity(j, t);
     j.field("correct", t.coil.percent);
     j.begin_array("credit");
     for (double v : t.coil.credit) j.value(v);
