@@ -11,7 +11,12 @@
 #        /usr/games/minetestserver), COILARENA_DEMO_SECONDS (60),
 #        COILARENA_ACT_SECONDS (60), COILARENA_SEED (1),
 #        COILARENA_TIMEOUT (wall seconds, default DEMO + ACT + 60),
-#        COILARENA_LOG (a file to copy the server's log to)
+#        COILARENA_LOG (a file to copy the server's log to),
+#        COILARENA_SEARCH (mix: the expert searches clockwise or
+#        anticlockwise, a coin per search, the default; cw: clockwise),
+#        COILARENA_NO_MATCH_POLICY (none, hold or random: the default),
+#        COILARENA_NO_MATCH_RESTART (seconds of rest from no item before the
+#        mod draws an action itself; 0 = never; default 1)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 library=${1:?usage: run.sh LIBRARY [RESULT]}
@@ -44,6 +49,9 @@ max_forceloaded_blocks = 16
 coilarena.demo_seconds = $demo
 coilarena.act_seconds = $act
 coilarena.seed = $seed
+coilarena.search = ${COILARENA_SEARCH:-mix}
+coilarena.no_match_policy = ${COILARENA_NO_MATCH_POLICY:-random}
+coilarena.no_match_restart = ${COILARENA_NO_MATCH_RESTART:-1}
 coilarena.result = $work/result.txt
 CONF
 printf 'gameid = coilarena\nbackend = dummy\nplayer_backend = dummy\nauth_backend = sqlite3\n' \

@@ -1,6 +1,7 @@
 -- coilarena: the paper's Task 1 in a Minetest server, learned with libcoil.
 --
--- A scripted expert entity searches for vials by turning clockwise, turns
+-- A scripted expert entity searches for vials by turning (clockwise or
+-- anticlockwise, a coin per search; coilarena.search = cw: always clockwise), turns
 -- toward the one nearest the centre of its view, walks onto it; vials
 -- respawn.  An imitator entity follows it and watches: each sensor cycle
 -- (0.1 s) it computes the expert's rotation, motion and the bearing of the
@@ -33,6 +34,8 @@ local function num(name, default) return tonumber(settings:get("coilarena." .. n
 local DEMO_SECONDS = num("demo_seconds", 60)
 local ACT_SECONDS = num("act_seconds", 60)
 local SEED = num("seed", 1)
+local SEARCH = settings:get("coilarena.search") or "mix" -- mix: a coin per search; cw: always clockwise
+assert(SEARCH == "cw" or SEARCH == "mix", "coilarena.search: cw or mix")
 local RESULT = settings:get("coilarena.result") or (minetest.get_worldpath() .. "/coilarena_result.txt")
 
 local pi, sin, cos, abs, sqrt, atan2 = math.pi, math.sin, math.cos, math.abs, math.sqrt, math.atan2
@@ -183,7 +186,6 @@ end
 -- ------------------------------------------------------------------
 local expert_rng = PcgRandom(SEED)
 local function uniform(rng, lo, hi) return lo + (hi - lo) * rng:next(0, 1000000) / 1000000 end
-local function chance(rng, p) return rng:next(0, 999999) < p * 1000000 end
 
 local function expert_pause(b, lo, hi)
   b.mode, b.timer, b.rot, b.mot = "pause", uniform(expert_rng, lo, hi), 0, 0
@@ -202,13 +204,14 @@ local function expert_step(b, dt)
     b.rot, b.mot = 0, 0
     if b.timer <= 0 then
       if k then
-        b.mode, b.aim = "orient", abs(expert_rng:next(-1000, 1000) / 1000) * 3 * rad
+        b.mode, b.aim = "orient", uniform(expert_rng, 0.5, 3) * rad -- stops this far off
       else
         b.mode, b.rate = "search", TURN_RATE * uniform(expert_rng, 0.75, 1)
+        b.search = SEARCH == "mix" and (expert_rng:next(0, 1) == 0 and -1 or 1) or 1
       end
     end
-  elseif mode == "search" then -- nothing in view: turn clockwise
-    b.rot, b.mot = 1, 0
+  elseif mode == "search" then -- nothing in view: turn (clockwise, or as a coin said)
+    b.rot, b.mot = b.search, 0
     if k then b.mode, b.timer = "react", uniform(expert_rng, 0.1, 0.3) end
   elseif mode == "react" then -- carries on for its reaction time, then stops
     if b.timer <= 0 then expert_pause(b, 0.1, 0.3) end
@@ -254,8 +257,9 @@ local learner = coil.new({
   coil.action("motion", {-1, 0, 1}, {rest = 0}),
   coil.perception("bearing", {-1, 0, 1, 100},
                   {initial = 100, role = coil.ROLE.EVENT, scale = coil.SCALE.NOMINAL}),
-}, {no_match_policy = coil.NO_MATCH.RANDOM, seed = SEED})
-local NO_MATCH_RESTART = 1.0
+}, {no_match_policy = coil.NO_MATCH[(settings:get("coilarena.no_match_policy") or "random"):upper()]
+    or error("coilarena.no_match_policy: none, hold or random"), seed = SEED})
+local NO_MATCH_RESTART = num("no_match_restart", 1.0) -- seconds; 0: no guard
 
 local minetest_version = minetest.get_version()
 minetest.log("action", "coilarena: libcoil " .. coil.version_string() .. " in " ..
@@ -370,7 +374,7 @@ local function act_sensor(t)
   imitator.rot, imitator.mot = d.actions.rotation, d.actions.motion
   if d.item_id == nil and imitator.rot == 0 and imitator.mot == 0 then
     rest_since = rest_since or t
-    if t - rest_since >= NO_MATCH_RESTART then
+    if NO_MATCH_RESTART > 0 and t - rest_since >= NO_MATCH_RESTART then
       restarts = restarts + 1
       repeat -- a random action that is not rest
         imitator.rot, imitator.mot = random_rng:next(-1, 1), random_rng:next(-1, 1)
