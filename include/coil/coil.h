@@ -679,7 +679,15 @@ COIL_API coil_status coil_load_options_init(coil_load_options* options, uint32_t
  * bytes.  Nothing of the instance changes.  Thread: instance. */
 COIL_API coil_status coil_save(const coil_t* coil, void* buffer, uint64_t capacity,
                                uint64_t* out_size);
-/* Save to a file (created or replaced).  Thread: instance. */
+/* Save to a file (created or replaced, whole or not at all).  The model is
+ * written to a new temporary file in the same directory (the path plus
+ * ".tmp-" and a unique suffix), flushed, synced and closed, then renamed
+ * over `path`.  On any failure (COIL_ERR_IO) the temporary alone is
+ * removed and `path` is left exactly as it was; an existing `path` that
+ * is not a regular file (a device, a directory) is refused before
+ * anything is created.  A replaced file keeps its permission bits; a
+ * symbolic link at `path` is replaced by the file, not followed.  The
+ * directory must be writable.  Thread: instance. */
 COIL_API coil_status coil_save_file(const coil_t* coil, const char* path);
 /* Save through a write callback, in chunks of at most 4096 bytes.
  * Thread: instance. */

@@ -1,10 +1,26 @@
 // The C entry points of model files (docs/FORMAT.md): argument checks,
 // then src/persist/model.cpp.  Saves report in the instance's sentence;
 // loads, which have no instance yet, in the thread's.
+#include <sys/stat.h>
+
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+
+#if defined(_WIN32)
+#include <io.h>
+#include <process.h>
+#include <windows.h>
+#else
+#include <fcntl.h>
+#include <unistd.h>
+#endif
+#if defined(_WIN32) && !defined(S_ISREG)
+#define S_ISREG(m) (((m)&S_IFMT) == S_IFREG)
+#endif
 
 #include "api/guarded.hpp"
 #include "api/struct_size.hpp"
@@ -166,6 +182,126 @@ coil_status load_from(Read&& read, const coil::persist::LoadSetup& setup, coil_t
   return coil::persist::load_model(buffer.data(), size, setup, out, err, fn);
 }
 
+// --- Saving to a file -------------------------------------------------------
+//
+// The model goes to a temporary file beside the target (the target's name,
+// ".tmp-", a unique suffix), which is flushed, synced and closed, then
+// renamed over the target.  On any failure the temporary alone is removed
+// and the target is untouched; nothing the library did not create is ever
+// removed.  A target that exists and is not a regular file (a device, a
+// directory, a FIFO) is refused before anything is created.
+
+constexpr std::size_t kMaxPath = 4096;
+
+// The temporary's name: path + ".tmp-" + pid + "-" + counter + "-" + clock.
+void temporary_name(char* out, std::size_t cap, const char* path, unsigned attempt) {
+  static std::atomic<unsigned> counter{0};
+  const unsigned n = counter.fetch_add(1, std::memory_order_relaxed);
+  const auto t =
+      static_cast<unsigned long long>(std::chrono::steady_clock::now().time_since_epoch().count());
+#if defined(_WIN32)
+  const unsigned long pid = static_cast<unsigned long>(_getpid());
+#else
+  const unsigned long pid = static_cast<unsigned long>(getpid());
+#endif
+  std::snprintf(out, cap, "%s.tmp-%lu-%u-%llx", path, pid, n + attempt,
+                (t ^ (static_cast<unsigned long long>(attempt) << 32)) & 0xffffffffffULL);
+}
+
+#if defined(_WIN32)
+std::FILE* open_temporary(const char* name, int mode, int* code) {
+  (void)mode;
+  std::FILE* f = std::fopen(name, "wbx");
+  *code = f == nullptr ? errno : 0;
+  return f;
+}
+bool sync_file(std::FILE* f) { return _commit(_fileno(f)) == 0; }
+bool replace_file(const char* from, const char* to) {
+  return MoveFileExA(from, to, MOVEFILE_REPLACE_EXISTING | MOVEFILE_WRITE_THROUGH) != 0;
+}
+#else
+// Created exclusively (O_EXCL: never an existing file), with the mode
+// fopen would give (0666 less the umask), or the replaced target's mode
+// (mode >= 0).
+std::FILE* open_temporary(const char* name, int mode, int* code) {
+  const int fd = ::open(name, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    *code = errno;
+    return nullptr;
+  }
+  if (mode >= 0) (void)::fchmod(fd, static_cast<mode_t>(mode));  // best effort
+  std::FILE* f = ::fdopen(fd, "wb");
+  if (f == nullptr) {
+    *code = errno;
+    ::close(fd);
+    ::unlink(name);
+  }
+  return f;
+}
+bool sync_file(std::FILE* f) { return ::fsync(::fileno(f)) == 0; }
+bool replace_file(const char* from, const char* to) { return std::rename(from, to) == 0; }
+#endif
+
+coil_status save_file_replacing(const Engine& e, const char* path, ErrorText& err, const char* fn) {
+  const std::size_t length = std::strlen(path);
+  if (length == 0) return err.set(COIL_ERR_INVALID_ARGUMENT, "{}: path is empty", fn);
+  if (length > kMaxPath)
+    return err.set(COIL_ERR_INVALID_ARGUMENT, "{}: path is {} bytes long (at most {})", fn, length,
+                   kMaxPath);
+  struct stat st;
+  int mode = -1;
+  if (::stat(path, &st) == 0) {
+    if (S_ISREG(st.st_mode)) mode = static_cast<int>(st.st_mode & 07777);
+  } else {
+    std::memset(&st, 0, sizeof st);
+    st.st_mode = S_IFREG;
+  }
+  if (!S_ISREG(st.st_mode))
+    return err.set(COIL_ERR_IO, "{}: \"{:.128}\" exists and is not a regular file (left as it is)",
+                   fn, path);
+  char name[kMaxPath + 64];
+  std::FILE* f = nullptr;
+  int code = 0;
+  for (unsigned attempt = 0; attempt < 16 && f == nullptr; ++attempt) {
+    temporary_name(name, sizeof name, path, attempt);
+    f = open_temporary(name, mode, &code);
+    if (f == nullptr && code != EEXIST) break;
+  }
+  if (f == nullptr)
+    return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\" for writing: {}", fn, name,
+                   std::strerror(code));
+  FileTarget target{f, 0};
+  coil::persist::Writer w(emit_file, &target);
+  coil::persist::write_model(e, w);
+  const char* step = "writing";
+  bool renaming = false;
+  code = 0;
+  if (!w.ok()) {
+    code = target.error;
+  } else if (std::fflush(f) != 0) {
+    code = errno;
+    step = "flushing";
+  } else if (!sync_file(f)) {
+    code = errno;
+    step = "syncing";
+  }
+  if (std::fclose(f) != 0 && code == 0) {
+    code = errno;
+    step = "closing";
+  }
+  if (code == 0 && !replace_file(name, path)) {
+    code = errno;
+    step = "renaming the model onto";
+    renaming = true;
+  }
+  if (code != 0) {
+    std::remove(name);  // ours alone: created above with O_EXCL
+    return err.set(COIL_ERR_IO, "{}: {} \"{:.128}\" failed: {} (the target is untouched)", fn, step,
+                   renaming ? path : name, std::strerror(code));
+  }
+  return COIL_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -212,22 +348,7 @@ COIL_API coil_status coil_save_file(const coil_t* h, const char* path) {
   return guarded(h, fn, [&](const Engine& e) -> coil_status {
     ErrorText& err = e.error();
     if (path == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: path is NULL", fn);
-    std::FILE* f = std::fopen(path, "wb");
-    if (f == nullptr)
-      return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\" for writing: {}", fn, path,
-                     std::strerror(errno));
-    FileTarget target{f, 0};
-    coil::persist::Writer w(emit_file, &target);
-    coil::persist::write_model(e, w);
-    const bool written = w.ok();
-    const bool closed = std::fclose(f) == 0;
-    if (!written || !closed) {
-      const int code = written ? errno : target.error;
-      std::remove(path);
-      return err.set(COIL_ERR_IO, "{}: writing \"{:.128}\" failed: {}", fn, path,
-                     std::strerror(code));
-    }
-    return COIL_OK;
+    return save_file_replacing(e, path, err, fn);
   });
 }
 

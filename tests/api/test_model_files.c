@@ -13,13 +13,23 @@
  *    sentence; an unknown optional section is skipped;
  *  - the buffer, file and stream forms give the same bytes; a failing
  *    write or read callback is COIL_ERR_IO;
+ *  - coil_save_file replaces its target whole or not at all: a write that
+ *    fails (the file size limit, RLIMIT_FSIZE, which binds root too)
+ *    leaves the earlier model byte for byte and no temporary file; a
+ *    target that is not a regular file is refused and left; a replaced
+ *    file keeps its mode;
  *  - allocation failure at every allocation of a load is
  *    COIL_ERR_OUT_OF_MEMORY with nothing leaked.
  * It prints the model's size and the save and load times beside
  * coil_create's. */
 #define _POSIX_C_SOURCE 200809L
+#include <dirent.h>
+#include <signal.h>
 #include <stdint.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "api_support.h"
 
@@ -557,6 +567,113 @@ static void test_file_and_stream_forms(void** state) {
   free(m.data);
 }
 
+/* The bytes of a file, whole. */
+static model read_whole(const char* path) {
+  model m = {NULL, 0};
+  FILE* f = fopen(path, "rb");
+  assert_non_null(f);
+  unsigned char chunk[4096];
+  size_t got;
+  while ((got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+    m.data = realloc(m.data, m.size + got);
+    assert_non_null(m.data);
+    memcpy(m.data + m.size, chunk, got);
+    m.size += got;
+  }
+  fclose(f);
+  return m;
+}
+
+/* How many entries a directory holds (less . and ..), and whether one is
+ * named `only`. */
+static int entries_in(const char* dir, const char* only, int* found) {
+  DIR* d = opendir(dir);
+  assert_non_null(d);
+  int n = 0;
+  *found = 0;
+  struct dirent* e;
+  while ((e = readdir(d)) != NULL) {
+    if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+    ++n;
+    if (only != NULL && strcmp(e->d_name, only) == 0) *found = 1;
+  }
+  closedir(d);
+  return n;
+}
+
+static void test_save_file_replaces_whole_or_not_at_all(void** state) {
+  (void)state;
+  char dir[] = "model_save_dir_XXXXXX";
+  assert_non_null(mkdtemp(dir));
+  char path[128];
+  snprintf(path, sizeof path, "%s/model.coil", dir);
+  /* A good model on disk, with a mode of its own. */
+  model good = task1_model();
+  coil_t* h = load(good);
+  assert_ok(h, coil_save_file(h, path));
+  assert_int_equal(chmod(path, 0640), 0);
+  /* Another model, to replace it with. */
+  coil_t* other = create_task(1, NULL);
+  model next = save(other);
+  assert_true(next.size != good.size || memcmp(next.data, good.data, good.size) != 0);
+  /* A write that fails part way: files may not grow past 64 bytes. */
+  struct rlimit was;
+  assert_int_equal(getrlimit(RLIMIT_FSIZE, &was), 0);
+  void (*old_handler)(int) = signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = was;
+  small.rlim_cur = 64;
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const coil_status s = coil_save_file(other, path);
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &was), 0);
+  signal(SIGXFSZ, old_handler);
+  assert_int_equal(s, COIL_ERR_IO);
+  assert_error_names(other, "untouched");
+  /* The earlier model is there, whole, and nothing else. */
+  model kept = read_whole(path);
+  assert_same_model(good, kept);
+  free(kept.data);
+  int found = 0;
+  assert_int_equal(entries_in(dir, "model.coil", &found), 1);
+  assert_true(found);
+  struct stat st;
+  assert_int_equal(stat(path, &st), 0);
+  assert_int_equal(st.st_mode & 07777, 0640);
+  /* The same save with room replaces it, keeping its mode, and leaves no
+   * temporary. */
+  assert_ok(other, coil_save_file(other, path));
+  model replaced = read_whole(path);
+  assert_same_model(next, replaced);
+  free(replaced.data);
+  assert_int_equal(entries_in(dir, "model.coil", &found), 1);
+  assert_true(found);
+  assert_int_equal(stat(path, &st), 0);
+  assert_int_equal(st.st_mode & 07777, 0640);
+  /* A target that is not a regular file is refused, and left. */
+  char sub[160];
+  snprintf(sub, sizeof sub, "%s/sub", dir);
+  assert_int_equal(mkdir(sub, 0755), 0);
+  assert_fails(h, coil_save_file(h, sub), COIL_ERR_IO, "not a regular file");
+  assert_int_equal(stat(sub, &st), 0);
+  assert_true(S_ISDIR(st.st_mode));
+  assert_int_equal(entries_in(dir, NULL, &found), 2);
+  assert_fails(h, coil_save_file(h, "/dev/null"), COIL_ERR_IO, "not a regular file");
+  assert_int_equal(stat("/dev/null", &st), 0);
+  assert_true(S_ISCHR(st.st_mode));
+  assert_fails(h, coil_save_file(h, ""), COIL_ERR_INVALID_ARGUMENT, "empty");
+  /* A directory that is missing: nothing created. */
+  char missing[160];
+  snprintf(missing, sizeof missing, "%s/none/model.coil", dir);
+  assert_fails(h, coil_save_file(h, missing), COIL_ERR_IO, "cannot open");
+  assert_int_equal(entries_in(dir, NULL, &found), 2);
+  assert_int_equal(rmdir(sub), 0);
+  assert_int_equal(remove(path), 0);
+  assert_int_equal(rmdir(dir), 0);
+  coil_destroy(other);
+  coil_destroy(h);
+  free(next.data);
+  free(good.data);
+}
+
 /* An allocator that fails its n-th call and counts what is held. */
 typedef struct failing {
   int calls, fail_at, held;
@@ -663,6 +780,7 @@ int main(void) {
       cmocka_unit_test(test_newer_version_and_sections),
       cmocka_unit_test(test_other_schema_refused),
       cmocka_unit_test(test_file_and_stream_forms),
+      cmocka_unit_test(test_save_file_replaces_whole_or_not_at_all),
       cmocka_unit_test(test_allocation_failure_during_load),
       cmocka_unit_test(test_measure),
   };
