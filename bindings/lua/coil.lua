@@ -280,6 +280,33 @@ coil_status coil_feature_classify_bearing(double x, double y, double heading,
                                                    const coil_view_cone* cone,
                                                    const double* targets_xy, uint32_t target_count,
                                                    double* out_label, int32_t* out_target_index);
+enum {
+  COIL_ERR_IO = -13,
+  COIL_ERR_BAD_MODEL = -14,
+  COIL_ERR_MODEL_VERSION = -15,
+  COIL_ERR_MODEL_SCHEMA = -16
+};
+typedef int32_t (*coil_write_fn)(void* user, const void* data, uint64_t size);
+typedef int32_t (*coil_read_fn)(void* user, void* buffer, uint64_t size, uint64_t* out_read);
+typedef struct coil_load_options {
+  uint32_t struct_size;
+  uint32_t channel_count;
+  const coil_channel_def* channels;
+  coil_allocator allocator;
+  coil_log_fn log;
+  void* log_user;
+} coil_load_options;
+coil_status coil_load_options_init(coil_load_options* options, uint32_t struct_size);
+coil_status coil_save(const coil_t* coil, void* buffer, uint64_t capacity,
+                               uint64_t* out_size);
+coil_status coil_save_file(const coil_t* coil, const char* path);
+coil_status coil_save_stream(const coil_t* coil, coil_write_fn write, void* user);
+coil_status coil_load(const void* data, uint64_t size, const coil_load_options* options,
+                               coil_t** out);
+coil_status coil_load_file(const char* path, const coil_load_options* options,
+                                    coil_t** out);
+coil_status coil_load_stream(coil_read_fn read, void* user,
+                                      const coil_load_options* options, coil_t** out);
 ]==]
 local EXPERIMENTAL_CDEF = [==[
 enum {

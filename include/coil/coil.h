@@ -613,8 +613,6 @@ COIL_API coil_status coil_feature_classify_bearing(double x, double y, double he
                                                    const double* targets_xy, uint32_t target_count,
                                                    double* out_label, int32_t* out_target_index);
 
-/* COIL_CDEF_END */
-
 /* ------------------------------------------------------------------ */
 /* Model files (docs/FORMAT.md): what an instance learned, kept.        */
 /* A model holds the channels, the configuration (less the allocator   */
@@ -623,12 +621,6 @@ COIL_API coil_status coil_feature_classify_bearing(double x, double y, double he
 /* on, learns exactly what the saved one would have.  The file is      */
 /* little-endian and versioned, with a CRC-32C over the whole of it.   */
 /* ------------------------------------------------------------------ */
-
-/* Outside the COIL_CDEF block for now, on purpose: the Python and Lua
- * bindings are generated from and checked against that block, and they
- * carry model files in a later change (issue 10, part 6), which moves
- * these declarations above COIL_CDEF_END.  They are plain C like the rest
- * and part of the ABI all the same (docs/ABI.md). */
 
 /* Statuses of the model calls (pinned like the ones above). */
 enum {
@@ -708,6 +700,8 @@ COIL_API coil_status coil_load_file(const char* path, const coil_load_options* o
  * the allocator). */
 COIL_API coil_status coil_load_stream(coil_read_fn read, void* user,
                                       const coil_load_options* options, coil_t** out);
+
+/* COIL_CDEF_END */
 
 #ifdef __cplusplus
 }

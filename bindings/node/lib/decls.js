@@ -57,7 +57,11 @@ module.exports = {
    "COIL_BEARING_ANTICLOCKWISE": -1,
    "COIL_BEARING_AHEAD": 0,
    "COIL_BEARING_CLOCKWISE": 1,
-   "COIL_BEARING_NONE": 100
+   "COIL_BEARING_NONE": 100,
+   "COIL_ERR_IO": -13,
+   "COIL_ERR_BAD_MODEL": -14,
+   "COIL_ERR_MODEL_VERSION": -15,
+   "COIL_ERR_MODEL_SCHEMA": -16
   },
   "typedefs": {
    "coil_status": "int32_t"
@@ -189,6 +193,14 @@ module.exports = {
     ["double", "half_angle"],
     ["double", "ahead_half_angle"],
     ["double", "range"]
+   ],
+   "coil_load_options": [
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "channel_count"],
+    ["const coil_channel_def*", "channels"],
+    ["coil_allocator", "allocator"],
+    ["coil_log_fn", "log"],
+    ["void*", "log_user"]
    ]
   },
   "callbacks": {
@@ -198,6 +210,23 @@ module.exports = {
      ["void*", "user"],
      ["int32_t", "level"],
      ["const char*", "message"]
+    ]
+   },
+   "coil_write_fn": {
+    "result": "int32_t",
+    "params": [
+     ["void*", "user"],
+     ["const void*", "data"],
+     ["uint64_t", "size"]
+    ]
+   },
+   "coil_read_fn": {
+    "result": "int32_t",
+    "params": [
+     ["void*", "user"],
+     ["void*", "buffer"],
+     ["uint64_t", "size"],
+     ["uint64_t*", "out_read"]
     ]
    }
   },
@@ -440,6 +469,63 @@ module.exports = {
      ["uint32_t", "target_count"],
      ["double*", "out_label"],
      ["int32_t*", "out_target_index"]
+    ]
+   },
+   "coil_load_options_init": {
+    "result": "coil_status",
+    "params": [
+     ["coil_load_options*", "options"],
+     ["uint32_t", "struct_size"]
+    ]
+   },
+   "coil_save": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["void*", "buffer"],
+     ["uint64_t", "capacity"],
+     ["uint64_t*", "out_size"]
+    ]
+   },
+   "coil_save_file": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["const char*", "path"]
+    ]
+   },
+   "coil_save_stream": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["coil_write_fn", "write"],
+     ["void*", "user"]
+    ]
+   },
+   "coil_load": {
+    "result": "coil_status",
+    "params": [
+     ["const void*", "data"],
+     ["uint64_t", "size"],
+     ["const coil_load_options*", "options"],
+     ["coil_t**", "out"]
+    ]
+   },
+   "coil_load_file": {
+    "result": "coil_status",
+    "params": [
+     ["const char*", "path"],
+     ["const coil_load_options*", "options"],
+     ["coil_t**", "out"]
+    ]
+   },
+   "coil_load_stream": {
+    "result": "coil_status",
+    "params": [
+     ["coil_read_fn", "read"],
+     ["void*", "user"],
+     ["const coil_load_options*", "options"],
+     ["coil_t**", "out"]
     ]
    }
   }
