@@ -77,10 +77,22 @@ bool same_choice(const Choice& a, const Choice& b) {
   return !a.decided || a.actions == b.actions;
 }
 
-void finish_common(TrialCommon& c, Learner& l) {
+// Which trial this is; every task's trial opens with it.
+void start_common(TrialCommon& c, Tactic tactic, int index, std::uint64_t seed) {
+  c.tactic = tactic;
+  c.index = index;
+  c.seed = seed;
+}
+
+// What every task keeps of its learners once the demonstration is scored:
+// COIL's items and statistics, the size of the peer and of the tree.
+void finish_common(TrialCommon& c, Learner& l, const Cloner& peer, const TreeCloner& tree) {
   for (const ItemTrace& it : l.items()) c.items.push_back(l.describe(it));
   c.stats = l.stats();
   c.ties_checked = l.ties_checked();
+  c.peer_states = peer.states();
+  c.tree_leaves = tree.leaves();
+  c.tree_channels = tree.split_channels();
 }
 
 Combinations combinations_of(const ChannelOptions& co, std::uint64_t seed) {
@@ -98,6 +110,69 @@ std::string act_shares(const std::array<double, 4>& share) {
     out += std::string(act1_name(static_cast<Act1>(a))) + " " + num(100.0 * v) + "%";
   }
   return out;
+}
+
+// What --svg and --dump show of one demonstration tick: the labels heard
+// at time t, and where the expert and the imitator stand.
+void record_demo_tick(Paths& paths, double t, const std::vector<double>& labels, const Body& expert,
+                      const Body& imitator) {
+  paths.ticks.push_back({t});
+  paths.ticks.back().insert(paths.ticks.back().end(), labels.begin(), labels.end());
+  paths.expert.push_back(expert.pos());
+  paths.imitator.push_back(imitator.pos());
+}
+
+// The perception of one Task 2 or Task 3 state (a bearing and the channel
+// beside it) in context c; the context's tail differs when nothing is seen.
+std::vector<double> state_perception(double bearing, double second, const Context& c) {
+  std::vector<double> p = {bearing, second};
+  const std::vector<double>& tail = bearing == double(COIL_BEARING_NONE) ? c.none : c.visible;
+  p.insert(p.end(), tail.begin(), tail.end());
+  return p;
+}
+
+// One line of a Task 2 or Task 3 policy: the class, COIL's choice in the
+// first context (and the one it tied with), the three learners' credit.
+std::string class_policy_line(const Learner& learner, const char* name, const StateDecision& d,
+                              double coil, double peer, double tree, int contexts) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", coil, peer, tree);
+  std::string line = std::string(name) + ": " + choice_text(learner, d.best);
+  if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
+  line += buf;
+  if (contexts > 1) {
+    line += " (the decision in the first of " + std::to_string(contexts) +
+            " contexts; credit over all)";
+  }
+  return line;
+}
+
+// Task 2's or Task 3's policy as the report prints it: a line a class,
+// COIL's decision read at the class's bearing and `second` channel (the
+// affiliation in Task 2, the kind in Task 3).
+template <class Trial, class Class, std::size_t N, class Policy>
+void record_class_policy(Trial& r, const Learner& learner, const std::array<Class, N>& classes,
+                         int Class::*second, const Policy& coil_p) {
+  for (std::size_t kk = 0; kk < N; ++kk) {
+    const Class& cl = classes[kk];
+    const StateDecision& d =
+        coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.*second)];
+    r.c.policy.push_back(class_policy_line(learner, cl.name, d, r.coil.credit[kk],
+                                           r.peer.credit[kk], r.tree.credit[kk], r.c.contexts));
+  }
+}
+
+// The three learners as the scorers ask them; the tree is fitted here, on
+// all it recorded, so that it is never asked before.
+struct Deciders {
+  Decider coil, peer, tree;
+};
+
+Deciders deciders_of(Learner& learner, Cloner& peer, TreeCloner& tree) {
+  tree.fit();
+  return {[&learner](const std::vector<double>& p) { return learner.decide(p); },
+          [&peer](const std::vector<double>& p) { return peer.decide(p); },
+          [&tree](const std::vector<double>& p) { return tree.decide(p); }};
 }
 
 // A weapon that fires at its rate while the trigger is held.
@@ -124,9 +199,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
                   bool record_paths) {
   const WorldParams& w = cfg.world;
   Trial1 r;
-  r.c.tactic = tactic;
-  r.c.index = index;
-  r.c.seed = seed;
+  start_common(r.c, tactic, index, seed);
   const double sdt = w.sensor_dt(), pdt = w.physics_dt();
 
   // --- demonstration
@@ -158,16 +231,9 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     distractors.sample(t, dv);
     const std::vector<double> all = channels1(l, po, dv);
     learner.observe(t, all);
-    if (record_paths) {
-      r.c.paths.ticks.push_back({t});
-      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
-    }
+    if (record_paths) record_demo_tick(r.c.paths, t, all, expert, imitator);
     peer.record(perception1(l, po, dv), {l.rotation, l.motion});
     tree.record(perception1(l, po, dv), {l.rotation, l.motion});
-    if (record_paths) {
-      r.c.paths.expert.push_back(expert.pos());
-      r.c.paths.imitator.push_back(imitator.pos());
-    }
     for (int j = 0; j < w.physics_substeps; ++j) {
       const double tp = t + j * pdt;
       Command cmd = ex.control(tp, expert, field, picked);
@@ -191,13 +257,10 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts(bands, band_none, combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
-  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
-  tree.fit();
-  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
-  r.coil = score_task1_across(coil_d, contexts);
-  r.peer = score_task1_across(peer_d, contexts);
-  r.tree = score_task1_across(tree_d, contexts);
+  const Deciders learners = deciders_of(learner, peer, tree);
+  r.coil = score_task1_across(learners.coil, contexts);
+  r.peer = score_task1_across(learners.peer, contexts);
+  r.tree = score_task1_across(learners.tree, contexts);
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
@@ -229,10 +292,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
     r.c.policy.push_back(line);
   }
-  finish_common(r.c, learner);
-  r.c.peer_states = peer.states();
-  r.c.tree_leaves = tree.leaves();
-  r.c.tree_channels = tree.split_channels();
+  finish_common(r.c, learner, peer, tree);
 
   // --- acting: the imitator alone, then the expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), false);
@@ -293,9 +353,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
                   bool record_paths) {
   const WorldParams& w = cfg.world;
   Trial2 r;
-  r.c.tactic = tactic;
-  r.c.index = index;
-  r.c.seed = seed;
+  start_common(r.c, tactic, index, seed);
   const double sdt = w.sensor_dt(), pdt = w.physics_dt();
 
   // --- demonstration: until every enemy is down, or the cap
@@ -332,16 +390,9 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     const std::vector<double> all = channels2(l, po, dv);
     learner.observe(t, all);
     if (plain) plain->observe(t, channels2(l, co_plain.perception, dv));
-    if (record_paths) {
-      r.c.paths.ticks.push_back({t});
-      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
-    }
+    if (record_paths) record_demo_tick(r.c.paths, t, all, expert, imitator);
     peer.record(perception2(l, po, dv), {l.rotation, l.firing});
     tree.record(perception2(l, po, dv), {l.rotation, l.firing});
-    if (record_paths) {
-      r.c.paths.expert.push_back(expert.pos());
-      r.c.paths.imitator.push_back(imitator.pos());
-    }
     for (int j = 0; j < w.physics_substeps; ++j) {
       const double tp = t + j * pdt;
       Command cmd = ex.control(tp, expert, bots, downed);
@@ -374,32 +425,23 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts(clear, clear[0], combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
-  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  const Deciders learners = deciders_of(learner, peer, tree);
   Policy2 coil_p;
-  r.coil = score_task2_across(coil_d, contexts, &coil_p);
-  r.peer = score_task2_across(peer_d, contexts);
-  tree.fit();
-  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
-  r.tree = score_task2_across(tree_d, contexts);
+  r.coil = score_task2_across(learners.coil, contexts, &coil_p);
+  r.peer = score_task2_across(learners.peer, contexts);
+  r.tree = score_task2_across(learners.tree, contexts);
   // coil_query against coil_policy_get in the five states that cannot occur
   // too (Learner::decide counts disagreements), in the first context.
   for (double b : kTask2Bearings) {
-    for (double a : kTask2Affiliations) {
-      std::vector<double> p = {b, a};
-      const std::vector<double>& tail =
-          b == double(COIL_BEARING_NONE) ? contexts.front().none : contexts.front().visible;
-      p.insert(p.end(), tail.begin(), tail.end());
-      learner.decide(p);
-    }
+    for (double a : kTask2Affiliations) learner.decide(state_perception(b, a, contexts.front()));
   }
   if (po.line_of_fire) {
     // Enemy ahead with a friend in the line of fire: the expert holds fire.
     const std::vector<Context> in_line = make_contexts({{1.0}}, {0.0}, combos.values);
     const std::vector<double> ks1 = {kTask2Bearings[1], kTask2Affiliations[2]};
-    r.line_fire_coil = firing_share(coil_d, ks1, in_line);
-    r.line_fire_peer = firing_share(peer_d, ks1, in_line);
-    r.line_fire_tree = firing_share(tree_d, ks1, in_line);
+    r.line_fire_coil = firing_share(learners.coil, ks1, in_line);
+    r.line_fire_peer = firing_share(learners.peer, ks1, in_line);
+    r.line_fire_tree = firing_share(learners.tree, ks1, in_line);
   }
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
@@ -416,9 +458,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     for (const Context& c : contexts) {
       for (double b : kTask2Bearings) {
         for (double a : kTask2Affiliations) {
-          std::vector<double> p = {b, a};
-          const std::vector<double>& tail = b == double(COIL_BEARING_NONE) ? c.none : c.visible;
-          p.insert(p.end(), tail.begin(), tail.end());
+          const std::vector<double> p = state_perception(b, a, c);
           const StateDecision x = reselect(items, learner.channels(), p, Rule::HighestMI, fallback,
                                            cfg.learner.config.conflict_rule);
           if (!same_choice(x.best, learner.decide(p).best)) ++r.c.whatif_mismatches;
@@ -426,26 +466,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       }
     }
   }
-  for (std::size_t kk = 0; kk < task2_classes().size(); ++kk) {
-    const Task2Class& cl = task2_classes()[kk];
-    const StateDecision& d =
-        coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.affiliation)];
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", r.coil.credit[kk],
-                  r.peer.credit[kk], r.tree.credit[kk]);
-    std::string line = std::string(cl.name) + ": " + choice_text(learner, d.best);
-    if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
-    line += buf;
-    if (r.c.contexts > 1) {
-      line += " (the decision in the first of " + std::to_string(r.c.contexts) +
-              " contexts; credit over all)";
-    }
-    r.c.policy.push_back(line);
-  }
-  finish_common(r.c, learner);
-  r.c.peer_states = peer.states();
-  r.c.tree_leaves = tree.leaves();
-  r.c.tree_channels = tree.split_channels();
+  record_class_policy(r, learner, task2_classes(), &Task2Class::affiliation, coil_p);
+  finish_common(r.c, learner, peer, tree);
 
   // --- acting: 60 s or until every enemy is down
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);
@@ -516,9 +538,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
                   bool record_paths) {
   const WorldParams& w = cfg.world;
   Trial3 r;
-  r.c.tactic = tactic;
-  r.c.index = index;
-  r.c.seed = seed;
+  start_common(r.c, tactic, index, seed);
   r.c.actions = 3;
   const double sdt = w.sensor_dt(), pdt = w.physics_dt();
 
@@ -555,12 +575,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     distractors.sample(t, dv);
     const std::vector<double> all = channels3(l, dv);
     learner.observe(t, all);
-    if (record_paths) {
-      r.c.paths.ticks.push_back({t});
-      r.c.paths.ticks.back().insert(r.c.paths.ticks.back().end(), all.begin(), all.end());
-      r.c.paths.expert.push_back(expert.pos());
-      r.c.paths.imitator.push_back(imitator.pos());
-    }
+    if (record_paths) record_demo_tick(r.c.paths, t, all, expert, imitator);
     peer.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
     tree.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
     for (int j = 0; j < w.physics_substeps; ++j) {
@@ -592,45 +607,18 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts({{}}, {}, combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Decider coil_d = [&](const std::vector<double>& p) { return learner.decide(p); };
-  const Decider peer_d = [&](const std::vector<double>& p) { return peer.decide(p); };
+  const Deciders learners = deciders_of(learner, peer, tree);
   Policy3 coil_p;
-  r.coil = score_task3_across(coil_d, contexts, &coil_p);
-  r.peer = score_task3_across(peer_d, contexts);
-  tree.fit();
-  const Decider tree_d = [&](const std::vector<double>& p) { return tree.decide(p); };
-  r.tree = score_task3_across(tree_d, contexts);
+  r.coil = score_task3_across(learners.coil, contexts, &coil_p);
+  r.peer = score_task3_across(learners.peer, contexts);
+  r.tree = score_task3_across(learners.tree, contexts);
   // coil_query against coil_policy_get in the six states that cannot occur
   // too (Learner::decide counts disagreements), in the first context.
   for (double b : kTask2Bearings) {
-    for (double kind : kTask3Kinds) {
-      std::vector<double> p = {b, kind};
-      const std::vector<double>& tail =
-          b == double(COIL_BEARING_NONE) ? contexts.front().none : contexts.front().visible;
-      p.insert(p.end(), tail.begin(), tail.end());
-      learner.decide(p);
-    }
+    for (double kind : kTask3Kinds) learner.decide(state_perception(b, kind, contexts.front()));
   }
-  for (std::size_t kk = 0; kk < task3_classes().size(); ++kk) {
-    const Task3Class& cl = task3_classes()[kk];
-    const StateDecision& d =
-        coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.kind)];
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", r.coil.credit[kk],
-                  r.peer.credit[kk], r.tree.credit[kk]);
-    std::string line = std::string(cl.name) + ": " + choice_text(learner, d.best);
-    if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
-    line += buf;
-    if (r.c.contexts > 1) {
-      line += " (the decision in the first of " + std::to_string(r.c.contexts) +
-              " contexts; credit over all)";
-    }
-    r.c.policy.push_back(line);
-  }
-  finish_common(r.c, learner);
-  r.c.peer_states = peer.states();
-  r.c.tree_leaves = tree.leaves();
-  r.c.tree_channels = tree.split_channels();
+  record_class_policy(r, learner, task3_classes(), &Task3Class::kind, coil_p);
+  finish_common(r.c, learner, peer, tree);
 
   // --- acting: act_seconds, imitator alone then expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);
