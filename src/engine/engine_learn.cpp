@@ -21,7 +21,8 @@ void Engine::observe_tick(double t) {
   // A new record closes the previous one: its labels held until now.
   if (had_record && timeline_.last_seq() != last)
     relevance_.observe(timeline_.labels(last), t - timeline_.start(last), held_, last_dt_);
-  filter_candidates(t);
+  // Tested here so that the idle tick (most ticks) makes no call.
+  if (candidates_arrived_) filter_candidates(t);
 }
 
 void Engine::warn_once(Cause cause, const char* text) {
