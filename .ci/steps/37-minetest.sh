@@ -40,7 +40,7 @@ say "$(head -n 1 "$result"), $(grep '^libcoil' "$result"); $(grep '^items' "$res
 say "vials per minute over ${act} s of game time: expert $expert, imitator alone $imitator," \
   "random bot $random (expert while demonstrating: $demo);" \
   "$(grep '^outcomes' "$result"), $(grep '^no_match_restarts' "$result"), $(grep '^wall_seconds' "$result")"
-grep '^policy' "$result" | sed "s/^/$step_name: /"
+while read -r line; do say "$line"; done < <(grep '^policy' "$result")
 
 [[ $ahead == *" rotation=0 motion=1 "* ]] || die "the policy for 'vial ahead' is not to walk forward: $ahead"
 awk -v i="$imitator" -v e="$expert" 'BEGIN { exit !(i >= e / 2) }' ||
