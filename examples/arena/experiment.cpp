@@ -112,6 +112,22 @@ std::string act_shares(const std::array<double, 4>& share) {
   return out;
 }
 
+// Where the targets stand when a part of a trial starts, for --svg: vials
+// are team 0, bots their team.
+void record_vials(const VialField& f, std::vector<Vec2>& pos, std::vector<int>& team) {
+  for (const Vial& v : f.vials()) {
+    pos.push_back({v.x, v.y});
+    team.push_back(0);
+  }
+}
+
+void record_bots(const BotField& f, std::vector<Vec2>& pos, std::vector<int>& team) {
+  for (const Target& t : f.targets()) {
+    pos.push_back(t.body.pos());
+    team.push_back(static_cast<int>(t.team));
+  }
+}
+
 // What --svg and --dump show of one demonstration tick: the labels heard
 // at time t, and where the expert and the imitator stand.
 void record_demo_tick(Paths& paths, double t, const std::vector<double>& labels, const Body& expert,
@@ -175,6 +191,28 @@ Deciders deciders_of(Learner& learner, Cloner& peer, TreeCloner& tree) {
           [&tree](const std::vector<double>& p) { return tree.decide(p); }};
 }
 
+// COIL's, the peer's and the tree's scores in every context by the task's
+// scorer (score_task2_across or score_task3_across); COIL's decisions in the
+// first context go to `coil_policy`, for the report.
+template <class Trial, class Score, class Policy>
+void score_learners(Trial& r, const Deciders& learners, const std::vector<Context>& contexts,
+                    Score (*score)(const Decider&, const std::vector<Context>&, Policy*),
+                    Policy* coil_policy) {
+  r.coil = score(learners.coil, contexts, coil_policy);
+  r.peer = score(learners.peer, contexts, nullptr);
+  r.tree = score(learners.tree, contexts, nullptr);
+}
+
+// Asks COIL in every state of a bearing and its `second` channel, those that
+// cannot occur included, so that Learner::decide counts where coil_query
+// disagrees with coil_policy_get.
+template <std::size_t N>
+void query_every_state(Learner& learner, const std::array<double, N>& second, const Context& c) {
+  for (double b : kTask2Bearings) {
+    for (double v : second) learner.decide(state_perception(b, v, c));
+  }
+}
+
 // A weapon that fires at its rate while the trigger is held.
 struct Weapon {
   double next = 0.0;
@@ -216,12 +254,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Cloner peer;
   TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
-  if (record_paths) {
-    for (const Vial& v : field.vials()) {
-      r.c.paths.targets_start.push_back({v.x, v.y});
-      r.c.paths.target_team.push_back(0);
-    }
-  }
+  if (record_paths) record_vials(field, r.c.paths.targets_start, r.c.paths.target_team);
   const int demo_ticks = ticks_for(w.demo_seconds, w);
   int picked = 0;
   for (int k = 0; k < demo_ticks; ++k) {
@@ -338,17 +371,6 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
 
 // ------------------------------------------------------------------ Task 2
 
-namespace {
-
-void record_bots(const BotField& f, std::vector<Vec2>& pos, std::vector<int>& team) {
-  for (const Target& t : f.targets()) {
-    pos.push_back(t.body.pos());
-    team.push_back(static_cast<int>(t.team));
-  }
-}
-
-}  // namespace
-
 Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
                   bool record_paths) {
   const WorldParams& w = cfg.world;
@@ -427,14 +449,9 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   r.c.sampled = combos.sampled;
   const Deciders learners = deciders_of(learner, peer, tree);
   Policy2 coil_p;
-  r.coil = score_task2_across(learners.coil, contexts, &coil_p);
-  r.peer = score_task2_across(learners.peer, contexts);
-  r.tree = score_task2_across(learners.tree, contexts);
-  // coil_query against coil_policy_get in the five states that cannot occur
-  // too (Learner::decide counts disagreements), in the first context.
-  for (double b : kTask2Bearings) {
-    for (double a : kTask2Affiliations) learner.decide(state_perception(b, a, contexts.front()));
-  }
+  score_learners(r, learners, contexts, score_task2_across, &coil_p);
+  // In the first context, the five states that cannot occur too.
+  query_every_state(learner, kTask2Affiliations, contexts.front());
   if (po.line_of_fire) {
     // Enemy ahead with a friend in the line of fire: the expert holds fire.
     const std::vector<Context> in_line = make_contexts({{1.0}}, {0.0}, combos.values);
@@ -558,10 +575,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) {
-    for (const Vial& v : vials.vials()) {
-      r.c.paths.targets_start.push_back({v.x, v.y});
-      r.c.paths.target_team.push_back(0);
-    }
+    record_vials(vials, r.c.paths.targets_start, r.c.paths.target_team);
     record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
   }
   const int demo_ticks = ticks_for(w.task3_seconds, w);
@@ -609,14 +623,9 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   r.c.sampled = combos.sampled;
   const Deciders learners = deciders_of(learner, peer, tree);
   Policy3 coil_p;
-  r.coil = score_task3_across(learners.coil, contexts, &coil_p);
-  r.peer = score_task3_across(learners.peer, contexts);
-  r.tree = score_task3_across(learners.tree, contexts);
-  // coil_query against coil_policy_get in the six states that cannot occur
-  // too (Learner::decide counts disagreements), in the first context.
-  for (double b : kTask2Bearings) {
-    for (double kind : kTask3Kinds) learner.decide(state_perception(b, kind, contexts.front()));
-  }
+  score_learners(r, learners, contexts, score_task3_across, &coil_p);
+  // In the first context, the six states that cannot occur too.
+  query_every_state(learner, kTask3Kinds, contexts.front());
   record_class_policy(r, learner, task3_classes(), &Task3Class::kind, coil_p);
   finish_common(r.c, learner, peer, tree);
 
@@ -627,10 +636,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     VialField v2(w);
     BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
     if (record_paths) {
-      for (const Vial& v : v2.vials()) {
-        r.c.paths.act_targets_start.push_back({v.x, v.y});
-        r.c.paths.act_target_team.push_back(0);
-      }
+      record_vials(v2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
       record_bots(f2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
     }
     Body bot = start;
