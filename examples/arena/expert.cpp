@@ -91,12 +91,9 @@ Percept2 attended_bots(const Body& body, const BotField& field, const WorldParam
   return p;
 }
 
-// ---------------------------------------------------------------- Task 1
+// ---------------------------------------------------------------- turning
 
-Expert1::Expert1(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed)
-    : tactic_(tactic), n_(noise), w_(&w), rng_(seed) {}
-
-double Expert1::search_direction() {
+double TurningExpert::search_direction() {
   switch (tactic_) {
     case Tactic::CW:
       return -1.0;
@@ -108,8 +105,7 @@ double Expert1::search_direction() {
   return rng_.chance(0.5) ? -1.0 : 1.0;
 }
 
-void Expert1::begin_search(double now) {
-  mode_ = Mode::Search;
+void TurningExpert::turn_to_search(double now) {
   dir_ = search_direction();
   rate_ = rng_.uniform(n_.turn_rate_min, 1.0) * w_->turn_rate;
   if (rng_.chance(n_.p_hesitate_search)) {
@@ -117,8 +113,7 @@ void Expert1::begin_search(double now) {
   }
 }
 
-void Expert1::begin_orient(double rel, bool correction) {
-  mode_ = Mode::Orient;
+void TurningExpert::turn_to_face(double rel, bool correction) {
   dir_ = rel >= 0.0 ? 1.0 : -1.0;
   if (correction) {
     rate_ = rng_.uniform(n_.correction_rate_min, n_.correction_rate_max) * w_->turn_rate;
@@ -127,6 +122,21 @@ void Expert1::begin_orient(double rel, bool correction) {
     rate_ = rng_.uniform(n_.turn_rate_min, 1.0) * w_->turn_rate;
     aim_error_ = rng_.normal(0.0, n_.aim_sd);
   }
+}
+
+// ---------------------------------------------------------------- Task 1
+
+Expert1::Expert1(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed)
+    : TurningExpert(tactic, noise, w, seed) {}
+
+void Expert1::begin_search(double now) {
+  mode_ = Mode::Search;
+  turn_to_search(now);
+}
+
+void Expert1::begin_orient(double rel, bool correction) {
+  mode_ = Mode::Orient;
+  turn_to_face(rel, correction);
   steering_ = false;
 }
 
@@ -241,39 +251,16 @@ Command Expert1::control(double now, const Body& self, const VialField& field, i
 // ---------------------------------------------------------------- Task 2
 
 Expert2::Expert2(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed)
-    : tactic_(tactic), n_(noise), w_(&w), rng_(seed) {}
-
-double Expert2::search_direction() {
-  switch (tactic_) {
-    case Tactic::CW:
-      return -1.0;
-    case Tactic::ACW:
-      return 1.0;
-    case Tactic::Mix:
-      break;
-  }
-  return rng_.chance(0.5) ? -1.0 : 1.0;
-}
+    : TurningExpert(tactic, noise, w, seed) {}
 
 void Expert2::begin_search(double now) {
   mode_ = Mode::Search;
-  dir_ = search_direction();
-  rate_ = rng_.uniform(n_.turn_rate_min, 1.0) * w_->turn_rate;
-  if (rng_.chance(n_.p_hesitate_search)) {
-    pause_until_ = std::fmax(pause_until_, now + rng_.uniform(n_.hesitate_min, n_.hesitate_max));
-  }
+  turn_to_search(now);
 }
 
 void Expert2::begin_orient(double rel, bool correction) {
   mode_ = Mode::Orient;
-  dir_ = rel >= 0.0 ? 1.0 : -1.0;
-  if (correction) {
-    rate_ = rng_.uniform(n_.correction_rate_min, n_.correction_rate_max) * w_->turn_rate;
-    aim_error_ = rng_.normal(0.0, n_.aim_sd * 0.5);
-  } else {
-    rate_ = rng_.uniform(n_.turn_rate_min, 1.0) * w_->turn_rate;
-    aim_error_ = rng_.normal(0.0, n_.aim_sd);
-  }
+  turn_to_face(rel, correction);
 }
 
 bool Expert2::friend_ahead(const Body& self, const BotField& field) const {
@@ -437,8 +424,8 @@ Expert3::Expert3(Tactic tactic, const NoiseModel& noise, const WorldParams& w, s
     : fighter_(tactic, noise, w, derive_seed(seed, 2)),
       collector_(tactic, noise, w, derive_seed(seed, 1)) {}
 
-Command Expert3::control(double now, const Body& self, const VialField& vials,
-                         const BotField& bots, int picked, bool downed) {
+Command Expert3::control(double now, const Body& self, const VialField& vials, const BotField& bots,
+                         int picked, bool downed) {
   // Both are stepped every time, so that each one's percept and reaction
   // delay run on whichever drives.
   const Command fight = fighter_.control(now, self, bots, downed);

@@ -92,7 +92,30 @@ class Delayed {
 // The index of the present vial nearest the centre of body's view, or -1.
 int attended_vial(const Body& body, const VialField& field, const WorldParams& w);
 
-class Expert1 {
+// What the Task 1 and the Task 2 expert share: the noise, the world, the
+// random stream, and how a person turns, to search (the tactic's way) or to
+// face a target; each expert keeps its own modes and what it attends to.
+class TurningExpert {
+ protected:
+  TurningExpert(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed)
+      : tactic_(tactic), n_(noise), w_(&w), rng_(seed) {}
+  // -1 (clockwise) or +1; Mix tosses a coin each search.
+  double search_direction();
+  // A search turn at a random rate, sometimes after a hesitation.
+  void turn_to_search(double now);
+  // A turn toward a target at relative angle `rel` with an aim error; a
+  // correction (after an overshoot) is slower and aims better.
+  void turn_to_face(double rel, bool correction);
+
+  Tactic tactic_;
+  NoiseModel n_;
+  const WorldParams* w_;
+  Rng rng_;
+  double pause_until_ = -1.0;
+  double dir_ = 1.0, rate_ = 0.0, aim_error_ = 0.0;
+};
+
+class Expert1 : TurningExpert {
  public:
   Expert1(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed);
   // One physics step; `picked` is how many vials the expert picked up in
@@ -105,18 +128,11 @@ class Expert1 {
   enum class Mode { Search, Orient, Settle, Run };
   void begin_search(double now);
   void begin_orient(double rel, bool correction);
-  double search_direction();
 
-  Tactic tactic_;
-  NoiseModel n_;
-  const WorldParams* w_;
-  Rng rng_;
   Delayed<int> percept_{-1};
   Mode mode_ = Mode::Search;
-  double pause_until_ = -1.0;
   double settle_until_ = -1.0;
   bool settle_then_run_ = false;
-  double dir_ = 1.0, rate_ = 0.0, aim_error_ = 0.0;
   bool steering_ = false;
   double blip_until_ = -1.0, blip_dir_ = 0.0;
   bool picked_pending_ = false;
@@ -131,7 +147,7 @@ struct Percept2 {
 
 Percept2 attended_bots(const Body& body, const BotField& field, const WorldParams& w);
 
-class Expert2 {
+class Expert2 : TurningExpert {
  public:
   Expert2(Tactic tactic, const NoiseModel& noise, const WorldParams& w, std::uint64_t seed);
   // One physics step; `downed` is whether a shot of the previous step
@@ -149,17 +165,10 @@ class Expert2 {
   // A live friend nearer than `range` whose disc, widened by 0.15 m,
   // covers the line of fire.
   bool friend_in_line(const Body& self, const BotField& field, double range) const;
-  double search_direction();
 
-  Tactic tactic_;
-  NoiseModel n_;
-  const WorldParams* w_;
-  Rng rng_;
   Delayed<Percept2> percept_{Percept2{}};
   Mode mode_ = Mode::Search;
-  double pause_until_ = -1.0;
   double settle_until_ = -1.0;
-  double dir_ = 1.0, rate_ = 0.0, aim_error_ = 0.0;
   bool kill_pending_ = false;
   bool started_ = false;
 };
