@@ -781,6 +781,64 @@ end
 
 function Coil:is_closed() return self._h == nil end
 
+-- ------------------------------------------------------------------
+-- Model files (docs/FORMAT.md).
+-- ------------------------------------------------------------------
+--- The model's bytes as a Lua string (coil_save).  With a path, also writes
+-- them to that file, replaced whole or not at all (coil_save_file).
+function Coil:save(path)
+  local h = handle(self, "Coil:save")
+  local size = ffi.new("uint64_t[1]")
+  local status = lib.coil_save(h, nil, 0, size)
+  if status ~= 0 and status ~= M.STATUS.BUFFER_TOO_SMALL then raise(status, h, "coil_save") end
+  local n = tonumber(size[0])
+  local buf = ffi.new("uint8_t[?]", math.max(n, 1))
+  check(lib.coil_save(h, buf, n, size), h, "coil_save")
+  if path ~= nil then
+    if type(path) ~= "string" then fail("Coil:save: path must be a string") end
+    check(lib.coil_save_file(h, path), h, "coil_save_file")
+  end
+  return ffi.string(buf, n)
+end
+
+local function load_model(func, channels, call)
+  local lib_ = need()
+  local o = ffi.new("coil_load_options")
+  check(lib_.coil_load_options_init(o, ffi.sizeof(o)), nil, "coil_load_options_init")
+  local keep = {}
+  if channels ~= nil then
+    if type(channels) ~= "table" then fail(func .. ": channels must be a table") end
+    local defs, n = channel_defs(channels, keep)
+    o.channels, o.channel_count = defs, n
+  end
+  local out = ffi.new("coil_t*[1]")
+  local status, name = call(o, out)
+  if status ~= 0 then raise(status, nil, name) end
+  local self = setmetatable({}, Coil)
+  self._h = ffi.gc(out[0], lib_.coil_destroy)
+  self:_describe()
+  return self
+end
+
+--- A new learner from a model's bytes (a Lua string, as Coil:save returns;
+-- coil_load).  channels (as for coil.new), when given, are the ones
+-- expected: a model declaring others fails with STATUS.MODEL_SCHEMA.
+function M.load_model(data, channels)
+  if type(data) ~= "string" then fail("coil.load_model: data must be a string of bytes") end
+  return load_model("coil.load_model", channels, function(o, out)
+    return lib.coil_load(data, #data, o, out), "coil_load"
+  end)
+end
+
+--- The same from a file (coil_load_file).
+function M.load_model_file(path, channels)
+  if type(path) ~= "string" then fail("coil.load_model_file: path must be a string") end
+  return load_model("coil.load_model_file", channels, function(o, out)
+    return lib.coil_load_file(path, o, out), "coil_load_file"
+  end)
+end
+
+
 --- The raw coil_t* (still owned by the learner).
 function Coil:handle() return handle(self, "Coil:handle") end
 

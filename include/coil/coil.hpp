@@ -31,6 +31,7 @@
 #include <coil/coil_experimental.h>
 #endif
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <optional>
@@ -663,6 +664,41 @@ class Engine {
     return all;
   }
 
+  // Model files (docs/FORMAT.md).  The model's bytes (coil_save).
+  Result<std::vector<std::uint8_t>> save() const {
+    uint64_t size = 0;
+    coil_status s = coil_save(coil_, nullptr, 0, &size);
+    if (s != COIL_OK && s != COIL_ERR_BUFFER_TOO_SMALL) return detail::make_error(s, coil_);
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+    s = coil_save(coil_, bytes.data(), size, &size);
+    if (s != COIL_OK) return detail::make_error(s, coil_);
+    return bytes;
+  }
+  // Saves to a file, replaced whole or not at all (coil_save_file).
+  Status save_file(const std::string& path) const {
+    return detail::check(coil_save_file(coil_, path.c_str()), coil_);
+  }
+  // A new Engine from a model's bytes (coil_load).  `expected` empty: take
+  // the model's channels; otherwise a model declaring others is refused
+  // with COIL_ERR_MODEL_SCHEMA.
+  static Result<Engine> load(const void* data, std::size_t size,
+                             const std::vector<ChannelDef>& expected = {}) {
+    return load_with(expected, [&](const coil_load_options* o, coil_t** out) {
+      return coil_load(data == nullptr && size == 0 ? "" : data, size, o, out);
+    });
+  }
+  static Result<Engine> load(const std::vector<std::uint8_t>& bytes,
+                             const std::vector<ChannelDef>& expected = {}) {
+    return load(bytes.data(), bytes.size(), expected);
+  }
+  // The same from a file (coil_load_file).
+  static Result<Engine> load_file(const std::string& path,
+                                  const std::vector<ChannelDef>& expected = {}) {
+    return load_with(expected, [&](const coil_load_options* o, coil_t** out) {
+      return coil_load_file(path.c_str(), o, out);
+    });
+  }
+
   Result<Stats> stats() const {
     Stats st{};
     st.struct_size = static_cast<uint32_t>(sizeof st);
@@ -677,6 +713,21 @@ class Engine {
     error.code = config.init_status();
     error.message = config.init_message();
     return error;
+  }
+  template <class Load>
+  static Result<Engine> load_with(const std::vector<ChannelDef>& expected, Load load) {
+    coil_load_options options{};
+    coil_status s = coil_load_options_init(&options, static_cast<uint32_t>(sizeof options));
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    std::vector<coil_channel_def> defs;
+    defs.reserve(expected.size());
+    for (const ChannelDef& c : expected) defs.push_back(c.raw());
+    options.channel_count = static_cast<uint32_t>(defs.size());
+    options.channels = defs.empty() ? nullptr : defs.data();
+    coil_t* coil = nullptr;
+    s = load(&options, &coil);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return Engine(coil);
   }
   void count_actions() {
     channels_ = actions_ = 0;

@@ -3,6 +3,7 @@
 #include <cmath>
 #define COIL_EXPERIMENTAL_API  // Config::experimental is tested too
 #include <coil/coil.hpp>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -303,6 +304,61 @@ static void test_features() {
         none->target_index == -1);
 }
 
+// Model files: save -> load gives the same decisions and the same bytes;
+// a file the same; bad bytes and other channels refused with the sentence.
+static void test_save_and_load() {
+  coil::Engine e = make_engine();
+  feed_demo(e);
+  auto bytes = e.save();
+  CHECK(bytes.ok() && !bytes->empty());
+  auto loaded = coil::Engine::load(*bytes, task1_channels());
+  CHECK(loaded.ok());
+  if (!bytes.ok() || !loaded.ok()) return;
+  CHECK(loaded->channel_count() == 3 && loaded->action_count() == 2);
+  for (double bearing : {-1.0, 0.0, 1.0, 100.0}) {
+    auto a = e.query({bearing});
+    auto b = loaded->query({bearing});
+    CHECK(a.ok() && b.ok());
+    if (!a.ok() || !b.ok()) continue;
+    CHECK(a->outcome == b->outcome && a->item_id == b->item_id && a->actions == b->actions);
+  }
+  auto again = loaded->save();
+  CHECK(again.ok() && *again == *bytes);
+  const std::string path = "facade_model_test.coil";
+  CHECK(e.save_file(path).ok());
+  auto from_file = coil::Engine::load_file(path);
+  CHECK(from_file.ok());
+  if (from_file.ok()) {
+    auto b = from_file->save();
+    CHECK(b.ok() && *b == *bytes);
+  }
+  std::remove(path.c_str());
+  // Refusals.
+  std::vector<std::uint8_t> bad(*bytes);
+  bad[bad.size() / 2] ^= 0x40;
+  auto refused = coil::Engine::load(bad);
+  CHECK(refused.code() == COIL_ERR_BAD_MODEL);
+  CHECK(refused.error().message.find("coil_load") != std::string::npos);
+  CHECK(coil::Engine::load(std::vector<std::uint8_t>()).code() == COIL_ERR_BAD_MODEL);
+  std::vector<coil::ChannelDef> other = task1_channels();
+  other[0] = coil::ActionChannel("spin", {-1, 0, 1}).rest(0);
+  auto schema = coil::Engine::load(*bytes, other);
+  CHECK(schema.code() == COIL_ERR_MODEL_SCHEMA);
+  auto missing = coil::Engine::load_file("no-such-dir/model.coil");
+  CHECK(missing.code() == COIL_ERR_IO);
+  CHECK(e.save_file("no-such-dir/model.coil").code() == COIL_ERR_IO);
+  CHECK(std::string(e.last_error()).find("coil_save_file") != std::string::npos);
+#if !defined(COIL_TEST_NO_EXCEPTIONS)
+  bool thrown = false;
+  try {
+    (void)coil::Engine::load(bad).value();
+  } catch (const coil::Exception& x) {
+    thrown = x.error().code == COIL_ERR_BAD_MODEL;
+  }
+  CHECK(thrown);
+#endif
+}
+
 int main() {
   test_version();
   test_config_has_the_c_defaults();
@@ -315,6 +371,7 @@ int main() {
   test_features();
   test_experimental_and_clock();
   test_label_names_and_find_item();
+  test_save_and_load();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;

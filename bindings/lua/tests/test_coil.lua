@@ -444,5 +444,48 @@ test("a learner with a log function steps in compiled loops", function()
   plain:close()
 end)
 
+test("save and load: the same decisions, the same bytes", function()
+  local l = task1()
+  feed_demo(l)
+  local data = l:save()
+  assert(type(data) == "string" and #data > 0, "bytes")
+  local path = os.tmpname()
+  eq(l:save(path), data, "save(path) returns the bytes")
+  local f = io.open(path, "rb")
+  eq(f:read("*a"), data, "the file holds them")
+  f:close()
+  local from_bytes = coil.load_model(data, {
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
+  })
+  local from_file = coil.load_model_file(path)
+  os.remove(path)
+  for _, other in ipairs{ from_bytes, from_file } do
+    eq(other.channels[3].name, "bearing", "channels")
+    for _, b in ipairs{ -1, 0, 1, 100 } do
+      local want = l:query{ b }:copy()
+      local got = other:query{ b }
+      eq(got.outcome, want.outcome, "outcome")
+      eq(got.item_id, want.item_id, "item")
+      eq(got.actions.rotation, want.actions.rotation, "rotation")
+      eq(got.actions.motion, want.actions.motion, "motion")
+    end
+    eq(other:save(), data, "saves to the same bytes")
+    other:close()
+  end
+  local bad = data:sub(1, 40) .. string.char((data:byte(41) + 1) % 256) .. data:sub(42)
+  local e = raises(coil.STATUS.BAD_MODEL, coil.load_model, bad)
+  assert(e:find("^coil_load: "), e)
+  raises(coil.STATUS.MODEL_SCHEMA, coil.load_model, data, {
+    coil.action("spin", { -1, 0, 1 }, { rest = 0 }),
+    coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
+  })
+  raises(coil.STATUS.IO, coil.load_model_file, "no-such-dir/model.coil")
+  raises(coil.STATUS.IO, l.save, l, "no-such-dir/model.coil")
+  l:close()
+end)
+
 print(("%d tests, %d failed"):format(count, failures))
 os.exit(failures == 0 and 0 or 1)

@@ -403,12 +403,68 @@ class Coil {
       if (this._log) koffi.unregister(this._log);
       throw new CoilError(status, fn.coil_error_get(null), 'coil_create');
     }
-    this._h = out[0];
+    this._adopt(out[0]);
+  }
+
+  _adopt(h) {
+    const fn = lib.fn;
+    this._h = h;
     learnerMemory.register(this, { h: this._h, log: this._log }, this);
     this._describe();
     this._push = fn.coil_channel_push;
     this._step = fn.coil_step;
     this._query = fn.coil_query;
+  }
+
+  // Model files (docs/FORMAT.md).  The model's bytes as a Buffer
+  // (coil_save); with a path, also writes them to that file, replaced
+  // whole or not at all (coil_save_file).
+  save(path) {
+    const h = this._live('coil_save');
+    const size = new BigUint64Array(1);
+    const status = lib.fn.coil_save(h, null, 0, size);
+    if (status !== 0 && status !== E.Status.BUFFER_TOO_SMALL) this._fail(status, 'coil_save');
+    const bytes = Buffer.alloc(Math.max(Number(size[0]), 1));
+    check(lib.fn.coil_save(h, bytes, size[0], size), h, 'coil_save');
+    if (path !== undefined && path !== null) {
+      if (typeof path !== 'string') throw new TypeError('coil.Coil.save: path must be a string');
+      check(lib.fn.coil_save_file(h, path), h, 'coil_save_file');
+    }
+    return bytes.subarray(0, Number(size[0]));
+  }
+
+  // A new learner from a model: a Buffer / Uint8Array of its bytes
+  // (coil_load) or a file path (coil_load_file).  `channels` (as for new
+  // Coil), when given, are the ones expected: a model declaring others
+  // throws CoilError MODEL_SCHEMA.
+  static load(source, channels) {
+    const fn = need();
+    const T = types.structs.coil_load_options;
+    const raw = Buffer.alloc(koffi.sizeof(T));
+    check(fn.coil_load_options_init(raw, raw.length), null, 'coil_load_options_init');
+    const options = koffi.decode(raw, T);
+    if (channels !== undefined && channels !== null) {
+      const defs = channelDefs(channels);
+      options.channels = defs;
+      options.channel_count = defs.length;
+    }
+    const out = [null];
+    let status;
+    let func;
+    if (source instanceof Uint8Array) {
+      func = 'coil_load';
+      status = fn.coil_load(source, source.length, options, out);
+    } else if (typeof source === 'string') {
+      func = 'coil_load_file';
+      status = fn.coil_load_file(source, options, out);
+    } else {
+      throw new TypeError('coil.Coil.load: a Buffer of model bytes or a file path');
+    }
+    if (status !== 0) throw new CoilError(status, fn.coil_error_get(null), func);
+    const self = Object.create(Coil.prototype);
+    self._log = null;
+    self._adopt(out[0]);
+    return self;
   }
 
   _describe() {

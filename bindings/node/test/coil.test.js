@@ -232,3 +232,42 @@ test('feature helpers', () => {
   assert.deepEqual(into, [coil.Bearing.AHEAD, 1]);
   assert.throws(() => coil.turn(0, 1, 0, 0), /^CoilError: coil_feature_classify_turn: dt is 0/);
 });
+
+test('save and load: the same decisions, the same bytes', () => {
+  const os = require('node:os');
+  const learner = task1();
+  feed(learner);
+  const bytes = learner.save();
+  assert.ok(Buffer.isBuffer(bytes) && bytes.length > 0);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'coil-model-'));
+  const file = path.join(dir, 'model.coil');
+  assert.deepEqual(learner.save(file), bytes);
+  assert.deepEqual(fs.readFileSync(file), bytes);
+  const fromBytes = coil.Coil.load(bytes, [
+    coil.action('rotation', [-1, 0, 1], { rest: 0 }),
+    coil.action('motion', [-1, 0, 1], { rest: 0 }),
+    coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
+  ]);
+  const fromFile = coil.Coil.load(file);
+  fs.rmSync(dir, { recursive: true });
+  for (const other of [fromBytes, fromFile]) {
+    assert.deepEqual(other.channels.map((c) => c.name), ['rotation', 'motion', 'bearing']);
+    for (const b of [-1, 0, 1, 100]) {
+      assert.deepEqual(other.query([b]).copy(), learner.query([b]).copy());
+    }
+    assert.deepEqual(other.save(), bytes);
+    other.close();
+  }
+  const bad = Buffer.from(bytes);
+  bad[bad.length >> 1] ^= 0x40;
+  throwsCoil(() => coil.Coil.load(bad), coil.Status.BAD_MODEL);
+  throwsCoil(() => coil.Coil.load(bytes, [
+    coil.action('spin', [-1, 0, 1], { rest: 0 }),
+    coil.action('motion', [-1, 0, 1], { rest: 0 }),
+    coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
+  ]), coil.Status.MODEL_SCHEMA);
+  throwsCoil(() => coil.Coil.load('no-such-dir/model.coil'), coil.Status.IO);
+  throwsCoil(() => learner.save('no-such-dir/model.coil'), coil.Status.IO);
+  assert.throws(() => coil.Coil.load(12), TypeError);
+  learner.close();
+});

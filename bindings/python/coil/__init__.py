@@ -30,6 +30,7 @@ Decision given as `into` (learner.decision() makes one).
 import ctypes
 import enum
 import math
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Dict, Optional, Sequence, Tuple
@@ -555,6 +556,10 @@ class Coil:
         handle = ctypes.c_void_p()
         _check(lib.coil_create(ctypes.byref(raw), defs, count, ctypes.byref(handle)), None,
                "coil_create")
+        self._adopt(handle)
+
+    def _adopt(self, handle):
+        lib = _lib
         self._handle = handle
         self._hv = handle.value
         self.channels = tuple(self._channel_info(i) for i in range(self._count()))
@@ -569,6 +574,59 @@ class Coil:
         self._push = lib.coil_channel_push
         self._step = lib.coil_step
         self._query = lib.coil_query
+
+    # -- model files (docs/FORMAT.md) ----------------------------------
+    def save(self, path=None) -> bytes:
+        """The model's bytes (coil_save).  With a path, also writes them to
+        that file, replaced whole or not at all (coil_save_file)."""
+        h = self._h()
+        size = ctypes.c_uint64()
+        status = _lib.coil_save(h, None, 0, ctypes.byref(size))
+        if status not in (0, Status.BUFFER_TOO_SMALL):
+            self._fail(status, "coil_save")
+        buf = ctypes.create_string_buffer(max(1, size.value))
+        _check(_lib.coil_save(h, buf, size.value, ctypes.byref(size)), h, "coil_save")
+        if path is not None:
+            _check(_lib.coil_save_file(h, os.fsencode(path)), h, "coil_save_file")
+        return buf.raw[:size.value]
+
+    @classmethod
+    def load(cls, source, channels=None, *, log=None) -> "Coil":
+        """A new instance from a model: bytes (coil_load) or a path
+        (coil_load_file).  `channels` (as for Coil()) are the ones expected:
+        a model declaring others raises CoilError MODEL_SCHEMA.  `log` as
+        for Coil(); the log level is the saved one."""
+        lib = _need()
+        options = _capi.coil_load_options()
+        _check(lib.coil_load_options_init(ctypes.byref(options), ctypes.sizeof(options)), None,
+               "coil_load_options_init")
+        keep = []
+        if channels is not None:
+            defs, count = _defs(channels, keep)
+            options.channels = defs
+            options.channel_count = count
+        self = cls.__new__(cls)
+        self._handle = None
+        self._hv = None
+        self._index = {}
+        self._log = None
+        if log is not None:
+            def trampoline(_user, level, message):
+                log(_enum(LogLevel, level), message.decode("utf-8", "replace"))
+            self._log = _capi.coil_log_fn(trampoline)  # kept alive with the instance
+            options.log = self._log
+        handle = ctypes.c_void_p()
+        if isinstance(source, (bytes, bytearray, memoryview)):
+            data = bytes(source)
+            _check(lib.coil_load(data, len(data), ctypes.byref(options), ctypes.byref(handle)),
+                   None, "coil_load")
+        elif isinstance(source, (str, os.PathLike)):
+            _check(lib.coil_load_file(os.fsencode(source), ctypes.byref(options),
+                                      ctypes.byref(handle)), None, "coil_load_file")
+        else:
+            raise TypeError("coil.Coil.load(%r): bytes or a path" % (source,))
+        self._adopt(handle)
+        return self
 
     @staticmethod
     def memory_estimate(channels, config: Optional[Config] = None) -> int:

@@ -357,5 +357,51 @@ class Lifetime(unittest.TestCase):
         self.assertGreater(coil.Coil.memory_estimate(task1_channels()), 0)
 
 
+class ModelFiles(unittest.TestCase):
+    def test_round_trip_gives_the_same_decisions(self):
+        import tempfile
+        with coil.Coil(task1_channels()) as learner:
+            feed_demo(learner)
+            data = learner.save()
+            self.assertIsInstance(data, bytes)
+            self.assertGreater(len(data), 0)
+            with tempfile.TemporaryDirectory() as d:
+                path = os.path.join(d, "model.coil")
+                self.assertEqual(learner.save(path), data)
+                with open(path, "rb") as f:
+                    self.assertEqual(f.read(), data)
+                from_file = coil.Coil.load(path)
+            from_bytes = coil.Coil.load(data, task1_channels())
+            for other in (from_bytes, from_file):
+                self.assertEqual([c.name for c in other.channels],
+                                 ["rotation", "motion", "bearing"])
+                for state in ([-1], [0], [1], [100]):
+                    self.assertEqual(other.query(state).copy(), learner.query(state).copy())
+                self.assertEqual(other.save(), data)
+                other.close()
+
+    def test_refusals_raise_with_the_sentence(self):
+        with coil.Coil(task1_channels()) as learner:
+            data = bytearray(learner.save())
+        data[len(data) // 2] ^= 0x40
+        with self.assertRaises(coil.CoilError) as cm:
+            coil.Coil.load(data)
+        self.assertEqual(cm.exception.status, coil.Status.BAD_MODEL)
+        self.assertIn("coil_load", str(cm.exception))
+        other = [coil.Action("spin", [-1, 0, 1], rest=0)] + task1_channels()[1:]
+        with coil.Coil(task1_channels()) as learner:
+            with self.assertRaises(coil.CoilError) as cm:
+                coil.Coil.load(learner.save(), other)
+            self.assertEqual(cm.exception.status, coil.Status.MODEL_SCHEMA)
+            with self.assertRaises(coil.CoilError) as cm:
+                learner.save(os.path.join("no-such-dir", "model.coil"))
+            self.assertEqual(cm.exception.status, coil.Status.IO)
+        with self.assertRaises(coil.CoilError) as cm:
+            coil.Coil.load(os.path.join("no-such-dir", "model.coil"))
+        self.assertEqual(cm.exception.status, coil.Status.IO)
+        with self.assertRaises(TypeError):
+            coil.Coil.load(12)
+
+
 if __name__ == "__main__":
     unittest.main()
