@@ -72,6 +72,17 @@ std::vector<const T*> of_tactic(const std::vector<T>& trials, Tactic t) {
 
 int tactic_index(Tactic t) { return static_cast<int>(t); }
 
+// The sentence said where a behaviour-cloning baseline (`who`, "peer" or
+// "tree") scores above COIL: `what` names the task and the measure, `unit`
+// follows both figures.
+void say_if_beats_coil(std::FILE* out, const char* who, const char* what, double theirs,
+                       double coil, const char* unit) {
+  if (theirs > coil) {
+    std::fprintf(out, "The %s (behaviour cloning) beats COIL on %s%s%s against %s%s.\n", who, what,
+                 num(theirs).c_str(), unit, num(coil).c_str(), unit);
+  }
+}
+
 }  // namespace
 
 std::string num(double v) {
@@ -191,14 +202,8 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                "expert while demonstrating %s\n",
                "for 60 s", num(vpm_i / n).c_str(), num(vpm_e / n).c_str(),
                num(demo_vials / static_cast<double>(n)).c_str());
-  if (tp.mean > tc.mean) {
-    std::fprintf(out, "The peer (behaviour cloning) beats COIL on Task 1: %s%% against %s%%.\n",
-                 num(tp.mean).c_str(), num(tc.mean).c_str());
-  }
-  if (tt.mean > tc.mean) {
-    std::fprintf(out, "The tree (behaviour cloning) beats COIL on Task 1: %s%% against %s%%.\n",
-                 num(tt.mean).c_str(), num(tc.mean).c_str());
-  }
+  say_if_beats_coil(out, "peer", "Task 1: ", tp.mean, tc.mean, "%");
+  say_if_beats_coil(out, "tree", "Task 1: ", tt.mean, tc.mean, "%");
 }
 
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials) {
@@ -307,30 +312,10 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
         num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials,
         num(line_tree).c_str(), tt.trials);
   }
-  if (tp.g > tc.g) {
-    std::fprintf(out,
-                 "The peer (behaviour cloning) beats COIL on Task 2 in the key states: Good %s "
-                 "against %s.\n",
-                 num(tp.g).c_str(), num(tc.g).c_str());
-  }
-  if (tp.mean > tc.mean) {
-    std::fprintf(out,
-                 "The peer (behaviour cloning) beats COIL on Task 2 in mean %% correct: %s%% "
-                 "against %s%%.\n",
-                 num(tp.mean).c_str(), num(tc.mean).c_str());
-  }
-  if (tt.g > tc.g) {
-    std::fprintf(out,
-                 "The tree (behaviour cloning) beats COIL on Task 2 in the key states: Good %s "
-                 "against %s.\n",
-                 num(tt.g).c_str(), num(tc.g).c_str());
-  }
-  if (tt.mean > tc.mean) {
-    std::fprintf(out,
-                 "The tree (behaviour cloning) beats COIL on Task 2 in mean %% correct: %s%% "
-                 "against %s%%.\n",
-                 num(tt.mean).c_str(), num(tc.mean).c_str());
-  }
+  say_if_beats_coil(out, "peer", "Task 2 in the key states: Good ", tp.g, tc.g, "");
+  say_if_beats_coil(out, "peer", "Task 2 in mean % correct: ", tp.mean, tc.mean, "%");
+  say_if_beats_coil(out, "tree", "Task 2 in the key states: Good ", tt.g, tc.g, "");
+  say_if_beats_coil(out, "tree", "Task 2 in mean % correct: ", tt.mean, tc.mean, "%");
 }
 
 void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>& trials) {
@@ -368,7 +353,8 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
   row("Total", "COIL", tc);
   row("", "peer", tp);
   row("", "tree", tt);
-  std::fprintf(out, "Per perceptual class, the share of trials whose decision is the optimal one:\n");
+  std::fprintf(out,
+               "Per perceptual class, the share of trials whose decision is the optimal one:\n");
   std::fprintf(out, "%-14s %-35s %6s %6s %6s\n", "class", "optimal (rotation, motion, firing)",
                "COIL", "peer", "tree");
   for (std::size_t k = 0; k < task3_classes().size(); ++k) {
@@ -410,14 +396,8 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
                num(ee.enemies_down / dn).c_str(), num(ei.friend_hits / dn).c_str(),
                num(ee.friend_hits / dn).c_str(), num(ei.shots / dn).c_str(),
                num(ee.shots / dn).c_str());
-  if (tp.mean > tc.mean) {
-    std::fprintf(out, "The peer (behaviour cloning) beats COIL on Task 3: %s%% against %s%%.\n",
-                 num(tp.mean).c_str(), num(tc.mean).c_str());
-  }
-  if (tt.mean > tc.mean) {
-    std::fprintf(out, "The tree (behaviour cloning) beats COIL on Task 3: %s%% against %s%%.\n",
-                 num(tt.mean).c_str(), num(tc.mean).c_str());
-  }
+  say_if_beats_coil(out, "peer", "Task 3: ", tp.mean, tc.mean, "%");
+  say_if_beats_coil(out, "tree", "Task 3: ", tt.mean, tc.mean, "%");
 }
 
 namespace {
@@ -426,10 +406,9 @@ std::string tree_channels_text(const TrialCommon& c) {
   // Perception channels are the layout's channels after the actions; the
   // names were recorded with every channel, actions first.
   std::string text;
-  const std::size_t actions =
-      c.paths.channels.size() >= static_cast<std::size_t>(c.actions)
-          ? static_cast<std::size_t>(c.actions)
-          : 0;
+  const std::size_t actions = c.paths.channels.size() >= static_cast<std::size_t>(c.actions)
+                                  ? static_cast<std::size_t>(c.actions)
+                                  : 0;
   for (int ch : c.tree_channels) {
     const std::size_t at = actions + static_cast<std::size_t>(ch);
     if (!text.empty()) text += ", ";
