@@ -231,11 +231,7 @@ std::FILE* open_temporary(const char* name, int mode, int* code) {
   }
   if (mode >= 0) (void)::fchmod(fd, static_cast<mode_t>(mode));  // best effort
   std::FILE* f = ::fdopen(fd, "wb");
-  if (f == nullptr) {
-    *code = errno;
-    ::close(fd);
-    ::unlink(name);
-  }
+  if (f == nullptr) *code = errno, ::close(fd), ::unlink(name);
   return f;
 }
 bool sync_file(std::FILE* f) { return ::fsync(::fileno(f)) == 0; }
@@ -273,31 +269,28 @@ coil_status save_file_replacing(const Engine& e, const char* path, ErrorText& er
   FileTarget target{f, 0};
   coil::persist::Writer w(emit_file, &target);
   coil::persist::write_model(e, w);
+  // Each step is checked; the first that fails names itself (with errno),
+  // and the rename is tried only when all before it succeeded.
+  bool ok = w.ok();
+  int error = target.error;
   const char* step = "writing";
-  bool renaming = false;
-  code = 0;
-  if (!w.ok()) {
-    code = target.error;
-  } else if (std::fflush(f) != 0) {
-    code = errno;
-    step = "flushing";
-  } else if (!sync_file(f)) {
-    code = errno;
-    step = "syncing";
-  }
-  if (std::fclose(f) != 0 && code == 0) {
-    code = errno;
-    step = "closing";
-  }
-  if (code == 0 && !replace_file(name, path)) {
-    code = errno;
-    step = "renaming the model onto";
-    renaming = true;
-  }
-  if (code != 0) {
+  const char* what = name;
+  const auto check = [&](bool done, const char* failed_step, const char* on) {
+    if (ok && !done) {
+      ok = false;
+      error = errno;
+      step = failed_step;
+      what = on;
+    }
+  };
+  check(std::fflush(f) == 0, "flushing", name);
+  check(sync_file(f), "syncing", name);
+  check(std::fclose(f) == 0, "closing", name);
+  if (ok) check(replace_file(name, path), "renaming the model onto", path);
+  if (!ok) {
     std::remove(name);  // ours alone: created above with O_EXCL
     return err.set(COIL_ERR_IO, "{}: {} \"{:.128}\" failed: {} (the target is untouched)", fn, step,
-                   renaming ? path : name, std::strerror(code));
+                   what, std::strerror(error));
   }
   return COIL_OK;
 }

@@ -624,9 +624,15 @@ static void test_save_file_replaces_whole_or_not_at_all(void** state) {
   small.rlim_cur = 64;
   assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
   const coil_status s = coil_save_file(other, path);
+  /* One byte short: the failure comes at the last write, often the flush
+   * of the buffered tail. */
+  small.rlim_cur = (rlim_t)(next.size - 1);
+  assert_int_equal(setrlimit(RLIMIT_FSIZE, &small), 0);
+  const coil_status s_tail = coil_save_file(other, path);
   assert_int_equal(setrlimit(RLIMIT_FSIZE, &was), 0);
   signal(SIGXFSZ, old_handler);
   assert_int_equal(s, COIL_ERR_IO);
+  assert_int_equal(s_tail, COIL_ERR_IO);
   assert_error_names(other, "untouched");
   /* The earlier model is there, whole, and nothing else. */
   model kept = read_whole(path);
@@ -660,6 +666,12 @@ static void test_save_file_replaces_whole_or_not_at_all(void** state) {
   assert_int_equal(stat("/dev/null", &st), 0);
   assert_true(S_ISCHR(st.st_mode));
   assert_fails(h, coil_save_file(h, ""), COIL_ERR_INVALID_ARGUMENT, "empty");
+  char* long_path = malloc(5000);
+  assert_non_null(long_path);
+  memset(long_path, 'a', 4999);
+  long_path[4999] = '\0';
+  assert_fails(h, coil_save_file(h, long_path), COIL_ERR_INVALID_ARGUMENT, "long");
+  free(long_path);
   /* A directory that is missing: nothing created. */
   char missing[160];
   snprintf(missing, sizeof missing, "%s/none/model.coil", dir);
