@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "channel_layout.hpp"
+#include "check.hpp"
 #include "combinations.hpp"
 #include "distractors.hpp"
 #include "features.hpp"
@@ -20,15 +21,6 @@
 #include "world.hpp"
 
 using namespace arena;
-
-static int failures = 0;
-#define CHECK(cond)                                                                 \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                                   \
-    }                                                                               \
-  } while (0)
 
 namespace {
 
@@ -366,10 +358,5 @@ int main() {
   test_distance_bands();
   test_friend_in_line();
   test_physics_rate();
-  if (failures) {
-    std::fprintf(stderr, "%d check(s) failed\n", failures);
-    return EXIT_FAILURE;
-  }
-  std::printf("arena distractors: all checks passed\n");
-  return EXIT_SUCCESS;
+  return checks_exit_status("arena distractors");
 }

@@ -4,19 +4,11 @@
 #include <cstdlib>
 #include <vector>
 
+#include "check.hpp"
 #include "peer.hpp"
 #include "scoring.hpp"
 
 using namespace arena;
-
-static int failures = 0;
-#define CHECK(cond)                                                                 \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                                   \
-    }                                                                               \
-  } while (0)
 
 namespace {
 
@@ -177,10 +169,5 @@ int main() {
   test_wrong1();
   test_task2();
   test_peer();
-  if (failures) {
-    std::fprintf(stderr, "%d check(s) failed\n", failures);
-    return EXIT_FAILURE;
-  }
-  std::printf("arena scoring: all checks passed\n");
-  return EXIT_SUCCESS;
+  return checks_exit_status("arena scoring");
 }

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "check.hpp"
 #include "expert.hpp"
 #include "features.hpp"
 #include "scoring.hpp"
@@ -16,15 +17,6 @@
 #include "world.hpp"
 
 using namespace arena;
-
-static int failures = 0;
-#define CHECK(cond)                                                                 \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                                   \
-    }                                                                               \
-  } while (0)
 
 namespace {
 
@@ -126,15 +118,15 @@ void test_scorer() {
   CHECK(!task3_correct(2, act(0, -1, 0).best));  // vial ahead: backward
   CHECK(!task3_correct(1, act(-1, 1, 0).best));  // vial ACW: running
   CHECK(task3_correct(5, act(1, 0, 0).best) && task3_correct(5, act(-1, 0, 0).best));
-  CHECK(!task3_correct(5, act(0, 0, 1).best));  // friend ahead: firing
-  CHECK(!task3_correct(5, act(0, 0, 0).best));  // friend ahead: standing
+  CHECK(!task3_correct(5, act(0, 0, 1).best));   // friend ahead: firing
+  CHECK(!task3_correct(5, act(0, 0, 0).best));   // friend ahead: standing
   CHECK(!task3_correct(4, act(-1, 0, 1).best));  // friend ACW: firing
   CHECK(task3_correct(8, act(0, 0, 1).best) && task3_correct(8, act(1, 0, 1).best) &&
         task3_correct(8, act(-1, 0, 1).best));
-  CHECK(!task3_correct(8, act(0, 1, 1).best));   // enemy ahead: firing on the run
-  CHECK(!task3_correct(8, act(0, 0, 0).best));   // enemy ahead: holding fire
-  CHECK(!task3_correct(7, act(-1, 0, 1).best));  // enemy ACW: firing off-centre
-  CHECK(!task3_correct(9, act(-1, 0, 0).best));  // enemy CW: turning the wrong way
+  CHECK(!task3_correct(8, act(0, 1, 1).best));         // enemy ahead: firing on the run
+  CHECK(!task3_correct(8, act(0, 0, 0).best));         // enemy ahead: holding fire
+  CHECK(!task3_correct(7, act(-1, 0, 1).best));        // enemy ACW: firing off-centre
+  CHECK(!task3_correct(9, act(-1, 0, 0).best));        // enemy CW: turning the wrong way
   CHECK(!task3_correct(9, act(1, 0, 0, false).best));  // no decision is never right
   // The key in code agrees with the hand-made optimal decisions.
   for (int k = 0; k < kTask3Classes; ++k) CHECK(task3_correct(k, optimal(k).best));
@@ -153,10 +145,10 @@ Choice labels_of(const Command& c) {
 }
 
 struct Scene {
-  int kind_index;     // 0 none, 1 vial, 2 friend, 3 enemy
-  double rel;         // relative angle of the object, radians (positive: ACW)
-  double dist;        // m
-  bool held;          // kept at that relative angle and distance every step
+  int kind_index;               // 0 none, 1 vial, 2 friend, 3 enemy
+  double rel;                   // relative angle of the object, radians (positive: ACW)
+  double dist;                  // m
+  bool held;                    // kept at that relative angle and distance every step
   bool friend_between = false;  // a friend halfway to the enemy, in the line of fire
 };
 
@@ -196,8 +188,8 @@ void place(const Scene& s, const Body& expert, const WorldParams& w, VialField& 
   } else if (s.kind_index == 3) {
     ts.push_back(bot(Team::Enemy, ox, oy, w));
     if (s.friend_between) {
-      ts.push_back(bot(Team::Friend, expert.x + 0.5 * (ox - expert.x),
-                       expert.y + 0.5 * (oy - expert.y), w));
+      ts.push_back(
+          bot(Team::Friend, expert.x + 0.5 * (ox - expert.x), expert.y + 0.5 * (oy - expert.y), w));
     }
   }
   vials.set_vials(vs);
@@ -249,16 +241,16 @@ void test_expert_follows_the_table() {
   // them); objects ahead left in place, far enough that the expert neither
   // reaches the vial nor turns off the enemy within the 2 s.
   const Scene scenes[kTask3Classes] = {
-      {0, 0.0, 5.0, true},           // none visible
-      {1, deg(25), 5.0, true},       // vial ACW
-      {1, 0.0, 10.0, false},         // vial ahead
-      {1, -deg(25), 5.0, true},      // vial CW
-      {2, deg(25), 5.0, true},       // friend ACW
-      {2, 0.0, 5.0, true},           // friend ahead
-      {2, -deg(25), 5.0, true},      // friend CW
-      {3, deg(25), 5.0, true},       // enemy ACW
-      {3, 0.0, 6.0, false},          // enemy ahead
-      {3, -deg(25), 5.0, true},      // enemy CW
+      {0, 0.0, 5.0, true},       // none visible
+      {1, deg(25), 5.0, true},   // vial ACW
+      {1, 0.0, 10.0, false},     // vial ahead
+      {1, -deg(25), 5.0, true},  // vial CW
+      {2, deg(25), 5.0, true},   // friend ACW
+      {2, 0.0, 5.0, true},       // friend ahead
+      {2, -deg(25), 5.0, true},  // friend CW
+      {3, deg(25), 5.0, true},   // enemy ACW
+      {3, 0.0, 6.0, false},      // enemy ahead
+      {3, -deg(25), 5.0, true},  // enemy CW
   };
   for (int k = 0; k < kTask3Classes; ++k) {
     const Task3Class& cl = task3_classes()[static_cast<std::size_t>(k)];
@@ -274,8 +266,8 @@ void test_expert_follows_the_table() {
         if (2 * r.correct > r.steps) ++scenes_ok;
       }
     }
-    std::printf("task 3 %-13s optimal \"%s\": the expert did it in %d/%d scripted runs\n",
-                cl.name, cl.optimal, scenes_ok, runs);
+    std::printf("task 3 %-13s optimal \"%s\": the expert did it in %d/%d scripted runs\n", cl.name,
+                cl.optimal, scenes_ok, runs);
     CHECK(scenes_ok == runs);
   }
 }
@@ -330,10 +322,5 @@ int main() {
   test_attention_order();
   test_expert_follows_the_table();
   test_never_fires_with_a_friend_in_line();
-  if (failures) {
-    std::fprintf(stderr, "%d check(s) failed\n", failures);
-    return EXIT_FAILURE;
-  }
-  std::printf("arena task 3: all checks passed\n");
-  return EXIT_SUCCESS;
+  return checks_exit_status("arena task 3");
 }

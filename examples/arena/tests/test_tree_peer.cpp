@@ -7,18 +7,10 @@
 #include <cstdio>
 #include <vector>
 
+#include "check.hpp"
 #include "tree_peer.hpp"
 
 using namespace arena;
-
-static int failures = 0;
-#define CHECK(cond)                                                                 \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                                   \
-    }                                                                               \
-  } while (0)
 
 namespace {
 
@@ -127,10 +119,5 @@ int main() {
   test_splits_only_on_the_relevant_channel();
   test_pruning_removes_splits_on_noise();
   test_unseen_label_and_ties();
-  if (failures) {
-    std::fprintf(stderr, "%d check(s) failed\n", failures);
-    return 1;
-  }
-  std::printf("tree peer: all checks passed\n");
-  return 0;
+  return checks_exit_status("tree peer");
 }

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "check.hpp"
 #include "expert.hpp"
 #include "features.hpp"
 #include "imitator.hpp"
@@ -15,15 +16,6 @@
 #include "world.hpp"
 
 using namespace arena;
-
-static int failures = 0;
-#define CHECK(cond)                                                                 \
-  do {                                                                              \
-    if (!(cond)) {                                                                  \
-      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
-      ++failures;                                                                   \
-    }                                                                               \
-  } while (0)
 
 namespace {
 
@@ -214,10 +206,5 @@ int main() {
   test_labels();
   test_expert1();
   test_expert2();
-  if (failures) {
-    std::fprintf(stderr, "%d check(s) failed\n", failures);
-    return EXIT_FAILURE;
-  }
-  std::printf("arena world: all checks passed\n");
-  return EXIT_SUCCESS;
+  return checks_exit_status("arena world");
 }
