@@ -183,27 +183,15 @@ std::string hex(std::uint64_t v) {
   return buf;
 }
 
-// COIL's, the peer's and the tree's scores over some trials of one task;
-// Sum is that task's summary (Hist1, Sum2 or Sum3).
-template <class Sum>
-struct LearnerSums {
-  Sum coil, peer, tree;
-};
-
 // Sums the trials that `keep` accepts, in their order, so that the means
 // are those the tables print.
 template <class Sum, class Trial, class Keep>
 LearnerSums<Sum> sum_learners(const std::vector<Trial>& trials, Keep keep) {
   LearnerSums<Sum> s;
   for (const Trial& t : trials) {
-    if (!keep(t)) continue;
-    s.coil.add(t.coil);
-    s.peer.add(t.peer);
-    s.tree.add(t.tree);
+    if (keep(t)) s.add(t);
   }
-  s.coil.finish();
-  s.peer.finish();
-  s.tree.finish();
+  s.finish();
   return s;
 }
 

@@ -139,26 +139,21 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                 info.channels.perception.distance ? "distance (the attended vial's band)" : "");
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %7s   %-22s\n", "Tactic", "learner", "100", "75",
                "50", "25", "0", "mean", "paper: 100 75 50 25 0");
-  Hist1 tc, tp, tt;
+  LearnerSums<Hist1> total;
   int paper_total[5] = {0, 0, 0, 0, 0};
   double vpm_i = 0, vpm_e = 0;
   int demo_vials = 0;
   for (Tactic t : info.tactics) {
-    Hist1 hc, hp, ht;
+    LearnerSums<Hist1> s;
     for (const Trial1* x : of_tactic(trials, t)) {
-      hc.add(x->coil);
-      hp.add(x->peer);
-      ht.add(x->tree);
-      tc.add(x->coil);
-      tp.add(x->peer);
-      tt.add(x->tree);
+      s.add(*x);
+      total.add(*x);
       vpm_i += x->imitator_per_min;
       vpm_e += x->expert_per_min;
       demo_vials += x->demo_vials;
     }
-    hc.finish();
-    hp.finish();
-    ht.finish();
+    s.finish();
+    const Hist1 &hc = s.coil, &hp = s.peer, &ht = s.tree;
     const int* pp = kPaper1[tactic_index(t)];
     for (int i = 0; i < 5; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n",
@@ -172,9 +167,8 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                  num(ht.count[1]).c_str(), num(ht.count[2]).c_str(), num(ht.count[3]).c_str(),
                  num(ht.count[4]).c_str(), num(ht.mean).c_str());
   }
-  tc.finish();
-  tp.finish();
-  tt.finish();
+  total.finish();
+  const Hist1 &tc = total.coil, &tp = total.peer, &tt = total.tree;
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
                num(tc.count[0]).c_str(), num(tc.count[1]).c_str(), num(tc.count[2]).c_str(),
                num(tc.count[3]).c_str(), num(tc.count[4]).c_str(), num(tc.mean).c_str(),
@@ -217,20 +211,16 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                     : "");
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %7s   %-27s\n", "Tactic", "learner", "G", "S", "T",
                "B", "mean", "paper: G   S   T   B  mean");
-  Sum2 tc, tp, tt;
+  LearnerSums<Sum2> total;
   double paper_total[5] = {0, 0, 0, 0, 0};
   double demo_secs = 0;
   Tally demo, ei, ee, plain;
   double line_coil = 0, line_peer = 0, line_tree = 0;
   for (Tactic t : info.tactics) {
-    Sum2 c, p, tr;
+    LearnerSums<Sum2> s;
     for (const Trial2* x : of_tactic(trials, t)) {
-      c.add(x->coil);
-      p.add(x->peer);
-      tr.add(x->tree);
-      tc.add(x->coil);
-      tp.add(x->peer);
-      tt.add(x->tree);
+      s.add(*x);
+      total.add(*x);
       demo_secs += x->c.demo_seconds;
       demo.enemies_down += x->demo.enemies_down;
       demo.friend_hits += x->demo.friend_hits;
@@ -248,9 +238,8 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
       line_peer += x->line_fire_peer;
       line_tree += x->line_fire_tree;
     }
-    c.finish();
-    p.finish();
-    tr.finish();
+    s.finish();
+    const Sum2 &c = s.coil, &p = s.peer, &tr = s.tree;
     const double* pp = kPaper2[tactic_index(t)];
     for (int i = 0; i < 4; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", tactic_name(t),
@@ -262,9 +251,8 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "tree", num(tr.g).c_str(),
                  num(tr.s).c_str(), num(tr.t).c_str(), num(tr.b).c_str(), num(tr.mean).c_str());
   }
-  tc.finish();
-  tp.finish();
-  tt.finish();
+  total.finish();
+  const Sum2 &tc = total.coil, &tp = total.peer, &tt = total.tree;
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", "Total", "COIL",
                num(tc.g).c_str(), num(tc.s).c_str(), num(tc.t).c_str(), num(tc.b).c_str(),
                num(tc.mean).c_str(), num(paper_total[0]).c_str(), num(paper_total[1]).c_str(),
@@ -325,31 +313,25 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
   header(out, info);
   contexts_note(out, info, trials, "");
   std::fprintf(out, "%-7s %-7s %7s %6s\n", "Tactic", "learner", "mean", "100%");
-  Sum3 tc, tp, tt;
+  LearnerSums<Sum3> total;
   auto row = [&](const char* tactic, const char* who, const Sum3& s) {
     std::fprintf(out, "%-7s %-7s %6s%% %6s\n", tactic, who, num(s.mean).c_str(),
                  num(s.full).c_str());
   };
   for (Tactic t : info.tactics) {
-    Sum3 c, p, tr;
+    LearnerSums<Sum3> s;
     for (const Trial3* x : of_tactic(trials, t)) {
-      c.add(x->coil);
-      p.add(x->peer);
-      tr.add(x->tree);
-      tc.add(x->coil);
-      tp.add(x->peer);
-      tt.add(x->tree);
+      s.add(*x);
+      total.add(*x);
     }
-    c.finish();
-    p.finish();
-    tr.finish();
+    s.finish();
+    const Sum3 &c = s.coil, &p = s.peer, &tr = s.tree;
     row(tactic_name(t), "COIL", c);
     row("", "peer", p);
     row("", "tree", tr);
   }
-  tc.finish();
-  tp.finish();
-  tt.finish();
+  total.finish();
+  const Sum3 &tc = total.coil, &tp = total.peer, &tt = total.tree;
   row("Total", "COIL", tc);
   row("", "peer", tp);
   row("", "tree", tt);

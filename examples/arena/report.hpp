@@ -54,6 +54,24 @@ struct Sum3 {
   void finish();
 };
 
+// One summary (Hist1, Sum2 or Sum3) for each of the three learners, fed
+// trial by trial so that the sums run in the order the tables list them.
+template <class Sum>
+struct LearnerSums {
+  Sum coil, peer, tree;
+  template <class Trial>
+  void add(const Trial& t) {
+    coil.add(t.coil);
+    peer.add(t.peer);
+    tree.add(t.tree);
+  }
+  void finish() {
+    coil.finish();
+    peer.finish();
+    tree.finish();
+  }
+};
+
 void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>& trials);
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials);
 // TABLE T3 (no paper column: the paper had no Task 3).
