@@ -81,51 +81,27 @@ int main(int argc, char** argv) {
         throw std::runtime_error("cannot write " + o.dump);
       }
     };
-    if (do1) {
+    // One task's trials, every tactic in turn, numbered on from the last
+    // task's so that --svg-trial counts across tasks; the trial asked for
+    // is drawn and its paths dropped.
+    auto run_task = [&](int task, auto run_trial, auto& trials, auto title) {
       for (Tactic tac : o.tactics) {
         for (int i = 0; i < o.trials; ++i, ++global) {
           const bool rec = want_svg(global);
-          t1.push_back(run_trial1(o.cfg, tac, i, trial_seed(o.seed, 1, tac, i), rec));
+          trials.push_back(run_trial(o.cfg, tac, i, trial_seed(o.seed, task, tac, i), rec));
           if (rec) {
-            draw(t1.back().c.paths, 1, title1(t1.back()));
-            t1.back().c.paths = Paths{};
+            draw(trials.back().c.paths, task, title(trials.back()));
+            trials.back().c.paths = Paths{};
             drawn = global;
             svg_done = true;
           }
-          bar.tick(std::string("task 1 ") + tactic_name(tac));
+          bar.tick("task " + std::to_string(task) + " " + tactic_name(tac));
         }
       }
-    }
-    if (do2) {
-      for (Tactic tac : o.tactics) {
-        for (int i = 0; i < o.trials; ++i, ++global) {
-          const bool rec = want_svg(global);
-          t2.push_back(run_trial2(o.cfg, tac, i, trial_seed(o.seed, 2, tac, i), rec));
-          if (rec) {
-            draw(t2.back().c.paths, 2, title2(t2.back()));
-            t2.back().c.paths = Paths{};
-            drawn = global;
-            svg_done = true;
-          }
-          bar.tick(std::string("task 2 ") + tactic_name(tac));
-        }
-      }
-    }
-    if (do3) {
-      for (Tactic tac : o.tactics) {
-        for (int i = 0; i < o.trials; ++i, ++global) {
-          const bool rec = want_svg(global);
-          t3.push_back(run_trial3(o.cfg, tac, i, trial_seed(o.seed, 3, tac, i), rec));
-          if (rec) {
-            draw(t3.back().c.paths, 3, title3(t3.back()));
-            t3.back().c.paths = Paths{};
-            drawn = global;
-            svg_done = true;
-          }
-          bar.tick(std::string("task 3 ") + tactic_name(tac));
-        }
-      }
-    }
+    };
+    if (do1) run_task(1, run_trial1, t1, title1);
+    if (do2) run_task(2, run_trial2, t2, title2);
+    if (do3) run_task(3, run_trial3, t3, title3);
     bar.done();
     if ((!o.svg.empty() || !o.dump.empty()) && !svg_done) {
       std::fprintf(stderr, "coil-arena: --svg-trial %d is past the run's %d trials\n", o.svg_trial,
