@@ -23,25 +23,18 @@ target_link_libraries(coil-arena PRIVATE coil_arena_bots)
 target_compile_options(coil-arena PRIVATE ${COIL_WARNINGS})
 
 # Tests (registered when the project's tests are on).
-add_executable(arena_test_scoring tests/test_scoring.cpp)
-target_link_libraries(arena_test_scoring PRIVATE coil_arena_sim)
-target_compile_options(arena_test_scoring PRIVATE ${COIL_WARNINGS})
-
-add_executable(arena_test_world tests/test_world.cpp)
-target_link_libraries(arena_test_world PRIVATE coil_arena_bots)
-target_compile_options(arena_test_world PRIVATE ${COIL_WARNINGS})
-
-add_executable(arena_test_tree_peer tests/test_tree_peer.cpp)
-target_link_libraries(arena_test_tree_peer PRIVATE coil_arena_sim)
-target_compile_options(arena_test_tree_peer PRIVATE ${COIL_WARNINGS})
-
-add_executable(arena_test_distractors tests/test_distractors.cpp)
-target_link_libraries(arena_test_distractors PRIVATE coil_arena_bots)
-target_compile_options(arena_test_distractors PRIVATE ${COIL_WARNINGS})
-
-add_executable(arena_test_task3 tests/test_task3.cpp)
-target_link_libraries(arena_test_task3 PRIVATE coil_arena_bots)
-target_compile_options(arena_test_task3 PRIVATE ${COIL_WARNINGS})
+# An arena test: tests/test_<name>.cpp linked with `lib` (the simulation
+# alone where the test needs no libcoil), with the project's warnings.
+function(arena_test name lib)
+  add_executable(arena_test_${name} tests/test_${name}.cpp)
+  target_link_libraries(arena_test_${name} PRIVATE ${lib})
+  target_compile_options(arena_test_${name} PRIVATE ${COIL_WARNINGS})
+endfunction()
+arena_test(scoring coil_arena_sim)
+arena_test(world coil_arena_bots)
+arena_test(tree_peer coil_arena_sim)
+arena_test(distractors coil_arena_bots)
+arena_test(task3 coil_arena_bots)
 
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
