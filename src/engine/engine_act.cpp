@@ -31,10 +31,32 @@ Engine::Decided Engine::decide(const Label* perception, std::uint64_t* rng, Sele
       if (!has_decision_) return Decided::no_match;
       std::memcpy(sel->actions, act_actions_, as.channel_count);
       return Decided::held;
-    case COIL_NO_MATCH_RANDOM:
-      for (std::uint32_t k = 0; k < as.channel_count; ++k)
-        sel->actions[k] = static_cast<Label>(random_below(*rng, as.slots[k].label_count));
+    case COIL_NO_MATCH_RANDOM: {
+      // Never every channel at rest: act mode repeats a decision while the
+      // state holds, so an embodied bot that drew rest in a state it never
+      // saw would stand there forever (seen in Minetest).  When the draw is
+      // all rest, one channel that has another label takes one of those.
+      bool moves = false;
+      std::uint32_t movable = 0;
+      for (std::uint32_t k = 0; k < as.channel_count; ++k) {
+        const ChannelSlot& c = as.slots[k];
+        sel->actions[k] = static_cast<Label>(random_below(*rng, c.label_count));
+        moves = moves || sel->actions[k] != c.rest_index;
+        movable += c.label_count > 1;
+      }
+      if (!moves && movable > 0) {
+        std::uint32_t pick = static_cast<std::uint32_t>(random_below(*rng, movable));
+        for (std::uint32_t k = 0; k < as.channel_count; ++k) {
+          const ChannelSlot& c = as.slots[k];
+          if (c.label_count < 2 || pick-- != 0) continue;
+          const std::uint32_t other =
+              static_cast<std::uint32_t>(random_below(*rng, c.label_count - 1));
+          sel->actions[k] = static_cast<Label>(other < c.rest_index ? other : other + 1);
+          break;
+        }
+      }
       return Decided::random;
+    }
     default:
       return Decided::no_match;
   }

@@ -624,12 +624,19 @@ static void test_no_match_random(void** state) {
     }
     snapshot_free(&s);
   }
-  /* Different seeds give different actions (over enough seeds). */
+  /* Different seeds give different actions (over enough seeds), and never
+   * both channels at rest (0): an embodied bot would stand in an unseen
+   * state for ever, since act mode repeats a decision while the state
+   * holds.  Uniform draws would give rest 1 time in 9 (14 of these 128). */
   for (uint64_t seed = 1; seed <= 32; ++seed) {
     coil_t* h = fresh(COIL_NO_MATCH_RANDOM, seed);
     double x[2];
     (void)query1(h, 1.0, x);
     if (x[0] != first[2][0] || x[1] != first[2][1]) ++distinct;
+    for (int i = 0; i < 4; ++i) {
+      (void)query1(h, bearings[i], x);
+      assert_false(x[0] == 0.0 && x[1] == 0.0);
+    }
     assert_ok(h, coil_destroy(h));
   }
   assert_true(distinct > 0);
