@@ -49,44 +49,43 @@ void JsonWriter::str(const std::string& s) {
   std::fputc('"', out_);
 }
 
-void JsonWriter::begin_object(const char* key) {
+void JsonWriter::open(const char* key, char bracket) {
   sep(key);
-  std::fputc('{', out_);
+  std::fputc(bracket, out_);
   first_.push_back(true);
   ++depth_;
 }
 
-void JsonWriter::end_object() {
+void JsonWriter::close(char bracket) {
   first_.pop_back();
   --depth_;
   std::fputc('\n', out_);
   for (int i = 0; i < depth_; ++i) std::fputs("  ", out_);
-  std::fputc('}', out_);
-  if (depth_ == 0) std::fputc('\n', out_);
+  std::fputc(bracket, out_);
 }
 
-void JsonWriter::begin_array(const char* key) {
-  sep(key);
-  std::fputc('[', out_);
-  first_.push_back(true);
-  ++depth_;
-}
-
-void JsonWriter::end_array() {
-  first_.pop_back();
-  --depth_;
-  std::fputc('\n', out_);
-  for (int i = 0; i < depth_; ++i) std::fputs("  ", out_);
-  std::fputc(']', out_);
-}
-
-void JsonWriter::value(double v) {
-  sep(nullptr);
+void JsonWriter::number(double v) {
   if (!std::isfinite(v)) {
     std::fputs("null", out_);
   } else {
     std::fprintf(out_, "%.10g", v);
   }
+}
+
+void JsonWriter::begin_object(const char* key) { open(key, '{'); }
+
+void JsonWriter::end_object() {
+  close('}');
+  if (depth_ == 0) std::fputc('\n', out_);
+}
+
+void JsonWriter::begin_array(const char* key) { open(key, '['); }
+
+void JsonWriter::end_array() { close(']'); }
+
+void JsonWriter::value(double v) {
+  sep(nullptr);
+  number(v);
 }
 
 void JsonWriter::value(const std::string& v) {
@@ -96,11 +95,7 @@ void JsonWriter::value(const std::string& v) {
 
 void JsonWriter::field(const char* key, double v) {
   sep(key);
-  if (!std::isfinite(v)) {
-    std::fputs("null", out_);
-  } else {
-    std::fprintf(out_, "%.10g", v);
-  }
+  number(v);
 }
 
 void JsonWriter::field(const char* key, int v) {

@@ -31,6 +31,12 @@ class JsonWriter {
  private:
   void sep(const char* key);
   void str(const std::string& s);
+  // A number as JSON has it: %.10g, or null where it is not finite.
+  void number(double v);
+  // An object's or an array's brackets; only the outermost object ends
+  // the line after it.
+  void open(const char* key, char bracket);
+  void close(char bracket);
   std::FILE* out_;
   std::vector<bool> first_{true};
   int depth_ = 0;
