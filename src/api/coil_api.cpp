@@ -74,20 +74,28 @@ void* default_alloc(void*, size_t size, size_t align) {
 }
 void default_free(void*, void* p, size_t, size_t) { std::free(p); }
 
+// A caller's optional output array inside a struct (`field`, with
+// `field`_capacity beside it): NULL with a capacity, or too small for the
+// `needed` elements (`what`), is refused with a sentence naming the field.
+coil_status check_out_array(ErrorText& error, const char* fn, const void* array,
+                            std::uint32_t capacity, std::uint32_t needed, const char* field,
+                            const char* what) {
+  if (array == nullptr && capacity != 0)
+    return error.set(COIL_ERR_NULL_ARGUMENT, "{}: {} is NULL but {}_capacity is {}", fn, field,
+                     field, capacity);
+  if (array != nullptr && capacity < needed)
+    return error.set(COIL_ERR_BUFFER_TOO_SMALL, "{}: {}_capacity is {} but there are {} {}", fn,
+                     field, capacity, needed, what);
+  return COIL_OK;
+}
+
 coil_status check_decision(ErrorText& error, const char* fn, const coil_decision* d,
                            std::uint32_t actions) {
   if (coil_status s = check_struct_size(d, d->struct_size, kDecisionV1, sizeof(coil_decision),
                                         "decision->", "coil_decision", error, fn))
     return s;
-  if (d->actions == nullptr && d->actions_capacity != 0)
-    return error.set(COIL_ERR_NULL_ARGUMENT,
-                     "{}: decision->actions is NULL but decision->actions_capacity is {}", fn,
-                     d->actions_capacity);
-  if (d->actions != nullptr && d->actions_capacity < actions)
-    return error.set(COIL_ERR_BUFFER_TOO_SMALL,
-                     "{}: decision->actions_capacity is {} but there are {} action channels", fn,
-                     d->actions_capacity, actions);
-  return COIL_OK;
+  return check_out_array(error, fn, d->actions, d->actions_capacity, actions, "decision->actions",
+                         "action channels");
 }
 
 // Reads the caller's channel array with channels[0].struct_size as the
@@ -198,16 +206,8 @@ coil_status check_item_out(const Engine& e, const coil_item_info* out, const cha
   if (coil_status s = check_struct_size(out, out->struct_size, kItemInfoV1, sizeof(coil_item_info),
                                         "out->", "coil_item_info", err, fn))
     return s;
-  const std::uint32_t channels = e.channels().count();
-  if (out->prototype == nullptr && out->prototype_capacity != 0)
-    return err.set(COIL_ERR_NULL_ARGUMENT,
-                   "{}: out->prototype is NULL but out->prototype_capacity is {}", fn,
-                   out->prototype_capacity);
-  if (out->prototype != nullptr && out->prototype_capacity < channels)
-    return err.set(COIL_ERR_BUFFER_TOO_SMALL,
-                   "{}: out->prototype_capacity is {} but there are {} channels", fn,
-                   out->prototype_capacity, channels);
-  return COIL_OK;
+  return check_out_array(err, fn, out->prototype, out->prototype_capacity, e.channels().count(),
+                         "out->prototype", "channels");
 }
 
 }  // namespace
