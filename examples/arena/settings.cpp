@@ -88,8 +88,8 @@ const Field kFields[] = {
 #undef ARENA_KNOB
 #undef ARENA_KNOB_ENUM
 
-const char* const kChannels[] = {"rotation", "motion",         "bearing", "firing", "affiliation",
-                                 "distance", "friend_in_line", "kind"};
+const char* const kChannels[] = {"rotation",    "motion",   "bearing",        "firing",
+                                 "affiliation", "distance", "friend_in_line", "kind"};
 
 // distractor0, distractor1 ... (--distractors K).
 bool is_distractor_name(const std::string& ch) {

@@ -86,11 +86,11 @@ bool write_svg(const std::string& file, const WorldParams& w, const Paths& paths
                "following; orange: imitator acting alone; grey dashed: expert alone in the same "
                "world; dots mark starts</text>\n",
                kMargin, ly);
-  std::fprintf(
-      f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">%s</text>\n", kMargin, ly + 20,
-      task == 1   ? "green: health vials"
-      : task == 2 ? "blue: friends, red: enemies (at the start); x: hits"
-                  : "green: health vials; blue: friends, red: enemies (at the start); x: hits");
+  std::fprintf(f, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"13\">%s</text>\n", kMargin, ly + 20,
+               task == 1 ? "green: health vials"
+               : task == 2
+                   ? "blue: friends, red: enemies (at the start); x: hits"
+                   : "green: health vials; blue: friends, red: enemies (at the start); x: hits");
   std::string t;
   for (char c : title) {
     if (c == '<')

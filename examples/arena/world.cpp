@@ -81,9 +81,9 @@ bool set_world_param(WorldParams& p, const std::string& name, const std::string&
     }
     bool ok = p.width > 2 * p.bot_radius && p.height > 2 * p.bot_radius && p.sensor_hz > 0 &&
               p.physics_hz > 0 && p.physics_substeps >= 1 && p.view_half_angle > 0 &&
-              p.ahead_half_angle >= 0 && p.turn_rate > 0 && p.demo_seconds > 0 && p.task3_seconds > 0 &&
-              p.act_seconds >= 0 && p.friends >= 0 && p.enemies >= 1 && p.hits_to_down >= 1 &&
-              p.fire_rate > 0;
+              p.ahead_half_angle >= 0 && p.turn_rate > 0 && p.demo_seconds > 0 &&
+              p.task3_seconds > 0 && p.act_seconds >= 0 && p.friends >= 0 && p.enemies >= 1 &&
+              p.hits_to_down >= 1 && p.fire_rate > 0;
     if (!ok && error) *error = "world parameter " + name + "=" + value + " is out of range";
     return ok;
   }

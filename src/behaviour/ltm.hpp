@@ -14,7 +14,7 @@ namespace coil {
 
 struct Item {
   std::uint32_t id;  // from 1 (0 is COIL_NO_ITEM), unique among the items held
-  bool motivation;  // perception started first; else an Expectation
+  bool motivation;   // perception started first; else an Expectation
   Span a_span;
   Span p_span;
   const double* a;  // A-prototype

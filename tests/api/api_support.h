@@ -398,16 +398,15 @@ static inline void print_items(const coil_t* h, const char* title) {
     coil_item_info it = item_info_into(means, 64);
     assert_ok(h, coil_item_get(h, i, &it));
     printf("  item %u (id %u) %-11s I=%.4f support=%u r_a=%.4f r_p=%.4f t=%.1f  ", i, it.id,
-           kinds[it.kind == COIL_ITEM_EXPECTATION], it.mutual_information, it.support,
-           it.radius_a, it.radius_p, it.created_at);
+           kinds[it.kind == COIL_ITEM_EXPECTATION], it.mutual_information, it.support, it.radius_a,
+           it.radius_p, it.created_at);
     for (uint32_t c = 0; c < it.prototype_count; ++c) {
       const char* name = "?";
       (void)coil_channel_get_name(h, c, &name);
       if (isnan(means[c]))
         printf(" %s=-", name);
       else
-        printf(" %s=%.3g%s", name, means[c],
-               ((it.a_span | it.p_span) >> c) & 1 ? "" : "(?)");
+        printf(" %s=%.3g%s", name, means[c], ((it.a_span | it.p_span) >> c) & 1 ? "" : "(?)");
     }
     printf("\n");
   }

@@ -262,8 +262,7 @@ static void test_allocator_returns_null(void** state) {
   counting_init(&c, "null");
   config_with(&config, &c);
   c.fail_at = 1;
-  assert_fails(NULL, coil_create(&config, ch, T1_CHANNELS, &h), COIL_ERR_OUT_OF_MEMORY,
-               "alloc");
+  assert_fails(NULL, coil_create(&config, ch, T1_CHANNELS, &h), COIL_ERR_OUT_OF_MEMORY, "alloc");
   assert_null(h);
   assert_balanced(&c);
   assert_ok(NULL, coil_create(&config, ch, T1_CHANNELS, &h));
@@ -400,16 +399,17 @@ static void zero_allocations(int32_t no_match_policy, int32_t mi_measure) {
     print_error("%lu calls to malloc and friends during the window\n", mallocs);
     fail();
   }
-  printf("  %llu ticks, %llu A-events, %llu MI runs, %llu decisions: 0 allocator calls, "
-         "%s\n",
-         (unsigned long long)(after.ticks - before.ticks),
-         (unsigned long long)(after.a_events - before.a_events),
-         (unsigned long long)(after.mi_runs - before.mi_runs),
-         (unsigned long long)(after.decisions - before.decisions),
+  printf(
+      "  %llu ticks, %llu A-events, %llu MI runs, %llu decisions: 0 allocator calls, "
+      "%s\n",
+      (unsigned long long)(after.ticks - before.ticks),
+      (unsigned long long)(after.a_events - before.a_events),
+      (unsigned long long)(after.mi_runs - before.mi_runs),
+      (unsigned long long)(after.decisions - before.decisions),
 #ifdef COIL_TEST_COUNT_MALLOC
-         "0 malloc calls"
+      "0 malloc calls"
 #else
-         "malloc not counted (sanitizer build)"
+      "malloc not counted (sanitizer build)"
 #endif
   );
   assert_ok(h, coil_destroy(h));

@@ -132,10 +132,9 @@ static void test_null_set_up(void** state) {
     assert_null(out);
     memcpy(bad, ch, sizeof bad);
     bad[2].labels = NULL;
-    assert_fails(NULL, coil_create(NULL, bad, T1_CHANNELS, &out), COIL_ERR_NULL_ARGUMENT,
+    assert_fails(NULL, coil_create(NULL, bad, T1_CHANNELS, &out), COIL_ERR_NULL_ARGUMENT, "labels");
+    assert_fails(NULL, coil_memory_estimate(NULL, bad, T1_CHANNELS, &bytes), COIL_ERR_NULL_ARGUMENT,
                  "labels");
-    assert_fails(NULL, coil_memory_estimate(NULL, bad, T1_CHANNELS, &bytes),
-                 COIL_ERR_NULL_ARGUMENT, "labels");
     memcpy(bad, ch, sizeof bad);
     bad[2].label_names = names;
     assert_fails(NULL, coil_create(NULL, bad, T1_CHANNELS, &out), COIL_ERR_NULL_ARGUMENT,
@@ -295,8 +294,8 @@ static void test_struct_size(void** state) {
     assert_fails(NULL, coil_create(&config, ch, T1_CHANNELS, &out), COIL_ERR_STRUCT_SIZE,
                  "config->struct_size");
     assert_null(out);
-    assert_fails(NULL, coil_memory_estimate(&config, ch, T1_CHANNELS, &bytes),
-                 COIL_ERR_STRUCT_SIZE, "config->struct_size");
+    assert_fails(NULL, coil_memory_estimate(&config, ch, T1_CHANNELS, &bytes), COIL_ERR_STRUCT_SIZE,
+                 "config->struct_size");
     task1_channels(ch, COIL_SCALE_NOMINAL);
     ch[1].struct_size = def_small[i];
     out = SENTINEL;
@@ -363,8 +362,8 @@ static void test_struct_size(void** state) {
                    "decision->struct_size");
 
       memset(&t, 0, sizeof t);
-      t.struct_size = i == 0 ? 0u : (uint32_t)offsetof(coil_policy_table,
-                                                       runner_up_mutual_information);
+      t.struct_size =
+          i == 0 ? 0u : (uint32_t)offsetof(coil_policy_table, runner_up_mutual_information);
       t.row_capacity = 0;
       assert_fails(h, coil_policy_get(h, &t), COIL_ERR_STRUCT_SIZE, "table->struct_size");
       assert_int_equal(t.row_count, 0); /* nothing written */
@@ -397,12 +396,12 @@ static void test_struct_size(void** state) {
 
 /* coil_create and coil_memory_estimate both refuse `ch` with `status` and a
  * sentence naming `word`; coil_create leaves *out NULL. */
-#define assert_bad_channels(ch, count, status, word)                                \
-  do {                                                                              \
-    coil_t* bad_out_ = SENTINEL;                                                    \
-    uint64_t bad_bytes_ = 0;                                                        \
-    assert_fails(NULL, coil_create(NULL, (ch), (count), &bad_out_), (status), (word)); \
-    assert_null(bad_out_);                                                          \
+#define assert_bad_channels(ch, count, status, word)                                              \
+  do {                                                                                            \
+    coil_t* bad_out_ = SENTINEL;                                                                  \
+    uint64_t bad_bytes_ = 0;                                                                      \
+    assert_fails(NULL, coil_create(NULL, (ch), (count), &bad_out_), (status), (word));            \
+    assert_null(bad_out_);                                                                        \
     assert_fails(NULL, coil_memory_estimate(NULL, (ch), (count), &bad_bytes_), (status), (word)); \
   } while (0)
 
@@ -423,8 +422,8 @@ static void test_bad_channels(void** state) {
   /* More than 64. */
   for (int i = 0; i < 65; ++i) {
     snprintf(names[i], sizeof names[i], "c%d", i);
-    many[i] = channel_def(i == 0 ? COIL_KIND_ACTION : COIL_KIND_PERCEPTION, names[i], kMoves, 3,
-                          0.0);
+    many[i] =
+        channel_def(i == 0 ? COIL_KIND_ACTION : COIL_KIND_PERCEPTION, names[i], kMoves, 3, 0.0);
   }
   assert_bad_channels(many, 65, COIL_ERR_INVALID_ARGUMENT, "channel_count");
   /* 64 is fine. */
@@ -820,7 +819,7 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   const char* name = NULL;
   const double bad_values[] = {NAN, -NAN, INFINITY, -INFINITY};
   const double bad_times[] = {last_t, last_t - 0.05, last_t - 1e6, nextafter(last_t, -INFINITY),
-                              NAN, INFINITY, -INFINITY};
+                              NAN,    INFINITY,      -INFINITY};
 
   memset(&d, 0, sizeof d);
   d.struct_size = (uint32_t)sizeof d;
@@ -846,8 +845,7 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   }
   d.actions = short_actions;
   d.actions_capacity = 1;
-  assert_fails(h, coil_step(h, last_t + 1.0, &d), COIL_ERR_BUFFER_TOO_SMALL,
-               "actions_capacity");
+  assert_fails(h, coil_step(h, last_t + 1.0, &d), COIL_ERR_BUFFER_TOO_SMALL, "actions_capacity");
   d.struct_size = 0;
   assert_fails(h, coil_step(h, last_t + 1.0, &d), COIL_ERR_STRUCT_SIZE, "struct_size");
   d.struct_size = (uint32_t)sizeof d;
@@ -874,8 +872,7 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   perception[0] = 1.0;
   d.actions = short_actions;
   d.actions_capacity = 1;
-  assert_fails(h, coil_query(h, perception, 1, &d), COIL_ERR_BUFFER_TOO_SMALL,
-               "actions_capacity");
+  assert_fails(h, coil_query(h, perception, 1, &d), COIL_ERR_BUFFER_TOO_SMALL, "actions_capacity");
   d.struct_size = (uint32_t)sizeof d - 1;
   assert_fails(h, coil_query(h, perception, 1, &d), COIL_ERR_STRUCT_SIZE, "struct_size");
 

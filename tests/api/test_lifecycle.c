@@ -681,8 +681,7 @@ static void on_log(void* user, int32_t level, const char* message) {
   log_record* r = (log_record*)user;
   if (r == NULL || r->magic != 0x106u) return;
   r->count++;
-  if (level < COIL_LOG_DEBUG || level > COIL_LOG_WARNING || message == NULL ||
-      message[0] == '\0') {
+  if (level < COIL_LOG_DEBUG || level > COIL_LOG_WARNING || message == NULL || message[0] == '\0') {
     r->bad++;
     return;
   }

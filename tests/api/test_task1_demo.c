@@ -44,13 +44,14 @@ static coil_t* learn(int32_t bearing_scale, const char* title) {
   memset(&st, 0, sizeof st);
   st.struct_size = (uint32_t)sizeof st;
   assert_ok(h, coil_stats_get(h, &st));
-  printf("%s: %.1f s, %llu ticks, %llu A-events (%llu cut), %llu P-events, %llu AP-events, "
-         "%llu candidates, %llu MI runs, %llu items (%llu merged)\n",
-         title, demo_now(&clock), (unsigned long long)st.ticks, (unsigned long long)st.a_events,
-         (unsigned long long)st.a_events_cut, (unsigned long long)st.p_events,
-         (unsigned long long)st.ap_events, (unsigned long long)st.candidates,
-         (unsigned long long)st.mi_runs, (unsigned long long)st.items,
-         (unsigned long long)st.items_merged);
+  printf(
+      "%s: %.1f s, %llu ticks, %llu A-events (%llu cut), %llu P-events, %llu AP-events, "
+      "%llu candidates, %llu MI runs, %llu items (%llu merged)\n",
+      title, demo_now(&clock), (unsigned long long)st.ticks, (unsigned long long)st.a_events,
+      (unsigned long long)st.a_events_cut, (unsigned long long)st.p_events,
+      (unsigned long long)st.ap_events, (unsigned long long)st.candidates,
+      (unsigned long long)st.mi_runs, (unsigned long long)st.items,
+      (unsigned long long)st.items_merged);
   print_items(h, title);
   print_policy(h, title);
   fflush(stdout);
@@ -62,9 +63,10 @@ static void expect(const coil_t* h, double bearing, double rotation, double moti
   double a[2] = {-9, -9};
   coil_decision d = query1(h, bearing, a);
   if (a[0] != rotation || a[1] != motion) {
-    print_error("bearing %g: expected \"%s\" (rotation %g, motion %g), got rotation %g motion %g "
-                "(%s, item %d)\n",
-                bearing, what, rotation, motion, a[0], a[1], kOutcome[d.outcome], d.item_id);
+    print_error(
+        "bearing %g: expected \"%s\" (rotation %g, motion %g), got rotation %g motion %g "
+        "(%s, item %d)\n",
+        bearing, what, rotation, motion, a[0], a[1], kOutcome[d.outcome], d.item_id);
     fail();
   }
   assert_true(d.outcome == COIL_OUTCOME_MATCHED);

@@ -28,11 +28,16 @@ enum : std::uint8_t {
   kFlagLog = 1u << 3,
   kFlagBudget = 1u << 4,
 };
-enum AllocMode : std::uint8_t { kAllocLibc = 0, kAllocCounting = 1, kAllocFails = 2, kAllocMisaligns = 3 };
+enum AllocMode : std::uint8_t {
+  kAllocLibc = 0,
+  kAllocCounting = 1,
+  kAllocFails = 2,
+  kAllocMisaligns = 3
+};
 
 constexpr unsigned kConfigBytes = 27;
 constexpr unsigned kChannelBytes = 5;
-constexpr std::uint8_t kOdd = 236;       // channel oddity bytes >= kOdd: an invalid field
+constexpr std::uint8_t kOdd = 236;        // channel oddity bytes >= kOdd: an invalid field
 constexpr std::uint8_t kConfigOdd = 232;  // config oddity bytes >= kConfigOdd: the same
 
 // Channel byte 0 (flags).
@@ -86,7 +91,6 @@ constexpr std::uint8_t kTimeNext = 192, kTimeSame = 208, kTimeBack = 216, kTimeN
 // 0; 232..239 struct_size too small; 240..247 actions NULL, capacity 0;
 // 248..251 actions NULL, capacity 3; 252..255 capacity one short.
 constexpr std::uint8_t kDecisionGood = 128, kDecisionSize0 = 224, kDecisionSmall = 232,
-                       kDecisionNoActions = 240, kDecisionNullActions = 248,
-                       kDecisionShort = 252;
+                       kDecisionNoActions = 240, kDecisionNullActions = 248, kDecisionShort = 252;
 
 }  // namespace fuzz::calls

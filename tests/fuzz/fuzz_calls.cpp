@@ -67,8 +67,10 @@ double label_value(unsigned set, unsigned k) {
   // Alternating signs around 0: 0, -1, 1, -2, 2, ...
   double alt = (k % 2 ? -1.0 : 1.0) * double((k + 1) / 2);
   switch (set) {
-    case 1: return alt;
-    case 2: return 0.5 * k;
+    case 1:
+      return alt;
+    case 2:
+      return 0.5 * k;
     case 3: {
       static const double v[] = {100.0, -1.0, 0.0, 1.0, -2.0, 2.0};
       return k < 6 ? v[k] : double(k);
@@ -81,7 +83,8 @@ double label_value(unsigned set, unsigned k) {
       static const double v[] = {0.0, DBL_MAX, -DBL_MAX, 1.0, -1.0, DBL_MAX / 2};
       return k < 6 ? v[k] : 1e300 * k;
     }
-    default: return double(k);
+    default:
+      return double(k);
   }
 }
 
@@ -133,33 +136,63 @@ void decode_config(Input& in, Setup& s) {
   if (odd < kConfigOdd) return;
   s.config_valid = false;
   switch (odd - kConfigOdd) {
-    case 0: c.struct_size = 8; break;
+    case 0:
+      c.struct_size = 8;
+      break;
     case 1:
       c.experimental[7] = 1;
       break;  // unused private storage
-    case 2: c.t_a = NAN; break;
-    case 3: c.stm_capacity = 0; break;
-    case 4: c.mtm_capacity = 1u << 21; break;
-    case 5: c.no_match_policy = -1; break;
+    case 2:
+      c.t_a = NAN;
+      break;
+    case 3:
+      c.stm_capacity = 0;
+      break;
+    case 4:
+      c.mtm_capacity = 1u << 21;
+      break;
+    case 5:
+      c.no_match_policy = -1;
+      break;
     case 6:
       c.experimental[0] = -INFINITY;
       break;  // kappa, written past the setter
-    case 7: c.timeline_capacity = 1; break;
-    case 8: c.max_span_channels = 65; break;
-    case 9: c.allocator.alloc = &Heap::alloc; break;  // alloc without free
-    case 10: c.log_level = 9; break;
-    case 11: c.min_a_subevent_seconds = -1; break;
+    case 7:
+      c.timeline_capacity = 1;
+      break;
+    case 8:
+      c.max_span_channels = 65;
+      break;
+    case 9:
+      c.allocator.alloc = &Heap::alloc;
+      break;  // alloc without free
+    case 10:
+      c.log_level = 9;
+      break;
+    case 11:
+      c.min_a_subevent_seconds = -1;
+      break;
     case 12:
       c.experimental[2] = 0.5;
       break;  // skip_universal_categories, not whole
     case 13:
       c.experimental[3] = 3;
       break;  // item_prototype
-    case 14: c.max_subevents_per_event = 0; break;
-    case 15: c.relevance_alpha = 1.5; break;
-    case 16: c.relevance_alpha = NAN; break;
-    case 17: c.max_relevant_channels = 0; break;
-    case 18: c.max_relevant_channels = 65; break;
+    case 14:
+      c.max_subevents_per_event = 0;
+      break;
+    case 15:
+      c.relevance_alpha = 1.5;
+      break;
+    case 16:
+      c.relevance_alpha = NAN;
+      break;
+    case 17:
+      c.max_relevant_channels = 0;
+      break;
+    case 18:
+      c.max_relevant_channels = 65;
+      break;
     case 19:
       c.struct_size = COIL_MAX_STRUCT_SIZE + 1;
       break;
@@ -217,38 +250,72 @@ void decode_channels(Input& in, Setup& s) {
       c.valid = false;
       switch (odd - kOdd) {
         case 0:
-          if (i > 0) std::snprintf(c.name, sizeof c.name, "%s", s.channels[0].name);
-          else c.valid = true;
+          if (i > 0)
+            std::snprintf(c.name, sizeof c.name, "%s", s.channels[0].name);
+          else
+            c.valid = true;
           break;
-        case 1: c.name[0] = '\0'; break;
-        case 2: d.name = nullptr; break;
-        case 3: std::memcpy(c.name, "\xC3\x28x", 4); break;  // not UTF-8
+        case 1:
+          c.name[0] = '\0';
+          break;
+        case 2:
+          d.name = nullptr;
+          break;
+        case 3:
+          std::memcpy(c.name, "\xC3\x28x", 4);
+          break;  // not UTF-8
         case 4:
           std::memset(c.name, 'n', 300);
           c.name[300] = '\0';
           break;
-        case 5: d.weight = 0.0; break;
-        case 6: d.weight = NAN; break;
-        case 7: d.labels = nullptr; break;
-        case 8: d.rest = 12345.678; break;
-        case 9:
-          if (count >= 2) c.labels[1] = c.labels[0];
-          else c.valid = true;
+        case 5:
+          d.weight = 0.0;
           break;
-        case 10: c.labels[0] = NAN; break;
-        case 11: d.kind = 7; break;
-        case 12: d.label_count = 0; break;
+        case 6:
+          d.weight = NAN;
+          break;
+        case 7:
+          d.labels = nullptr;
+          break;
+        case 8:
+          d.rest = 12345.678;
+          break;
+        case 9:
+          if (count >= 2)
+            c.labels[1] = c.labels[0];
+          else
+            c.valid = true;
+          break;
+        case 10:
+          c.labels[0] = NAN;
+          break;
+        case 11:
+          d.kind = 7;
+          break;
+        case 12:
+          d.label_count = 0;
+          break;
         case 13:
           c.labels.resize(256, 0.0);
           for (unsigned k = 0; k < 256; ++k) c.labels[k] = k;
           d.labels = c.labels.data();
           d.label_count = 256;
           break;
-        case 14: d.scale = 5; break;
-        case 15: d.weight = INFINITY; break;
-        case 16: d.role = 2; break;  // invalid for a perception channel only
-        case 17: d.struct_size = 4; break;
-        case 18: c.labels[count - 1] = INFINITY; break;
+        case 14:
+          d.scale = 5;
+          break;
+        case 15:
+          d.weight = INFINITY;
+          break;
+        case 16:
+          d.role = 2;
+          break;  // invalid for a perception channel only
+        case 17:
+          d.struct_size = 4;
+          break;
+        case 18:
+          c.labels[count - 1] = INFINITY;
+          break;
         default:
           if (d.label_names) {
             c.label_names[0] = nullptr;
@@ -404,8 +471,8 @@ bool item_id_exists(const Run& r, uint32_t id) {
 void check_decision(const Run& r, const coil_decision& d, const char* call, bool observe,
                     bool query) {
   uint32_t n = r.setup.actions;
-  FUZZ_REQUIRE(d.action_count == n, "%s: action_count %u, %u action channels", call,
-               d.action_count, n);
+  FUZZ_REQUIRE(d.action_count == n, "%s: action_count %u, %u action channels", call, d.action_count,
+               n);
   if (observe) {
     FUZZ_REQUIRE(d.outcome == COIL_OUTCOME_NONE && d.item_id == COIL_NO_ITEM,
                  "%s in observe mode: outcome %d item %u", call, d.outcome, d.item_id);
@@ -434,8 +501,8 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
   }
   if (d.actions == nullptr) return;
   for (uint32_t k = 0; k < n; ++k) {
-    FUZZ_REQUIRE(is_action_label(r, k, d.actions[k]), "%s: actions[%u] = %g is not a label",
-                 call, k, d.actions[k]);
+    FUZZ_REQUIRE(is_action_label(r, k, d.actions[k]), "%s: actions[%u] = %g is not a label", call,
+                 k, d.actions[k]);
     if (d.outcome == COIL_OUTCOME_NO_MATCH) {
       double rest = channel(r, r.action_globals[k]).def.rest;
       FUZZ_REQUIRE(d.actions[k] == rest, "%s: outcome %d but actions[%u] = %g, rest %g", call,
@@ -467,7 +534,7 @@ void build_config(Run& r) {
 bool create(Run& r, AllocMode mode) {
   Setup& s = r.setup;
   s.alloc = mode;
-  r.heap.mode = mode == kAllocFails ? Heap::kFails
+  r.heap.mode = mode == kAllocFails       ? Heap::kFails
                 : mode == kAllocMisaligns ? Heap::kMisaligns
                                           : Heap::kWorks;
   build_config(r);
@@ -475,8 +542,8 @@ bool create(Run& r, AllocMode mode) {
   bool valid = s.config_valid && s.channels_valid;
 
   uint64_t bytes = 0;
-  coil_status es = FUZZ_CALL(nullptr, coil_memory_estimate(r.config_arg, defs, s.channel_count,
-                                                           &bytes));
+  coil_status es =
+      FUZZ_CALL(nullptr, coil_memory_estimate(r.config_arg, defs, s.channel_count, &bytes));
   // A setup whose every field is in range may still be refused as a whole
   // (COIL_ERR_INVALID_ARGUMENT: one tick's worst-case work over the bound).
   FUZZ_REQUIRE(valid ? (es == COIL_OK || es == COIL_ERR_INVALID_ARGUMENT) : es != COIL_OK,
@@ -496,8 +563,8 @@ bool create(Run& r, AllocMode mode) {
       r.config.memory_budget = r.heap.limit;
       r.config_arg = &r.config;
     }
-    refuse_budget = r.config_arg != nullptr && r.config.memory_budget != 0 &&
-                    bytes > r.config.memory_budget;
+    refuse_budget =
+        r.config_arg != nullptr && r.config.memory_budget != 0 && bytes > r.config.memory_budget;
   }
   unsigned long calls_before = r.heap.alloc_calls;
   coil_t* h = reinterpret_cast<coil_t*>(&r);  // must be overwritten
@@ -593,8 +660,8 @@ void after_step(Run& r, coil_status s, const Snapshot& before, double t, Decisio
   FUZZ_REQUIRE(counters_grew(before.stats, now), "a counter of coil_stats went down in a step");
   FUZZ_REQUIRE(now.arena_high_water <= now.arena_bytes && now.arena_bytes_in_use <= now.arena_bytes,
                "stats: in use %llu, high water %llu, of %llu",
-               (unsigned long long)now.arena_bytes_in_use,
-               (unsigned long long)now.arena_high_water, (unsigned long long)now.arena_bytes);
+               (unsigned long long)now.arena_bytes_in_use, (unsigned long long)now.arena_high_water,
+               (unsigned long long)now.arena_bytes);
   uint32_t items = 0;
   FUZZ_EXPECT(r.h, coil_item_count(r.h, &items), COIL_OK);
   FUZZ_REQUIRE(items <= r.config.ltm_capacity, "LTM holds %u items, ltm_capacity %u", items,
@@ -679,8 +746,8 @@ void op_burst(Input& in, Run& r) {
     double t = r.has_time ? r.last_t + dt : 0.0;
     if (r.has_time && !(t > r.last_t)) t = std::nextafter(r.last_t, INFINITY);
     if (!std::isfinite(t)) return;
-    DecisionArg d = decode_decision(r.mode == COIL_MODE_ACT ? 200 : (seed & 0x80 ? 200 : 0), r,
-                                    true);
+    DecisionArg d =
+        decode_decision(r.mode == COIL_MODE_ACT ? 200 : (seed & 0x80 ? 200 : 0), r, true);
     do_step(r, t, d);
   }
 }
@@ -805,7 +872,8 @@ void op_policy(Input& in, Run& r) {
   coil_policy_table t;
   std::memset(&t, 0, sizeof t);
   t.struct_size = sizeof t;
-  if (cap_b >= 250) t.struct_size = cap_b == 255 ? 0 : offsetof(coil_policy_table, runner_up_mutual_information);
+  if (cap_b >= 250)
+    t.struct_size = cap_b == 255 ? 0 : offsetof(coil_policy_table, runner_up_mutual_information);
   t.row_capacity = static_cast<uint32_t>(cap);
   const double kCanary = -9191.0;
   size_t c = static_cast<size_t>(cap);
@@ -870,8 +938,8 @@ void op_policy(Input& in, Run& r) {
                      t.actions[row * na + k]);
       if (t.runner_up_actions)
         FUZZ_REQUIRE(is_action_label(r, k, t.runner_up_actions[row * na + k]),
-                     "policy row %llu: runner-up action %g is not a label",
-                     (unsigned long long)row, t.runner_up_actions[row * na + k]);
+                     "policy row %llu: runner-up action %g is not a label", (unsigned long long)row,
+                     t.runner_up_actions[row * na + k]);
     }
     if (t.outcome) {
       int32_t o = t.outcome[row];
@@ -910,8 +978,8 @@ void op_policy(Input& in, Run& r) {
                (unsigned long long)row, t.outcome[row], t.item_id[row], d.outcome, d.item_id);
   for (uint32_t k = 0; k < na; ++k)
     FUZZ_REQUIRE(d.actions[k] == t.actions[row * na + k],
-                 "policy row %llu action %u is %g, coil_query says %g", (unsigned long long)row,
-                 k, t.actions[row * na + k], d.actions[k]);
+                 "policy row %llu action %u is %g, coil_query says %g", (unsigned long long)row, k,
+                 t.actions[row * na + k], d.actions[k]);
 }
 
 void op_item(Input& in, Run& r) {
@@ -981,8 +1049,8 @@ void op_item(Input& in, Run& r) {
     if (!it.prototype) continue;
     double m = it.prototype[g];
     if (c.def.scale == COIL_SCALE_NOMINAL) {
-      FUZZ_REQUIRE(is_label(c, m), "item %u: nominal channel %u mean %g is not a label", index,
-                   g, m);
+      FUZZ_REQUIRE(is_label(c, m), "item %u: nominal channel %u mean %g is not a label", index, g,
+                   m);
     } else {
       double lo = c.labels[0], hi = c.labels[0];
       for (double l : c.labels) {
@@ -1074,11 +1142,10 @@ void op_channels(Input& in, Run& r) {
       uint32_t at = 12345;
       if (valid) {
         FUZZ_EXPECT(r.h, coil_channel_find(r.h, channel(r, index).name, &at), COIL_OK);
-        FUZZ_REQUIRE(at == index, "coil_channel_find(\"%s\") is %u, not %u",
-                     channel(r, index).name, at, index);
+        FUZZ_REQUIRE(at == index, "coil_channel_find(\"%s\") is %u, not %u", channel(r, index).name,
+                     at, index);
       } else {
-        FUZZ_EXPECT(r.h, coil_channel_find(r.h, "no such channel", &at),
-                    COIL_ERR_UNKNOWN_CHANNEL);
+        FUZZ_EXPECT(r.h, coil_channel_find(r.h, "no such channel", &at), COIL_ERR_UNKNOWN_CHANNEL);
         FUZZ_EXPECT(r.h, coil_channel_find(r.h, nullptr, &at), COIL_ERR_NULL_ARGUMENT);
         FUZZ_EXPECT(r.h, coil_channel_find(r.h, "", &at), COIL_ERR_UNKNOWN_CHANNEL);
       }
@@ -1134,8 +1201,8 @@ void op_channels(Input& in, Run& r) {
       } else {
         FUZZ_REQUIRE(s == COIL_OK, "coil_channel_get_labels: %d", (int)s);
         for (size_t k = 0; k < want; ++k)
-          FUZZ_REQUIRE(out[k] == channel(r, index).labels[k], "label %zu of channel %u is %g",
-                       k, index, out[k]);
+          FUZZ_REQUIRE(out[k] == channel(r, index).labels[k], "label %zu of channel %u is %g", k,
+                       index, out[k]);
         FUZZ_REQUIRE(out[want] == -3.5, "coil_channel_get_labels wrote past the labels");
       }
       break;
@@ -1184,8 +1251,12 @@ void op_null_handle(Input& in) {
   std::memset(&st, 0, sizeof st);
   st.struct_size = sizeof st;
   switch (b % 20) {
-    case 0: FUZZ_EXPECT(nullptr, coil_channel_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
-    case 1: FUZZ_EXPECT(nullptr, coil_channel_find(nullptr, "x", &u), COIL_ERR_NULL_ARGUMENT); break;
+    case 0:
+      FUZZ_EXPECT(nullptr, coil_channel_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 1:
+      FUZZ_EXPECT(nullptr, coil_channel_find(nullptr, "x", &u), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 2:
       FUZZ_EXPECT(nullptr, coil_channel_get_kind(nullptr, 0, &i), COIL_ERR_NULL_ARGUMENT);
       FUZZ_EXPECT(nullptr, coil_channel_get_label_count(nullptr, 0, &u), COIL_ERR_NULL_ARGUMENT);
@@ -1199,20 +1270,30 @@ void op_null_handle(Input& in) {
     case 5:
       FUZZ_EXPECT(nullptr, coil_channel_push(nullptr, 0, 0.0), COIL_ERR_NULL_ARGUMENT);
       break;
-    case 6: FUZZ_EXPECT(nullptr, coil_step(nullptr, 1.0, nullptr), COIL_ERR_NULL_ARGUMENT); break;
+    case 6:
+      FUZZ_EXPECT(nullptr, coil_step(nullptr, 1.0, nullptr), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 7:
       FUZZ_EXPECT(nullptr, coil_mode_set(nullptr, COIL_MODE_ACT), COIL_ERR_NULL_ARGUMENT);
       break;
     case 8:
       FUZZ_EXPECT(nullptr, coil_mode_get(nullptr, &i), COIL_ERR_NULL_ARGUMENT);
       break;
-    case 9: FUZZ_EXPECT(nullptr, coil_query(nullptr, d, 1, &dec), COIL_ERR_NULL_ARGUMENT); break;
+    case 9:
+      FUZZ_EXPECT(nullptr, coil_query(nullptr, d, 1, &dec), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 10:
       FUZZ_EXPECT(nullptr, coil_policy_get(nullptr, &t), COIL_ERR_NULL_ARGUMENT);
       break;
-    case 11: FUZZ_EXPECT(nullptr, coil_item_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT); break;
-    case 12: FUZZ_EXPECT(nullptr, coil_item_get(nullptr, 0, &it), COIL_ERR_NULL_ARGUMENT); break;
-    case 13: FUZZ_EXPECT(nullptr, coil_stats_get(nullptr, &st), COIL_ERR_NULL_ARGUMENT); break;
+    case 11:
+      FUZZ_EXPECT(nullptr, coil_item_count(nullptr, &u), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 12:
+      FUZZ_EXPECT(nullptr, coil_item_get(nullptr, 0, &it), COIL_ERR_NULL_ARGUMENT);
+      break;
+    case 13:
+      FUZZ_EXPECT(nullptr, coil_stats_get(nullptr, &st), COIL_ERR_NULL_ARGUMENT);
+      break;
     case 17:
       FUZZ_EXPECT(nullptr, coil_clock_reset(nullptr), COIL_ERR_NULL_ARGUMENT);
       break;
@@ -1223,7 +1304,9 @@ void op_null_handle(Input& in) {
       FUZZ_EXPECT(nullptr, coil_channel_get_label_name(nullptr, 0, 0, &name),
                   COIL_ERR_NULL_ARGUMENT);
       break;
-    case 14: FUZZ_EXPECT(nullptr, coil_destroy(nullptr), COIL_OK); break;
+    case 14:
+      FUZZ_EXPECT(nullptr, coil_destroy(nullptr), COIL_OK);
+      break;
     case 15: {
       coil_t* out = nullptr;
       FUZZ_EXPECT(nullptr, coil_create(nullptr, nullptr, 0, &out), COIL_ERR_INVALID_ARGUMENT,
@@ -1289,25 +1372,46 @@ void run(Input& in) {
     }
     if (!alive) return;  // nothing else to do without an instance
     switch (code) {
-      case kOpPush: op_push(in, r); break;
+      case kOpPush:
+        op_push(in, r);
+        break;
       case kOpStep: {
         double t = decode_time(in, r);
         do_step(r, t, decode_decision(in.u8(), r, true));
         break;
       }
-      case kOpBurst: op_burst(in, r); break;
-      case kOpSetMode: op_set_mode(in, r); break;
-      case kOpQuery: op_query(in, r); break;
-      case kOpPolicy: op_policy(in, r); break;
-      case kOpItem: op_item(in, r); break;
-      case kOpStats: op_stats(in, r); break;
-      case kOpChannels: op_channels(in, r); break;
-      case kOpFeature: op_feature(in, r); break;
-      case kOpEstimate: op_estimate(r); break;
+      case kOpBurst:
+        op_burst(in, r);
+        break;
+      case kOpSetMode:
+        op_set_mode(in, r);
+        break;
+      case kOpQuery:
+        op_query(in, r);
+        break;
+      case kOpPolicy:
+        op_policy(in, r);
+        break;
+      case kOpItem:
+        op_item(in, r);
+        break;
+      case kOpStats:
+        op_stats(in, r);
+        break;
+      case kOpChannels:
+        op_channels(in, r);
+        break;
+      case kOpFeature:
+        op_feature(in, r);
+        break;
+      case kOpEstimate:
+        op_estimate(r);
+        break;
       case kOpClockReset:
         op_clock_reset(r);
         break;
-      default: break;
+      default:
+        break;
     }
   }
   destroy(r);

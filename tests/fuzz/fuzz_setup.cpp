@@ -35,8 +35,9 @@ constexpr uint32_t kChannelV1 = offsetof(coil_channel_def, weight) + sizeof(doub
 
 uint32_t u32_value(Input& in) {
   uint8_t b = in.u8();
-  static const uint32_t kEdge[] = {1u << 20, (1u << 20) + 1, 65535, 65536, 1024, 1025, 64, 65,
-                                   255, 256, UINT32_MAX, 0x80000000u, 2, 1, 0, 1u << 16};
+  static const uint32_t kEdge[] = {
+      1u << 20, (1u << 20) + 1, 65535,       65536, 1024, 1025, 64,      65, 255,
+      256,      UINT32_MAX,     0x80000000u, 2,     1,    0,    1u << 16};
   if (b < 128) return b % 16;
   if (b < 192) return (b - 128u) * 64u;
   if (b < 224) return kEdge[b % 16];
@@ -88,35 +89,75 @@ void edit_config(Input& in, coil_config& c) {
   unsigned edits = in.u8() % 8;
   for (unsigned e = 0; e < edits; ++e) {
     switch (in.u8() % 32) {
-      case 0: c.stm_capacity = u32_value(in); break;
-      case 1: c.t_a = f64_value(in); break;
-      case 2: c.t_p = f64_value(in); break;
-      case 3: c.mtm_capacity = u32_value(in); break;
-      case 4: c.mtm_min = u32_value(in); break;
-      case 5: c.mi_threshold = f64_value(in); break;
+      case 0:
+        c.stm_capacity = u32_value(in);
+        break;
+      case 1:
+        c.t_a = f64_value(in);
+        break;
+      case 2:
+        c.t_p = f64_value(in);
+        break;
+      case 3:
+        c.mtm_capacity = u32_value(in);
+        break;
+      case 4:
+        c.mtm_min = u32_value(in);
+        break;
+      case 5:
+        c.mi_threshold = f64_value(in);
+        break;
       case 6:
         c.experimental[0] = f64_value(in);
         break;  // kappa, past the setter
-      case 7: c.max_segments_per_subevent = u32_value(in); break;
-      case 8: c.max_span_channels = u32_value(in); break;
-      case 9: c.max_a_event_seconds = f64_value(in); break;
-      case 10: c.expectation_fallback = i32_value(in); break;
-      case 11: c.no_match_policy = i32_value(in); break;
-      case 12: c.seed = in.u64(); break;
-      case 13: c.ltm_capacity = u32_value(in); break;
-      case 14: c.timeline_capacity = u32_value(in); break;
-      case 15: c.max_pairs_per_ap_event = u32_value(in); break;
-      case 16: c.max_subevents_per_event = u32_value(in); break;
+      case 7:
+        c.max_segments_per_subevent = u32_value(in);
+        break;
+      case 8:
+        c.max_span_channels = u32_value(in);
+        break;
+      case 9:
+        c.max_a_event_seconds = f64_value(in);
+        break;
+      case 10:
+        c.expectation_fallback = i32_value(in);
+        break;
+      case 11:
+        c.no_match_policy = i32_value(in);
+        break;
+      case 12:
+        c.seed = in.u64();
+        break;
+      case 13:
+        c.ltm_capacity = u32_value(in);
+        break;
+      case 14:
+        c.timeline_capacity = u32_value(in);
+        break;
+      case 15:
+        c.max_pairs_per_ap_event = u32_value(in);
+        break;
+      case 16:
+        c.max_subevents_per_event = u32_value(in);
+        break;
       case 17:
         c.experimental[1] = i32_value(in);
         break;  // mi_smoothing
-      case 18: c.mi_measure = i32_value(in); break;
-      case 19: c.conflict_rule = i32_value(in); break;
+      case 18:
+        c.mi_measure = i32_value(in);
+        break;
+      case 19:
+        c.conflict_rule = i32_value(in);
+        break;
       case 20:
         c.experimental[4 + in.u8() % 4] = f64_value(in);
         break;  // unused slots
-      case 21: c.memory_budget = in.u8() < 128 ? 0 : in.u64() >> (in.u8() % 64); break;
-      case 22: c.log_level = i32_value(in); break;
+      case 21:
+        c.memory_budget = in.u8() < 128 ? 0 : in.u64() >> (in.u8() % 64);
+        break;
+      case 22:
+        c.log_level = i32_value(in);
+        break;
       case 23: {  // through the setter: any knob number, any value
         coil_config before = c;
         int32_t knob = in.u8() < 200 ? 1000 + int32_t(in.u8() % 6) : i32_value(in);
@@ -141,9 +182,15 @@ void edit_config(Input& in, coil_config& c) {
       case 27:
         c.experimental[3] = f64_value(in);
         break;
-      case 28: c.min_a_subevent_seconds = f64_value(in); break;
-      case 29: c.relevance_alpha = f64_value(in); break;
-      case 30: c.max_relevant_channels = u32_value(in); break;
+      case 28:
+        c.min_a_subevent_seconds = f64_value(in);
+        break;
+      case 29:
+        c.relevance_alpha = f64_value(in);
+        break;
+      case 30:
+        c.max_relevant_channels = u32_value(in);
+        break;
       default:
         c.experimental[0] = -f64_value(in);
         break;
@@ -299,17 +346,16 @@ void run(Input& in) {
   // The array as the caller lays it out: channels[0].struct_size is the
   // stride (a newer caller's larger struct, say).
   uint8_t sb = in.u8();
-  uint32_t stride = sb < 200 ? uint32_t(sizeof(coil_channel_def)) : sb < 250
-                                  ? uint32_t(sizeof(coil_channel_def)) + 8u * (sb % 5u)
-                                  : kChannelV1 - 8u * (sb % 3u);
+  uint32_t stride = sb < 200   ? uint32_t(sizeof(coil_channel_def))
+                    : sb < 250 ? uint32_t(sizeof(coil_channel_def)) + 8u * (sb % 5u)
+                               : kChannelV1 - 8u * (sb % 3u);
   uint32_t odd_one = (sb & 0x0F) == 0x0B && count > 1 ? 1u + sb % (count - 1) : UINT32_MAX;
   // A newer caller's tail is zero (accepted) or not (refused), by sb's low bit.
   std::vector<unsigned char> array(size_t(count) * stride + 1, (sb & 1) ? 0x5A : 0);
   for (uint32_t i = 0; i < count; ++i) {
     coil_channel_def d = chans[i].def;
     d.struct_size = i == odd_one ? stride + 8 : stride;
-    std::memcpy(array.data() + size_t(i) * stride, &d,
-                stride < sizeof d ? stride : sizeof d);
+    std::memcpy(array.data() + size_t(i) * stride, &d, stride < sizeof d ? stride : sizeof d);
   }
   const coil_channel_def* defs =
       (cb == 253) ? nullptr : reinterpret_cast<const coil_channel_def*>(array.data());
@@ -334,8 +380,7 @@ void run(Input& in) {
     if (over_budget) {
       FUZZ_REQUIRE(cs == COIL_ERR_OUT_OF_MEMORY, "coil_create over budget returned %d", (int)cs);
     } else if (hooked) {
-      FUZZ_REQUIRE(heap.alloc_calls == 1, "coil_create made %lu allocator calls",
-                   heap.alloc_calls);
+      FUZZ_REQUIRE(heap.alloc_calls == 1, "coil_create made %lu allocator calls", heap.alloc_calls);
       FUZZ_REQUIRE(heap.last_request == bytes,
                    "coil_create asked for %zu bytes, coil_memory_estimate said %llu",
                    heap.last_request, (unsigned long long)bytes);

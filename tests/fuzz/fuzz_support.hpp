@@ -32,8 +32,8 @@ namespace fuzz {
   std::abort();
 }
 
-#define FUZZ_REQUIRE(cond, ...) \
-  do {                          \
+#define FUZZ_REQUIRE(cond, ...)             \
+  do {                                      \
     if (!(cond)) ::fuzz::fail(__VA_ARGS__); \
   } while (0)
 
@@ -69,20 +69,18 @@ class Input {
 
 // Doubles that make trouble; the first few are finite.
 inline double special_double(std::uint8_t which) {
-  static const double kSpecial[] = {
-      0.0, -0.0, 1.0, -1.0, 0.5, 1e-300, 4.9e-324 /* smallest denormal */, 2.2250738585072014e-308,
-      1e300, -1e300, 1.7976931348623157e308, -1.7976931348623157e308, 9007199254740993.0,
-      3.141592653589793, -3.141592653589793, 1e-9,
-      // not finite
-      NAN, -NAN, INFINITY, -INFINITY};
+  static const double kSpecial[] = {0.0, -0.0, 1.0, -1.0, 0.5, 1e-300,
+                                    4.9e-324 /* smallest denormal */, 2.2250738585072014e-308,
+                                    1e300, -1e300, 1.7976931348623157e308, -1.7976931348623157e308,
+                                    9007199254740993.0, 3.141592653589793, -3.141592653589793, 1e-9,
+                                    // not finite
+                                    NAN, -NAN, INFINITY, -INFINITY};
   return kSpecial[which % (sizeof kSpecial / sizeof kSpecial[0])];
 }
 
 // ------------------------------------------------------------------ statuses
 
-inline bool known_status(coil_status s) {
-  return s <= COIL_OK && s >= COIL_ERR_INTERNAL;
-}
+inline bool known_status(coil_status s) { return s <= COIL_OK && s >= COIL_ERR_INTERNAL; }
 
 // The contract every call keeps: a status from the header's list, never
 // COIL_ERR_INTERNAL, and a failure comes with a sentence (from the
@@ -207,10 +205,9 @@ inline coil_stats stats_of(const coil_t* h) {
 // The learning counters (not the scratch figures in_use / high_water).
 inline bool same_counters(const coil_stats& a, const coil_stats& b) {
   return a.ticks == b.ticks && a.a_events == b.a_events && a.a_events_cut == b.a_events_cut &&
-         a.p_events == b.p_events && a.ap_events == b.ap_events &&
-         a.stm_evicted == b.stm_evicted && a.candidates == b.candidates &&
-         a.candidates_evicted == b.candidates_evicted && a.mi_runs == b.mi_runs &&
-         a.items == b.items && a.items_merged == b.items_merged &&
+         a.p_events == b.p_events && a.ap_events == b.ap_events && a.stm_evicted == b.stm_evicted &&
+         a.candidates == b.candidates && a.candidates_evicted == b.candidates_evicted &&
+         a.mi_runs == b.mi_runs && a.items == b.items && a.items_merged == b.items_merged &&
          a.items_evicted == b.items_evicted && a.timeline_evicted == b.timeline_evicted &&
          a.subevents_dropped == b.subevents_dropped && a.pairs_dropped == b.pairs_dropped &&
          a.decisions == b.decisions && a.arena_bytes == b.arena_bytes &&
@@ -221,10 +218,9 @@ inline bool same_counters(const coil_stats& a, const coil_stats& b) {
 // No counter went down from a to b.
 inline bool counters_grew(const coil_stats& a, const coil_stats& b) {
   return b.ticks >= a.ticks && b.a_events >= a.a_events && b.a_events_cut >= a.a_events_cut &&
-         b.p_events >= a.p_events && b.ap_events >= a.ap_events &&
-         b.stm_evicted >= a.stm_evicted && b.candidates >= a.candidates &&
-         b.candidates_evicted >= a.candidates_evicted && b.mi_runs >= a.mi_runs &&
-         b.items >= a.items && b.items_merged >= a.items_merged &&
+         b.p_events >= a.p_events && b.ap_events >= a.ap_events && b.stm_evicted >= a.stm_evicted &&
+         b.candidates >= a.candidates && b.candidates_evicted >= a.candidates_evicted &&
+         b.mi_runs >= a.mi_runs && b.items >= a.items && b.items_merged >= a.items_merged &&
          b.items_evicted >= a.items_evicted && b.timeline_evicted >= a.timeline_evicted &&
          b.subevents_dropped >= a.subevents_dropped && b.pairs_dropped >= a.pairs_dropped &&
          b.decisions >= a.decisions && a.arena_bytes == b.arena_bytes &&
@@ -252,8 +248,8 @@ inline void require_unchanged(const coil_t* h, const Snapshot& before, const cha
                "%s changed the counters of coil_stats (ticks %llu -> %llu, items %llu -> %llu)",
                call, (unsigned long long)before.stats.ticks, (unsigned long long)now.stats.ticks,
                (unsigned long long)before.stats.items, (unsigned long long)now.stats.items);
-  FUZZ_REQUIRE(before.items == now.items, "%s changed the item count %u -> %u", call,
-               before.items, now.items);
+  FUZZ_REQUIRE(before.items == now.items, "%s changed the item count %u -> %u", call, before.items,
+               now.items);
   FUZZ_REQUIRE(before.mode == now.mode, "%s changed the mode %d -> %d", call, before.mode,
                now.mode);
 }

@@ -44,7 +44,7 @@ bool write(const std::string& dir, const std::string& name, const Seed& s) {
 // Task 1: rotation, motion (actions, -1 0 1 rest 0), bearing (perception,
 // -1 0 1 100 rest 100, event role).
 void task1_channels(Seed& s) {
-  s.b(3 - 2);  // 3 channels
+  s.b(3 - 2);                                                             // 3 channels
   for (int i = 0; i < 2; ++i) s.b(0).b(label_byte(3, 1)).b(0).b(0).b(0);  // alternating set: 0 -1 1
   s.b(kChPerception).b(label_byte(4, 3)).b(0).b(0).b(0);  // 100 -1 1 -2 ... rest 100
 }
@@ -87,7 +87,8 @@ void learn_and_act(Seed& s, unsigned bursts) {
 
 int main(int argc, char** argv) {
   if (argc != 2) {
-    std::fprintf(stderr, "usage: %s <corpus dir>  (writes <dir>/fuzz_calls/*, <dir>/fuzz_setup/*)\n",
+    std::fprintf(stderr,
+                 "usage: %s <corpus dir>  (writes <dir>/fuzz_calls/*, <dir>/fuzz_setup/*)\n",
                  argv[0]);
     return 2;
   }
@@ -187,8 +188,7 @@ int main(int argc, char** argv) {
     config_bytes(s);
     task2_channels(s);
     s.op(kOpBurst).b(255).b(77).op(kOpBurst).b(255).b(78);
-    for (unsigned c : {0u, 210u, 230u, 245u, 255u})
-      s.op(kOpQuery).b(c).b(0).b(1).b(2).b(200);
+    for (unsigned c : {0u, 210u, 230u, 245u, 255u}) s.op(kOpQuery).b(c).b(0).b(1).b(2).b(200);
     s.op(kOpQuery).b(0).b(208 + 16).b(180).b(0).b(200);
     s.op(kOpQuery).b(0).b(0).b(0).b(0).b(kDecisionShort);
     for (unsigned cap : {0u, 100u, 150u, 200u, 250u, 255u})
@@ -238,7 +238,9 @@ int main(int argc, char** argv) {
         s.op(kOpFeature).b(which | (variant == 5 ? 0xF0 : 0));
         if (which == 3) s.b(variant * 0x13 + 2);  // bearing shape: targets, NULLs, sizes
         for (unsigned k = 0; k < 9; ++k)
-          s.b(variant == 0 ? 64 + 8 * k : variant == 1 ? 128 + 16 + k % 4 : (variant * 29 + k * 7) % 128);
+          s.b(variant == 0   ? 64 + 8 * k
+              : variant == 1 ? 128 + 16 + k % 4
+                             : (variant * 29 + k * 7) % 128);
       }
     ok &= write(calls, "feature-helpers", s);
   }

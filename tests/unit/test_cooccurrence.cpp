@@ -10,8 +10,7 @@ namespace {
 
 // A hand-made timeline: records at `times`, P-event starts where `p` says.
 struct HandTimeline {
-  HandTimeline(std::uint32_t capacity, const std::vector<double>& times,
-               const std::vector<bool>& p)
+  HandTimeline(std::uint32_t capacity, const std::vector<double>& times, const std::vector<bool>& p)
       : mem(std::size_t(capacity) * 32 + 1024) {
     if (!tl.init(mem.arena(), capacity, 3)) std::abort();
     const Label l[3] = {0, 0, 0};

@@ -12,9 +12,9 @@ static int fail(const coil_t* coil, const char* what) {
 int main(void) {
   static const double moves[] = {-1, 0, 1}, bearings[] = {-1, 0, 1, 100};
   static const char* const names[] = {"rotation", "motion", "bearing"};
-  static const double demo[][3] = {{0, 0, 100}, {0, 0, 1}, {1, 0, 1},  {1, 0, 1},  {0, 0, 0},
+  static const double demo[][3] = {{0, 0, 100}, {0, 0, 1}, {1, 0, 1},   {1, 0, 1},  {0, 0, 0},
                                    {0, 1, 0},   {0, 1, 0}, {0, 0, 100}, {0, 0, -1}, {-1, 0, -1},
-                                   {-1, 0, -1}, {0, 0, 0}, {0, 1, 0},  {0, 1, 0},  {0, 0, 100}};
+                                   {-1, 0, -1}, {0, 0, 0}, {0, 1, 0},   {0, 1, 0},  {0, 0, 100}};
   coil_channel_def ch[3];
   coil_t* coil = NULL;
   double t = 0, actions[2], label = 0, target[2] = {1.0, 0.0};
