@@ -28,15 +28,11 @@ class Arena {
 
   // Aligned bytes, zero-filled; nullptr when measuring or exhausted.
   void* alloc_bytes(std::size_t bytes, std::size_t align) {
-    // No object is larger than PTRDIFF_MAX; refused here too so that the
-    // memset below never sees a bound past it (gcc's -Wstringop-overflow,
-    // under the sanitizers, propagated SIZE_MAX - 7 from a test into it).
-    if (bytes > std::size_t(PTRDIFF_MAX)) {
-      exhausted_ = true;
-      return nullptr;
-    }
     void* p = alloc_bytes_uninit(bytes, align);
-    if (p != nullptr) std::memset(p, 0, bytes);
+    // A block holds no object larger than PTRDIFF_MAX, so p is null past
+    // it; the bound is said again for gcc's -Wstringop-overflow, which
+    // (under the sanitizers) propagated a test's SIZE_MAX - 7 into memset.
+    if (p != nullptr && bytes <= std::size_t(PTRDIFF_MAX)) std::memset(p, 0, bytes);
     return p;
   }
 
