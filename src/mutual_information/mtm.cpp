@@ -4,23 +4,16 @@
 
 namespace coil {
 
-namespace {
-template <class T>
-T* carve(const Ring& ring, Arena& arena, std::size_t per_slot, bool zero_fill) {
-  return zero_fill ? ring.carve<T>(arena, per_slot) : ring.carve_uninit<T>(arena, per_slot);
-}
-}  // namespace
-
 bool Mtm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims,
                bool zero_fill) {
   ring_.init(capacity);
   a_dims_ = a_dims;
   p_dims_ = p_dims;
-  a_span_ = carve<Span>(ring_, arena, 1, zero_fill);
-  p_span_ = carve<Span>(ring_, arena, 1, zero_fill);
-  a_ = carve<double>(ring_, arena, a_dims ? a_dims : 1, zero_fill);
-  p_ = carve<double>(ring_, arena, p_dims ? p_dims : 1, zero_fill);
-  flags_ = carve<std::uint8_t>(ring_, arena, 1, zero_fill);
+  a_span_ = ring_.carve<Span>(arena, 1, zero_fill);
+  p_span_ = ring_.carve<Span>(arena, 1, zero_fill);
+  a_ = ring_.carve<double>(arena, a_dims ? a_dims : 1, zero_fill);
+  p_ = ring_.carve<double>(arena, p_dims ? p_dims : 1, zero_fill);
+  flags_ = ring_.carve<std::uint8_t>(arena, 1, zero_fill);
   return arena.measuring_only() || (a_span_ && p_span_ && a_ && p_ && flags_);
 }
 

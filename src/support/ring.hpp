@@ -25,17 +25,14 @@ class Ring {
     head_ = count_ = 0;
   }
 
-  // An array of `per_slot` zero-filled Ts for every slot (nullptr while the
-  // arena measures, or when it is exhausted).
+  // An array of `per_slot` Ts for every slot (nullptr while the arena
+  // measures, or when it is exhausted), zero-filled unless `zero_fill` is
+  // false: for a ring whose slots are written before they are read (a
+  // scratch copy filled by push()).
   template <class T>
-  T* carve(Arena& arena, std::size_t per_slot = 1) const {
-    return arena.alloc_array<T>(std::size_t(capacity_) * per_slot);
-  }
-  // The same, not zero-filled: for a ring whose slots are written before
-  // they are read (a scratch copy filled by push()).
-  template <class T>
-  T* carve_uninit(Arena& arena, std::size_t per_slot = 1) const {
-    return arena.alloc_array_uninit<T>(std::size_t(capacity_) * per_slot);
+  T* carve(Arena& arena, std::size_t per_slot = 1, bool zero_fill = true) const {
+    const std::size_t count = std::size_t(capacity_) * per_slot;
+    return zero_fill ? arena.alloc_array<T>(count) : arena.alloc_array_uninit<T>(count);
   }
 
   std::uint32_t capacity() const { return capacity_; }
