@@ -50,6 +50,9 @@ struct Setup {
   bool config_given = false;
   coil_config config;
   bool config_valid = true;
+  // Case 9 of decode_config (alloc without free) is the only fault that
+  // build_config's allocator hooks overwrite: with them the config is valid.
+  bool fault_is_allocator = false;
   AllocMode alloc = kAllocLibc;
   bool log = false;
   bool budget_given = false;
@@ -165,6 +168,7 @@ void decode_config(Input& in, Setup& s) {
       break;
     case 9:
       c.allocator.alloc = &Heap::alloc;
+      s.fault_is_allocator = true;
       break;  // alloc without free
     case 10:
       c.log_level = 9;
@@ -539,7 +543,8 @@ bool create(Run& r, AllocMode mode) {
                                           : Heap::kWorks;
   build_config(r);
   const coil_channel_def* defs = s.defs.empty() ? nullptr : s.defs.data();
-  bool valid = s.config_valid && s.channels_valid;
+  bool hooks_mend_config = s.fault_is_allocator && s.alloc != kAllocLibc;
+  bool valid = (s.config_valid || hooks_mend_config) && s.channels_valid;
 
   uint64_t bytes = 0;
   coil_status es =
