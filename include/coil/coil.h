@@ -255,8 +255,10 @@ typedef struct coil_config {
   /* Most perception channels learning collects evidence on at once, the
    * strongest first; 1..64 [6]. */
   uint32_t max_relevant_channels;
-  /* 1: act mode falls back on Expectation items when no Motivation item
-   * matches; 0: Motivation items only.  0 or 1 [1]. */
+  /* 1: Expectation items take part in act mode: they decide when no
+   * Motivation item matches, and one whose P-span strictly contains the
+   * Motivation winner's refines it (docs/DESIGN.md, "Generating behaviour");
+   * 0: Motivation items only, the paper's behaviour.  0 or 1 [1]. */
   int32_t expectation_fallback;
   /* What act mode does when no item matches: COIL_NO_MATCH_*
    * [COIL_NO_MATCH_NONE]. */

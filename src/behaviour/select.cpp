@@ -54,34 +54,71 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   std::uint32_t* index = scratch.alloc_array<std::uint32_t>(ltm.size());
   std::uint32_t* votes = scratch.alloc_array<std::uint32_t>(ltm.size());
   Label* actions = scratch.alloc_array<Label>(std::size_t(ltm.size()) * na);
-  for (int pass = 0; pass < 2; ++pass) {
-    bool motivation = pass == 0;
-    if (!motivation && !params.expectation_fallback) break;
-    std::uint32_t m = 0;
+  // Gathers into index/actions[from..] the items of one kind whose
+  // P-category holds the state (and, when `within` is not 0, whose span
+  // strictly contains `within`); returns the new count.
+  auto gather = [&](bool motivation, Span within, std::uint32_t from) {
+    std::uint32_t m = from;
     for (std::uint32_t i = 0; i < ltm.size(); ++i) {
       Item it = ltm.at(i);
       if (it.motivation != motivation) continue;
       if ((it.p_span & ~params.relevant) != 0) continue;
+      if (within != 0 && ((it.p_span & within) != within || it.p_span == within)) continue;
       if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
       index[m] = i;
       item_action(a_space, it, actions + std::size_t(m) * na);
       ++m;
     }
-    if (m == 0) continue;
-    for (std::uint32_t x = 0; x < m; ++x) {
+    return m;
+  };
+  auto action_of = [&](std::uint32_t x) { return actions + std::size_t(x) * na; };
+  // Votes among [from, to): how many of them propose the same action.
+  auto count_votes = [&](std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t x = from; x < to; ++x) {
       votes[x] = 0;
-      for (std::uint32_t y = 0; y < m; ++y)
-        votes[x] +=
-            std::memcmp(actions + std::size_t(x) * na, actions + std::size_t(y) * na, na) == 0;
+      for (std::uint32_t y = from; y < to; ++y)
+        votes[x] += std::memcmp(action_of(x), action_of(y), na) == 0;
     }
-    Ranked rank{&ltm, index, votes, params.conflict_rule};
-    std::uint32_t best = 0;
-    for (std::uint32_t x = 1; x < m; ++x)
+  };
+  Ranked rank{&ltm, index, votes, params.conflict_rule};
+  auto best_of = [&](std::uint32_t from, std::uint32_t to) {
+    std::uint32_t best = from;
+    for (std::uint32_t x = from + 1; x < to; ++x)
       if (rank.above(x, best)) best = x;
-    const Label* best_action = actions + std::size_t(best) * na;
+    return best;
+  };
+
+  std::uint32_t m = gather(true, 0, 0);
+  std::uint32_t best = 0;
+  if (m > 0) {
+    count_votes(0, m);
+    best = best_of(0, m);
+    // An Expectation item whose span strictly contains the winner's refines
+    // it: the expert was seen doing its action in a narrower situation than
+    // the one the winner generalises over (an enemy to the side: {enemy} ->
+    // fire matches, but the expert was turning toward it and holding fire,
+    // learned as an Expectation because the turn had begun before the enemy
+    // came into view).  DESIGN.md "Generating behaviour".
+    if (params.expectation_fallback) {
+      std::uint32_t e = gather(false, ltm.at(index[best]).p_span, m);
+      if (e > m) {
+        count_votes(m, e);
+        best = best_of(m, e);
+        m = e;
+      }
+    }
+  } else if (params.expectation_fallback) {
+    m = gather(false, 0, 0);
+    if (m > 0) {
+      count_votes(0, m);
+      best = best_of(0, m);
+    }
+  }
+  if (m > 0) {
+    const Label* best_action = action_of(best);
     std::int32_t second = -1;
     for (std::uint32_t x = 0; x < m; ++x) {
-      if (std::memcmp(actions + std::size_t(x) * na, best_action, na) == 0) continue;
+      if (std::memcmp(action_of(x), best_action, na) == 0) continue;
       if (second < 0 || rank.above(x, static_cast<std::uint32_t>(second)))
         second = static_cast<std::int32_t>(x);
     }
@@ -89,10 +126,8 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
     std::memcpy(out->actions, best_action, na);
     if (second >= 0) {
       out->runner_up = static_cast<std::int32_t>(index[second]);
-      if (out->runner_up_actions)
-        std::memcpy(out->runner_up_actions, actions + std::size_t(second) * na, na);
+      if (out->runner_up_actions) std::memcpy(out->runner_up_actions, action_of(second), na);
     }
-    break;
   }
   scratch.release(mark);
 }

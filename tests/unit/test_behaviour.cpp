@@ -350,6 +350,38 @@ void test_select_expectation_fallback(void**) {
   assert_int_equal(m.item, 0);
 }
 
+// A matching Expectation item whose span strictly contains the Motivation
+// winner's refines it (Task 2's enemy to the side: {enemy} -> fire matches,
+// the expert was seen turning toward it); an Expectation item over the same
+// or an unrelated span does not, nor does any with the fallback off.
+void test_select_expectation_refines(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  Value enemy(ch.p());
+  enemy.pure(kAff, kEnemy);
+  LtmBox l(ch, 8);
+  l.add(true, M, v.fwd, AFF, enemy, 0, 0, 0.9);             // 0: {enemy} -> forward
+  l.add(false, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.2);  // 1: {cw, enemy} -> turn CW
+  l.add(false, R, v.acw, AFF, enemy, 0, 0, 0.95);           // 2: same span as the winner
+  l.add(false, R, v.acw, B, v.b_cw, 0, 0, 0.99);            // 3: not a superset
+  auto c = l.select(state(ch, kBCw, kEnemy), true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(c.item, 1);
+  assert_true(c.actions[kR] == kPos && c.actions[kM] == kRest);
+  assert_int_equal(c.runner_up, 0);  // the Motivation item it refined
+  auto off = l.select(state(ch, kBCw, kEnemy), false, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(off.item, 0);
+  assert_true(off.actions[kR] == kRest && off.actions[kM] == kPos);
+  // Where the wider item does not match (enemy ahead), the winner stands.
+  auto ahead = l.select(state(ch, kBAhead, kEnemy), true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(ahead.item, 0);
+  // A Motivation item over the wider span outranks the winner itself, and
+  // then no Expectation item over that span refines it.
+  l.add(true, M, v.fwd, B | AFF, v.b_cw_enemy, 0, 0, 0.3);  // 4
+  auto wide = l.select(state(ch, kBCw, kEnemy), true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(wide.item, 4);
+  assert_true(wide.actions[kM] == kPos);
+}
+
 // The runner-up skips items proposing the winner's action.
 void test_select_runner_up(void**) {
   Channels ch(specs());
@@ -487,6 +519,7 @@ int main(void) {
       cmocka_unit_test(test_select_most_specific),
       cmocka_unit_test(test_select_narrowest),
       cmocka_unit_test(test_select_expectation_fallback),
+      cmocka_unit_test(test_select_expectation_refines),
       cmocka_unit_test(test_select_runner_up),
       cmocka_unit_test(test_select_outside_span_rest),
       cmocka_unit_test(test_select_p_category),
