@@ -316,6 +316,9 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.field("trigger_happy", t.coil.trigger_happy);
     j.field("bad", t.coil.bad);
     j.field("correct", t.coil.percent);
+    j.begin_array("credit");
+    for (double v : t.coil.credit) j.value(v);
+    j.end_array();
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
