@@ -319,6 +319,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.begin_array("credit");
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
+    j.field("relevant_channels", static_cast<int>(t.c.stats.relevant_channels));
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
