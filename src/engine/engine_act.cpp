@@ -22,7 +22,7 @@ Engine::Decided Engine::decide(const Label* perception, std::uint64_t* rng, Sele
   }
   state_coords(perception, state);
   const SelectParams params{config_.expectation_fallback != 0, config_.conflict_rule,
-                            relevance_.relevant()};
+                            relevance_.usable()};
   select_action(ltm_, as, channels_.perceptions(), state, params, scratch_, sel);
   scratch_.release(mark);
   if (sel->item >= 0) return Decided::matched;

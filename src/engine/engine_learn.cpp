@@ -139,7 +139,7 @@ void Engine::filter_candidates(double now) {
   // Items are made only over relevant channels: the filter runs on the
   // candidates whose P-span lies inside them.  The others stay in MTM as
   // evidence in waiting (a channel may prove relevant later).
-  const Span relevant = relevance_.relevant();
+  const Span relevant = relevance_.usable();
   auto inside = [relevant](const CandidateRef& c) { return (c.p_span & ~relevant) == 0; };
   std::uint32_t included = 0;
   for (std::uint32_t j = 0; j < mtm_.size(); ++j) included += inside(mtm_.at(j));

@@ -79,6 +79,7 @@ class Relevance {
   // Perception-side mask of the relevant channels: those that clear the
   // test.  Only items over them decide.
   Span relevant() const { return relevant_; }
+  Span usable() const { return relevant_ != 0 ? relevant_ : collected_; }
   // The channels learning collects candidates on: the relevant ones and the
   // kTrialChannels strongest others (early in a demonstration no channel is
   // relevant, and what is not collected then is lost), max_relevant in all.

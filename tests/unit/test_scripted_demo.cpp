@@ -169,10 +169,11 @@ coil_config base_config() {
 // bearing -1 -> no decision.
 //
 // Relevance: the demo runs at relevance_alpha 1 (every channel, the
-// paper's rule, no gate).  At the default 0.3 the gate holds bearing back
-// at t = 24: the script has made only a handful of onsets by then, too few
-// for the onset test (relevance.hpp) to clear its Bonferroni bar, so the
-// first MI run waits; test_demo_gate_waits checks that.
+// paper's rule, no gate).  At 0.3 the gate holds bearing back at t = 24:
+// the script has made only a handful of onsets by then, too few for the
+// onset test (relevance.hpp) to clear its Bonferroni bar.  Until a
+// channel clears it, the collected channels stand in (the paper's rule over
+// them), so the demo learns the same; test_demo_gate_stands_in checks that.
 constexpr double kI4 = 0.8112781244591328;   // 1/4 log2 4 + 3/4 log2(4/3)
 constexpr double kH13 = 0.9182958340544896;  // H(1/3)
 // Radii are on label positions (DESIGN.md "Metrics"): the hand-worked
@@ -252,18 +253,11 @@ void demo_task1(double relevance_alpha, int prototype = COIL_PROTOTYPE_SEED) {
     }
     d.step(double(t));
     const coil_stats s = d.stats();
-    if (relevance_alpha < 1.0) {
-      // The gate: by t = 24 the candidates exist (as without it), but no
-      // channel is relevant yet, so no MI run and no item.
-      if (t == 24) {
-        assert_int_equal(s.candidates, 4);
-        assert_int_equal(s.relevant_channels, 0);
-        assert_int_equal(s.mi_runs, 0);
-        assert_int_equal(s.items, 0);
-        return;
-      }
-      continue;
-    }
+    // With the gate, bearing clears the bar from t = 20 to 23 and falls back
+    // under it at t = 24, the first MI run: the collected channel stands in,
+    // and the demo makes the same candidates, MI runs and items as without
+    // the gate, tick by tick.
+    if (relevance_alpha < 1.0 && t == 24) assert_int_equal(s.relevant_channels, 0);
     switch (t) {
       case 3:  // AP1: nothing to recur with
         assert_int_equal(s.a_events, 1);
@@ -348,13 +342,14 @@ void demo_task1(double relevance_alpha, int prototype = COIL_PROTOTYPE_SEED) {
   assert_int_equal(q.item_id, COIL_NO_ITEM);
   assert_true(act[0] == 0.0 && act[1] == 0.0);
   assert_int_equal(d.stats().decisions, 0);
-  assert_int_equal(d.stats().relevant_channels, 1);
+  // The gated run ends with bearing under the bar again: its stand-in decided.
+  assert_int_equal(d.stats().relevant_channels, relevance_alpha < 1.0 ? 0 : 1);
   assert_int_equal(d.stats().relevant_capped, 0);
   assert_int_equal(d.stats().span_sizes_dropped, 0);
 }
 
 void test_demo_task1(void**) { demo_task1(1.0); }
-void test_demo_gate_waits(void**) { demo_task1(0.3); }
+void test_demo_gate_stands_in(void**) { demo_task1(0.3); }
 void test_demo_task1_centroid(void**) { demo_task1(1.0, COIL_PROTOTYPE_CENTROID); }
 void test_demo_task1_majority(void**) { demo_task1(1.0, COIL_PROTOTYPE_MAJORITY); }
 
@@ -586,7 +581,7 @@ void test_demo_flag_per_occurrence(void**) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_demo_task1),
-      cmocka_unit_test(test_demo_gate_waits),
+      cmocka_unit_test(test_demo_gate_stands_in),
       cmocka_unit_test(test_demo_task1_centroid),
       cmocka_unit_test(test_demo_task1_majority),
       cmocka_unit_test(test_demo_candidates_per_arrival),
