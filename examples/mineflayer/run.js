@@ -193,6 +193,12 @@ async function place(body, name, a, u, v, heading) {
   const moved = new Promise((resolve) => body.bot.once('forcedMove', resolve));
   await ask({ op: 'teleport', name, x: x0 + u, y: A.STAND_Y, z: z0 + v });
   await moved;
+  // mineflayer's physics (and so walking) stops where its world has no
+  // chunk: wait for the server to send the arena's.
+  for (let i = 0; !body.bot.blockAt(body.bot.entity.position); i++) {
+    if (i > 200) fail(`${name}: the server sent no chunk at arena ${a} within 10 s`);
+    await sleep(0.05);
+  }
   await body.bot.look(A.yawOf(heading), 0, true);
 }
 
@@ -303,8 +309,17 @@ async function main() {
   let restarts = 0;
   let restSince = null;
   log(`${items} items learned from ${observed} ticks; acting for ${ACT_SECONDS} s beside the expert and a random bot`);
+  // How far each bot walked (a check that all three moved), metres.
+  const walkedPath = { expert: 0, imitator: 0, random: 0 };
+  const lastPose = {};
+  for (const name of Object.keys(walkedPath)) lastPose[name] = bots[name].pose();
   const actStart = now();
   await periodic(ACT_SECONDS, (t) => {
+    for (const name of Object.keys(walkedPath)) {
+      const q = bots[name].pose();
+      walkedPath[name] += Math.hypot(q.x - lastPose[name].x, q.y - lastPose[name].y);
+      lastPose[name] = q;
+    }
     // The imitator: its own pose and view, libcoil's decision carried out
     // until the next cycle.
     const p = imitator.pose();
@@ -350,6 +365,7 @@ async function main() {
     ['imitator', counts.imitator, actSeconds], ['random', counts.random, actSeconds]]) {
     lines.push(`targets ${name} ${n} ${s.toFixed(2)}`, `rate ${name} ${rate(n, s)}`);
   }
+  lines.push(`walked ${Object.entries(walkedPath).map(([k, v]) => `${k}=${v.toFixed(0)}m`).join(' ')}`);
   lines.push(`outcomes ${Object.keys(outcomes).sort().map((k) => `${k}=${outcomes[k]}`).join(' ')}`);
   lines.push(`no_match_restarts ${restarts}`);
   lines.push(`wall_seconds ${now().toFixed(1)}`);

@@ -134,6 +134,9 @@ async function handle(m) {
       const p = serv.players.find((q) => q.username === m.name);
       if (!p) throw new Error(`no player ${m.name}`);
       await p.teleport(new Vec3(m.x, m.y, m.z));
+      // flying-squid sends chunks only as a player walks (more than 16
+      // blocks from where it last sent them); a teleport far away must ask.
+      await p.worldSendRestOfChunks();
       return {};
     }
     case 'reset':
