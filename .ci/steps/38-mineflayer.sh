@@ -53,7 +53,8 @@ say "$(head -n 1 "$result"); $(grep '^libcoil' "$result"); $(grep '^items' "$res
   "from $(awk '$1 == "demo_seconds" { print $2 }' "$result") s of watching; $(grep '^frame_check' "$result")"
 say "targets per minute over ${act} s: expert $expert, imitator alone $imitator," \
   "random bot $random (expert while demonstrating: $demo);" \
-  "$(grep '^outcomes' "$result"), $(grep '^no_match_restarts' "$result"), $(grep '^wall_seconds' "$result")"
+  "$(grep '^walked' "$result"); $(grep '^outcomes' "$result"), $(grep '^no_match_restarts' "$result")," \
+  "$(grep '^wall_seconds' "$result")"
 while read -r line; do say "$line"; done < <(grep '^policy' "$result")
 
 [[ $ahead == *" rotation=0 motion=1 "* ]] || die "the policy for 'target ahead' is not to walk forward: $ahead"
