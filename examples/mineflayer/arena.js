@@ -49,16 +49,7 @@ function targetBlocks(a) {
   return TARGETS.map(([u, v]) => ({ x: x0 + Math.floor(u), z: z0 + Math.floor(v), cx: x0 + u, cz: z0 + v }));
 }
 
-// The arena a position (x, z) lies in, or -1 (walls and outside).
-function arenaAt(x, z) {
-  for (let a = 0; a < ARENAS; a++) {
-    const { x0, z0 } = origin(a);
-    if (x >= x0 && x <= x0 + W && z >= z0 && z <= z0 + H) return a;
-  }
-  return -1;
-}
-
 module.exports = {
   W, H, ARENAS, FLOOR_Y, STAND_Y, WALL_HEIGHT, TARGETS, PICKUP, RESPAWN, START, GALLERY,
-  origin, headingOf, yawOf, helperX, helperY, targetBlocks, arenaAt,
+  origin, headingOf, yawOf, helperX, helperY, targetBlocks,
 };

@@ -42,7 +42,7 @@ const serv = mcServer.createMCServer({
 let blocks = null; // state ids
 const scoring = new Map(); // player name -> arena it scores in
 const counts = new Map(); // player name -> targets reached
-let targets = []; // {arena, x, z, cx, cz, present, back_at}
+const targets = []; // {arena, x, z, cx, cz, present, back_at}
 
 const now = () => performance.now() / 1000;
 
