@@ -205,7 +205,9 @@ enum {
 /* alloc returns memory of at least `size` bytes aligned to `align` (a power
  * of two no larger than 64), or NULL.  free receives the same size and
  * align that alloc was given.  Both are called only from coil_create and
- * coil_destroy of the instance they were given to; a tick never allocates. */
+ * coil_destroy of the instance they were given to (and, for an instance
+ * that records, from coil_recording_start and coil_recording_stop); a tick
+ * never allocates. */
 typedef struct coil_allocator {
   void* (*alloc)(void* user, size_t size, size_t align);
   void (*free)(void* user, void* ptr, size_t size, size_t align);
@@ -700,6 +702,145 @@ COIL_API coil_status coil_load_file(const char* path, const coil_load_options* o
  * the allocator). */
 COIL_API coil_status coil_load_stream(coil_read_fn read, void* user,
                                       const coil_load_options* options, coil_t** out);
+
+/* ------------------------------------------------------------------ */
+/* Recorded demonstrations (docs/FORMAT.md "Recorded demonstrations"):  */
+/* a line-oriented UTF-8 text of what an observing instance learns      */
+/* from: the channel schema in a header, then one line per observe-mode */
+/* tick (its timestamp and every channel's label) and one per clock     */
+/* restart.  Replaying a recording into a fresh instance with the same  */
+/* configuration gives it the model of the instance that recorded it   */
+/* (bit for bit, when that instance recorded from its creation and only */
+/* observed).                                                           */
+/* ------------------------------------------------------------------ */
+
+/* Statuses of the recording calls (pinned like the ones above). */
+enum {
+  COIL_ERR_BAD_RECORDING = -17,   /* not a recording, or a malformed,
+                                     truncated or newer-version one      */
+  COIL_ERR_RECORDING_SCHEMA = -18 /* the recording's channels are not the
+                                     instance's                          */
+};
+
+/* What coil_recording_reader_next read. */
+enum {
+  COIL_RECORDING_END = 0,        /* the recording's end line: nothing more */
+  COIL_RECORDING_TICK = 1,       /* a tick: a timestamp and every label    */
+  COIL_RECORDING_CLOCK_RESET = 2 /* the clock restarted (coil_clock_reset,
+                                    or the instance left observe mode)  */
+};
+
+enum {
+  /* The longest line of a recording, in bytes, without its newline. */
+  COIL_MAX_RECORDING_LINE_BYTES = 4096
+};
+
+/* Start recording: the header (format line and channel schema) is written
+ * at once through `write`, then every observe-mode coil_step writes its
+ * tick (the labels held at that step, the timestamp) and every clock
+ * restart (coil_clock_reset, or coil_mode_set leaving observe mode) its
+ * line, each in one call to `write`.  The recorder's buffer (about 4 KiB)
+ * is the one allocation made here, from the instance's allocator; a tick
+ * never allocates.  When `write` returns non-zero, the call that wrote
+ * (coil_step, coil_clock_reset, coil_mode_set) has still done its work
+ * (the tick was learned) but returns COIL_ERR_IO with a sentence saying
+ * so, and recording stops; coil_recording_stop then reports the failure
+ * again and frees the buffer.  What the instance learns never depends on
+ * recording.  COIL_ERR_INVALID_ARGUMENT if a recording is already running.
+ * `write` and `user` must stay valid until coil_recording_stop or
+ * coil_destroy.  Thread: instance. */
+COIL_API coil_status coil_recording_start(coil_t* coil, coil_write_fn write, void* user);
+
+/* Stop recording: writes the end line and frees the recorder's buffer.
+ * COIL_ERR_IO if a write failed (now, or earlier: the recording is
+ * incomplete); COIL_ERR_INVALID_ARGUMENT if no recording was started.
+ * coil_destroy stops a running recording without writing its end line.
+ * Thread: instance. */
+COIL_API coil_status coil_recording_stop(coil_t* coil);
+
+/* A recording being read, one line at a time: its memory is one block
+ * taken at open (about 350 KiB, whatever the recording's length). */
+typedef struct coil_recording_reader coil_recording_reader;
+
+/* How a reader is opened.  Fill with coil_recording_options_init; NULL
+ * options are the defaults. */
+typedef struct coil_recording_options {
+  uint32_t struct_size;
+  uint32_t reserved0; /* must be 0 */
+  /* The reader's memory, as coil_config.allocator [all NULL]. */
+  coil_allocator allocator;
+} coil_recording_options;
+
+/* Fill with the defaults.  Thread: any. */
+COIL_API coil_status coil_recording_options_init(coil_recording_options* options,
+                                                 uint32_t struct_size);
+
+/* Open a reader and read the recording's header (up to its "ticks" line).
+ * A malformed header is refused (COIL_ERR_BAD_RECORDING) with a sentence
+ * naming the line and what was wrong, and *out is NULL.  Errors of every
+ * reader call go to this thread's coil_error_get(NULL).
+ * From `size` bytes at `data`, which must stay valid and unchanged until
+ * the reader is closed (the reader reads them in place). Thread: any (the
+ * reader then belongs to one thread at a time). */
+COIL_API coil_status coil_recording_reader_open(const void* data, uint64_t size,
+                                                const coil_recording_options* options,
+                                                coil_recording_reader** out);
+/* The same from a file (kept open until the reader is closed). */
+COIL_API coil_status coil_recording_reader_open_file(const char* path,
+                                                     const coil_recording_options* options,
+                                                     coil_recording_reader** out);
+/* The same through a read callback, called for chunks of up to 4096
+ * bytes; `read` and `user` must stay valid until the reader is closed. */
+COIL_API coil_status coil_recording_reader_open_stream(coil_read_fn read, void* user,
+                                                       const coil_recording_options* options,
+                                                       coil_recording_reader** out);
+/* Close the reader (NULL is accepted).  Every pointer it returned becomes
+ * invalid.  Thread: the reader's. */
+COIL_API coil_status coil_recording_reader_close(coil_recording_reader* reader);
+
+/* Channels the header declares (1..COIL_MAX_CHANNELS). */
+COIL_API coil_status coil_recording_reader_channel_count(const coil_recording_reader* reader,
+                                                         uint32_t* out_count);
+/* Channel `index`'s definition, written into *out as far as
+ * out->struct_size covers (fill it with coil_channel_def_init first).  Its
+ * pointers (name, labels, label_names) are the reader's, valid until it is
+ * closed.  An array of these, in index order, is what coil_create takes to
+ * make an instance of the recording's schema.  COIL_ERR_OUT_OF_RANGE past
+ * the channels. */
+COIL_API coil_status coil_recording_reader_get_channel(const coil_recording_reader* reader,
+                                                       uint32_t index, coil_channel_def* out);
+
+/* Read the next line that holds something: *out_kind is COIL_RECORDING_*.
+ * A tick sets *out_timestamp and writes one label per channel (channel
+ * order) into `values` (capacity `capacity`, *out_count the channel
+ * count); a clock reset and the end write only *out_kind (and *out_count
+ * 0).  After the end every call returns COIL_RECORDING_END again.  A
+ * capacity below the channel count is COIL_ERR_BUFFER_TOO_SMALL with
+ * *out_count the count needed, and nothing is read.  A malformed line is
+ * COIL_ERR_BAD_RECORDING with a sentence naming its line ("line 12: 3
+ * values, the header declares 4 channels"); the reader then stays at that
+ * error.  out_timestamp may be NULL.  Thread: the reader's. */
+COIL_API coil_status coil_recording_reader_next(coil_recording_reader* reader, int32_t* out_kind,
+                                                double* out_timestamp, double* values,
+                                                uint32_t capacity, uint32_t* out_count);
+
+/* Where the reader is: the number of the last line read (1 = the format
+ * line) and the bytes read from the recording so far (for a progress bar);
+ * either pointer may be NULL.  Thread: the reader's. */
+COIL_API coil_status coil_recording_reader_get_position(const coil_recording_reader* reader,
+                                                        uint64_t* out_line, uint64_t* out_bytes);
+
+/* Feed every remaining line of the reader into `coil`, which must be in
+ * observe mode and declare exactly the recording's channels (else
+ * COIL_ERR_INVALID_ARGUMENT or COIL_ERR_RECORDING_SCHEMA, naming the first
+ * difference, before anything changes): each tick pushes every channel's
+ * label and steps at its timestamp, each clock reset calls
+ * coil_clock_reset, until the end line.  A malformed line, or a tick the
+ * instance refuses (a timestamp not after its clock's), stops the replay
+ * with that status and a sentence naming the line (in the instance's
+ * coil_error_get); the lines before it have been learned.  Thread: the
+ * instance's (and the reader's). */
+COIL_API coil_status coil_recording_replay(coil_t* coil, coil_recording_reader* reader);
 
 /* COIL_CDEF_END */
 

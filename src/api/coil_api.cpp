@@ -16,6 +16,7 @@
 #include "engine/engine.hpp"
 #include "engine/params.hpp"
 #include "model/channels.hpp"
+#include "recording/attach.hpp"
 #include "support/error.hpp"
 
 using coil::Engine;
@@ -375,6 +376,7 @@ COIL_API coil_status coil_create(const coil_config* config, const coil_channel_d
 COIL_API coil_status coil_destroy(coil_t* h) {
   if (h == nullptr) return COIL_OK;
   return guarded(h, "coil_destroy", [&](Engine& e) -> coil_status {
+    coil::recording::release(e);  // a running recording's buffer
     coil_allocator a = e.config().allocator;
     void* block = e.block();
     std::size_t size = e.block_size();
@@ -500,10 +502,7 @@ COIL_API coil_status coil_step(coil_t* h, double timestamp, coil_decision* decis
 }
 
 COIL_API coil_status coil_clock_reset(coil_t* h) {
-  return guarded(h, "coil_clock_reset", [&](Engine& e) {
-    e.reset_clock();
-    return COIL_OK;
-  });
+  return guarded(h, "coil_clock_reset", [&](Engine& e) { return e.reset_clock(); });
 }
 
 COIL_API coil_status coil_mode_set(coil_t* h, int32_t mode) {

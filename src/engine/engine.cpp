@@ -5,6 +5,7 @@
 #include <new>
 
 #include "cooccurrence/ap_events.hpp"
+#include "recording/writer.hpp"
 #include "segmentation/subevents.hpp"
 
 namespace coil {
@@ -156,6 +157,9 @@ coil_status Engine::step(double t, coil_decision* decision) {
   if (mode_ == COIL_MODE_OBSERVE) {
     observe_tick(t);
     if (decision) write_decision(COIL_OUTCOME_NONE, Selection{}, decision);
+    if (recorder_ != nullptr)
+      return recorder_->tick(t, held_, channels_, error_, "coil_step",
+                             "the tick was learned, but ");
   } else {
     act_tick(decision);
   }
@@ -168,18 +172,27 @@ coil_status Engine::set_mode(std::int32_t mode) {
                       "coil_mode_set: mode is {} (expected COIL_MODE_OBSERVE or COIL_MODE_ACT)",
                       mode);
   if (mode == mode_) return COIL_OK;
+  const bool leaving_observe = mode_ == COIL_MODE_OBSERVE;
   close_open_events();
   has_decision_ = false;
   mode_ = mode;
   has_time_ = false;  // a mode switch restarts the clock
   ++stats_.clock_resets;
+  // A recording holds what observing learns: leaving observe mode closes
+  // the open events and restarts the clock, as a reset line does.
+  if (leaving_observe && recorder_ != nullptr)
+    return recorder_->reset(error_, "coil_mode_set", "the mode was set, but ");
   return COIL_OK;
 }
 
-void Engine::reset_clock() {
+coil_status Engine::reset_clock() {
+  const bool observing = mode_ == COIL_MODE_OBSERVE;
   close_open_events();
   has_time_ = false;
   ++stats_.clock_resets;
+  if (observing && recorder_ != nullptr)
+    return recorder_->reset(error_, "coil_clock_reset", "the clock was reset, but ");
+  return COIL_OK;
 }
 
 void Engine::close_open_events() {

@@ -24,6 +24,10 @@
 
 namespace coil {
 
+namespace recording {
+class Recorder;
+}
+
 class Engine {
  public:
   // Bytes of the block an instance with this (validated) configuration
@@ -45,7 +49,9 @@ class Engine {
   coil_status step(double timestamp, coil_decision* decision);
   coil_status set_mode(std::int32_t mode);
   // coil_clock_reset: the next step may carry any finite timestamp.
-  void reset_clock();
+  // COIL_ERR_IO only when the recording's write failed (the clock did
+  // restart).
+  coil_status reset_clock();
   std::int32_t mode() const { return mode_; }
 
   coil_status query(const double* perception, std::uint32_t count, coil_decision* decision) const;
@@ -61,6 +67,15 @@ class Engine {
   // tag that holds no engine state.
   template <class Archive>
   bool persist(std::uint32_t tag, Archive& ar);
+
+  // Recording (src/recording/, coil_recording_start): the recorder that
+  // observe-mode steps and clock restarts write to, or nullptr.  Attaching
+  // one counts the allocation made for it in the stats.
+  recording::Recorder* recorder() const { return recorder_; }
+  void attach_recorder(recording::Recorder* r) {
+    recorder_ = r;
+    if (r != nullptr) ++stats_.allocator_calls;
+  }
 
  private:
   Engine() = default;
@@ -121,6 +136,7 @@ class Engine {
   bool candidates_arrived_ = false;
   std::uint32_t warned_ = 0;  // Cause bits already logged
   std::uint64_t rng_ = 0;
+  recording::Recorder* recorder_ = nullptr;
 
   coil_stats stats_{};
   void* block_ = nullptr;
