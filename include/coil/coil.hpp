@@ -822,6 +822,122 @@ inline Result<BearingResult> bearing(double x, double y, double heading, const V
   return out;
 }
 
+// ------------------------------------------------------------------
+// Recorded demonstrations (docs/FORMAT.md "Recorded demonstrations").
+// ------------------------------------------------------------------
+
+// Starts recording what `engine` observes through `write` (see
+// coil_recording_start: `write` and `user` must outlive the recording).
+inline Status recording_start(Engine& engine, coil_write_fn write, void* user) {
+  return detail::check(coil_recording_start(engine.get(), write, user), engine.get());
+}
+// Writes the end line and stops; an error if any write failed.
+inline Status recording_stop(Engine& engine) {
+  return detail::check(coil_recording_stop(engine.get()), engine.get());
+}
+
+enum class RecordingEntry : int32_t {
+  kEnd = COIL_RECORDING_END,
+  kTick = COIL_RECORDING_TICK,
+  kClockReset = COIL_RECORDING_CLOCK_RESET
+};
+
+// One line of a recording: a tick (its timestamp and every channel's
+// label, channel order), a clock reset, or the end.
+struct RecordingLine {
+  RecordingEntry kind = RecordingEntry::kEnd;
+  double timestamp = 0.0;
+  std::vector<double> values;
+};
+
+// A recording being read (move-only; closes its reader).  Errors carry
+// the thread's sentence (coil_error_get(NULL)), replay's the engine's.
+class RecordingReader {
+ public:
+  RecordingReader() = default;
+  ~RecordingReader() { coil_recording_reader_close(reader_); }
+  RecordingReader(const RecordingReader&) = delete;
+  RecordingReader& operator=(const RecordingReader&) = delete;
+  RecordingReader(RecordingReader&& other) noexcept
+      : reader_(std::exchange(other.reader_, nullptr)) {}
+  RecordingReader& operator=(RecordingReader&& other) noexcept {
+    if (this != &other) {
+      coil_recording_reader_close(reader_);
+      reader_ = std::exchange(other.reader_, nullptr);
+    }
+    return *this;
+  }
+
+  // From `size` bytes at `data`, which must outlive the reader.
+  static Result<RecordingReader> open(const void* data, std::size_t size) {
+    return opened([&](coil_recording_reader** r) {
+      return coil_recording_reader_open(data, size, nullptr, r);
+    });
+  }
+  static Result<RecordingReader> open_file(const std::string& path) {
+    return opened([&](coil_recording_reader** r) {
+      return coil_recording_reader_open_file(path.c_str(), nullptr, r);
+    });
+  }
+
+  coil_recording_reader* get() const { return reader_; }
+
+  uint32_t channel_count() const {
+    uint32_t n = 0;
+    coil_recording_reader_channel_count(reader_, &n);
+    return n;
+  }
+  // The recording's channel definitions, in channel order; their pointers
+  // are the reader's, valid while it lives.
+  std::vector<coil_channel_def> channels() const {
+    std::vector<coil_channel_def> defs(channel_count());
+    for (uint32_t i = 0; i < defs.size(); ++i) {
+      coil_channel_def_init(&defs[i], static_cast<uint32_t>(sizeof defs[i]));
+      coil_recording_reader_get_channel(reader_, i, &defs[i]);
+    }
+    return defs;
+  }
+  // A new engine of the recording's channels.
+  Result<Engine> create_engine(const Config& config = Config()) const {
+    if (config.init_status() != COIL_OK) return detail::make_error(config.init_status(), nullptr);
+    std::vector<coil_channel_def> defs = channels();
+    coil_t* coil = nullptr;
+    coil_status s =
+        coil_create(&config.raw(), defs.data(), static_cast<uint32_t>(defs.size()), &coil);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return Engine(coil);
+  }
+
+  Result<RecordingLine> next() {
+    RecordingLine line;
+    line.values.resize(channel_count());
+    int32_t kind = COIL_RECORDING_END;
+    uint32_t count = 0;
+    coil_status s = coil_recording_reader_next(reader_, &kind, &line.timestamp, line.values.data(),
+                                               static_cast<uint32_t>(line.values.size()), &count);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    line.kind = static_cast<RecordingEntry>(kind);
+    line.values.resize(count);
+    return line;
+  }
+
+  // Every remaining line into `engine` (coil_recording_replay).
+  Status replay_into(Engine& engine) {
+    return detail::check(coil_recording_replay(engine.get(), reader_), engine.get());
+  }
+
+ private:
+  explicit RecordingReader(coil_recording_reader* r) : reader_(r) {}
+  template <class Open>
+  static Result<RecordingReader> opened(Open&& open) {
+    coil_recording_reader* r = nullptr;
+    coil_status s = open(&r);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return RecordingReader(r);
+  }
+  coil_recording_reader* reader_ = nullptr;
+};
+
 }  // namespace facade_v1
 }  // namespace coil
 

@@ -359,6 +359,50 @@ static void test_save_and_load() {
 #endif
 }
 
+// Recordings: record while observing into a string, read it back line by
+// line, replay it into an engine made from its schema: the same model.
+static int32_t append_to(void* user, const void* data, uint64_t size) {
+  static_cast<std::string*>(user)->append(static_cast<const char*>(data),
+                                          static_cast<std::size_t>(size));
+  return 0;
+}
+
+static void test_recording() {
+  coil::Engine e = make_engine();
+  std::string text;
+  CHECK(coil::recording_start(e, append_to, &text).ok());
+  feed_demo(e);
+  CHECK(coil::recording_stop(e).ok());
+  CHECK(text.rfind("coil-recording 1\nchannels 3\n", 0) == 0);
+  auto reader = coil::RecordingReader::open(text.data(), text.size());
+  CHECK(reader.ok());
+  if (!reader.ok()) return;
+  CHECK(reader->channel_count() == 3);
+  std::vector<coil_channel_def> defs = reader->channels();
+  CHECK(defs.size() == 3 && std::strcmp(defs[2].name, "bearing") == 0 && defs[2].rest == 100);
+  auto first = reader->next();
+  CHECK(first.ok() && first->kind == coil::RecordingEntry::kTick && first->values.size() == 3);
+  auto fresh = reader->create_engine();
+  CHECK(fresh.ok());
+  if (!fresh.ok()) return;
+  // The first tick by hand, the rest by replay.
+  for (uint32_t c = 0; c < 3; ++c) CHECK(fresh->push(c, first->values[c]).ok());
+  CHECK(fresh->step(first->timestamp, nullptr).ok());
+  CHECK(reader->replay_into(*fresh).ok());
+  auto end = reader->next();
+  CHECK(end.ok() && end->kind == coil::RecordingEntry::kEnd && end->values.empty());
+  auto a = e.save();
+  auto b = fresh->save();
+  CHECK(a.ok() && b.ok() && *a == *b);
+  // Refusals carry the sentence.
+  const std::string bad = "coil-recording 9\n";
+  auto refused = coil::RecordingReader::open(bad.data(), bad.size());
+  CHECK(refused.code() == COIL_ERR_BAD_RECORDING);
+  CHECK(refused.error().message.find("line 1: format version 9") != std::string::npos);
+  CHECK(coil::RecordingReader::open_file("no-such-dir/x.rec").code() == COIL_ERR_IO);
+  CHECK(coil::recording_stop(e).code() == COIL_ERR_INVALID_ARGUMENT);
+}
+
 int main() {
   test_version();
   test_config_has_the_c_defaults();
@@ -372,6 +416,7 @@ int main() {
   test_experimental_and_clock();
   test_label_names_and_find_item();
   test_save_and_load();
+  test_recording();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;
