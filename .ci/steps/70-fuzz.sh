@@ -23,11 +23,14 @@ cmake -S "$COIL_ROOT" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=
   -DCOIL_WARNINGS_AS_ERRORS=ON >"$work/configure.log" 2>&1 ||
   { cat "$work/configure.log" >&2; die "configure"; }
 cmake --build "$build" --parallel "$COIL_JOBS" --target coil_fuzz coil_fuzz_seeds \
+  coil_fuzz_recording_seeds \
   >"$work/build.log" 2>&1 || { tail -n 60 "$work/build.log" >&2; die "build"; }
 
 # The committed seeds are what make_seeds.cpp writes (the corpus may hold
 # more, e.g. inputs of fixed findings kept as regressions).
 "$build/tests/fuzz/coil_fuzz_seeds" "$work/seeds" >/dev/null
+mkdir -p "$work/seeds/fuzz_recording"
+"$build/tests/fuzz/coil_fuzz_recording_seeds" "$work/seeds" >/dev/null
 (cd "$work/seeds" && find . -type f) | while read -r f; do
   cmp -s "$work/seeds/$f" "$COIL_ROOT/tests/fuzz/corpus/$f" ||
     die "tests/fuzz/corpus/${f#./} is not what make_seeds writes: regenerate the seeds (docs/FUZZING.md)"

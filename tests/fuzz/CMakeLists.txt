@@ -25,6 +25,7 @@ endfunction()
 coil_fuzz_target(fuzz_calls fuzz_calls.cpp)
 coil_fuzz_target(fuzz_setup fuzz_setup.cpp)
 coil_fuzz_target(fuzz_load fuzz_load.cpp)
+coil_fuzz_target(fuzz_recording fuzz_recording.cpp)
 
 # The seed writer: an ordinary program (libFuzzer's main is not linked).
 add_executable(coil_fuzz_seeds make_seeds.cpp)
@@ -37,6 +38,12 @@ add_executable(coil_fuzz_model_seeds make_model_seeds.cpp)
 target_link_libraries(coil_fuzz_model_seeds PRIVATE coil_static)
 target_compile_options(coil_fuzz_model_seeds PRIVATE ${COIL_WARNINGS})
 set_target_properties(coil_fuzz_model_seeds PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+
+# fuzz_recording's seeds are text written by hand (no library), so CI
+# compares them with this writer's output as it does make_seeds'.
+add_executable(coil_fuzz_recording_seeds make_recording_seeds.cpp)
+target_compile_options(coil_fuzz_recording_seeds PRIVATE ${COIL_WARNINGS})
+set_target_properties(coil_fuzz_recording_seeds PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_custom_target(coil_fuzz DEPENDS ${COIL_FUZZ_TARGETS})
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz-targets.txt "")
