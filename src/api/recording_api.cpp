@@ -27,7 +27,7 @@ using coil::recording::Parser;
 
 // The reader: its allocator, then the parser (all of its memory).
 struct coil_recording_reader {
-  coil_allocator allocator;
+  coil_allocator allocator{};
   Parser parser;
 };
 
@@ -78,7 +78,10 @@ coil_status open_reader(const coil_recording_options* options, coil_recording_re
     return err.set(COIL_ERR_OUT_OF_MEMORY,
                    "{}: the allocator returned NULL for the reader's {} bytes", fn,
                    sizeof(coil_recording_reader));
-  coil_recording_reader* r = new (block) coil_recording_reader{a, Parser{}};
+  // Built in place: the parser's buffers (most of its size) are left
+  // uninitialised, and no copy of it ever sits on the stack.
+  coil_recording_reader* r = new (block) coil_recording_reader;
+  r->allocator = a;
   if (coil_status s = open(r->parser.source())) {
     free_reader(r);
     return s;
