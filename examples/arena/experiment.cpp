@@ -234,7 +234,7 @@ std::uint64_t trial_seed(std::uint64_t base, int task, Tactic tactic, int index)
 // ------------------------------------------------------------------ Task 1
 
 Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths) {
+                  bool record_paths, const std::string* record_to) {
   const WorldParams& w = cfg.world;
   Trial1 r;
   start_common(r.c, tactic, index, seed);
@@ -251,6 +251,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Distractors distractors(co.distractors, seed);
   std::vector<double> dv;  // the distractors' labels at this tick
   Learner learner(task1_layout(co), cfg.learner);
+  if (record_to != nullptr) learner.record_start(*record_to);  // --record
   Cloner peer;
   TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
@@ -277,6 +278,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
   }
   r.c.demo_seconds = demo_ticks * sdt;
+  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
 
   // --- what was learned: the paper's scoring in every context
@@ -372,7 +374,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
 // ------------------------------------------------------------------ Task 2
 
 Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths) {
+                  bool record_paths, const std::string* record_to) {
   const WorldParams& w = cfg.world;
   Trial2 r;
   start_common(r.c, tactic, index, seed);
@@ -390,6 +392,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Distractors distractors(co.distractors, seed);
   std::vector<double> dv;  // the distractors' labels at this tick
   Learner learner(task2_layout(co), cfg.learner);
+  if (record_to != nullptr) learner.record_start(*record_to);  // --record
   // With --perception line_of_fire, a second learner hears the same
   // demonstration without that channel, for the acting comparison.
   ChannelOptions co_plain = co;
@@ -436,6 +439,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   }
   const int demo_ticks = k;
   r.c.demo_seconds = demo_ticks * sdt;
+  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
   if (plain) plain->set_mode(COIL_MODE_ACT);
 
@@ -552,7 +556,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
 // ------------------------------------------------------------------ Task 3
 
 Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths) {
+                  bool record_paths, const std::string* record_to) {
   const WorldParams& w = cfg.world;
   Trial3 r;
   start_common(r.c, tactic, index, seed);
@@ -571,6 +575,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   Distractors distractors(co.distractors, seed);
   std::vector<double> dv;
   Learner learner(task3_layout(co), cfg.learner);
+  if (record_to != nullptr) learner.record_start(*record_to);  // --record
   Cloner peer;
   TreeCloner tree;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
@@ -614,6 +619,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
   }
   r.c.demo_seconds = demo_ticks * sdt;
+  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
 
   // --- what was learned: the ten classes in every distractor context

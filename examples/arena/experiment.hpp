@@ -108,12 +108,12 @@ struct Trial3 {
 };
 
 Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths);
+                  bool record_paths, const std::string* record_to = nullptr);
 Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths);
+                  bool record_paths, const std::string* record_to = nullptr);
 
 Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_t seed,
-                  bool record_paths);
+                  bool record_paths, const std::string* record_to = nullptr);
 
 // The seed of trial `index` of `tactic` in `task`, from the run's --seed.
 std::uint64_t trial_seed(std::uint64_t base, int task, Tactic tactic, int index);

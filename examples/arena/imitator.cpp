@@ -118,7 +118,32 @@ Learner::Learner(const std::vector<ChannelSpec>& channels, const LearnerSettings
   actions_buf_.assign(action_idx_.size(), 0.0);
 }
 
-Learner::~Learner() { coil_destroy(h_); }
+Learner::~Learner() {
+  coil_destroy(h_);  // stops a recording left running
+  if (record_file_ != nullptr) std::fclose(record_file_);
+}
+
+namespace {
+int32_t write_to_file(void* user, const void* data, uint64_t size) {
+  std::FILE* f = static_cast<std::FILE*>(user);
+  return std::fwrite(data, 1, static_cast<std::size_t>(size), f) == size ? 0 : 1;
+}
+}  // namespace
+
+void Learner::record_start(const std::string& path) {
+  record_file_ = std::fopen(path.c_str(), "wb");
+  if (record_file_ == nullptr) throw std::runtime_error("cannot write " + path);
+  record_path_ = path;
+  check(coil_recording_start(h_, write_to_file, record_file_), "coil_recording_start");
+}
+
+void Learner::record_stop() {
+  const coil_status s = coil_recording_stop(h_);
+  const bool closed = std::fclose(record_file_) == 0;
+  record_file_ = nullptr;
+  check(s, "coil_recording_stop");
+  if (!closed) throw std::runtime_error("cannot write " + record_path_);
+}
 
 void Learner::observe(double t, const std::vector<double>& values) {
   for (std::size_t i = 0; i < values.size(); ++i) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,13 @@ class Learner {
   int inconsistencies() const { return inconsistencies_; }
   const std::vector<ChannelSpec>& channels() const { return specs_; }
 
+  // --record: what the instance observes from now on, written to `path`
+  // by libcoil's recorder (docs/FORMAT.md "Recorded demonstrations");
+  // record_stop() writes the end line and closes the file.  Both throw
+  // on a failure.
+  void record_start(const std::string& path);
+  void record_stop();
+
  private:
   void check(coil_status s, const char* what) const;
   void load_policy();
@@ -85,6 +93,8 @@ class Learner {
   std::vector<int32_t> p_outcome_;
   std::vector<uint32_t> p_item_, p_ru_item_;
   int inconsistencies_ = 0;
+  std::FILE* record_file_ = nullptr;
+  std::string record_path_;
 };
 
 // The largest policy table Learner::decide reads for the tie rule.

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
     int drawn = -1;  // global trial number drawn to the SVG
     int global = 0;
     bool svg_done = false;
+    bool recorded = false;
     auto want_svg = [&](int g) { return (!o.svg.empty() || !o.dump.empty()) && g == o.svg_trial; };
     auto draw = [&](const Paths& p, int task, const std::string& title) {
       if (!o.svg.empty() && !write_svg(o.svg, o.cfg.world, p, task, title)) {
@@ -88,7 +89,10 @@ int main(int argc, char** argv) {
       for (Tactic tac : o.tactics) {
         for (int i = 0; i < o.trials; ++i, ++global) {
           const bool rec = want_svg(global);
-          trials.push_back(run_trial(o.cfg, tac, i, trial_seed(o.seed, task, tac, i), rec));
+          const bool record = !o.record.empty() && global == o.record_trial;
+          trials.push_back(run_trial(o.cfg, tac, i, trial_seed(o.seed, task, tac, i), rec,
+                                     record ? &o.record : nullptr));
+          if (record) recorded = true;
           if (rec) {
             draw(trials.back().c.paths, task, title(trials.back()));
             trials.back().c.paths = Paths{};
@@ -106,6 +110,11 @@ int main(int argc, char** argv) {
     if ((!o.svg.empty() || !o.dump.empty()) && !svg_done) {
       std::fprintf(stderr, "coil-arena: --svg-trial %d is past the run's %d trials\n", o.svg_trial,
                    global);
+      return 2;
+    }
+    if (!o.record.empty() && !recorded) {
+      std::fprintf(stderr, "coil-arena: --record-trial %d is past the run's %d trials\n",
+                   o.record_trial, global);
       return 2;
     }
     (void)drawn;

@@ -93,7 +93,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
     if (a == "--task" || a == "--trials" || a == "--seed" || a == "--tactic" || a == "--svg" ||
         a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
         a == "--world" || a == "--noise" || a == "--features" || a == "--distractors" ||
-        a == "--distractor-role" || a == "--distractor-labels" || a == "--perception") {
+        a == "--distractor-role" || a == "--distractor-labels" || a == "--perception" ||
+        a == "--record" || a == "--record-trial") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -148,6 +149,14 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
         return false;
       }
       o.svg_trial = static_cast<int>(n);
+    } else if (a == "--record") {
+      o.record = v;
+    } else if (a == "--record-trial") {
+      if (!parse_int(v, 0, 10000000, &n)) {
+        if (error) *error = "--record-trial is a trial number from 0";
+        return false;
+      }
+      o.record_trial = static_cast<int>(n);
     } else if (a == "--json-out") {
       o.json_file = v;
     } else if (a == "--set") {
@@ -269,6 +278,10 @@ void print_help(std::FILE* out) {
       "                      attended vial's band), line_of_fire (Task 2, friend_in_line)\n"
       "  --json              print a JSON summary instead of the tables\n"
       "  --json-out FILE     also write the JSON summary to FILE\n"
+      "  --record FILE       write one trial's demonstration as libcoil recorded it while\n"
+      "                      observing (docs/FORMAT.md \"Recorded demonstrations\")\n"
+      "  --record-trial K    the trial --record writes, counted from 0 over the run as\n"
+      "                      --svg-trial counts (default 0, the first)\n"
       "  --svg FILE          draw one trial (the first, or --svg-trial K) to FILE\n"
       "  --dump FILE         write that trial's demonstration, tick by tick, as libcoil\n"
       "                      heard it (timestamp and every channel's label)\n"

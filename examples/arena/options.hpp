@@ -20,6 +20,8 @@ struct Options {
   std::string svg;         // draw one trial
   std::string dump;        // write that trial's demonstration ticks to FILE
   int svg_trial = 0;       // which trial of the run (0 = the first), for --svg and --dump
+  std::string record;      // --record: that trial's demonstration, libcoil's recording format
+  int record_trial = 0;    // which trial of the run (0 = the first) --record writes
   bool whatif = false;     // scores under other conflict rules (whatif.hpp)
   bool trace = false;      // items of the failing trials
   bool trace_all = false;  // items of every trial
