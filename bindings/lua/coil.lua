@@ -307,6 +307,48 @@ coil_status coil_load_file(const char* path, const coil_load_options* options,
                                     coil_t** out);
 coil_status coil_load_stream(coil_read_fn read, void* user,
                                       const coil_load_options* options, coil_t** out);
+enum {
+  COIL_ERR_BAD_RECORDING = -17,
+  COIL_ERR_RECORDING_SCHEMA = -18
+};
+enum {
+  COIL_RECORDING_END = 0,
+  COIL_RECORDING_TICK = 1,
+  COIL_RECORDING_CLOCK_RESET = 2
+};
+enum {
+  COIL_MAX_RECORDING_LINE_BYTES = 4096
+};
+coil_status coil_recording_start(coil_t* coil, coil_write_fn write, void* user);
+coil_status coil_recording_stop(coil_t* coil);
+typedef struct coil_recording_reader coil_recording_reader;
+typedef struct coil_recording_options {
+  uint32_t struct_size;
+  uint32_t reserved0;
+  coil_allocator allocator;
+} coil_recording_options;
+coil_status coil_recording_options_init(coil_recording_options* options,
+                                                 uint32_t struct_size);
+coil_status coil_recording_reader_open(const void* data, uint64_t size,
+                                                const coil_recording_options* options,
+                                                coil_recording_reader** out);
+coil_status coil_recording_reader_open_file(const char* path,
+                                                     const coil_recording_options* options,
+                                                     coil_recording_reader** out);
+coil_status coil_recording_reader_open_stream(coil_read_fn read, void* user,
+                                                       const coil_recording_options* options,
+                                                       coil_recording_reader** out);
+coil_status coil_recording_reader_close(coil_recording_reader* reader);
+coil_status coil_recording_reader_channel_count(const coil_recording_reader* reader,
+                                                         uint32_t* out_count);
+coil_status coil_recording_reader_get_channel(const coil_recording_reader* reader,
+                                                       uint32_t index, coil_channel_def* out);
+coil_status coil_recording_reader_next(coil_recording_reader* reader, int32_t* out_kind,
+                                                double* out_timestamp, double* values,
+                                                uint32_t capacity, uint32_t* out_count);
+coil_status coil_recording_reader_get_position(const coil_recording_reader* reader,
+                                                        uint64_t* out_line, uint64_t* out_bytes);
+coil_status coil_recording_replay(coil_t* coil, coil_recording_reader* reader);
 ]==]
 local EXPERIMENTAL_CDEF = [==[
 enum {

@@ -61,14 +61,18 @@ module.exports = {
    "COIL_ERR_IO": -13,
    "COIL_ERR_BAD_MODEL": -14,
    "COIL_ERR_MODEL_VERSION": -15,
-   "COIL_ERR_MODEL_SCHEMA": -16
+   "COIL_ERR_MODEL_SCHEMA": -16,
+   "COIL_ERR_BAD_RECORDING": -17,
+   "COIL_ERR_RECORDING_SCHEMA": -18,
+   "COIL_RECORDING_END": 0,
+   "COIL_RECORDING_TICK": 1,
+   "COIL_RECORDING_CLOCK_RESET": 2,
+   "COIL_MAX_RECORDING_LINE_BYTES": 4096
   },
   "typedefs": {
    "coil_status": "int32_t"
   },
-  "opaque": [
-   "coil_t"
-  ],
+  "opaque": ["coil_t", "coil_recording_reader"],
   "structs": {
    "coil_allocator": [
     ["void*(*)(void* user, size_t size, size_t align)", "alloc"],
@@ -201,6 +205,11 @@ module.exports = {
     ["coil_allocator", "allocator"],
     ["coil_log_fn", "log"],
     ["void*", "log_user"]
+   ],
+   "coil_recording_options": [
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "reserved0"],
+    ["coil_allocator", "allocator"]
    ]
   },
   "callbacks": {
@@ -526,6 +535,100 @@ module.exports = {
      ["void*", "user"],
      ["const coil_load_options*", "options"],
      ["coil_t**", "out"]
+    ]
+   },
+   "coil_recording_start": {
+    "result": "coil_status",
+    "params": [
+     ["coil_t*", "coil"],
+     ["coil_write_fn", "write"],
+     ["void*", "user"]
+    ]
+   },
+   "coil_recording_stop": {
+    "result": "coil_status",
+    "params": [
+     ["coil_t*", "coil"]
+    ]
+   },
+   "coil_recording_options_init": {
+    "result": "coil_status",
+    "params": [
+     ["coil_recording_options*", "options"],
+     ["uint32_t", "struct_size"]
+    ]
+   },
+   "coil_recording_reader_open": {
+    "result": "coil_status",
+    "params": [
+     ["const void*", "data"],
+     ["uint64_t", "size"],
+     ["const coil_recording_options*", "options"],
+     ["coil_recording_reader**", "out"]
+    ]
+   },
+   "coil_recording_reader_open_file": {
+    "result": "coil_status",
+    "params": [
+     ["const char*", "path"],
+     ["const coil_recording_options*", "options"],
+     ["coil_recording_reader**", "out"]
+    ]
+   },
+   "coil_recording_reader_open_stream": {
+    "result": "coil_status",
+    "params": [
+     ["coil_read_fn", "read"],
+     ["void*", "user"],
+     ["const coil_recording_options*", "options"],
+     ["coil_recording_reader**", "out"]
+    ]
+   },
+   "coil_recording_reader_close": {
+    "result": "coil_status",
+    "params": [
+     ["coil_recording_reader*", "reader"]
+    ]
+   },
+   "coil_recording_reader_channel_count": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_recording_reader*", "reader"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_recording_reader_get_channel": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_recording_reader*", "reader"],
+     ["uint32_t", "index"],
+     ["coil_channel_def*", "out"]
+    ]
+   },
+   "coil_recording_reader_next": {
+    "result": "coil_status",
+    "params": [
+     ["coil_recording_reader*", "reader"],
+     ["int32_t*", "out_kind"],
+     ["double*", "out_timestamp"],
+     ["double*", "values"],
+     ["uint32_t", "capacity"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_recording_reader_get_position": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_recording_reader*", "reader"],
+     ["uint64_t*", "out_line"],
+     ["uint64_t*", "out_bytes"]
+    ]
+   },
+   "coil_recording_replay": {
+    "result": "coil_status",
+    "params": [
+     ["coil_t*", "coil"],
+     ["coil_recording_reader*", "reader"]
     ]
    }
   }

@@ -42,6 +42,7 @@ const GROUPS = {
   ConflictRule: ['COIL_CONFLICT_'], ItemKind: ['COIL_ITEM_'], Outcome: ['COIL_OUTCOME_'],
   LogLevel: ['COIL_LOG_'], Bearing: ['COIL_BEARING_'], Limit: ['COIL_MAX_'],
   Experimental: ['COIL_EXPERIMENTAL_'], Smoothing: ['COIL_SMOOTHING_'], Prototype: ['COIL_PROTOTYPE_'],
+  RecordingEntry: ['COIL_RECORDING_'],
 };
 const E = {};
 for (const [name, [prefix, extra]] of Object.entries(GROUPS)) {

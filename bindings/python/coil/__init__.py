@@ -91,6 +91,8 @@ ItemKind = _group("ItemKind", "COIL_ITEM_", "Item kinds (COIL_ITEM_*).")
 Outcome = _group("Outcome", "COIL_OUTCOME_", "Decision outcomes (COIL_OUTCOME_*).")
 LogLevel = _group("LogLevel", "COIL_LOG_", "Log levels (COIL_LOG_*).")
 Bearing = _group("Bearing", "COIL_BEARING_", "The bearing helper's labels (COIL_BEARING_*).")
+RecordingEntry = _group("RecordingEntry", "COIL_RECORDING_",
+                        "What coil_recording_reader_next read (COIL_RECORDING_*).")
 NO_ITEM = _capi.CONSTANTS["COIL_NO_ITEM"]  # item ids count up from 1
 # Experimental (coil/coil_experimental.h): research knobs outside the ABI
 # promise.  Their numbers, names and ranges may change in any release.

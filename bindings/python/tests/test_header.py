@@ -113,7 +113,8 @@ def ctypes_spelling(t):
     raise AssertionError("unexpected ctypes type %r" % (t,))
 
 
-TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_log_fn": "fnptr"}
+TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_log_fn": "fnptr",
+            "coil_recording_reader*": "void*"}
 
 
 def c_spelling(ctype):
@@ -249,6 +250,7 @@ class HeaderAgreement(unittest.TestCase):
             (coil.MiMeasure, "COIL_MI_"), (coil.ConflictRule, "COIL_CONFLICT_"),
             (coil.ItemKind, "COIL_ITEM_"), (coil.Limit, "COIL_MAX_"), (coil.Outcome, "COIL_OUTCOME_"),
             (coil.LogLevel, "COIL_LOG_"), (coil.Bearing, "COIL_BEARING_"),
+            (coil.RecordingEntry, "COIL_RECORDING_"),
         ]
         seen = {"COIL_OK", "COIL_NO_ITEM"}
         self.assertEqual(values["COIL_OK"], coil.Status.OK)
