@@ -483,8 +483,9 @@ COIL_API coil_status coil_memory_estimate(const coil_config* config,
 /* Create an instance.  config may be NULL for defaults.  Channels are
  * numbered 0..channel_count-1 in the order given (at most
  * COIL_MAX_CHANNELS; at least one action and one perception channel).  The
- * one allocation an instance ever makes happens here; it holds copies of
- * every name and label name.  On failure *out is NULL, nothing is left
+ * one allocation an instance ever makes happens here (the only other is a
+ * recorder's buffer, coil_recording_start); it holds copies of every name
+ * and label name.  On failure *out is NULL, nothing is left
  * allocated, and coil_error_get(NULL) says why.  Thread: any (the new
  * instance then belongs to the calling thread until handed over). */
 COIL_API coil_status coil_create(const coil_config* config, const coil_channel_def* channels,
