@@ -184,3 +184,21 @@ endif()
 if(COIL_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
+
+# ------------------------------------------------------------------ the coil command
+# tools/coil (docs/TOOL.md): learn from recordings, print and explain models,
+# write HTML reports.  It needs CLI11 (Debian: libcli11-dev, header-only), so
+# it is built by default only in libcoil's own build and only when CLI11 is
+# there: a consumer's add_subdirectory or FetchContent never looks for it.
+# Installed with the library (component coil_tools) by `cmake --install`.
+set(COIL_TOOLS_DEFAULT OFF)
+if(COIL_IS_TOP_LEVEL)
+  find_package(CLI11 2.1 CONFIG QUIET)
+  if(CLI11_FOUND)
+    set(COIL_TOOLS_DEFAULT ON)
+  endif()
+endif()
+option(COIL_BUILD_TOOLS "Build the coil command (tools/coil; needs CLI11)" ${COIL_TOOLS_DEFAULT})
+if(COIL_BUILD_TOOLS)
+  add_subdirectory(tools/coil)
+endif()

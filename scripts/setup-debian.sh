@@ -23,6 +23,7 @@ packages=(
   libeigen3-dev libfmt-dev           # inside the engine (header-only use)
   libcmocka-dev                      # the tests
   libbenchmark-dev                   # tests/bench (built, not run by ctest)
+  libcli11-dev                       # tools/coil, the coil command (header-only)
 )
 for arg in "$@"; do
   case $arg in
