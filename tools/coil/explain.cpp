@@ -99,14 +99,14 @@ std::string explain_state(const Model& model, const std::string& text) {
         : kind == 1 && match.deciding_kind == 0 ? " (not consulted: a Motivation item matched)"
                                                 : " (not consulted: expectation_fallback=0)");
     std::vector<std::vector<std::string>> cells = {
-        {"  rank", "item", "P-span", "distance", "r_p", "I", "support", "votes", "proposes", ""}};
+        {"rank", "item", "P-span", "distance", "r_p", "I", "support", "votes", "proposes", ""}};
     for (std::size_t r = 0; r < list.size(); ++r) {
       const MatchedItem& m = list[r];
       const StoredItem& it = sections.items[m.stored];
       std::vector<double> proposed;
       for (std::size_t k = 0; k < m.action.size(); ++k)
         proposed.push_back(model.action(k).labels[m.action[k]]);
-      cells.push_back({fmt::format("  {}", r + 1), std::to_string(it.id),
+      cells.push_back({std::to_string(r + 1), std::to_string(it.id),
                        span_text(model, items[m.stored].p_span), fmt::format("{:.3f}", m.distance),
                        fmt::format("{:.3f}", it.radius_p),
                        fmt::format("{:.3f}", it.mutual_information), std::to_string(it.support),

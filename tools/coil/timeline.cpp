@@ -91,6 +91,9 @@ void timeline_json(JsonWriter& j, const Model& model, const ModelSections& secti
   for (const ChannelInfo& c : model.channels) {
     j.begin_object();
     j.field("channel", c.name);
+    // The rest (or initial) label: drawn neutral, so activity stands out.
+    j.field("rest",
+            static_cast<std::int64_t>(std::max(0, c.find_label(sections.channels[c.index].rest))));
     j.key("runs").begin_array();
     std::size_t from = 0;
     for (std::size_t k = 1; k <= n; ++k) {

@@ -5,8 +5,14 @@
 "use strict";
 (function () {
   var SVGNS = "http://www.w3.org/2000/svg";
-  var PALETTE = ["#cfd8e3", "#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2",
-                 "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
+  // A lane's rest label is grey; its other labels take these in turn.
+  var REST = "#e4e8ee";
+  var PALETTE = ["#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948",
+                 "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"];
+  function laneColour(lane, label) {
+    if (label === lane.rest) return REST;
+    return PALETTE[(label < lane.rest ? label : label - 1) % PALETTE.length];
+  }
 
   function el(tag, attrs, children) {
     var e = document.createElement(tag);
@@ -204,7 +210,7 @@
       lane.runs.forEach(function (run) {
         var r = svg("rect", {x: x(run[0]), y: y, height: laneH,
             width: Math.max(0.5, (run[1] - run[0]) * pxPerSecond),
-            fill: PALETTE[run[2] % PALETTE.length]});
+            fill: laneColour(lane, run[2])});
         var tip = svg("title", {});
         tip.textContent = lane.channel + "=" + labelText(lane.channel, byName[lane.channel].labels[run[2]]) +
             " from " + fixed(run[0], 2) + " s to " + fixed(run[1], 2) + " s";
@@ -214,6 +220,7 @@
     });
     var ay = top + t.lanes.length * (laneH + gap);
     var aname = svg("text", {x: 4, y: ay + 15}); aname.textContent = "A-events"; s.appendChild(aname);
+    var made = svg("text", {x: 4, y: ay + laneH + 11}); made.textContent = "\u25b2 items made"; s.appendChild(made);
     t.a_events.forEach(function (a, i) {
       var r = svg("rect", {x: x(a.start), y: ay, height: laneH, rx: 3,
           width: Math.max(1, (a.end - a.start) * pxPerSecond),
@@ -226,9 +233,12 @@
           (a.consistent.length ? a.consistent.join(", ") : "none");
       r.appendChild(tip);
       s.appendChild(r);
-      if (a.made.length) {
-        var m = svg("text", {x: x(a.end) + 2, y: ay + laneH + 12});
-        m.textContent = "item " + a.made.join(", ");
+      if (a.made.length) {  // a triangle under the step that made items
+        var mx = x(a.end);
+        var m = svg("path", {d: "M" + mx + " " + (ay + laneH + 2) + " l4 8 l-8 0 z", fill: "#2f6fd6"});
+        var mt = svg("title", {});
+        mt.textContent = "items made at " + fixed(a.end, 2) + " s: " + a.made.join(", ");
+        m.appendChild(mt);
         s.appendChild(m);
       }
     });
@@ -239,7 +249,7 @@
       var lg = el("div", {"class": "legend"}, [el("strong", {text: lane.channel + ":"})]);
       c.labels.forEach(function (v, i) {
         lg.appendChild(el("span", {}, [el("span", {"class": "swatch",
-            style: "background:" + PALETTE[i % PALETTE.length]}), document.createTextNode(labelText(lane.channel, v))]));
+            style: "background:" + laneColour(lane, i)}), document.createTextNode(labelText(lane.channel, v))]));
       });
       box.appendChild(lg);
     });
