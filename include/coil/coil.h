@@ -701,6 +701,107 @@ COIL_API coil_status coil_load_file(const char* path, const coil_load_options* o
 COIL_API coil_status coil_load_stream(coil_read_fn read, void* user,
                                       const coil_load_options* options, coil_t** out);
 
+/* ================================================================== */
+/* One model, many actors (docs/ACTORS.md).                            */
+/* ================================================================== */
+/* A model (coil_model) is a read-only snapshot of what an instance
+ * learned: as much as an act-mode decision reads (channels, LTM items, the
+ * relevance mask, the act settings).  An actor (coil_actor) is one bot
+ * acting from a model: it holds only its perception labels, its clock,
+ * its last decision and its random stream, a few hundred bytes
+ * (coil_model_get_actor_bytes).  coil_actor_step gives exactly the
+ * decision an act-mode instance with the same learned state gives.
+ *
+ * Ownership: the caller owns both.  A model must outlive its actors:
+ * coil_model_destroy with live actors returns COIL_ERR_INVALID_ARGUMENT,
+ * says how many, and leaves the model as it is.
+ *
+ * Threads: a model never changes after creation, so any number of threads
+ * may use it (and create actors from it) at once with no locking.  An
+ * actor belongs to one thread at a time, as an instance does; different
+ * actors may be used on different threads at once.  Destroying a model
+ * while another thread creates an actor from it is the caller's race.
+ *
+ * Errors: models and actors hold no error sentence (an actor stays small).
+ * A failed call on either says what was wrong in the calling thread's
+ * sentence, coil_error_get(NULL), valid until the next failing call on
+ * that thread.  Bad input changes neither object.
+ *
+ * Memory: a model and each actor are one block each from an allocator:
+ * the model's from the instance's config.allocator (coil_model_create) or
+ * the load options' (coil_model_load*), an actor's from its options'
+ * allocator, else the model's.  Push, step and query never allocate. */
+
+typedef struct coil_model coil_model;
+typedef struct coil_actor coil_actor;
+
+/* A model from the instance's learned state now: a copy, so the instance
+ * may go on learning (or be destroyed).  Nothing of the instance changes.
+ * Thread: the instance's. */
+COIL_API coil_status coil_model_create(const coil_t* coil, coil_model** out);
+/* A model from a model file saved with coil_save*, read by the same loader
+ * as coil_load* (and refused as it refuses: truncated, corrupted, newer
+ * version, other schema).  options as for coil_load [NULL]: its allocator
+ * serves the load and the model.  Thread: any. */
+COIL_API coil_status coil_model_load(const void* data, uint64_t size,
+                                     const coil_load_options* options, coil_model** out);
+COIL_API coil_status coil_model_load_file(const char* path, const coil_load_options* options,
+                                          coil_model** out);
+COIL_API coil_status coil_model_load_stream(coil_read_fn read, void* user,
+                                            const coil_load_options* options, coil_model** out);
+/* NULL is a no-op.  COIL_ERR_INVALID_ARGUMENT while actors of it live. */
+COIL_API coil_status coil_model_destroy(coil_model* model);
+
+/* The model's channels, indexed as in the instance it came from (so a host
+ * can map names to the indices coil_actor_channel_push takes). */
+COIL_API coil_status coil_model_channel_count(const coil_model* model, uint32_t* out_count);
+COIL_API coil_status coil_model_channel_find(const coil_model* model, const char* name,
+                                             uint32_t* out_index);
+COIL_API coil_status coil_model_channel_get_kind(const coil_model* model, uint32_t index,
+                                                 int32_t* out_kind);
+/* The LTM items the model holds. */
+COIL_API coil_status coil_model_item_count(const coil_model* model, uint32_t* out_count);
+/* Bytes one actor of this model takes from its allocator. */
+COIL_API coil_status coil_model_get_actor_bytes(const coil_model* model, uint64_t* out_bytes);
+/* Actors of this model not yet destroyed. */
+COIL_API coil_status coil_model_get_actor_count(const coil_model* model, uint32_t* out_count);
+
+/* How an actor is made.  Fill with coil_actor_options_init, then edit. */
+typedef struct coil_actor_options {
+  uint32_t struct_size;
+  uint32_t reserved0; /* must be 0 */
+  /* The actor's COIL_NO_MATCH_RANDOM stream [0].  An actor seeded with
+   * the learner's config.seed draws what that instance draws in act mode;
+   * give each bot its own seed to make them differ. */
+  uint64_t seed;
+  /* The actor's block [all NULL: the model's allocator]. */
+  coil_allocator allocator;
+} coil_actor_options;
+
+/* Thread: any. */
+COIL_API coil_status coil_actor_options_init(coil_actor_options* options, uint32_t struct_size);
+/* A new actor of `model` [options NULL: the defaults].  Before its first
+ * push each perception channel holds its rest label.  Thread: any. */
+COIL_API coil_status coil_actor_create(const coil_model* model, const coil_actor_options* options,
+                                       coil_actor** out);
+/* NULL is a no-op. */
+COIL_API coil_status coil_actor_destroy(coil_actor* actor);
+/* Set a perception channel's label (global channel index, as the model's
+ * channels; a value as coil_channel_push takes it).  An action channel is
+ * COIL_ERR_INVALID_ARGUMENT: the actor's actions are its decisions. */
+COIL_API coil_status coil_actor_channel_push(coil_actor* actor, uint32_t channel, double value);
+/* Decide for the labels pushed, at `timestamp` (finite, increasing): as
+ * coil_step in act mode (outcome MATCHED, REPEATED while the state holds,
+ * NO_MATCH, RANDOM or HELD).  decision may be NULL. */
+COIL_API coil_status coil_actor_step(coil_actor* actor, double timestamp, coil_decision* decision);
+/* The next step may carry any finite timestamp; the last decision stays. */
+COIL_API coil_status coil_actor_clock_reset(coil_actor* actor);
+/* What the model decides for a perceptual state, as coil_query: one label
+ * per perception channel; a random action is drawn from the learner's
+ * seed and the state.  The actor's state and stream are left alone. */
+COIL_API coil_status coil_actor_query(coil_actor* actor, const double* perception,
+                                      uint32_t perception_count, coil_decision* decision);
+
 /* COIL_CDEF_END */
 
 #ifdef __cplusplus

@@ -23,6 +23,7 @@
 #endif
 
 #include "api/guarded.hpp"
+#include "api/load.hpp"
 #include "api/struct_size.hpp"
 #include "coil/coil.h"
 #include "engine/engine.hpp"
@@ -359,87 +360,107 @@ COIL_API coil_status coil_save_stream(const coil_t* h, coil_write_fn write, void
   });
 }
 
+}  // extern "C"
+
+// The loads, with the name of the C function that reports (coil_load*, or
+// coil_model_load*, src/api/actor_api.cpp, which loads through these).
+namespace coil::api {
+
+coil_status load_buffer(const void* data, uint64_t size, const coil_load_options* options,
+                        coil_t** out, ErrorText& err, const char* fn) {
+  if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+  *out = nullptr;
+  if (data == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: data is NULL", fn);
+  coil::persist::LoadSetup setup;
+  coil_channel_def expected[coil::kMaxChannels];
+  if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+  if (size > SIZE_MAX)
+    return err.set(COIL_ERR_BAD_MODEL, "{}: size is {}, more than memory holds", fn, size);
+  return coil::persist::load_model(static_cast<const unsigned char*>(data),
+                                   static_cast<std::size_t>(size), setup, out, err, fn);
+}
+
+coil_status load_file(const char* path, const coil_load_options* options, coil_t** out,
+                      ErrorText& err, const char* fn) {
+  if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+  *out = nullptr;
+  if (path == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: path is NULL", fn);
+  coil::persist::LoadSetup setup;
+  coil_channel_def expected[coil::kMaxChannels];
+  if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+  std::FILE* f = std::fopen(path, "rb");
+  if (f == nullptr)
+    return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\": {}", fn, path, std::strerror(errno));
+  bool failed = false;
+  auto read = [&](unsigned char* p, std::size_t n) -> long long {
+    const std::size_t got = std::fread(p, 1, n, f);
+    if (got < n && std::ferror(f)) failed = true;
+    return failed ? -1 : static_cast<long long>(got);
+  };
+  coil_status s = load_from(read, setup, out, err, fn, "the file");
+  // A model file is the model alone.
+  if (s == COIL_OK && std::fgetc(f) != EOF) {
+    coil_destroy(*out);
+    *out = nullptr;
+    s = err.set(COIL_ERR_BAD_MODEL,
+                "{}: \"{:.128}\" holds more bytes after the model (not a model file alone)", fn,
+                path);
+  }
+  std::fclose(f);
+  return s;
+}
+
+coil_status load_stream(coil_read_fn read_fn, void* user, const coil_load_options* options,
+                        coil_t** out, ErrorText& err, const char* fn) {
+  if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+  *out = nullptr;
+  if (read_fn == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: read is NULL", fn);
+  coil::persist::LoadSetup setup;
+  coil_channel_def expected[coil::kMaxChannels];
+  if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
+  std::int32_t result = 0;
+  auto read = [&](unsigned char* p, std::size_t n) -> long long {
+    std::size_t total = 0;
+    while (total < n) {
+      std::uint64_t got = 0;
+      result = read_fn(user, p + total, n - total, &got);
+      if (result != 0 || got > n - total) return -1;
+      if (got == 0) break;  // the end of the stream
+      total += static_cast<std::size_t>(got);
+    }
+    return static_cast<long long>(total);
+  };
+  coil_status s = load_from(read, setup, out, err, fn, "the stream");
+  if (s == COIL_ERR_IO)
+    return err.set(COIL_ERR_IO, "{}: the read callback returned {}", fn, result);
+  return s;
+}
+
+}  // namespace coil::api
+
+extern "C" {
+
 COIL_API coil_status coil_load(const void* data, uint64_t size, const coil_load_options* options,
                                coil_t** out) {
   ErrorText& err = coil::thread_error();
   constexpr const char* fn = "coil_load";
-  return guarded(err, fn, [&]() -> coil_status {
-    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
-    *out = nullptr;
-    if (data == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: data is NULL", fn);
-    coil::persist::LoadSetup setup;
-    coil_channel_def expected[coil::kMaxChannels];
-    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
-    if (size > SIZE_MAX)
-      return err.set(COIL_ERR_BAD_MODEL, "{}: size is {}, more than memory holds", fn, size);
-    return coil::persist::load_model(static_cast<const unsigned char*>(data),
-                                     static_cast<std::size_t>(size), setup, out, err, fn);
-  });
+  return guarded(err, fn,
+                 [&] { return coil::api::load_buffer(data, size, options, out, err, fn); });
 }
 
 COIL_API coil_status coil_load_file(const char* path, const coil_load_options* options,
                                     coil_t** out) {
   ErrorText& err = coil::thread_error();
   constexpr const char* fn = "coil_load_file";
-  return guarded(err, fn, [&]() -> coil_status {
-    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
-    *out = nullptr;
-    if (path == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: path is NULL", fn);
-    coil::persist::LoadSetup setup;
-    coil_channel_def expected[coil::kMaxChannels];
-    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
-    std::FILE* f = std::fopen(path, "rb");
-    if (f == nullptr)
-      return err.set(COIL_ERR_IO, "{}: cannot open \"{:.128}\": {}", fn, path,
-                     std::strerror(errno));
-    bool failed = false;
-    auto read = [&](unsigned char* p, std::size_t n) -> long long {
-      const std::size_t got = std::fread(p, 1, n, f);
-      if (got < n && std::ferror(f)) failed = true;
-      return failed ? -1 : static_cast<long long>(got);
-    };
-    coil_status s = load_from(read, setup, out, err, fn, "the file");
-    // A model file is the model alone.
-    if (s == COIL_OK && std::fgetc(f) != EOF) {
-      coil_destroy(*out);
-      *out = nullptr;
-      s = err.set(COIL_ERR_BAD_MODEL,
-                  "{}: \"{:.128}\" holds more bytes after the model (not a model file alone)", fn,
-                  path);
-    }
-    std::fclose(f);
-    return s;
-  });
+  return guarded(err, fn, [&] { return coil::api::load_file(path, options, out, err, fn); });
 }
 
 COIL_API coil_status coil_load_stream(coil_read_fn read_fn, void* user,
                                       const coil_load_options* options, coil_t** out) {
   ErrorText& err = coil::thread_error();
   constexpr const char* fn = "coil_load_stream";
-  return guarded(err, fn, [&]() -> coil_status {
-    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
-    *out = nullptr;
-    if (read_fn == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: read is NULL", fn);
-    coil::persist::LoadSetup setup;
-    coil_channel_def expected[coil::kMaxChannels];
-    if (coil_status s = read_options(options, &setup, expected, err, fn)) return s;
-    std::int32_t result = 0;
-    auto read = [&](unsigned char* p, std::size_t n) -> long long {
-      std::size_t total = 0;
-      while (total < n) {
-        std::uint64_t got = 0;
-        result = read_fn(user, p + total, n - total, &got);
-        if (result != 0 || got > n - total) return -1;
-        if (got == 0) break;  // the end of the stream
-        total += static_cast<std::size_t>(got);
-      }
-      return static_cast<long long>(total);
-    };
-    coil_status s = load_from(read, setup, out, err, fn, "the stream");
-    if (s == COIL_ERR_IO)
-      return err.set(COIL_ERR_IO, "{}: the read callback returned {}", fn, result);
-    return s;
-  });
+  return guarded(err, fn,
+                 [&] { return coil::api::load_stream(read_fn, user, options, out, err, fn); });
 }
 
 }  // extern "C"

@@ -19,6 +19,26 @@ bool Ltm::init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::
   return arena.measuring_only() || (items_ && order_ && a_ && p_);
 }
 
+bool Ltm::init_copy(Arena& arena, const Ltm& from) {
+  const std::uint32_t n = from.count_;
+  if (!init(arena, n > 0 ? n : 1, from.a_dims_, from.p_dims_)) return false;
+  next_id_ = from.next_id_;
+  if (arena.measuring_only()) return true;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const Item& it = from.items_[from.order_[i]];
+    double* a = a_ + std::size_t(i) * a_dims_;
+    double* p = p_ + std::size_t(i) * p_dims_;
+    std::memcpy(a, it.a, sizeof(double) * a_dims_);
+    std::memcpy(p, it.p, sizeof(double) * p_dims_);
+    items_[i] = it;
+    items_[i].a = a;
+    items_[i].p = p;
+    order_[i] = i;
+  }
+  count_ = n;
+  return true;
+}
+
 Ltm::Added Ltm::add(const SideSpace& a_space, const SideSpace& p_space, const Item& item) {
   for (std::uint32_t i = 0; i < count_; ++i) {
     Item& e = items_[order_[i]];

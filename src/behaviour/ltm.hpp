@@ -30,6 +30,9 @@ class Ltm {
  public:
   bool init(Arena& arena, std::uint32_t capacity, std::uint32_t a_dims, std::uint32_t p_dims);
   void clear() { count_ = 0; }
+  // A copy of `from` (its items oldest first, their ids and the next id)
+  // with room for its items alone: a shared model's read-only LTM.
+  bool init_copy(Arena& arena, const Ltm& from);
 
   enum class Added { added, merged, added_evicting, refused };
 

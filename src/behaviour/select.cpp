@@ -14,87 +14,113 @@ void item_action(const SideSpace& a_space, const Item& item, Label* out) {
   }
 }
 
+void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out) {
+  for (std::uint32_t i = 0; i < ltm.size(); ++i)
+    item_action(a_space, ltm.at(i), out + std::size_t(i) * a_space.channel_count);
+}
+
 std::size_t select_scratch_bytes(std::uint32_t ltm_capacity, std::uint32_t action_channels) {
+  // Kept at the bound of the first version (which also held two index
+  // arrays), so an instance's block is as large as it was.
   return std::size_t(ltm_capacity) * (2 * sizeof(std::uint32_t) + action_channels) + 3 * 64;
 }
 
 namespace {
 
+// The matching items of one pass: a bitset over LTM positions.
+struct Matched {
+  const std::uint64_t* bits;
+  std::uint32_t size;  // LTM items
+
+  bool has(std::uint32_t i) const { return (bits[i >> 6] >> (i & 63)) & 1; }
+  // The first matching position at or after i, or size.
+  std::uint32_t next(std::uint32_t i) const {
+    while (i < size && !has(i)) ++i;
+    return i;
+  }
+};
+
 struct Ranked {
   const Ltm* ltm;
-  const std::uint32_t* index;  // LTM index of each matching item
-  const std::uint32_t* votes;
+  const Label* actions;  // item_actions() rows
+  std::uint32_t na;
+  Matched matched;
   int rule;
 
-  // True when matching item x ranks above matching item y.
+  const Label* action(std::uint32_t i) const { return actions + std::size_t(i) * na; }
+  bool same_action(std::uint32_t x, std::uint32_t y) const {
+    return std::memcmp(action(x), action(y), na) == 0;
+  }
+  // The matching items proposing x's action (x among them).  Counted only
+  // when a comparison gets this far, which is rare.
+  std::uint32_t votes(std::uint32_t x) const {
+    std::uint32_t n = 0;
+    for (std::uint32_t y = matched.next(0); y < matched.size; y = matched.next(y + 1))
+      n += same_action(x, y);
+    return n;
+  }
+
+  // True when matching item x ranks above matching item y (LTM positions).
   bool above(std::uint32_t x, std::uint32_t y) const {
-    Item a = ltm->at(index[x]), b = ltm->at(index[y]);
+    Item a = ltm->at(x), b = ltm->at(y);
     int sa = span_size(a.p_span), sb = span_size(b.p_span);
     if (rule != COIL_CONFLICT_HIGHEST_MI && sa != sb) return sa > sb;
     if (rule == COIL_CONFLICT_NARROWEST && a.radius_p != b.radius_p) return a.radius_p < b.radius_p;
     if (a.mi != b.mi) return a.mi > b.mi;
-    if (votes[x] != votes[y]) return votes[x] > votes[y];
+    const std::uint32_t vx = votes(x), vy = votes(y);
+    if (vx != vy) return vx > vy;
     if (sa != sb) return sa > sb;
-    return index[x] < index[y];  // the older item
+    return x < y;  // the older item
   }
 };
 
 }  // namespace
 
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, Arena& scratch,
-                   Selection* out) {
+                   const double* state, const SelectParams& params, const Label* actions,
+                   std::uint64_t* matched, Selection* out) {
   const std::uint32_t na = a_space.channel_count;
+  const std::uint32_t n = ltm.size();
   out->item = out->runner_up = -1;
   for (std::uint32_t k = 0; k < na; ++k) {
     out->actions[k] = static_cast<Label>(a_space.slots[k].rest_index);
     if (out->runner_up_actions) out->runner_up_actions[k] = out->actions[k];
   }
-  Arena::Mark mark = scratch.mark();
-  std::uint32_t* index = scratch.alloc_array<std::uint32_t>(ltm.size());
-  std::uint32_t* votes = scratch.alloc_array<std::uint32_t>(ltm.size());
-  Label* actions = scratch.alloc_array<Label>(std::size_t(ltm.size()) * na);
   for (int pass = 0; pass < 2; ++pass) {
     bool motivation = pass == 0;
     if (!motivation && !params.expectation_fallback) break;
-    std::uint32_t m = 0;
-    for (std::uint32_t i = 0; i < ltm.size(); ++i) {
+    std::memset(matched, 0, matched_words(n) * sizeof(std::uint64_t));
+    bool any = false;
+    for (std::uint32_t i = 0; i < n; ++i) {
       Item it = ltm.at(i);
       if (it.motivation != motivation) continue;
       if ((it.p_span & ~params.relevant) != 0) continue;
       if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
-      index[m] = i;
-      item_action(a_space, it, actions + std::size_t(m) * na);
-      ++m;
+      matched[i >> 6] |= std::uint64_t(1) << (i & 63);
+      any = true;
     }
-    if (m == 0) continue;
-    for (std::uint32_t x = 0; x < m; ++x) {
-      votes[x] = 0;
-      for (std::uint32_t y = 0; y < m; ++y)
-        votes[x] +=
-            std::memcmp(actions + std::size_t(x) * na, actions + std::size_t(y) * na, na) == 0;
-    }
-    Ranked rank{&ltm, index, votes, params.conflict_rule};
-    std::uint32_t best = 0;
-    for (std::uint32_t x = 1; x < m; ++x)
+    if (!any) continue;
+    const Ranked rank{&ltm, actions, na, Matched{matched, n}, params.conflict_rule};
+    const Matched& m = rank.matched;
+    // The same scans, in LTM order, as over a list of the matching items.
+    std::uint32_t best = m.next(0);
+    for (std::uint32_t x = m.next(best + 1); x < n; x = m.next(x + 1))
       if (rank.above(x, best)) best = x;
-    const Label* best_action = actions + std::size_t(best) * na;
     std::int32_t second = -1;
-    for (std::uint32_t x = 0; x < m; ++x) {
-      if (std::memcmp(actions + std::size_t(x) * na, best_action, na) == 0) continue;
+    for (std::uint32_t x = m.next(0); x < n; x = m.next(x + 1)) {
+      if (rank.same_action(x, best)) continue;
       if (second < 0 || rank.above(x, static_cast<std::uint32_t>(second)))
         second = static_cast<std::int32_t>(x);
     }
-    out->item = static_cast<std::int32_t>(index[best]);
-    std::memcpy(out->actions, best_action, na);
+    out->item = static_cast<std::int32_t>(best);
+    std::memcpy(out->actions, rank.action(best), na);
     if (second >= 0) {
-      out->runner_up = static_cast<std::int32_t>(index[second]);
+      out->runner_up = second;
       if (out->runner_up_actions)
-        std::memcpy(out->runner_up_actions, actions + std::size_t(second) * na, na);
+        std::memcpy(out->runner_up_actions, rank.action(static_cast<std::uint32_t>(second)), na);
     }
     break;
   }
-  scratch.release(mark);
 }
 
 }  // namespace coil

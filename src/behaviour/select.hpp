@@ -4,12 +4,12 @@
 // the action (eq. 5-6).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "behaviour/ltm.hpp"
 #include "model/space.hpp"
 #include "segmentation/timeline.hpp"
-#include "support/arena.hpp"
 
 namespace coil {
 
@@ -32,11 +32,26 @@ struct Selection {
 // label nearest its A-prototype, the rest label elsewhere.
 void item_action(const SideSpace& a_space, const Item& item, Label* out);
 
-// Chooses for a state given as P-space coordinates over every perception
-// channel (pure labels).  Scratch bytes: select_scratch_bytes().
-void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, Arena& scratch, Selection* out);
+// item_action of every LTM item, in LTM order: ltm.size() rows of
+// a_space.channel_count labels.  It depends on the items alone, so a
+// read-only model computes it once (src/actor/model.cpp).
+void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out);
 
+// Words of the bitset of matching items select_action takes for an LTM of
+// `items` items.
+inline std::size_t matched_words(std::uint32_t items) { return (std::size_t(items) + 63) / 64; }
+
+// Chooses for a state given as P-space coordinates over every perception
+// channel (pure labels).  `actions` is item_actions() of `ltm`; `matched`
+// holds matched_words(ltm.size()) words of working memory.  Allocates
+// nothing and writes nothing else, so a model shared by many actors is
+// only read.
+void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
+                   const double* state, const SelectParams& params, const Label* actions,
+                   std::uint64_t* matched, Selection* out);
+
+// Bytes of the scratch arena a decision of an instance takes for the
+// per-item actions and the bitset (with alignment slack); an upper bound.
 std::size_t select_scratch_bytes(std::uint32_t ltm_capacity, std::uint32_t action_channels);
 
 }  // namespace coil

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "behaviour/act.hpp"
 #include "behaviour/ltm.hpp"
 #include "behaviour/select.hpp"
 #include "coil/coil.h"
@@ -52,6 +53,8 @@ class Engine {
   coil_status policy(coil_policy_table* table) const;
 
   const Ltm& ltm() const { return ltm_; }
+  // The perception channels decisions may depend on (relevance gate).
+  Span relevant_perceptions() const { return relevance_.relevant(); }
   void stats(coil_stats* out) const;
 
   // Model files (engine_persist.cpp, docs/FORMAT.md): the state of the
@@ -87,12 +90,14 @@ class Engine {
   void close_open_events();
   const double* representative_a(const CandidateRef& seed, const NewItem& item, double* out) const;
 
-  // Acting (engine_act.cpp).
-  enum class Decided { matched, no_match, random, held };
+  // Acting (engine_act.cpp, over behaviour/act.hpp, which actors share).
+  ActModel act_model(const Label* item_actions) const;
+  // Calls use(ActModel, ActWork) with both carved from the scratch arena.
+  template <class Use>
+  void with_act_model(Use&& use) const;
   Decided decide(const Label* perception_labels, std::uint64_t* rng, Selection* sel) const;
   void act_tick(coil_decision* decision);
   void write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const;
-  void state_coords(const Label* perception_labels, double* out) const;
 
   Config config_{};
   ChannelSet channels_;

@@ -1,0 +1,130 @@
+#include "behaviour/act.hpp"
+
+#include <cstring>
+
+#include "support/rng.hpp"
+
+namespace coil {
+
+std::int32_t outcome_of(Decided d) {
+  switch (d) {
+    case Decided::matched:
+      return COIL_OUTCOME_MATCHED;
+    case Decided::random:
+      return COIL_OUTCOME_RANDOM;
+    case Decided::held:
+      return COIL_OUTCOME_HELD;
+    default:
+      return COIL_OUTCOME_NO_MATCH;
+  }
+}
+
+Decided decide(const ActModel& m, const Label* perception, const Label* held, std::uint64_t* rng,
+               const ActWork& work, Selection* sel) {
+  const SideSpace& as = *m.actions;
+  const SideSpace& ps = *m.perceptions;
+  std::memset(work.state, 0, sizeof(double) * ps.dims);
+  for (std::uint32_t k = 0; k < ps.channel_count; ++k) ps.set_pure(k, perception[k], work.state);
+  select_action(*m.ltm, as, ps, work.state, m.select, m.item_actions, work.matched, sel);
+  if (sel->item >= 0) return Decided::matched;
+  switch (m.no_match_policy) {
+    case COIL_NO_MATCH_HOLD:
+      if (held == nullptr) return Decided::no_match;
+      std::memcpy(sel->actions, held, as.channel_count);
+      return Decided::held;
+    case COIL_NO_MATCH_RANDOM: {
+      // Never every channel at rest: act mode repeats a decision while the
+      // state holds, so an embodied bot that drew rest in a state it never
+      // saw would stand there forever (seen in Minetest).  When the draw is
+      // all rest, one channel that has another label takes one of those.
+      bool moves = false;
+      std::uint32_t movable = 0;
+      for (std::uint32_t k = 0; k < as.channel_count; ++k) {
+        const ChannelSlot& c = as.slots[k];
+        sel->actions[k] = static_cast<Label>(random_below(*rng, c.label_count));
+        moves = moves || sel->actions[k] != c.rest_index;
+        movable += c.label_count > 1;
+      }
+      if (!moves && movable > 0) {
+        std::uint32_t pick = static_cast<std::uint32_t>(random_below(*rng, movable));
+        for (std::uint32_t k = 0; k < as.channel_count; ++k) {
+          const ChannelSlot& c = as.slots[k];
+          if (c.label_count < 2 || pick-- != 0) continue;
+          const std::uint32_t other =
+              static_cast<std::uint32_t>(random_below(*rng, c.label_count - 1));
+          sel->actions[k] = static_cast<Label>(other < c.rest_index ? other : other + 1);
+          break;
+        }
+      }
+      return Decided::random;
+    }
+    default:
+      return Decided::no_match;
+  }
+}
+
+void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work) {
+  const std::uint32_t np = m.perceptions->channel_count;
+  if (s.has_decision && std::memcmp(perception, s.state, np) == 0) {
+    s.outcome = COIL_OUTCOME_REPEATED;
+    return;
+  }
+  Label actions[COIL_MAX_CHANNELS];
+  Selection sel;
+  sel.actions = actions;
+  Decided d = decide(m, perception, s.has_decision ? s.actions : nullptr, &s.rng, work, &sel);
+  std::memcpy(s.state, perception, np);
+  std::memcpy(s.actions, actions, m.actions->channel_count);
+  s.outcome = outcome_of(d);
+  if (sel.item >= 0) {
+    Item it = m.ltm->at(static_cast<std::uint32_t>(sel.item));
+    s.item_id = it.id;
+    s.item_kind = it.motivation ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
+    s.mi = it.mi;
+  } else {
+    s.item_id = COIL_NO_ITEM;
+    s.item_kind = COIL_ITEM_NONE;
+    s.mi = 0.0;
+  }
+  s.has_decision = true;
+}
+
+void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out) {
+  const SideSpace& as = *m.actions;
+  out->outcome = s.outcome;
+  out->item_id = s.item_id;
+  out->item_kind = s.item_kind;
+  out->mutual_information = s.mi;
+  out->action_count = as.channel_count;
+  if (out->actions)
+    for (std::uint32_t k = 0; k < as.channel_count; ++k)
+      out->actions[k] = as.slots[k].labels[s.actions[k]];
+}
+
+void write_selection(const ActModel& m, std::int32_t outcome, const Selection& sel,
+                     coil_decision* out) {
+  const SideSpace& as = *m.actions;
+  out->outcome = outcome;
+  out->item_id = COIL_NO_ITEM;
+  out->item_kind = COIL_ITEM_NONE;
+  out->mutual_information = 0.0;
+  if (sel.item >= 0) {
+    Item it = m.ltm->at(static_cast<std::uint32_t>(sel.item));
+    out->item_id = it.id;
+    out->item_kind = it.motivation ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
+    out->mutual_information = it.mi;
+  }
+  out->action_count = as.channel_count;
+  if (out->actions == nullptr) return;
+  for (std::uint32_t k = 0; k < as.channel_count; ++k)
+    out->actions[k] = sel.actions ? as.slots[k].labels[sel.actions[k]]
+                                  : as.slots[k].labels[as.slots[k].rest_index];
+}
+
+std::uint64_t query_stream(std::uint64_t seed, const Label* perception, std::uint32_t count) {
+  std::uint64_t rng = seed;
+  for (std::uint32_t k = 0; k < count; ++k) rng = splitmix64(rng) ^ perception[k];
+  return rng;
+}
+
+}  // namespace coil

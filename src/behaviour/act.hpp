@@ -1,0 +1,78 @@
+// One act-mode decision (DESIGN.md step 6, act mode): the one
+// implementation an act-mode instance (engine/engine_act.cpp) and an actor
+// of a shared model (actor/actor.cpp) both run.  The learned state it reads
+// (ActModel) is never written; what a bot owns (ActState) and the working
+// memory of one decision (ActWork) are passed in by whoever holds them.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "behaviour/ltm.hpp"
+#include "behaviour/select.hpp"
+#include "coil/coil.h"
+#include "model/space.hpp"
+
+namespace coil {
+
+// What a decision reads of the learned state.
+struct ActModel {
+  const Ltm* ltm;
+  const SideSpace* actions;
+  const SideSpace* perceptions;
+  SelectParams select;
+  std::int32_t no_match_policy;  // COIL_NO_MATCH_*
+  const Label* item_actions;     // item_actions() of ltm
+};
+
+// Working memory of one decision, owned by the caller.
+struct ActWork {
+  double* state;           // perceptions->dims coordinates
+  std::uint64_t* matched;  // matched_words(ltm->size()) words
+};
+
+// Bytes of ActWork for these many P-space coordinates and LTM items.
+inline std::size_t act_work_bytes(std::uint32_t p_dims, std::uint32_t items) {
+  return std::size_t(p_dims) * sizeof(double) + matched_words(items) * sizeof(std::uint64_t);
+}
+
+// One bot's act state, wherever it is held: references to the holder's
+// fields, so an instance keeps its own layout (and model file section).
+struct ActState {
+  Label* state;    // perception labels of the last decision
+  Label* actions;  // its action labels
+  std::uint32_t& item_id;
+  std::int32_t& item_kind;
+  double& mi;
+  std::int32_t& outcome;
+  bool& has_decision;
+  std::uint64_t& rng;  // the COIL_NO_MATCH_RANDOM stream
+};
+
+enum class Decided { matched, no_match, random, held };
+
+// COIL_OUTCOME_* of a decision.
+std::int32_t outcome_of(Decided d);
+
+// The decision for a perceptual state (one label per perception channel).
+// `held` is the last decision's actions (COIL_NO_MATCH_HOLD), or nullptr
+// when there is none; `rng` is drawn from for COIL_NO_MATCH_RANDOM.
+Decided decide(const ActModel& m, const Label* perception, const Label* held, std::uint64_t* rng,
+               const ActWork& work, Selection* sel);
+
+// An act-mode tick: the state unchanged since the last decision repeats it
+// (COIL_OUTCOME_REPEATED); otherwise a new decision is made and kept in `s`.
+void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work);
+
+// The last decision of `s` into the caller's decision (labels, not indices).
+void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out);
+
+// A selection into the caller's decision, with this outcome.
+void write_selection(const ActModel& m, std::int32_t outcome, const Selection& sel,
+                     coil_decision* out);
+
+// The random stream of a query: drawn from the seed and the state, so it
+// repeats and leaves the bot's own stream alone.
+std::uint64_t query_stream(std::uint64_t seed, const Label* perception, std::uint32_t count);
+
+}  // namespace coil
