@@ -52,3 +52,10 @@ add_subdirectory(header)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/CMakeLists.txt)
   add_subdirectory(cpp)
 endif()
+
+# --- One model, many actors (docs/ACTORS.md) ---------------------------
+# The threaded test needs the platform's threads.
+if(TARGET api_test_actor_threads)
+  find_package(Threads REQUIRED)
+  target_link_libraries(api_test_actor_threads PRIVATE Threads::Threads)
+endif()
