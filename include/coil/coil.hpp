@@ -822,6 +822,187 @@ inline Result<BearingResult> bearing(double x, double y, double heading, const V
   return out;
 }
 
+// ------------------------------------------------------------------
+// One model, many actors (docs/ACTORS.md).
+// ------------------------------------------------------------------
+// A Model is a read-only snapshot of what an Engine learned, shared by
+// any number of Actors on any threads; an Actor is one bot (move-only,
+// one thread at a time).  Actors must be destroyed before their Model: a
+// Model destroyed with live actors is left allocated (coil_model_destroy
+// refuses) rather than freed under them.  Errors carry the calling
+// thread's sentence (coil_error_get(NULL)), where models and actors
+// report.
+class Actor {
+ public:
+  Actor() = default;
+  // Takes ownership of an actor made by coil_actor_create; `actions` is
+  // the model's number of action channels.
+  Actor(coil_actor* adopt, uint32_t actions) : actor_(adopt), actions_(actions) {}
+  ~Actor() { coil_actor_destroy(actor_); }
+  Actor(const Actor&) = delete;
+  Actor& operator=(const Actor&) = delete;
+  Actor(Actor&& other) noexcept
+      : actor_(std::exchange(other.actor_, nullptr)), actions_(other.actions_) {}
+  Actor& operator=(Actor&& other) noexcept {
+    if (this != &other) {
+      coil_actor_destroy(actor_);
+      actor_ = std::exchange(other.actor_, nullptr);
+      actions_ = other.actions_;
+    }
+    return *this;
+  }
+  coil_actor* get() const { return actor_; }
+  explicit operator bool() const { return actor_ != nullptr; }
+
+  // A perception channel's label (global index, as the model's channels).
+  Status push(uint32_t channel, double value) {
+    return check(coil_actor_channel_push(actor_, channel, value));
+  }
+  // Decides for the labels pushed (coil_actor_step); reuses out->actions.
+  Status step(double timestamp, Decision* out) {
+    if (out == nullptr) return check(coil_actor_step(actor_, timestamp, nullptr));
+    coil_decision raw = prepare(*out);
+    return fill(coil_actor_step(actor_, timestamp, &raw), raw, *out);
+  }
+  Result<Decision> step(double timestamp) {
+    Decision d;
+    Status s = step(timestamp, &d);
+    if (!s) return s.error();
+    return d;
+  }
+  Status reset_clock() { return check(coil_actor_clock_reset(actor_)); }
+  // What the model decides for a perceptual state (coil_actor_query).
+  Result<Decision> query(const std::vector<double>& perception) {
+    Decision d;
+    coil_decision raw = prepare(d);
+    Status s = fill(coil_actor_query(actor_, perception.empty() ? nullptr : perception.data(),
+                                     static_cast<uint32_t>(perception.size()), &raw),
+                    raw, d);
+    if (!s) return s.error();
+    return d;
+  }
+
+ private:
+  static Status check(coil_status s) { return detail::check(s, nullptr); }
+  coil_decision prepare(Decision& d) const {
+    d.actions.resize(actions_);
+    coil_decision raw{};
+    raw.struct_size = static_cast<uint32_t>(sizeof raw);
+    raw.actions = d.actions.empty() ? nullptr : d.actions.data();
+    raw.actions_capacity = static_cast<uint32_t>(d.actions.size());
+    return raw;
+  }
+  static Status fill(coil_status s, const coil_decision& raw, Decision& d) {
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    d.outcome = static_cast<Outcome>(raw.outcome);
+    d.item_id = raw.item_id;
+    d.item_kind = static_cast<ItemKind>(raw.item_kind);
+    d.mutual_information = raw.mutual_information;
+    d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
+                                                             : raw.actions_capacity);
+    return Status();
+  }
+
+  coil_actor* actor_ = nullptr;
+  uint32_t actions_ = 0;
+};
+
+class Model {
+ public:
+  Model() = default;
+  // Takes ownership of a model made by coil_model_create or _load*.
+  explicit Model(coil_model* adopt) : model_(adopt) { count_actions(); }
+  ~Model() { coil_model_destroy(model_); }
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+  Model(Model&& other) noexcept
+      : model_(std::exchange(other.model_, nullptr)), actions_(other.actions_) {}
+  Model& operator=(Model&& other) noexcept {
+    if (this != &other) {
+      coil_model_destroy(model_);
+      model_ = std::exchange(other.model_, nullptr);
+      actions_ = other.actions_;
+    }
+    return *this;
+  }
+
+  // A snapshot of what `learner` has learned (coil_model_create).
+  static Result<Model> from(const Engine& learner) {
+    return made([&](coil_model** out) { return coil_model_create(learner.get(), out); });
+  }
+  // From a model's bytes or file, as Engine::load reads them.
+  static Result<Model> load(const std::vector<std::uint8_t>& bytes) {
+    return made([&](coil_model** out) {
+      return coil_model_load(bytes.empty() ? "" : static_cast<const void*>(bytes.data()),
+                             bytes.size(), nullptr, out);
+    });
+  }
+  static Result<Model> load_file(const std::string& path) {
+    return made([&](coil_model** out) { return coil_model_load_file(path.c_str(), nullptr, out); });
+  }
+
+  coil_model* get() const { return model_; }
+  explicit operator bool() const { return model_ != nullptr; }
+
+  Result<uint32_t> channel_count() const {
+    return read<uint32_t>([&](uint32_t* v) { return coil_model_channel_count(model_, v); });
+  }
+  Result<uint32_t> find_channel(const std::string& name) const {
+    return read<uint32_t>(
+        [&](uint32_t* v) { return coil_model_channel_find(model_, name.c_str(), v); });
+  }
+  Result<uint32_t> item_count() const {
+    return read<uint32_t>([&](uint32_t* v) { return coil_model_item_count(model_, v); });
+  }
+  Result<uint64_t> actor_bytes() const {
+    return read<uint64_t>([&](uint64_t* v) { return coil_model_get_actor_bytes(model_, v); });
+  }
+  Result<uint32_t> actor_count() const {
+    return read<uint32_t>([&](uint32_t* v) { return coil_model_get_actor_count(model_, v); });
+  }
+
+  // A new actor with this COIL_NO_MATCH_RANDOM seed (coil_actor_create).
+  Result<Actor> actor(uint64_t seed = 0) const {
+    coil_actor_options o{};
+    coil_status s = coil_actor_options_init(&o, static_cast<uint32_t>(sizeof o));
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    o.seed = seed;
+    coil_actor* a = nullptr;
+    s = coil_actor_create(model_, &o, &a);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return Actor(a, actions_);
+  }
+
+ private:
+  template <class Make>
+  static Result<Model> made(Make make) {
+    coil_model* m = nullptr;
+    coil_status s = make(&m);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return Model(m);
+  }
+  template <class T, class Get>
+  Result<T> read(Get get) const {
+    T v{};
+    coil_status s = get(&v);
+    if (s != COIL_OK) return detail::make_error(s, nullptr);
+    return v;
+  }
+  void count_actions() {
+    uint32_t n = 0;
+    actions_ = 0;
+    if (model_ == nullptr || coil_model_channel_count(model_, &n) != COIL_OK) return;
+    for (uint32_t i = 0; i < n; ++i) {
+      int32_t kind = -1;
+      if (coil_model_channel_get_kind(model_, i, &kind) == COIL_OK && kind == COIL_KIND_ACTION)
+        ++actions_;
+    }
+  }
+
+  coil_model* model_ = nullptr;
+  uint32_t actions_ = 0;
+};
+
 }  // namespace facade_v1
 }  // namespace coil
 

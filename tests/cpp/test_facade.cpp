@@ -359,6 +359,56 @@ static void test_save_and_load() {
 #endif
 }
 
+// One model, many actors: coil::Model / coil::Actor decide as the
+// learner in act mode; a model with live actors is not destroyed.
+static void test_models_and_actors() {
+  coil::Engine e = make_engine();
+  feed_demo(e);
+  auto model = coil::Model::from(e);
+  CHECK(model.ok());
+  if (!model.ok()) return;
+  CHECK(model->channel_count().ok() && *model->channel_count() == 3);
+  auto bearing = model->find_channel("bearing");
+  CHECK(bearing.ok() && *bearing == 2);
+  auto missing = model->find_channel("nope");
+  CHECK(!missing.ok() && missing.code() == COIL_ERR_UNKNOWN_CHANNEL &&
+        missing.error().message.find("nope") != std::string::npos);
+  CHECK(model->actor_bytes().ok() && *model->actor_bytes() > 0);
+  auto bytes = e.save();
+  CHECK(bytes.ok());
+  auto loaded = coil::Model::load(*bytes);
+  CHECK(loaded.ok() && *loaded->item_count() == *model->item_count());
+  auto actor = model->actor(0x5EED);
+  auto other = loaded->actor(0x5EED);
+  CHECK(actor.ok() && other.ok());
+  if (!actor.ok() || !other.ok() || !loaded.ok()) return;
+  CHECK(*model->actor_count() == 1);
+  CHECK(e.set_mode(coil::Mode::kAct).ok());
+  double t = 1000;
+  for (double b : {-1.0, 0.0, 0.0, 1.0, 100.0, -1.0}) {
+    auto q = e.query({b});
+    auto aq = actor->query({b});
+    CHECK(q.ok() && aq.ok() && q->item_id == aq->item_id && q->actions == aq->actions);
+    CHECK(e.push(2, b).ok() && actor->push(2, b).ok() && other->push(2, b).ok());
+    t += 0.1;
+    auto d = e.step(t);
+    auto a = actor->step(t);
+    auto o = other->step(t);
+    CHECK(d.ok() && a.ok() && o.ok());
+    if (!d.ok() || !a.ok() || !o.ok()) continue;
+    CHECK(d->outcome == a->outcome && d->item_id == a->item_id && d->actions == a->actions);
+    CHECK(o->outcome == a->outcome && o->actions == a->actions);
+  }
+  auto refused = actor->push(0, 1);  // an action channel
+  CHECK(!refused.ok() && refused.code() == COIL_ERR_INVALID_ARGUMENT &&
+        refused.error().message.find("action channel") != std::string::npos);
+  CHECK(coil_model_destroy(model->get()) == COIL_ERR_INVALID_ARGUMENT);  // actor alive
+  coil::Actor moved = std::move(*actor);
+  CHECK(moved && !*actor);
+  moved = coil::Actor();
+  CHECK(*model->actor_count() == 0);
+}
+
 int main() {
   test_version();
   test_config_has_the_c_defaults();
@@ -372,6 +422,7 @@ int main() {
   test_experimental_and_clock();
   test_label_names_and_find_item();
   test_save_and_load();
+  test_models_and_actors();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;
