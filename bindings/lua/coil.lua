@@ -307,6 +307,41 @@ coil_status coil_load_file(const char* path, const coil_load_options* options,
                                     coil_t** out);
 coil_status coil_load_stream(coil_read_fn read, void* user,
                                       const coil_load_options* options, coil_t** out);
+typedef struct coil_model coil_model;
+typedef struct coil_actor coil_actor;
+coil_status coil_model_create(const coil_t* coil, coil_model** out);
+coil_status coil_model_load(const void* data, uint64_t size,
+                                     const coil_load_options* options, coil_model** out);
+coil_status coil_model_load_file(const char* path, const coil_load_options* options,
+                                          coil_model** out);
+coil_status coil_model_load_stream(coil_read_fn read, void* user,
+                                            const coil_load_options* options, coil_model** out);
+coil_status coil_model_destroy(coil_model* model);
+coil_status coil_model_channel_count(const coil_model* model, uint32_t* out_count);
+coil_status coil_model_channel_find(const coil_model* model, const char* name,
+                                             uint32_t* out_index);
+coil_status coil_model_channel_get_kind(const coil_model* model, uint32_t index,
+                                                 int32_t* out_kind);
+coil_status coil_model_channel_get_name(const coil_model* model, uint32_t index,
+                                                 const char** out_name);
+coil_status coil_model_item_count(const coil_model* model, uint32_t* out_count);
+coil_status coil_model_get_actor_bytes(const coil_model* model, uint64_t* out_bytes);
+coil_status coil_model_get_actor_count(const coil_model* model, uint32_t* out_count);
+typedef struct coil_actor_options {
+  uint32_t struct_size;
+  uint32_t reserved0;
+  uint64_t seed;
+  coil_allocator allocator;
+} coil_actor_options;
+coil_status coil_actor_options_init(coil_actor_options* options, uint32_t struct_size);
+coil_status coil_actor_create(const coil_model* model, const coil_actor_options* options,
+                                       coil_actor** out);
+coil_status coil_actor_destroy(coil_actor* actor);
+coil_status coil_actor_channel_push(coil_actor* actor, uint32_t channel, double value);
+coil_status coil_actor_step(coil_actor* actor, double timestamp, coil_decision* decision);
+coil_status coil_actor_clock_reset(coil_actor* actor);
+coil_status coil_actor_query(coil_actor* actor, const double* perception,
+                                      uint32_t perception_count, coil_decision* decision);
 ]==]
 local EXPERIMENTAL_CDEF = [==[
 enum {

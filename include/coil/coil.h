@@ -759,6 +759,9 @@ COIL_API coil_status coil_model_channel_find(const coil_model* model, const char
                                              uint32_t* out_index);
 COIL_API coil_status coil_model_channel_get_kind(const coil_model* model, uint32_t index,
                                                  int32_t* out_kind);
+/* The channel's name (UTF-8, valid while the model lives). */
+COIL_API coil_status coil_model_channel_get_name(const coil_model* model, uint32_t index,
+                                                 const char** out_name);
 /* The LTM items the model holds. */
 COIL_API coil_status coil_model_item_count(const coil_model* model, uint32_t* out_count);
 /* Bytes one actor of this model takes from its allocator. */

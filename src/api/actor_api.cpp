@@ -230,6 +230,20 @@ COIL_API coil_status coil_model_channel_get_kind(const coil_model* model, uint32
   });
 }
 
+COIL_API coil_status coil_model_channel_get_name(const coil_model* model, uint32_t index,
+                                                 const char** out_name) {
+  constexpr const char* fn = "coil_model_channel_get_name";
+  return on_model(model, fn, [&](const Model& m, ErrorText& err) -> coil_status {
+    if (index >= m.channels().count())
+      return err.set(COIL_ERR_UNKNOWN_CHANNEL,
+                     "{}: index is {} but the model declares only {} channels", fn, index,
+                     m.channels().count());
+    if (out_name == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out_name is NULL", fn);
+    *out_name = m.channels().at(index).name;
+    return COIL_OK;
+  });
+}
+
 COIL_API coil_status coil_model_item_count(const coil_model* model, uint32_t* out_count) {
   constexpr const char* fn = "coil_model_item_count";
   return on_model(model, fn, [&](const Model& m, ErrorText& err) -> coil_status {

@@ -53,6 +53,13 @@ static void test_model_null_arguments(void** state) {
                "index is 3");
   assert_fails(NULL, coil_model_channel_get_kind(f->model, 0, NULL), COIL_ERR_NULL_ARGUMENT,
                "out_kind");
+  const char* name = NULL;
+  assert_fails(NULL, coil_model_channel_get_name(f->model, 3, &name), COIL_ERR_UNKNOWN_CHANNEL,
+               "index is 3");
+  assert_fails(NULL, coil_model_channel_get_name(f->model, 1, NULL), COIL_ERR_NULL_ARGUMENT,
+               "out_name");
+  assert_ok(NULL, coil_model_channel_get_name(f->model, 1, &name));
+  assert_string_equal(name, "motion");
   assert_fails(NULL, coil_model_item_count(f->model, NULL), COIL_ERR_NULL_ARGUMENT, "out_count");
   assert_fails(NULL, coil_model_get_actor_bytes(f->model, NULL), COIL_ERR_NULL_ARGUMENT,
                "out_bytes");

@@ -364,6 +364,7 @@ static void test_save_and_load() {
 static void test_models_and_actors() {
   coil::Engine e = make_engine();
   feed_demo(e);
+  CHECK(e.set_mode(coil::Mode::kAct).ok());  // files the last A-event: then the snapshot
   auto model = coil::Model::from(e);
   CHECK(model.ok());
   if (!model.ok()) return;
@@ -383,12 +384,12 @@ static void test_models_and_actors() {
   CHECK(actor.ok() && other.ok());
   if (!actor.ok() || !other.ok() || !loaded.ok()) return;
   CHECK(*model->actor_count() == 1);
-  CHECK(e.set_mode(coil::Mode::kAct).ok());
   double t = 1000;
   for (double b : {-1.0, 0.0, 0.0, 1.0, 100.0, -1.0}) {
     auto q = e.query({b});
     auto aq = actor->query({b});
-    CHECK(q.ok() && aq.ok() && q->item_id == aq->item_id && q->actions == aq->actions);
+    CHECK(q.ok() && aq.ok() && q->item_id == aq->item_id && q->actions == aq->actions &&
+          q->mutual_information == aq->mutual_information);
     CHECK(e.push(2, b).ok() && actor->push(2, b).ok() && other->push(2, b).ok());
     t += 0.1;
     auto d = e.step(t);
@@ -396,7 +397,8 @@ static void test_models_and_actors() {
     auto o = other->step(t);
     CHECK(d.ok() && a.ok() && o.ok());
     if (!d.ok() || !a.ok() || !o.ok()) continue;
-    CHECK(d->outcome == a->outcome && d->item_id == a->item_id && d->actions == a->actions);
+    CHECK(d->outcome == a->outcome && d->item_id == a->item_id && d->actions == a->actions &&
+          d->mutual_information == a->mutual_information);
     CHECK(o->outcome == a->outcome && o->actions == a->actions);
   }
   auto refused = actor->push(0, 1);  // an action channel

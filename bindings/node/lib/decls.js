@@ -67,7 +67,9 @@ module.exports = {
    "coil_status": "int32_t"
   },
   "opaque": [
-   "coil_t"
+   "coil_t",
+   "coil_model",
+   "coil_actor"
   ],
   "structs": {
    "coil_allocator": [
@@ -201,6 +203,12 @@ module.exports = {
     ["coil_allocator", "allocator"],
     ["coil_log_fn", "log"],
     ["void*", "log_user"]
+   ],
+   "coil_actor_options": [
+    ["uint32_t", "struct_size"],
+    ["uint32_t", "reserved0"],
+    ["uint64_t", "seed"],
+    ["coil_allocator", "allocator"]
    ]
   },
   "callbacks": {
@@ -526,6 +534,149 @@ module.exports = {
      ["void*", "user"],
      ["const coil_load_options*", "options"],
      ["coil_t**", "out"]
+    ]
+   },
+   "coil_model_create": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["coil_model**", "out"]
+    ]
+   },
+   "coil_model_load": {
+    "result": "coil_status",
+    "params": [
+     ["const void*", "data"],
+     ["uint64_t", "size"],
+     ["const coil_load_options*", "options"],
+     ["coil_model**", "out"]
+    ]
+   },
+   "coil_model_load_file": {
+    "result": "coil_status",
+    "params": [
+     ["const char*", "path"],
+     ["const coil_load_options*", "options"],
+     ["coil_model**", "out"]
+    ]
+   },
+   "coil_model_load_stream": {
+    "result": "coil_status",
+    "params": [
+     ["coil_read_fn", "read"],
+     ["void*", "user"],
+     ["const coil_load_options*", "options"],
+     ["coil_model**", "out"]
+    ]
+   },
+   "coil_model_destroy": {
+    "result": "coil_status",
+    "params": [
+     ["coil_model*", "model"]
+    ]
+   },
+   "coil_model_channel_count": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_model_channel_find": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["const char*", "name"],
+     ["uint32_t*", "out_index"]
+    ]
+   },
+   "coil_model_channel_get_kind": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint32_t", "index"],
+     ["int32_t*", "out_kind"]
+    ]
+   },
+   "coil_model_channel_get_name": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint32_t", "index"],
+     ["const char**", "out_name"]
+    ]
+   },
+   "coil_model_item_count": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_model_get_actor_bytes": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint64_t*", "out_bytes"]
+    ]
+   },
+   "coil_model_get_actor_count": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_actor_options_init": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor_options*", "options"],
+     ["uint32_t", "struct_size"]
+    ]
+   },
+   "coil_actor_create": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_model*", "model"],
+     ["const coil_actor_options*", "options"],
+     ["coil_actor**", "out"]
+    ]
+   },
+   "coil_actor_destroy": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor*", "actor"]
+    ]
+   },
+   "coil_actor_channel_push": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor*", "actor"],
+     ["uint32_t", "channel"],
+     ["double", "value"]
+    ]
+   },
+   "coil_actor_step": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor*", "actor"],
+     ["double", "timestamp"],
+     ["coil_decision*", "decision"]
+    ]
+   },
+   "coil_actor_clock_reset": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor*", "actor"]
+    ]
+   },
+   "coil_actor_query": {
+    "result": "coil_status",
+    "params": [
+     ["coil_actor*", "actor"],
+     ["const double*", "perception"],
+     ["uint32_t", "perception_count"],
+     ["coil_decision*", "decision"]
     ]
    }
   }

@@ -38,8 +38,8 @@ from typing import Dict, Optional, Sequence, Tuple
 from . import _capi
 
 __all__ = [
-    "Action", "Bearing", "ChannelInfo", "Coil", "CoilError", "Config", "ConflictRule", "Decision",
-    "Experimental", "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode",
+    "Action", "Actor", "Bearing", "ChannelInfo", "Coil", "CoilError", "Config", "ConflictRule", "Decision",
+    "Experimental", "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode", "Model",
     "NO_ITEM", "NoMatch", "Outcome", "Perception", "PolicyRow", "Prototype", "Role", "Scale",
     "Smoothing", "Stats", "Status", "bearing", "load", "motion", "turn", "version",
     "version_string", "wrap_angle",
@@ -881,6 +881,176 @@ class Coil:
 # ------------------------------------------------------------------
 # Feature extraction helpers (DESIGN.md step 1).  Radians, anticlockwise.
 # ------------------------------------------------------------------
+class Model:
+    """A read-only snapshot of what an instance learned (coil_model), shared
+    by many Actors (docs/ACTORS.md): Model(coil) copies a Coil's learned
+    state now; Model.load(source) reads a model's bytes or file.  close()
+    while actors of it are open raises CoilError INVALID_ARGUMENT; an Actor
+    keeps its Model alive."""
+
+    def __init__(self, coil: "Coil"):
+        lib = _need()
+        self._handle = None
+        handle = ctypes.c_void_p()
+        _check(lib.coil_model_create(coil._h(), ctypes.byref(handle)), None, "coil_model_create")
+        self._adopt(handle)
+
+    @classmethod
+    def load(cls, source) -> "Model":
+        """A model from bytes (coil_model_load) or a path (coil_model_load_file)."""
+        lib = _need()
+        self = cls.__new__(cls)
+        self._handle = None
+        handle = ctypes.c_void_p()
+        if isinstance(source, (bytes, bytearray, memoryview)):
+            data = bytes(source)
+            _check(lib.coil_model_load(data, len(data), None, ctypes.byref(handle)), None,
+                   "coil_model_load")
+        elif isinstance(source, (str, os.PathLike)):
+            _check(lib.coil_model_load_file(os.fsencode(source), None, ctypes.byref(handle)),
+                   None, "coil_model_load_file")
+        else:
+            raise TypeError("coil.Model.load(%r): bytes or a path" % (source,))
+        self._adopt(handle)
+        return self
+
+    def _adopt(self, handle):
+        self._handle = handle
+        names, kinds = [], []
+        for i in range(self._get("coil_model_channel_count", ctypes.c_uint32)):
+            name, kind = ctypes.c_char_p(), ctypes.c_int32()
+            _check(_lib.coil_model_channel_get_name(handle, i, ctypes.byref(name)), None,
+                   "coil_model_channel_get_name")
+            _check(_lib.coil_model_channel_get_kind(handle, i, ctypes.byref(kind)), None,
+                   "coil_model_channel_get_kind")
+            names.append(name.value.decode("utf-8"))
+            kinds.append(_enum(Kind, kind.value))
+        self.channels = tuple(names)
+        self._actions = tuple(n for n, k in zip(names, kinds) if k == Kind.ACTION)
+        self._index = {n: i for i, n in enumerate(names)}
+        self._index.update({i: i for i in range(len(names))})
+
+    def _h(self):
+        if self._handle is None:
+            raise ValueError("coil: the model is closed")
+        return self._handle
+
+    def _get(self, function, ctype):
+        out = ctype()
+        _check(getattr(_lib, function)(self._h(), ctypes.byref(out)), None, function)
+        return out.value
+
+    @property
+    def item_count(self) -> int:
+        return self._get("coil_model_item_count", ctypes.c_uint32)
+
+    @property
+    def actor_bytes(self) -> int:
+        """Bytes one actor of this model takes (coil_model_get_actor_bytes)."""
+        return self._get("coil_model_get_actor_bytes", ctypes.c_uint64)
+
+    @property
+    def actor_count(self) -> int:
+        """Actors of this model not yet closed."""
+        return self._get("coil_model_get_actor_count", ctypes.c_uint32)
+
+    def channel_index(self, name: str) -> int:
+        out = ctypes.c_uint32()
+        _check(_lib.coil_model_channel_find(self._h(), str(name).encode("utf-8"),
+                                            ctypes.byref(out)), None, "coil_model_channel_find")
+        return out.value
+
+    def actor(self, seed: int = 0) -> "Actor":
+        """A new actor with this COIL_NO_MATCH_RANDOM seed (coil_actor_create)."""
+        return Actor(self, seed)
+
+    def close(self):
+        if self._handle is not None:
+            _check(_lib.coil_model_destroy(self._handle), None, "coil_model_destroy")
+            self._handle = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        if getattr(self, "_handle", None) is not None and _lib is not None:
+            _lib.coil_model_destroy(self._handle)
+            self._handle = None
+
+
+class Actor:
+    """One bot acting from a Model (coil_actor): push perceptions, step,
+    query.  One thread at a time; errors carry the calling thread's
+    sentence."""
+
+    def __init__(self, model: Model, seed: int = 0):
+        options = _capi.coil_actor_options()
+        _check(_lib.coil_actor_options_init(ctypes.byref(options), ctypes.sizeof(options)), None,
+               "coil_actor_options_init")
+        options.seed = int(seed) & 0xFFFFFFFFFFFFFFFF
+        self._handle = None
+        self._model = model  # the model outlives its actors
+        handle = ctypes.c_void_p()
+        _check(_lib.coil_actor_create(model._h(), ctypes.byref(options), ctypes.byref(handle)),
+               None, "coil_actor_create")
+        self._handle = handle
+        self._out = Decision(model._actions)
+        n = len(model.channels) - len(model._actions)
+        self._state = (ctypes.c_double * (n + 1))()
+
+    def _h(self):
+        if self._handle is None:
+            raise ValueError("coil: the actor is closed")
+        return self._handle
+
+    def push(self, channel, value: float):
+        """Set a perception channel (name or 0-based index)."""
+        index = self._model._index.get(channel)
+        if index is None:
+            if isinstance(channel, str):
+                self._model.channel_index(channel)  # raises UNKNOWN_CHANNEL
+            index = int(channel) & 0xFFFFFFFF
+        _check(_lib.coil_actor_channel_push(self._h(), index, float(value)), None,
+               "coil_actor_channel_push")
+
+    def step(self, timestamp: float, into: Optional[Decision] = None) -> Decision:
+        """Decide for the labels pushed (coil_actor_step)."""
+        d = self._out if into is None else into
+        _check(_lib.coil_actor_step(self._h(), float(timestamp), d._ptr), None, "coil_actor_step")
+        return d
+
+    def reset_clock(self):
+        _check(_lib.coil_actor_clock_reset(self._h()), None, "coil_actor_clock_reset")
+
+    def query(self, perception, into: Optional[Decision] = None) -> Decision:
+        """The model's decision for a state: one label per perception channel."""
+        n = min(len(perception), len(self._state))
+        for i in range(n):
+            self._state[i] = perception[i]
+        d = self._out if into is None else into
+        _check(_lib.coil_actor_query(self._h(), self._state, len(perception), d._ptr), None,
+               "coil_actor_query")
+        return d
+
+    def close(self):
+        if self._handle is not None:
+            handle, self._handle = self._handle, None
+            _lib.coil_actor_destroy(handle)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        if getattr(self, "_handle", None) is not None and _lib is not None:
+            self.close()
+
+
 def _feature(name, *args):
     out = ctypes.c_double()
     _check(getattr(_need(), name)(*[float(a) for a in args], ctypes.byref(out)), None, name)

@@ -403,5 +403,48 @@ class ModelFiles(unittest.TestCase):
             coil.Coil.load(12)
 
 
+class ModelsAndActors(unittest.TestCase):
+    """One model, many actors (docs/ACTORS.md)."""
+
+    def test_actors_decide_as_the_learner(self):
+        config = coil.Config(no_match_policy=coil.NoMatch.RANDOM)
+        with coil.Coil(task1_channels(), config) as learner:
+            feed_demo(learner)
+            learner.mode = "act"  # which files the last A-event: then the snapshot
+            model = coil.Model(learner)
+            loaded = coil.Model.load(learner.save())
+            self.assertEqual(model.channels, ("rotation", "motion", "bearing"))
+            self.assertEqual(model.channel_index("bearing"), 2)
+            self.assertEqual(loaded.item_count, model.item_count)
+            self.assertGreater(model.actor_bytes, 0)
+            seed = config.seed  # the learner's: an actor seeded so draws as it does
+            a, b = model.actor(seed), loaded.actor(seed)
+            self.assertEqual(model.actor_count, 1)
+            for i, bearing in enumerate([-1, 0, 0, 1, 100, -1, 1]):
+                self.assertEqual(learner.query([bearing]).copy(), a.query([bearing]).copy())
+                learner.push("bearing", bearing)
+                a.push("bearing", bearing)
+                b.push(2, bearing)
+                d = learner.step(50.0 + i / 10).copy()
+                self.assertEqual(d, a.step(50.0 + i / 10).copy())
+                self.assertEqual(d, b.step(50.0 + i / 10).copy())
+            with self.assertRaises(coil.CoilError) as e:
+                a.push("rotation", 1)
+            self.assertEqual(e.exception.status, coil.Status.INVALID_ARGUMENT)
+            self.assertIn("action channel", e.exception.message)
+            with self.assertRaises(coil.CoilError) as e:
+                a.step(0.0)
+            self.assertIn("does not increase", e.exception.message)
+            with self.assertRaises(coil.CoilError) as e:
+                model.close()  # an actor is open
+            self.assertIn("live actors", e.exception.message)
+            a.close()
+            b.close()
+            model.close()
+            loaded.close()
+            with self.assertRaises(ValueError):
+                a.step(1.0)
+
+
 if __name__ == "__main__":
     unittest.main()

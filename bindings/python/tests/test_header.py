@@ -113,7 +113,8 @@ def ctypes_spelling(t):
     raise AssertionError("unexpected ctypes type %r" % (t,))
 
 
-TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_log_fn": "fnptr"}
+TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_model*": "void*",
+            "coil_actor*": "void*", "coil_log_fn": "fnptr"}
 
 
 def c_spelling(ctype):
