@@ -25,6 +25,9 @@ endfunction()
 coil_fuzz_target(fuzz_calls fuzz_calls.cpp)
 coil_fuzz_target(fuzz_setup fuzz_setup.cpp)
 coil_fuzz_target(fuzz_load fuzz_load.cpp)
+# Shared models and actors (docs/ACTORS.md); its seeds are hand-made
+# (docs/FUZZING.md), not written by make_seeds.
+coil_fuzz_target(fuzz_actors fuzz_actors.cpp)
 
 # The seed writer: an ordinary program (libFuzzer's main is not linked).
 add_executable(coil_fuzz_seeds make_seeds.cpp)
