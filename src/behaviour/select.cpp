@@ -14,122 +14,146 @@ void item_action(const SideSpace& a_space, const Item& item, Label* out) {
   }
 }
 
+void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out) {
+  for (std::uint32_t i = 0; i < ltm.size(); ++i)
+    item_action(a_space, ltm.at(i), out + std::size_t(i) * a_space.channel_count);
+}
+
 std::size_t select_scratch_bytes(std::uint32_t ltm_capacity, std::uint32_t action_channels) {
+  // Kept at the bound of the first version (which also held two index
+  // arrays), so an instance's block is as large as it was.
   return std::size_t(ltm_capacity) * (2 * sizeof(std::uint32_t) + action_channels) + 3 * 64;
 }
 
 namespace {
 
+// The matching items of one pass: a bitset over LTM positions.
+struct Matched {
+  const std::uint64_t* bits;
+  std::uint32_t size;  // LTM items
+
+  bool has(std::uint32_t i) const { return (bits[i >> 6] >> (i & 63)) & 1; }
+  // The first matching position at or after i, or size.
+  std::uint32_t next(std::uint32_t i) const {
+    while (i < size && !has(i)) ++i;
+    return i;
+  }
+};
+
 struct Ranked {
   const Ltm* ltm;
-  const std::uint32_t* index;  // LTM index of each matching item
-  const std::uint32_t* votes;
+  const Label* actions;  // item_actions() rows
+  std::uint32_t na;
+  Matched matched;
   int rule;
 
-  // True when matching item x ranks above matching item y.
+  const Label* action(std::uint32_t i) const { return actions + std::size_t(i) * na; }
+  bool same_action(std::uint32_t x, std::uint32_t y) const {
+    return std::memcmp(action(x), action(y), na) == 0;
+  }
+  // The matching items proposing x's action (x among them).  Counted only
+  // when a comparison gets this far, which is rare.
+  std::uint32_t votes(std::uint32_t x) const {
+    std::uint32_t n = 0;
+    for (std::uint32_t y = matched.next(0); y < matched.size; y = matched.next(y + 1))
+      n += same_action(x, y);
+    return n;
+  }
+
+  // True when matching item x ranks above matching item y (LTM positions).
   bool above(std::uint32_t x, std::uint32_t y) const {
-    Item a = ltm->at(index[x]), b = ltm->at(index[y]);
+    Item a = ltm->at(x), b = ltm->at(y);
     int sa = span_size(a.p_span), sb = span_size(b.p_span);
     if (rule != COIL_CONFLICT_HIGHEST_MI && sa != sb) return sa > sb;
     if (rule == COIL_CONFLICT_NARROWEST && a.radius_p != b.radius_p) return a.radius_p < b.radius_p;
     if (a.mi != b.mi) return a.mi > b.mi;
-    if (votes[x] != votes[y]) return votes[x] > votes[y];
+    const std::uint32_t vx = votes(x), vy = votes(y);
+    if (vx != vy) return vx > vy;
     if (sa != sb) return sa > sb;
-    return index[x] < index[y];  // the older item
+    return x < y;  // the older item
   }
 };
 
 }  // namespace
 
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, Arena& scratch,
-                   Selection* out) {
+                   const double* state, const SelectParams& params, const Label* actions,
+                   std::uint64_t* matched, Selection* out) {
   const std::uint32_t na = a_space.channel_count;
+  const std::uint32_t n = ltm.size();
   out->item = out->runner_up = -1;
   for (std::uint32_t k = 0; k < na; ++k) {
     out->actions[k] = static_cast<Label>(a_space.slots[k].rest_index);
     if (out->runner_up_actions) out->runner_up_actions[k] = out->actions[k];
   }
-  Arena::Mark mark = scratch.mark();
-  std::uint32_t* index = scratch.alloc_array<std::uint32_t>(ltm.size());
-  std::uint32_t* votes = scratch.alloc_array<std::uint32_t>(ltm.size());
-  Label* actions = scratch.alloc_array<Label>(std::size_t(ltm.size()) * na);
-  // Gathers into index/actions[from..] the items of one kind whose
-  // P-category holds the state (and, when `within` is not 0, whose span
-  // strictly contains `within`); returns the new count.
-  auto gather = [&](bool motivation, Span within, std::uint32_t from) {
-    std::uint32_t m = from;
-    for (std::uint32_t i = 0; i < ltm.size(); ++i) {
+  // Marks the items of one kind whose P-category holds the state (and,
+  // when `within` is not 0, whose P-span strictly contains it); true if any.
+  auto gather = [&](bool motivation, Span within) {
+    std::memset(matched, 0, matched_words(n) * sizeof(std::uint64_t));
+    bool any = false;
+    for (std::uint32_t i = 0; i < n; ++i) {
       Item it = ltm.at(i);
       if (it.motivation != motivation) continue;
       if ((it.p_span & ~params.relevant) != 0) continue;
       if (within != 0 && ((it.p_span & within) != within || it.p_span == within)) continue;
       if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
-      index[m] = i;
-      item_action(a_space, it, actions + std::size_t(m) * na);
-      ++m;
+      matched[i >> 6] |= std::uint64_t(1) << (i & 63);
+      any = true;
     }
-    return m;
+    return any;
   };
-  auto action_of = [&](std::uint32_t x) { return actions + std::size_t(x) * na; };
-  // Votes among [from, to): how many of them propose the same action.
-  auto count_votes = [&](std::uint32_t from, std::uint32_t to) {
-    for (std::uint32_t x = from; x < to; ++x) {
-      votes[x] = 0;
-      for (std::uint32_t y = from; y < to; ++y)
-        votes[x] += std::memcmp(action_of(x), action_of(y), na) == 0;
-    }
-  };
-  Ranked rank{&ltm, index, votes, params.conflict_rule};
-  auto best_of = [&](std::uint32_t from, std::uint32_t to) {
-    std::uint32_t best = from;
-    for (std::uint32_t x = from + 1; x < to; ++x)
+  const Ranked rank{&ltm, actions, na, Matched{matched, n}, params.conflict_rule};
+  const Matched& m = rank.matched;
+  // The same scans, in LTM order, as over a list of the matching items.
+  auto best_of = [&]() {
+    std::uint32_t best = m.next(0);
+    for (std::uint32_t x = m.next(best + 1); x < n; x = m.next(x + 1))
       if (rank.above(x, best)) best = x;
     return best;
   };
+  auto runner_up_of = [&](std::uint32_t best) {
+    std::int32_t second = -1;
+    for (std::uint32_t x = m.next(0); x < n; x = m.next(x + 1)) {
+      if (rank.same_action(x, best)) continue;
+      if (second < 0 || rank.above(x, static_cast<std::uint32_t>(second)))
+        second = static_cast<std::int32_t>(x);
+    }
+    return second;
+  };
 
-  std::uint32_t m = gather(true, 0, 0);
-  std::uint32_t best = 0;
-  if (m > 0) {
-    count_votes(0, m);
-    best = best_of(0, m);
+  std::int32_t best = -1, second = -1;
+  if (gather(true, 0)) {
+    std::uint32_t winner = best_of();
+    second = runner_up_of(winner);
+    best = static_cast<std::int32_t>(winner);
     // An Expectation item whose span strictly contains the winner's refines
     // it: the expert was seen doing its action in a narrower situation than
     // the one the winner generalises over (an enemy to the side: {enemy} ->
     // fire matches, but the expert was turning toward it and holding fire,
     // learned as an Expectation because the turn had begun before the enemy
     // came into view).  DESIGN.md "Generating behaviour".
-    if (params.expectation_fallback) {
-      std::uint32_t e = gather(false, ltm.at(index[best]).p_span, m);
-      if (e > m) {
-        count_votes(m, e);
-        best = best_of(m, e);
-        m = e;
-      }
+    if (params.expectation_fallback && gather(false, ltm.at(winner).p_span)) {
+      const std::uint32_t refined = best_of();
+      second = runner_up_of(refined);
+      // The refined winner is the runner-up when no refiner proposes
+      // another action.
+      if (second < 0 && !rank.same_action(winner, refined))
+        second = static_cast<std::int32_t>(winner);
+      best = static_cast<std::int32_t>(refined);
     }
-  } else if (params.expectation_fallback) {
-    m = gather(false, 0, 0);
-    if (m > 0) {
-      count_votes(0, m);
-      best = best_of(0, m);
-    }
+  } else if (params.expectation_fallback && gather(false, 0)) {
+    const std::uint32_t winner = best_of();
+    second = runner_up_of(winner);
+    best = static_cast<std::int32_t>(winner);
   }
-  if (m > 0) {
-    const Label* best_action = action_of(best);
-    std::int32_t second = -1;
-    for (std::uint32_t x = 0; x < m; ++x) {
-      if (std::memcmp(action_of(x), best_action, na) == 0) continue;
-      if (second < 0 || rank.above(x, static_cast<std::uint32_t>(second)))
-        second = static_cast<std::int32_t>(x);
-    }
-    out->item = static_cast<std::int32_t>(index[best]);
-    std::memcpy(out->actions, best_action, na);
-    if (second >= 0) {
-      out->runner_up = static_cast<std::int32_t>(index[second]);
-      if (out->runner_up_actions) std::memcpy(out->runner_up_actions, action_of(second), na);
-    }
+  if (best < 0) return;
+  out->item = best;
+  std::memcpy(out->actions, rank.action(static_cast<std::uint32_t>(best)), na);
+  if (second >= 0) {
+    out->runner_up = second;
+    if (out->runner_up_actions)
+      std::memcpy(out->runner_up_actions, rank.action(static_cast<std::uint32_t>(second)), na);
   }
-  scratch.release(mark);
 }
 
 }  // namespace coil

@@ -79,6 +79,8 @@ class Relevance {
   // Perception-side mask of the relevant channels: those that clear the
   // test.  Only items over them decide.
   Span relevant() const { return relevant_; }
+  // What learning and act mode use: the relevant channels, or, until one
+  // clears the bar, the collected ones standing in (DESIGN.md "Relevance").
   Span usable() const { return relevant_ != 0 ? relevant_ : collected_; }
   // The channels learning collects candidates on: the relevant ones and the
   // kTrialChannels strongest others (early in a demonstration no channel is

@@ -114,7 +114,7 @@ def ctypes_spelling(t):
 
 
 TYPEDEFS = {"coil_status": "int32_t", "coil_t*": "void*", "coil_log_fn": "fnptr",
-            "coil_recording_reader*": "void*"}
+            "coil_recording_reader*": "void*", "coil_model*": "void*", "coil_actor*": "void*"}
 
 
 def c_spelling(ctype):
