@@ -123,4 +123,19 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   }
 }
 
+void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
+                   const double* state, const SelectParams& params, Arena& scratch,
+                   Selection* out) {
+  const Arena::Mark mark = scratch.mark();
+  Label* actions =
+      scratch.alloc_array_uninit<Label>(std::size_t(ltm.size()) * a_space.channel_count);
+  std::uint64_t* matched = scratch.alloc_array_uninit<std::uint64_t>(matched_words(ltm.size()));
+  out->item = out->runner_up = -1;
+  if (actions != nullptr && matched != nullptr) {
+    item_actions(ltm, a_space, actions);
+    select_action(ltm, a_space, p_space, state, params, actions, matched, out);
+  }
+  scratch.release(mark);
+}
+
 }  // namespace coil

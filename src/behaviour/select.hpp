@@ -10,6 +10,7 @@
 #include "behaviour/ltm.hpp"
 #include "model/space.hpp"
 #include "segmentation/timeline.hpp"
+#include "support/arena.hpp"
 
 namespace coil {
 
@@ -49,6 +50,12 @@ inline std::size_t matched_words(std::uint32_t items) { return (std::size_t(item
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
                    const double* state, const SelectParams& params, const Label* actions,
                    std::uint64_t* matched, Selection* out);
+
+// The same with the per-item actions and the bitset carved from `scratch`
+// and released again (for a caller holding an arena, such as tests/unit);
+// out->item is -1 if the arena is too small.
+void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
+                   const double* state, const SelectParams& params, Arena& scratch, Selection* out);
 
 // Bytes of the scratch arena a decision of an instance takes for the
 // per-item actions and the bitset (with alignment slack); an upper bound.
