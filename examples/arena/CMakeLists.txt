@@ -35,6 +35,7 @@ arena_test(world coil_arena_bots)
 arena_test(tree_peer coil_arena_sim)
 arena_test(distractors coil_arena_bots)
 arena_test(task3 coil_arena_bots)
+arena_test(record coil_arena_bots)
 
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
@@ -42,6 +43,8 @@ if(COIL_BUILD_TESTS)
   add_test(NAME arena_tree_peer COMMAND arena_test_tree_peer)
   add_test(NAME arena_world COMMAND arena_test_world)
   add_test(NAME arena_task3 COMMAND arena_test_task3)
+  # --record's recording replays to what the trial learned.
+  add_test(NAME arena_record COMMAND arena_test_record)
   # The same seed gives byte-identical output.
   add_test(NAME arena_deterministic
     COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>

@@ -278,8 +278,10 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
   }
   r.c.demo_seconds = demo_ticks * sdt;
-  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
+  // After the switch: it closes the open A-event, which the recording's
+  // reset line carries, so a replay learns that event too.
+  if (record_to != nullptr) learner.record_stop();
 
   // --- what was learned: the paper's scoring in every context
   const Combinations combos = combinations_of(co, seed);
@@ -439,8 +441,10 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   }
   const int demo_ticks = k;
   r.c.demo_seconds = demo_ticks * sdt;
-  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
+  // After the switch: it closes the open A-event, which the recording's
+  // reset line carries, so a replay learns that event too.
+  if (record_to != nullptr) learner.record_stop();
   if (plain) plain->set_mode(COIL_MODE_ACT);
 
   // --- what was learned: the paper's scoring in every context, the line
@@ -619,8 +623,10 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
   }
   r.c.demo_seconds = demo_ticks * sdt;
-  if (record_to != nullptr) learner.record_stop();  // the demonstration is over
   learner.set_mode(COIL_MODE_ACT);
+  // After the switch: it closes the open A-event, which the recording's
+  // reset line carries, so a replay learns that event too.
+  if (record_to != nullptr) learner.record_stop();
 
   // --- what was learned: the ten classes in every distractor context
   const Combinations combos = combinations_of(co, seed);
