@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The coil command (tools/coil, docs/TOOL.md) end to end, installed: the
-# arena records one Task 1 trial (--record), `coil learn` learns from the
-# recording, and `coil policy --json` must give the policy the arena itself
-# reports for that trial (its JSON's per_trial[0].learned, the paper's four
-# perceptual classes); `coil replay` runs on it; `coil report` writes the
-# page, which headless Chromium renders with no console message at all (the
+# README's round trip runs as written (the arena records one Task 1 trial
+# with --record, `coil learn`, `coil policy`, `coil report`) and must print
+# the README's block; `coil policy --json` must give the policy the arena
+# itself reports for that trial (its JSON's per_trial[0].learned, the
+# paper's four perceptual classes); `coil replay` runs on it; the
+# report, which headless Chromium renders with no console message at all (the
 # page writes none when it succeeds) and with its "rendered" sentinel in the
 # DOM.  Artefacts in $COIL_CI_DIR/coil-tool: the recording, the model, the
 # page and its screenshot (report.png), and Chromium's logs.
@@ -24,16 +25,31 @@ rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 
-# ------------------------------------------------------------ record, learn
-"$arena" --task 1 --trials 1 --tactic cw --seed 1 --no-progress --record trial.demo \
-  --json-out arena.json >arena.txt 2>arena.err || { cat arena.err >&2; die "coil-arena --record"; }
-[[ -s trial.demo ]] || die "coil-arena --record wrote no recording"
-"$coil" learn trial.demo -o trial.coil >learn.txt || die "coil learn"
+# ------------------------------------------------------------ the README's round trip
+# Its commands, with the build's arena and the installed coil for the paths.
+readme=$COIL_ROOT/README.md
+block() { # the fenced block after the line holding $1
+  awk -v m="$1" 'index($0, m) { f = 1; next } f && /^```/ { if (g) exit; g = 1; next } g { print }' "$readme"
+}
+commands=$(block "<!-- the round trip: .ci/steps/55-coil-tool.sh")
+printed=$(block "<!-- printed by coil learn and coil policy above -->")
+[[ -n $commands && -n $printed ]] || die "README.md lacks the round trip's blocks"
+commands=${commands//build\/examples\/arena\/coil-arena/\"\$arena\"}
+commands=${commands//build\/tools\/coil\/coil/\"\$coil\"}
+(set -e; eval "$commands") >readme.out 2>readme.err ||
+  { cat readme.err >&2; die "the README's round trip failed"; }
+diff -u --label "README.md (the round trip's output)" --label "printed" <(printf '%s\n' "$printed") \
+  readme.out || die "the README's round trip printed other lines than the README shows (- README, + printed)"
+say "the README's round trip prints what the README shows"
+[[ -s report.html ]] || die "the round trip wrote no report.html"
+
+# The same trial again, with the arena's JSON account of what it learned.
+"$arena" --task 1 --trials 1 --tactic cw --seed 1 --no-progress --record again.demo \
+  --json-out arena.json >arena.txt 2>arena.err || { cat arena.err >&2; die "coil-arena --json-out"; }
+cmp -s trial.demo again.demo || die "coil-arena recorded another demonstration the second time"
 "$coil" policy --json trial.coil >policy.json || die "coil policy --json"
-"$coil" policy trial.coil >policy.txt
 "$coil" items trial.coil >items.txt
 "$coil" replay trial.demo >replay.txt || die "coil replay"
-say "$(cat learn.txt)"
 
 # The arena's Task 1 scoring classes each decision as the paper does
 # (examples/arena/scoring.cpp classify1): turn ACW, turn CW, move, other.
@@ -61,8 +77,7 @@ print("55-coil-tool: the arena learned %s; coil learn on its recording: %s" % (a
 sys.exit(0 if ours == arena else 1)
 PY
 
-# ------------------------------------------------------------ report, rendered
-"$coil" report trial.coil trial.demo -o report.html || die "coil report"
+# ------------------------------------------------------------ the report, rendered
 chromium_run() {
   local profile
   profile=$(mktemp -d)
