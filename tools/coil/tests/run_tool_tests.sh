@@ -65,7 +65,7 @@ done
 lacks err.txt "[" "no progress bar or message on stderr"
 expect 0 "policy two.coil (a named channel)" "$coil" policy two.coil
 has out.txt "0        enemy        ->  0         1       matched" "two.coil: ahead and an enemy: walk"
-[[ $(grep -c -- '->' out.txt) == 13 ]] && pass "two.coil: a header and 4 x 3 states" || fail "two.coil: not 12 rows"
+[[ $(grep -c -- '->' out.txt) == 13 ]] && pass "two.coil: a header and 4 x 3 states" || fail "two.coil: not a header and 12 rows"
 expect 0 "policy empty.coil" "$coil" policy --json empty.coil
 has out.txt '"outcome":"no_match","item":0' "a model that learned nothing matches nothing"
 
