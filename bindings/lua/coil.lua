@@ -1165,6 +1165,234 @@ Coil.__tostring = function(self)
 end
 
 -- ------------------------------------------------------------------
+-- One model, many actors (docs/ACTORS.md).  A Model is a read-only
+-- snapshot of what a learner learned; an Actor is one bot acting from it.
+-- Models and actors hold no error sentence: their errors carry the calling
+-- thread's (coil_error_get(NULL)).
+-- ------------------------------------------------------------------
+local Model = { __name = "coil.Model" }
+Model.__index = Model
+M.Model = Model
+local Actor = { __name = "coil.Actor" }
+Actor.__index = Actor
+M.Actor = Actor
+
+local model_closed, actor_closed = "the model is closed", "the actor is closed"
+
+local function model_handle(self, func)
+  local h = self._h
+  if h == nil then fail(func .. ": " .. model_closed) end
+  return h
+end
+
+local function adopt_model(h)
+  local self = setmetatable({}, Model)
+  -- Collected only once no actor holds it (each actor's finalizer keeps it).
+  self._h = ffi.gc(h, lib.coil_model_destroy)
+  local n = ffi.new("uint32_t[1]")
+  check(lib.coil_model_channel_count(h, n), nil, "coil_model_channel_count")
+  self.channels, self.action_names, self.perception_names, self._index = {}, {}, {}, {}
+  local kind, name = ffi.new("int32_t[1]"), ffi.new("const char*[1]")
+  for i = 0, n[0] - 1 do
+    check(lib.coil_model_channel_get_kind(h, i, kind), nil, "coil_model_channel_get_kind")
+    check(lib.coil_model_channel_get_name(h, i, name), nil, "coil_model_channel_get_name")
+    local info = { index = i + 1, name = ffi.string(name[0]), kind = tonumber(kind[0]) }
+    self.channels[i + 1] = info
+    self._index[info.name] = i
+    local list = info.kind == M.KIND.ACTION and self.action_names or self.perception_names
+    list[#list + 1] = info.name
+  end
+  self._nperception = #self.perception_names
+  return self
+end
+
+--- A model from a learner's learned state now (coil_model_create): a copy,
+-- so the learner may go on learning or be closed.
+function Model.new(learner)
+  if getmetatable(learner) ~= Coil then fail("coil.Model.new: learner must be a coil learner") end
+  local h = handle(learner, "coil_model_create")
+  local out = ffi.new("coil_model*[1]")
+  check(lib.coil_model_create(h, out), nil, "coil_model_create")
+  return adopt_model(out[0])
+end
+
+--- A model from a model's bytes (a Lua string, as Coil:save returns;
+-- coil_model_load).
+function Model.load(data)
+  need()
+  if type(data) ~= "string" then fail("coil.Model.load: data must be a string of bytes") end
+  local out = ffi.new("coil_model*[1]")
+  check(lib.coil_model_load(data, #data, nil, out), nil, "coil_model_load")
+  return adopt_model(out[0])
+end
+
+--- The same from a file (coil_model_load_file).
+function Model.load_file(path)
+  need()
+  if type(path) ~= "string" then fail("coil.Model.load_file: path must be a string") end
+  local out = ffi.new("coil_model*[1]")
+  check(lib.coil_model_load_file(path, nil, out), nil, "coil_model_load_file")
+  return adopt_model(out[0])
+end
+
+local function model_count(self, call, ctype, func)
+  local h = model_handle(self, func)
+  local out = ffi.new(ctype)
+  check(call(h, out), nil, func)
+  return tonumber(out[0])
+end
+
+--- 1-based index of a channel name (coil_model_channel_find).
+function Model:channel_index(name)
+  local h = model_handle(self, "coil_model_channel_find")
+  local out = ffi.new("uint32_t[1]")
+  check(lib.coil_model_channel_find(h, tostring(name), out), nil, "coil_model_channel_find")
+  return out[0] + 1
+end
+
+--- The LTM items the model holds.
+function Model:item_count()
+  return model_count(self, lib.coil_model_item_count, "uint32_t[1]", "coil_model_item_count")
+end
+
+--- Bytes one actor of this model takes from its allocator.
+function Model:actor_bytes()
+  return model_count(self, lib.coil_model_get_actor_bytes, "uint64_t[1]",
+                     "coil_model_get_actor_bytes")
+end
+
+--- Actors of this model not yet closed.
+function Model:actor_count()
+  return model_count(self, lib.coil_model_get_actor_count, "uint32_t[1]",
+                     "coil_model_get_actor_count")
+end
+
+--- A new Decision for actor:step(t, decision) / actor:query(state, decision).
+Model.decision = Coil.decision
+
+--- Destroy the model now (twice is fine).  While actors of it are open it
+-- raises STATUS.INVALID_ARGUMENT and stays as it is.
+function Model:close()
+  local h = self._h
+  if h == nil then return end
+  check(lib.coil_model_destroy(h), nil, "coil_model_destroy")
+  self._h = nil
+  ffi.gc(h, nil)
+end
+
+function Model:is_closed() return self._h == nil end
+
+--- A new actor (coil_actor_create) with this COIL_NO_MATCH_RANDOM seed [0]:
+-- the learner's config.seed draws what the learner draws in act mode.  The
+-- actor keeps its model alive.
+function Model:actor(seed)
+  local h = model_handle(self, "coil_actor_create")
+  seed = seed or 0
+  if type(seed) == "number" and (seed < 0 or seed % 1 ~= 0 or seed >= 2 ^ 64) then
+    fail("coil_actor_create: seed " .. tostring(seed) .. " is not an integer in [0, 2^64)")
+  end
+  local o = ffi.new("coil_actor_options")
+  check(lib.coil_actor_options_init(o, ffi.sizeof(o)), nil, "coil_actor_options_init")
+  o.seed = seed
+  local out = ffi.new("coil_actor*[1]")
+  check(lib.coil_actor_create(h, o, out), nil, "coil_actor_create")
+  local model = self
+  local actor = setmetatable({ model = model, _index = self._index,
+                               _nperception = self._nperception,
+                               perception_names = self.perception_names }, Actor)
+  -- The finalizer holds the model: a model collected with its actors is
+  -- destroyed only after them.
+  actor._h = ffi.gc(out[0], function(a)
+    lib.coil_actor_destroy(a)
+    return model
+  end)
+  actor._perception = ffi.new("double[?]", self._nperception + 1)  -- +1: a long state
+  actor._out = self:decision()
+  return actor
+end
+
+Model.__tostring = function(self)
+  if self._h == nil then return "coil.Model(closed)" end
+  local names = {}
+  for i, c in ipairs(self.channels) do names[i] = c.name end
+  return "coil.Model(" .. table.concat(names, ", ") .. ")"
+end
+
+--- Set a perception channel (name or 1-based index) (coil_actor_channel_push).
+function Actor:push(channel, value)
+  local h = self._h
+  if h == nil then fail("coil_actor_channel_push: " .. actor_closed) end
+  local i
+  if type(channel) == "number" then i = channel - 1 else i = self._index[channel] end
+  if i == nil then i = self.model:channel_index(channel) - 1 end  -- raises UNKNOWN_CHANNEL
+  local status = lib.coil_actor_channel_push(h, i, value)
+  if status ~= 0 then raise(status, nil, "coil_actor_channel_push") end
+end
+
+--- Decide for the labels pushed at `timestamp` (coil_actor_step): returns
+-- the actor's Decision, or fills `decision` (from model:decision()).
+function Actor:step(timestamp, decision)
+  local h = self._h
+  if h == nil then fail("coil_actor_step: " .. actor_closed) end
+  local d = decision or self._out
+  local status = lib.coil_actor_step(h, timestamp, d._raw)
+  if status ~= 0 then raise(status, nil, "coil_actor_step") end
+  return fill(d)
+end
+
+--- The next step may carry any finite timestamp (coil_actor_clock_reset).
+function Actor:reset_clock()
+  local h = self._h
+  if h == nil then fail("coil_actor_clock_reset: " .. actor_closed) end
+  check(lib.coil_actor_clock_reset(h), nil, "coil_actor_clock_reset")
+end
+
+--- The model's decision for a state, as Coil:query (an array or a table
+-- name -> label); the actor's state is left alone (coil_actor_query).
+function Actor:query(state, decision)
+  local h = self._h
+  if h == nil then fail("coil_actor_query: " .. actor_closed) end
+  local p = self._perception
+  local n = #state
+  if n == 0 and next(state) ~= nil then  -- by name
+    local names = self.perception_names
+    n = self._nperception
+    for i = 1, n do
+      local v = state[names[i]]
+      if v == nil then fail("coil_actor_query: the state has no value for '" .. names[i] .. "'") end
+      p[i - 1] = v
+    end
+  else
+    if n > self._nperception then n = self._nperception + 1 end  -- WRONG_LENGTH below
+    for i = 1, math.min(n, self._nperception) do p[i - 1] = state[i] end
+  end
+  local d = decision or self._out
+  local status = lib.coil_actor_query(h, p, n, d._raw)
+  if status ~= 0 then raise(status, nil, "coil_actor_query") end
+  return fill(d)
+end
+
+--- A new Decision for step(t, decision) / query(state, decision).
+function Actor:decision() return self.model:decision() end
+
+--- Destroy the actor now (twice is fine; also done when it is collected).
+function Actor:close()
+  local h = self._h
+  if h ~= nil then
+    self._h = nil
+    ffi.gc(h, nil)
+    lib.coil_actor_destroy(h)
+  end
+end
+
+function Actor:is_closed() return self._h == nil end
+
+Actor.__tostring = function(self)
+  if self._h == nil then return "coil.Actor(closed)" end
+  return "coil.Actor(" .. tostring(self.model) .. ")"
+end
+
+-- ------------------------------------------------------------------
 -- Feature extraction helpers.  Radians, anticlockwise.  None allocates.
 -- ------------------------------------------------------------------
 local out1 = ffi.new("double[1]")

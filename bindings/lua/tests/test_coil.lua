@@ -487,5 +487,118 @@ test("save and load: the same decisions, the same bytes", function()
   l:close()
 end)
 
+test("models and actors decide as the learner in act mode", function()
+  local config = { no_match_policy = coil.NO_MATCH.RANDOM, seed = 7 }
+  local l = coil.new({
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
+  }, config)
+  feed_demo(l)
+  l:set_mode(coil.MODE.ACT)  -- which files the last A-event: then the snapshot
+  local model = coil.Model.new(l)
+  local data = l:save()
+  local loaded = coil.Model.load(data)
+  local path = os.tmpname()
+  l:save(path)
+  local from_file = coil.Model.load_file(path)
+  os.remove(path)
+  eq(#model.channels, 3, "channels")
+  eq(model.channels[3].name, "bearing")
+  eq(model.channels[1].kind, coil.KIND.ACTION)
+  eq(model:channel_index("bearing"), 3, "1-based index")
+  eq(loaded:item_count(), model:item_count(), "items")
+  eq(from_file:item_count(), l:item_count(), "items from the file")
+  assert(model:actor_bytes() > 0, "actor bytes")
+  local a, b, c = model:actor(config.seed), loaded:actor(config.seed), from_file:actor(config.seed)
+  eq(model:actor_count(), 1, "actor_count")
+  local function same(got, want, what)
+    eq(got.outcome, want.outcome, what .. ": outcome")
+    eq(got.item_id, want.item_id, what .. ": item")
+    eq(got.mutual_information, want.mutual_information, what .. ": I")
+    eq(got.actions.rotation, want.actions.rotation, what .. ": rotation")
+    eq(got.actions.motion, want.actions.motion, what .. ": motion")
+  end
+  for _, bearing in ipairs{ -1, 0, 1, 100 } do  -- every perceptual state
+    local want = l:query{ bearing }:copy()
+    same(a:query{ bearing }, want, "query " .. bearing)
+    same(b:query{ bearing = bearing }, want, "query by name from bytes " .. bearing)
+    same(c:query{ bearing }, want, "query from the file " .. bearing)
+  end
+  local mine = a:decision()
+  for i, bearing in ipairs{ -1, 0, 0, 1, 100, -1, 1 } do
+    local t = 50 + i / 10
+    l:push("bearing", bearing)
+    a:push("bearing", bearing)
+    b:push(3, bearing)
+    c:push("bearing", bearing)
+    local want = l:step(t):copy()
+    same(a:step(t), want, "step " .. i)
+    assert(rawequal(b:step(t, mine), mine), "fills the caller's Decision")
+    same(mine, want, "step from bytes " .. i)
+    same(c:step(t), want, "step from the file " .. i)
+  end
+  local e = raises(coil.STATUS.INVALID_ARGUMENT, a.push, a, "rotation", 1)
+  assert(e:find("^coil_actor_channel_push: .*action channel"), e)
+  e = raises(coil.STATUS.UNKNOWN_CHANNEL, a.push, a, "nope", 1)
+  assert(e:find("^coil_model_channel_find: .+"), e)
+  raises(coil.STATUS.UNKNOWN_CHANNEL, model.channel_index, model, "nope")
+  e = raises(coil.STATUS.TIMESTAMP, a.step, a, 0)
+  assert(e:find("does not increase", 1, true), e)
+  a:reset_clock()
+  a:step(0)
+  raises(coil.STATUS.WRONG_LENGTH, a.query, a, { 0, 0 })
+  e = raises(coil.STATUS.INVALID_ARGUMENT, model.close, model)
+  assert(e:find("^coil_model_destroy: .*live actors"), e)
+  assert(not model:is_closed(), "refused: the model stays")
+  eq(model:actor_count(), 1, "and its actor")
+  a:close()
+  a:close()
+  e = select(2, pcall(a.step, a, 1))
+  eq(e, "coil_actor_step: the actor is closed")
+  model:close()
+  model:close()
+  assert(model:is_closed())
+  e = select(2, pcall(model.actor, model))
+  eq(e, "coil_actor_create: the model is closed")
+  raises(coil.STATUS.BAD_MODEL, coil.Model.load, data:sub(1, 40))
+  raises(coil.STATUS.IO, coil.Model.load_file, "no-such-dir/model.coil")
+  b:close()
+  c:close()
+  loaded:close()
+  from_file:close()
+  l:close()
+end)
+
+test("actors keep their model; the hot path allocates nothing", function()
+  local l = task1()
+  feed_demo(l)
+  local model = coil.Model.new(l)
+  l:close()
+  local a = model:actor()
+  model = nil  -- the actor holds it
+  for _ = 1, 200 do coil.Model.new(task1()):actor() end  -- dropped: collected in order
+  collectgarbage()
+  collectgarbage()
+  eq(a.model:actor_count(), 1, "the model lives on")
+  local bearings, state = { -1, 0, 1, 100 }, { 0 }
+  local tick, sum = 0, 0
+  local grown = heap_growth(20000, function(i)
+    tick = tick + 1
+    a:push("bearing", bearings[i % 4 + 1])
+    sum = sum + a:step(tick * 0.1).actions.rotation
+  end)
+  assert(grown < HEAP_LIMIT_KB, ("actor push/step grew the heap by %.1f KB"):format(grown))
+  local into = a:decision()
+  grown = heap_growth(20000, function(i)
+    state[1] = bearings[i % 4 + 1]
+    sum = sum + a:query(state, into).actions.motion
+  end)
+  assert(grown < HEAP_LIMIT_KB, ("actor query grew the heap by %.1f KB"):format(grown))
+  a = nil
+  collectgarbage()
+  collectgarbage()  -- the actor, then its model: no leak, no refused destroy
+end)
+
 print(("%d tests, %d failed"):format(count, failures))
 os.exit(failures == 0 and 0 or 1)
