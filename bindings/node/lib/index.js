@@ -736,6 +736,250 @@ class Coil {
 }
 
 // ------------------------------------------------------------------
+// One model, many actors (docs/ACTORS.md).  A Model is a read-only
+// snapshot of what a learner learned; an Actor is one bot acting from it.
+// Models and actors hold no error sentence: their errors carry the calling
+// thread's (coil_error_get(NULL)).
+// ------------------------------------------------------------------
+const modelMemory = new FinalizationRegistry((h) => lib.fn.coil_model_destroy(h));
+// An actor's held value holds its model: a model collected with its actors
+// is destroyed only after them.
+const actorMemory = new FinalizationRegistry(({ h }) => lib.fn.coil_actor_destroy(h));
+
+function threadFail(status, func) {
+  throw new CoilError(status, lib.fn.coil_error_get(null), func);
+}
+
+class Model {
+  // new Model(learner): a copy of the learner's learned state now
+  // (coil_model_create), so the learner may go on learning or be closed.
+  constructor(learner) {
+    const fn = need();
+    if (!(learner instanceof Coil)) throw new TypeError('coil.Model: a coil.Coil learner');
+    const out = [null];
+    const status = fn.coil_model_create(learner._live('coil_model_create'), out);
+    if (status !== 0) threadFail(status, 'coil_model_create');
+    this._adopt(out[0]);
+  }
+
+  // A model from a Buffer / Uint8Array of a model's bytes (coil_model_load)
+  // or a file path (coil_model_load_file).
+  static load(source) {
+    const fn = need();
+    const out = [null];
+    let status;
+    let func;
+    if (source instanceof Uint8Array) {
+      func = 'coil_model_load';
+      status = fn.coil_model_load(source, source.length, null, out);
+    } else if (typeof source === 'string') {
+      func = 'coil_model_load_file';
+      status = fn.coil_model_load_file(source, null, out);
+    } else {
+      throw new TypeError('coil.Model.load: a Buffer of model bytes or a file path');
+    }
+    if (status !== 0) threadFail(status, func);
+    const self = Object.create(Model.prototype);
+    self._adopt(out[0]);
+    return self;
+  }
+
+  _adopt(h) {
+    const fn = lib.fn;
+    this._h = h;
+    modelMemory.register(this, h, this);
+    const n = new Uint32Array(1);
+    const counted = fn.coil_model_channel_count(h, n);
+    if (counted !== 0) threadFail(counted, 'coil_model_channel_count');
+    const channels = [];
+    for (let i = 0; i < n[0]; i++) {
+      const kind = new Int32Array(1);
+      const name = [null];
+      let status = fn.coil_model_channel_get_kind(h, i, kind);
+      if (status !== 0) threadFail(status, 'coil_model_channel_get_kind');
+      status = fn.coil_model_channel_get_name(h, i, name);
+      if (status !== 0) threadFail(status, 'coil_model_channel_get_name');
+      channels.push(Object.freeze({ index: i, name: name[0], kind: kind[0] }));
+    }
+    this.channels = Object.freeze(channels);
+    this.actionNames = Object.freeze(channels.filter((c) => c.kind === E.Kind.ACTION).map((c) => c.name));
+    this.perceptionNames = Object.freeze(channels.filter((c) => c.kind === E.Kind.PERCEPTION).map((c) => c.name));
+    this._index = new Map();
+    for (const c of channels) {
+      this._index.set(c.name, c.index);
+      this._index.set(c.index, c.index);
+    }
+  }
+
+  get closed() { return this._h === null; }
+
+  _live(func) {
+    if (this._h === null) throw new Error(`${func}: the model is closed`);
+    return this._h;
+  }
+
+  _get(func, Type) {
+    const out = new Type(1);
+    const status = lib.fn[func](this._live(func), out);
+    if (status !== 0) threadFail(status, func);
+    return Number(out[0]);
+  }
+
+  // The 0-based index of the channel called `name` (coil_model_channel_find).
+  channelIndex(name) {
+    const out = new Uint32Array(1);
+    const status = lib.fn.coil_model_channel_find(this._live('coil_model_channel_find'), String(name), out);
+    if (status !== 0) threadFail(status, 'coil_model_channel_find');
+    return out[0];
+  }
+
+  // The LTM items the model holds.
+  itemCount() { return this._get('coil_model_item_count', Uint32Array); }
+
+  // Bytes one actor of this model takes from its allocator.
+  actorBytes() { return this._get('coil_model_get_actor_bytes', BigUint64Array); }
+
+  // Actors of this model not yet closed.
+  actorCount() { return this._get('coil_model_get_actor_count', Uint32Array); }
+
+  // A new Decision for actor.step(t, into) / actor.query(state, into).
+  decision() { return new Decision(this.actionNames); }
+
+  // A new actor (coil_actor_create); seed: its COIL_NO_MATCH_RANDOM stream
+  // [0] (the learner's config.seed draws what the learner draws in act
+  // mode).  The actor keeps its model alive.
+  actor({ seed = 0 } = {}) {
+    const h = this._live('coil_actor_create');
+    if (!((typeof seed === 'number' && Number.isSafeInteger(seed) && seed >= 0) ||
+      (typeof seed === 'bigint' && seed >= 0n && seed < (1n << 64n)))) {
+      throw new TypeError(`coil_actor_create: seed ${seed} is not an integer in [0, 2^64)`);
+    }
+    const T = types.structs.coil_actor_options;
+    const raw = Buffer.alloc(koffi.sizeof(T));
+    let status = lib.fn.coil_actor_options_init(raw, raw.length);
+    if (status !== 0) threadFail(status, 'coil_actor_options_init');
+    koffi.encode(raw, koffi.offsetof(T, 'seed'), 'uint64_t', BigInt(seed));
+    const out = [null];
+    status = lib.fn.coil_actor_create(h, raw, out);
+    if (status !== 0) threadFail(status, 'coil_actor_create');
+    return new Actor(this, out[0]);
+  }
+
+  // Destroy the model now (twice is fine).  While actors of it are open it
+  // throws CoilError INVALID_ARGUMENT and stays as it is.
+  close() {
+    if (this._h === null) return;
+    const status = lib.fn.coil_model_destroy(this._h);
+    if (status !== 0) threadFail(status, 'coil_model_destroy');
+    this._h = null;
+    modelMemory.unregister(this);
+  }
+
+  toString() {
+    return this._h === null ? 'coil.Model(closed)' : `coil.Model(${this.channels.map((c) => c.name).join(', ')})`;
+  }
+}
+
+class Actor {
+  // From model.actor({ seed }).
+  constructor(model, h) {
+    this.model = model; // the model outlives its actors
+    this._h = h;
+    actorMemory.register(this, { h, model }, this);
+    this._index = model._index;
+    this.perceptionNames = model.perceptionNames;
+    this._np = model.perceptionNames.length;
+    this._state = new Float64Array(this._np + 1); // +1: a state too long
+    this._out = model.decision();
+    this._push = lib.fn.coil_actor_channel_push;
+    this._step = lib.fn.coil_actor_step;
+    this._query = lib.fn.coil_actor_query;
+  }
+
+  get closed() { return this._h === null; }
+
+  _live(func) {
+    if (this._h === null) throw new Error(`${func}: the actor is closed`);
+    return this._h;
+  }
+
+  _fail(status, func) {
+    this._live(func);
+    threadFail(status, func);
+  }
+
+  // Set a perception channel (name or 0-based index) (coil_actor_channel_push).
+  push(channel, value) {
+    const i = this._index.get(channel);
+    if (i === undefined) return this._pushSlow(channel, value);
+    const status = this._push(this._h, i, value);
+    if (status !== 0) this._fail(status, 'coil_actor_channel_push');
+  }
+
+  _pushSlow(channel, value) {
+    const h = this._live('coil_actor_channel_push');
+    if (typeof channel === 'string') this.model.channelIndex(channel); // throws UNKNOWN_CHANNEL
+    const status = lib.fn.coil_actor_channel_push(h, Number(channel) >>> 0, value);
+    if (status !== 0) this._fail(status, 'coil_actor_channel_push');
+  }
+
+  // Decide for the labels pushed at `timestamp` (coil_actor_step).
+  // Returns the actor's Decision, or fills and returns `into`.
+  step(timestamp, into) {
+    const d = into === undefined ? this._out : into;
+    const status = this._step(this._h, timestamp, d._ptr);
+    if (status !== 0) this._fail(status, 'coil_actor_step');
+    return d;
+  }
+
+  // The next step may carry any finite timestamp (coil_actor_clock_reset).
+  resetClock() {
+    const status = lib.fn.coil_actor_clock_reset(this._live('coil_actor_clock_reset'));
+    if (status !== 0) threadFail(status, 'coil_actor_clock_reset');
+  }
+
+  // The model's decision for a state, as Coil's query (an array or an
+  // object name -> label); the actor's state is left alone.
+  query(state, into) {
+    const s = this._state;
+    let n;
+    if (Array.isArray(state) || ArrayBuffer.isView(state)) {
+      n = Math.min(state.length, this._np + 1);
+      for (let i = 0; i < n; i++) s[i] = state[i];
+    } else {
+      n = this._np;
+      const names = this.perceptionNames;
+      for (let i = 0; i < n; i++) {
+        const v = state[names[i]];
+        if (v === undefined) throw new TypeError(`coil_actor_query: the state has no value for '${names[i]}'`);
+        s[i] = v;
+      }
+    }
+    const d = into === undefined ? this._out : into;
+    const status = this._query(this._h, s, n, d._ptr);
+    if (status !== 0) this._fail(status, 'coil_actor_query');
+    return d;
+  }
+
+  // A new Decision for step(t, into) / query(state, into).
+  decision() { return this.model.decision(); }
+
+  // Destroy the actor now (twice is fine); one never closed is destroyed
+  // when it is collected.
+  close() {
+    if (this._h !== null) {
+      const h = this._h;
+      this._h = null;
+      this._index = new Map();
+      actorMemory.unregister(this);
+      lib.fn.coil_actor_destroy(h);
+    }
+  }
+
+  toString() { return this._h === null ? 'coil.Actor(closed)' : `coil.Actor(${this.model})`; }
+}
+
+// ------------------------------------------------------------------
 // Feature extraction helpers (DESIGN.md step 1).  Radians, anticlockwise.
 // None allocates on the JS heap.
 // ------------------------------------------------------------------
@@ -801,7 +1045,7 @@ function bearing(x, y, heading, targets, cone, into) {
 }
 
 module.exports = {
-  ABI_MAJOR, NO_ITEM, constants: C, decls, load, version, versionString, CoilError, Coil, Decision,
+  ABI_MAJOR, NO_ITEM, constants: C, decls, load, version, versionString, CoilError, Coil, Decision, Model, Actor,
   action, perception, defaultConfig, memoryEstimate, CONFIG_FIELDS, wrapAngle, turn, motion, bearing,
   get libraryPath() { return lib ? lib.path : null; },
   get fn() { return need(); },

@@ -271,3 +271,98 @@ test('save and load: the same decisions, the same bytes', () => {
   assert.throws(() => coil.Coil.load(12), TypeError);
   learner.close();
 });
+
+test('models and actors decide as the learner in act mode', () => {
+  const os = require('node:os');
+  const seed = 7;
+  const learner = new coil.Coil([
+    coil.action('rotation', [-1, 0, 1], { rest: 0 }),
+    coil.action('motion', [-1, 0, 1], { rest: 0 }),
+    coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
+  ], { no_match_policy: 'random', seed });
+  feed(learner);
+  learner.mode = 'act'; // which files the last A-event: then the snapshot
+  const model = new coil.Model(learner);
+  const bytes = learner.save();
+  const loaded = coil.Model.load(bytes);
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'coil-model-'));
+  const file = path.join(dir, 'model.coil');
+  learner.save(file);
+  const fromFile = coil.Model.load(file);
+  fs.rmSync(dir, { recursive: true });
+  assert.deepEqual(model.channels.map((c) => c.name), ['rotation', 'motion', 'bearing']);
+  assert.deepEqual(model.actionNames, ['rotation', 'motion']);
+  assert.equal(model.channels[2].kind, coil.Kind.PERCEPTION);
+  assert.equal(model.channelIndex('bearing'), 2);
+  assert.equal(loaded.itemCount(), model.itemCount());
+  assert.equal(fromFile.itemCount(), learner.itemCount());
+  assert.ok(model.actorBytes() > 0);
+  const [a, b, c] = [model.actor({ seed }), loaded.actor({ seed }), fromFile.actor({ seed: BigInt(seed) })];
+  assert.equal(model.actorCount(), 1);
+  for (const bearing of [-1, 0, 1, 100]) { // every perceptual state
+    const want = learner.query([bearing]).copy();
+    assert.deepEqual(a.query([bearing]).copy(), want);
+    assert.deepEqual(b.query({ bearing }).copy(), want);
+    assert.deepEqual(c.query(new Float64Array([bearing])).copy(), want);
+  }
+  const mine = a.decision();
+  [-1, 0, 0, 1, 100, -1, 1].forEach((bearing, i) => {
+    const t = 50 + i / 10;
+    learner.push('bearing', bearing);
+    a.push('bearing', bearing);
+    b.push(2, bearing);
+    c.push('bearing', bearing);
+    const want = learner.step(t).copy();
+    assert.deepEqual(a.step(t).copy(), want);
+    assert.equal(b.step(t, mine), mine);
+    assert.deepEqual(mine.copy(), want);
+    assert.deepEqual(c.step(t).copy(), want);
+  });
+  let e = throwsCoil(() => a.push('rotation', 1), coil.Status.INVALID_ARGUMENT);
+  assert.match(e.message, /^coil_actor_channel_push: .*action channel/);
+  e = throwsCoil(() => a.push('nope', 1), coil.Status.UNKNOWN_CHANNEL);
+  assert.match(e.message, /^coil_model_channel_find: .+/);
+  throwsCoil(() => model.channelIndex('nope'), coil.Status.UNKNOWN_CHANNEL);
+  e = throwsCoil(() => a.step(0), coil.Status.TIMESTAMP);
+  assert.match(e.message, /does not increase/);
+  a.resetClock();
+  a.step(0);
+  throwsCoil(() => a.query([0, 0]), coil.Status.WRONG_LENGTH);
+  e = throwsCoil(() => model.close(), coil.Status.INVALID_ARGUMENT);
+  assert.match(e.message, /^coil_model_destroy: .*live actors/);
+  assert.equal(model.closed, false);
+  assert.equal(model.actorCount(), 1);
+  a.close();
+  a.close();
+  assert.throws(() => a.step(1), /^Error: coil_actor_step: the actor is closed/);
+  model.close();
+  model.close();
+  assert.ok(model.closed);
+  assert.throws(() => model.actor(), /^Error: coil_actor_create: the model is closed/);
+  assert.throws(() => loaded.actor({ seed: -1 }), TypeError);
+  throwsCoil(() => coil.Model.load(bytes.subarray(0, 40)), coil.Status.BAD_MODEL);
+  throwsCoil(() => coil.Model.load('no-such-dir/model.coil'), coil.Status.IO);
+  assert.throws(() => coil.Model.load(12), TypeError);
+  for (const x of [b, c, loaded, fromFile, learner]) x.close();
+});
+
+test('actors dropped with their models are collected, actors first', async () => {
+  const v8 = require('node:v8');
+  const vm = require('node:vm');
+  const gc = globalThis.gc || (v8.setFlagsFromString('--expose-gc'), vm.runInNewContext('gc'));
+  const learner = task1();
+  feed(learner);
+  let kept = new coil.Model(learner).actor();
+  for (let i = 0; i < 200; i++) new coil.Model(learner).actor();
+  gc();
+  await new Promise((resolve) => setTimeout(resolve, 10));
+  gc();
+  assert.equal(kept.model.actorCount(), 1); // its model lives on
+  kept.push('bearing', 0);
+  kept.step(1);
+  kept = null;
+  learner.close();
+  gc();
+  await new Promise((resolve) => setTimeout(resolve, 10));
+  gc();
+});

@@ -148,3 +148,25 @@ test('a helper with a fractional argument allocates no more than the raw koffi c
   assert.ok(binding.heap <= direct.heap + NOISE,
     `wrapAngle(x): ${binding.heap} bytes per call, raw koffi ${direct.heap} (rounds: ${binding.rounds} / ${direct.rounds})`);
 });
+
+test('actor push, step and query allocate nothing', () => {
+  const learner = task1Actor();
+  const model = new coil.Model(learner);
+  learner.close();
+  const actor = model.actor();
+  const bearings = [100, 100, 0, 0, -1, 1, 0, 100];
+  const clock = new Int32Array([1000]);
+  const state = new Float64Array(1);
+  const into = actor.decision();
+  const m = perCall((i) => {
+    actor.push('bearing', bearings[i & 7]);
+    actor.push(2, bearings[(i + 1) & 7]);
+    const d = actor.step((clock[0] += 1));
+    sink[0] += d.outcome + d.actions.rotation + d.actions.motion + (d.itemId === null ? 0 : 1);
+    state[0] = i & 1 ? 0 : 100;
+    sink[0] += actor.query(state, into).actions.motion;
+  });
+  noneAllocated(m, 'actor push + step + query + reads');
+  actor.close();
+  model.close();
+});
