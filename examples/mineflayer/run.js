@@ -190,9 +190,20 @@ function join(port, username) {
 // teleports it, the bot turns itself.
 async function place(body, name, a, u, v, heading) {
   const { x0, z0 } = A.origin(a);
-  const moved = new Promise((resolve) => body.bot.once('forcedMove', resolve));
-  await ask({ op: 'teleport', name, x: x0 + u, y: A.STAND_Y, z: z0 + v });
-  await moved;
+  const x = x0 + u, z = z0 + v;
+  // The server's position packet (mineflayer's forcedMove) does not come
+  // when the bot already stands there (everyone spawns at the gallery, where
+  // the imitator is placed): wait a second for it, then look where the bot is.
+  const there = () => Math.hypot(body.bot.entity.position.x - x, body.bot.entity.position.z - z) < 0.5;
+  for (let attempt = 0; ; attempt++) {
+    let onMove;
+    const moved = new Promise((resolve) => { onMove = resolve; body.bot.once('forcedMove', onMove); });
+    await ask({ op: 'teleport', name, x, y: A.STAND_Y, z });
+    const came = await Promise.race([moved.then(() => true), sleep(1).then(() => false)]);
+    if (!came) body.bot.removeListener('forcedMove', onMove);
+    if (came || there()) break;
+    if (attempt >= 5) fail(`${name}: no teleport to arena ${a} (${x}, ${z}) after ${attempt + 1} tries`);
+  }
   // mineflayer's physics (and so walking) stops where its world has no
   // chunk: wait for the server to send the arena's.
   for (let i = 0; !body.bot.blockAt(body.bot.entity.position); i++) {
