@@ -68,8 +68,10 @@ if(COIL_COVERAGE)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     message(FATAL_ERROR "COIL_COVERAGE needs gcc or clang (--coverage)")
   endif()
-  add_compile_options(--coverage)
-  add_link_options(--coverage)
+  # Atomic counters: tests/api/test_actor_threads steps actors on four
+  # threads, and racing increments leave negative counts that gcovr refuses.
+  add_compile_options(--coverage -fprofile-update=atomic)
+  add_link_options(--coverage -fprofile-update=atomic)
 endif()
 
 file(GLOB_RECURSE COIL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
