@@ -908,6 +908,18 @@ static void test_replay_refusals(void** state) {
   assert_fails(h, coil_recording_replay(h, r), COIL_ERR_RECORDING_SCHEMA, "in its name");
   coil_recording_reader_close(r);
   coil_destroy(h);
+  /* Every other field the schema check compares: scale, snap, rest. */
+  for (int field = 0; field < 3; ++field) {
+    static const char* const kIn[] = {"in its scale", "in its snap", "in its rest"};
+    task1_channels(ch, field == 0 ? COIL_SCALE_ORDINAL : COIL_SCALE_NOMINAL);
+    if (field == 1) ch[2].snap = 1;
+    if (field == 2) ch[0].rest = ch[0].labels[0] == ch[0].rest ? ch[0].labels[1] : ch[0].labels[0];
+    assert_ok(NULL, coil_create(NULL, ch, T1_CHANNELS, &h));
+    r = open_text(s.data);
+    assert_fails(h, coil_recording_replay(h, r), COIL_ERR_RECORDING_SCHEMA, kIn[field]);
+    coil_recording_reader_close(r);
+    coil_destroy(h);
+  }
 
   /* Act mode; a clock past the recording's first tick (line 17). */
   h = create_task(1);
