@@ -4,6 +4,7 @@
 #include <new>
 
 #include "engine/engine.hpp"
+#include "recording/writer.hpp"
 
 namespace coil {
 
@@ -16,23 +17,7 @@ std::size_t round_up(std::size_t n) {
 // The engine's channels as the definitions they were made from (the
 // channel set copies them again).
 void definitions(const ChannelSet& ch, coil_channel_def* out) {
-  for (std::uint32_t g = 0; g < ch.count(); ++g) {
-    const Channel& c = ch.at(g);
-    const ChannelSlot& s = ch.slot(g);
-    coil_channel_def& d = out[g];
-    std::memset(&d, 0, sizeof d);
-    d.struct_size = sizeof d;
-    d.kind = c.kind;
-    d.name = c.name;
-    d.labels = s.labels;
-    d.label_names = c.label_names;
-    d.label_count = s.label_count;
-    d.role = c.role;
-    d.rest = s.labels[s.rest_index];
-    d.scale = s.scale == Scale::nominal ? COIL_SCALE_NOMINAL : COIL_SCALE_ORDINAL;
-    d.snap = c.snap ? 1 : 0;
-    d.weight = s.weight;
-  }
+  for (std::uint32_t g = 0; g < ch.count(); ++g) out[g] = recording::channel_def(ch, g);
 }
 
 }  // namespace
