@@ -50,7 +50,7 @@ for t in "${targets[@]}"; do
   seeds=$(find "$corpus" -type f | wc -l)
   say "$t: $seeds seeds, ${seconds} s"
   status=0
-  "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 \
+  "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=25 -report_slow_units=20 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$work/$t.log" 2>&1 ||
     status=$?
   stats=$(sed -n 's/^stat::\(number_of_executed_units\|average_exec_per_sec\|new_units_added\|peak_rss_mb\): *\([0-9]*\)/\1=\2/p' \

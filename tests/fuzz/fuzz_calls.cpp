@@ -34,6 +34,15 @@ namespace {
 
 constexpr unsigned kMaxOps = 3000;
 constexpr unsigned kMaxTicks = 12000;
+// An MI filter run compares every candidate with every seed, so its cost
+// grows with the square of the candidate pool, and a long input with big
+// capacities can run for seconds under the sanitizers while every tick stays
+// within its documented bound (one CI input: 7,978 ticks, 594 MI runs over up
+// to ~600 candidates, 12 s).  An input stops once the sum over MI runs of
+// (candidates alive)^2 passes this: the fuzzer's time goes to more inputs,
+// not to one long demonstration.  Counted from coil_stats, so an input always
+// stops at the same op.
+constexpr uint64_t kMaxMiWork = 1000000;
 constexpr uint64_t kPolicyRowsChecked = 4096;  // larger tables: only the size is asked
 
 // ------------------------------------------------------------------ setup
@@ -361,12 +370,15 @@ struct Run {
   int32_t mode = COIL_MODE_OBSERVE;
   uint64_t pattern_tick = 0;
   unsigned total_ticks = 0;
+  uint64_t mi_work = 0;  // see kMaxMiWork
 
   std::vector<double> actions_buf, means_buf;
   std::vector<uint32_t> perception_globals, action_globals;
 };
 
 const ChannelSpec& channel(const Run& r, uint32_t g) { return r.setup.channels[g]; }
+
+bool out_of_work(const Run& r) { return r.total_ticks >= kMaxTicks || r.mi_work >= kMaxMiWork; }
 
 bool is_label(const ChannelSpec& c, double v) {
   for (double l : c.labels)
@@ -660,6 +672,9 @@ void after_step(Run& r, coil_status s, const Snapshot& before, double t, Decisio
   r.ticks++;
   r.total_ticks++;
   coil_stats now = stats_of(r.h);
+  if (now.mi_runs > before.stats.mi_runs && now.candidates >= now.candidates_evicted)
+    r.mi_work += (now.mi_runs - before.stats.mi_runs) * (now.candidates - now.candidates_evicted) *
+                 (now.candidates - now.candidates_evicted);
   FUZZ_REQUIRE(now.ticks == r.ticks, "stats.ticks %llu after %llu steps",
                (unsigned long long)now.ticks, (unsigned long long)r.ticks);
   FUZZ_REQUIRE(counters_grew(before.stats, now), "a counter of coil_stats went down in a step");
@@ -724,7 +739,7 @@ void op_burst(Input& in, Run& r) {
   double dt = (seed & 0x40) ? 0.05 : 0.1;
   bool push_all = seed & 0x10;
   unsigned prev_p0 = 0;
-  for (unsigned k = 0; k < ticks && r.total_ticks < kMaxTicks; ++k, ++r.pattern_tick) {
+  for (unsigned k = 0; k < ticks && !out_of_work(r); ++k, ++r.pattern_tick) {
     uint64_t tick = r.pattern_tick;
     unsigned j = 0, a = 0;
     unsigned p0 = 0;
@@ -1358,7 +1373,7 @@ void run(Input& in) {
     if (s.channels[g].def.kind == COIL_KIND_ACTION) r.action_globals.push_back(g);
   }
   bool alive = create(r, alloc);
-  for (unsigned op = 0; op < kMaxOps && !in.empty() && r.total_ticks < kMaxTicks; ++op) {
+  for (unsigned op = 0; op < kMaxOps && !in.empty() && !out_of_work(r); ++op) {
     uint8_t code = in.u8() % kOpCount;
     if (code == kOpNullHandle) {
       op_null_handle(in);
