@@ -184,7 +184,12 @@ enum {
   COIL_OUTCOME_REPEATED = 2, /* state unchanged: the last decision again    */
   COIL_OUTCOME_NO_MATCH = 3, /* nothing matched: rest labels                */
   COIL_OUTCOME_RANDOM = 4,   /* nothing matched: a seeded random action     */
-  COIL_OUTCOME_HELD = 5      /* nothing matched: the last action held       */
+  COIL_OUTCOME_HELD = 5,     /* nothing matched: the last action held       */
+  COIL_OUTCOME_HANDED_BACK = 6 /* act mode, confidence under
+                                  config->handback_below: the host acts (the
+                                  expert or a person) and pushes what it
+                                  did, which the instance learns from;
+                                  actions hold what it would have done    */
 };
 
 /* Log levels passed to the log callback. */
@@ -309,6 +314,13 @@ typedef struct coil_config {
   coil_log_fn log;
   /* Passed to `log` [NULL]. */
   void* log_user;
+  /* --- Appended to the first layout (a smaller struct_size: the default). */
+  /* Automatic switching (docs/API.md "Handing back"): in act mode, a new
+   * decision whose confidence is under this is not taken; the step returns
+   * COIL_OUTCOME_HANDED_BACK, and until a decision is confident enough the
+   * instance observes what the host pushes (it learns online).  0..1;
+   * 0 = always act (the paper) [0]. */
+  double handback_below;
 } coil_config;
 
 /* One channel.  Fill with coil_channel_def_init, then edit.  An array of
@@ -350,6 +362,11 @@ typedef struct coil_decision {
   double* actions;
   uint32_t actions_capacity;
   uint32_t action_count;
+  /* --- Appended to the first layout (written if struct_size covers it). */
+  /* How sure the decision is, 0..1 (docs/API.md "Confidence"): the
+   * evidence of the matching items that propose this action over all the
+   * matching items' evidence and one unit more; 0 when no item decided. */
+  double confidence;
 } coil_decision;
 
 /* The whole policy: one row per combination of declared perception labels,
@@ -376,6 +393,8 @@ typedef struct coil_policy_table {
                                   action; rest labels if none              */
   uint32_t* runner_up_item_id; /* or COIL_NO_ITEM                         */
   double* runner_up_mutual_information;
+  /* --- Appended to the first layout (used if struct_size covers it). */
+  double* confidence; /* the choice's, as coil_decision.confidence      */
 } coil_policy_table;
 
 /* One long-term-memory item.  `prototype` is the caller's buffer with one
@@ -432,6 +451,10 @@ typedef struct coil_stats {
                                   some size to fit max_subevents_per_event */
   uint64_t clock_resets;       /* coil_clock_reset calls and mode
                                   switches (each restarts the clock)   */
+  /* --- Appended to the first layout (written if struct_size covers it). */
+  uint64_t handbacks;        /* act-mode decisions handed back        */
+  uint64_t handback_ticks;   /* act-mode ticks observed while handed
+                                back (learned online)                */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */

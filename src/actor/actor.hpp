@@ -42,7 +42,8 @@ class Actor {
   Actor() = default;
   bool carve(Arena& arena, const Model& m);
   ActState state() {
-    return ActState{state_, actions_, item_id_, item_kind_, mi_, outcome_, has_decision_, rng_};
+    return ActState{state_,   actions_,      item_id_, item_kind_, mi_,
+                    confidence_, outcome_, has_decision_, rng_};
   }
 
   const Model* model_ = nullptr;
@@ -55,6 +56,7 @@ class Actor {
   double last_t_ = 0.0;
   std::uint64_t rng_ = 0;
   double mi_ = 0.0;
+  double confidence_ = 0.0;
   std::uint32_t item_id_ = COIL_NO_ITEM;
   std::int32_t item_kind_ = COIL_ITEM_NONE;
   std::int32_t outcome_ = COIL_OUTCOME_NONE;

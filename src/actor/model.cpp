@@ -39,7 +39,8 @@ bool Model::carve(Arena& arena, const Engine& e) {
                &channels_.perceptions(),
                SelectParams{c.expectation_fallback != 0, c.conflict_rule, e.relevant_perceptions()},
                c.no_match_policy,
-               item_actions_};
+               item_actions_,
+               c.handback_below};
   seed_ = c.seed;
   return true;
 }

@@ -1,5 +1,6 @@
 #include "behaviour/act.hpp"
 
+#include <cstddef>
 #include <cstring>
 
 #include "support/rng.hpp"
@@ -63,10 +64,11 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   }
 }
 
-void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work) {
+void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work,
+              bool redecide) {
   const std::uint32_t np = m.perceptions->channel_count;
-  if (s.has_decision && std::memcmp(perception, s.state, np) == 0) {
-    s.outcome = COIL_OUTCOME_REPEATED;
+  if (!redecide && s.has_decision && std::memcmp(perception, s.state, np) == 0) {
+    if (s.outcome != COIL_OUTCOME_HANDED_BACK) s.outcome = COIL_OUTCOME_REPEATED;
     return;
   }
   Label actions[COIL_MAX_CHANNELS];
@@ -76,6 +78,11 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   std::memcpy(s.state, perception, np);
   std::memcpy(s.actions, actions, m.actions->channel_count);
   s.outcome = outcome_of(d);
+  s.confidence = sel.confidence;
+  // Not sure enough: the host acts (docs/API.md "Handing back").  A
+  // no-match decision has confidence 0, so it is always handed back.
+  if (m.handback_below > 0.0 && sel.confidence < m.handback_below)
+    s.outcome = COIL_OUTCOME_HANDED_BACK;
   if (sel.item >= 0) {
     Item it = m.ltm->at(static_cast<std::uint32_t>(sel.item));
     s.item_id = it.id;
@@ -95,6 +102,8 @@ void write_last_decision(const ActModel& m, const ActState& s, coil_decision* ou
   out->item_id = s.item_id;
   out->item_kind = s.item_kind;
   out->mutual_information = s.mi;
+  if (out->struct_size >= offsetof(coil_decision, confidence) + sizeof(double))
+    out->confidence = s.confidence;
   out->action_count = as.channel_count;
   if (out->actions)
     for (std::uint32_t k = 0; k < as.channel_count; ++k)
@@ -114,6 +123,8 @@ void write_selection(const ActModel& m, std::int32_t outcome, const Selection& s
     out->item_kind = it.motivation ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
     out->mutual_information = it.mi;
   }
+  if (out->struct_size >= offsetof(coil_decision, confidence) + sizeof(double))
+    out->confidence = sel.item >= 0 ? sel.confidence : 0.0;
   out->action_count = as.channel_count;
   if (out->actions == nullptr) return;
   for (std::uint32_t k = 0; k < as.channel_count; ++k)

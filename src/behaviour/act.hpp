@@ -23,6 +23,7 @@ struct ActModel {
   SelectParams select;
   std::int32_t no_match_policy;  // COIL_NO_MATCH_*
   const Label* item_actions;     // item_actions() of ltm
+  double handback_below;         // coil_config.handback_below: 0 always acts
 };
 
 // Working memory of one decision, owned by the caller.
@@ -44,6 +45,7 @@ struct ActState {
   std::uint32_t& item_id;
   std::int32_t& item_kind;
   double& mi;
+  double& confidence;
   std::int32_t& outcome;
   bool& has_decision;
   std::uint64_t& rng;  // the COIL_NO_MATCH_RANDOM stream
@@ -61,8 +63,11 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
                const ActWork& work, Selection* sel);
 
 // An act-mode tick: the state unchanged since the last decision repeats it
-// (COIL_OUTCOME_REPEATED); otherwise a new decision is made and kept in `s`.
-void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work);
+// (COIL_OUTCOME_REPEATED, or COIL_OUTCOME_HANDED_BACK again if it was
+// handed back); otherwise, or when `redecide`, a new decision is made and
+// kept in `s`, handed back when its confidence is under m.handback_below.
+void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work,
+              bool redecide = false);
 
 // The last decision of `s` into the caller's decision (labels, not indices).
 void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out);

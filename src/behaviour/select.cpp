@@ -14,6 +14,11 @@ void item_action(const SideSpace& a_space, const Item& item, Label* out) {
   }
 }
 
+double item_evidence(const Item& item) {
+  const double i = item.mi < 0.0 ? 0.0 : item.mi > 1.0 ? 1.0 : item.mi;
+  return double(item.support) * i;
+}
+
 void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out) {
   for (std::uint32_t i = 0; i < ltm.size(); ++i)
     item_action(a_space, ltm.at(i), out + std::size_t(i) * a_space.channel_count);
@@ -82,6 +87,7 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   const std::uint32_t na = a_space.channel_count;
   const std::uint32_t n = ltm.size();
   out->item = out->runner_up = -1;
+  out->confidence = 0.0;
   for (std::uint32_t k = 0; k < na; ++k) {
     out->actions[k] = static_cast<Label>(a_space.slots[k].rest_index);
     if (out->runner_up_actions) out->runner_up_actions[k] = out->actions[k];
@@ -121,11 +127,30 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
     return second;
   };
 
+  // The evidence for and against the choice among the items of the pass
+  // that made it (and the Motivation winner a refinement overrode).
+  auto confidence_of = [&](std::uint32_t chosen, std::int32_t overridden) {
+    double agreeing = 0.0, all = 0.0;
+    for (std::uint32_t x = m.next(0); x < n; x = m.next(x + 1)) {
+      const double w = item_evidence(ltm.at(x));
+      all += w;
+      if (rank.same_action(x, chosen)) agreeing += w;
+    }
+    if (overridden >= 0) {
+      const double w = item_evidence(ltm.at(static_cast<std::uint32_t>(overridden)));
+      all += w;
+      if (rank.same_action(static_cast<std::uint32_t>(overridden), chosen)) agreeing += w;
+    }
+    return evidence_confidence(agreeing, all);
+  };
+
   std::int32_t best = -1, second = -1;
+  double confidence = 0.0;
   if (gather(true, 0)) {
     std::uint32_t winner = best_of();
     second = runner_up_of(winner);
     best = static_cast<std::int32_t>(winner);
+    confidence = confidence_of(winner, -1);
     // An Expectation item whose span strictly contains the winner's refines
     // it: the expert was seen doing its action in a narrower situation than
     // the one the winner generalises over (an enemy to the side: {enemy} ->
@@ -140,14 +165,17 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
       if (second < 0 && !rank.same_action(winner, refined))
         second = static_cast<std::int32_t>(winner);
       best = static_cast<std::int32_t>(refined);
+      confidence = confidence_of(refined, static_cast<std::int32_t>(winner));
     }
   } else if (params.expectation_fallback && gather(false, 0)) {
     const std::uint32_t winner = best_of();
     second = runner_up_of(winner);
     best = static_cast<std::int32_t>(winner);
+    confidence = confidence_of(winner, -1);
   }
   if (best < 0) return;
   out->item = best;
+  out->confidence = confidence;
   std::memcpy(out->actions, rank.action(static_cast<std::uint32_t>(best)), na);
   if (second >= 0) {
     out->runner_up = second;

@@ -25,9 +25,23 @@ struct SelectParams {
 struct Selection {
   std::int32_t item = -1;              // LTM index of the winner, or -1
   std::int32_t runner_up = -1;         // best matching item proposing another action
+  double confidence = 0.0;             // evidence_confidence() of the choice; 0 with no item
   Label* actions = nullptr;            // caller's: one label per action channel
   Label* runner_up_actions = nullptr;  // caller's, may be nullptr
 };
+
+// An item's evidence in a confidence: its support times its I (clamped to
+// 0..1, the normalised measure's range; the bit measures can exceed it).
+double item_evidence(const Item& item);
+
+// A decision's confidence (docs/API.md "Confidence"): `agreeing`, the
+// evidence of the matching items that propose the chosen action, over all
+// the matching items' evidence and one unit more, so that one item of
+// support 1 and I = 1 alone is an even bet and every agreeing recurrence
+// raises it, every dissenting one lowers it.
+inline double evidence_confidence(double agreeing, double all) {
+  return all > 0.0 ? agreeing / (all + 1.0) : 0.0;
+}
 
 // The action an item proposes: for each action channel in its A-span the
 // label nearest its A-prototype, the rest label elsewhere.

@@ -161,7 +161,7 @@ coil_status Engine::step(double t, coil_decision* decision) {
       return recorder_->tick(t, held_, channels_, error_, "coil_step",
                              "the tick was learned, but ");
   } else {
-    act_tick(decision);
+    act_tick(t, decision);
   }
   return COIL_OK;
 }
@@ -196,7 +196,7 @@ coil_status Engine::reset_clock() {
 }
 
 void Engine::close_open_events() {
-  if (mode_ == COIL_MODE_OBSERVE && segmenter_.a_open() && has_time_) {
+  if (observing() && segmenter_.a_open() && has_time_) {
     // The open A-event ends with the last tick, taken to be as long as the
     // one before it.  When that end is no finite time after the last step
     // (a step at DBL_MAX, a first tick of unknown length, t + dt == t), the

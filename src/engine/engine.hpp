@@ -112,7 +112,14 @@ class Engine {
   template <class Use>
   void with_act_model(Use&& use) const;
   Decided decide(const Label* perception_labels, std::uint64_t* rng, Selection* sel) const;
-  void act_tick(coil_decision* decision);
+  void act_tick(double t, coil_decision* decision);
+  // Act mode, the last decision handed back: the instance observes what
+  // the host pushes (config_.handback_below).
+  bool handing_back() const {
+    return mode_ == COIL_MODE_ACT && has_decision_ && act_outcome_ == COIL_OUTCOME_HANDED_BACK;
+  }
+  // Whether steps feed the learner: observe mode, or handed back.
+  bool observing() const { return mode_ == COIL_MODE_OBSERVE || handing_back(); }
   void write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const;
 
   Config config_{};
@@ -132,6 +139,7 @@ class Engine {
   std::uint32_t act_item_id_ = COIL_NO_ITEM;
   std::int32_t act_item_kind_ = COIL_ITEM_NONE;
   double act_mi_ = 0.0;
+  double act_confidence_ = 0.0;
   std::int32_t act_outcome_ = COIL_OUTCOME_NONE;
   bool has_decision_ = false;
 

@@ -1,4 +1,5 @@
 // Act mode, queries and the policy table (DESIGN.md steps 6-7).
+#include <cstddef>
 #include <cstring>
 
 #include "behaviour/act.hpp"
@@ -13,7 +14,8 @@ ActModel Engine::act_model(const Label* item_actions) const {
       &channels_.perceptions(),
       SelectParams{config_.expectation_fallback != 0, config_.conflict_rule, relevance_.usable()},
       config_.no_match_policy,
-      item_actions};
+      item_actions,
+      config_.handback_below};
 }
 
 template <class Use>
@@ -42,18 +44,33 @@ Decided Engine::decide(const Label* perception, std::uint64_t* rng, Selection* s
   return d;
 }
 
-void Engine::act_tick(coil_decision* decision) {
+void Engine::act_tick(double t, coil_decision* decision) {
   const SideSpace& ps = channels_.perceptions();
   Label state[kMaxChannels];
   for (std::uint32_t k = 0; k < ps.channel_count; ++k)
     state[k] = held_[channels_.global_index(COIL_KIND_PERCEPTION, k)];
   ++stats_.decisions;
-  const ActState s{act_state_, act_actions_, act_item_id_,  act_item_kind_,
-                   act_mi_,    act_outcome_, has_decision_, rng_};
+  const bool was_handed_back = handing_back();
+  const ActState s{act_state_, act_actions_,    act_item_id_, act_item_kind_, act_mi_,
+                   act_confidence_, act_outcome_, has_decision_, rng_};
   with_act_model([&](const ActModel& m, const ActWork& work) {
-    act_step(m, s, state, work);
-    if (decision != nullptr) write_last_decision(m, s, decision);
+    // Handed back, it decides afresh every tick: what it learns from the
+    // host may have made it sure of this state.
+    act_step(m, s, state, work, was_handed_back);
   });
+  if (handing_back()) {
+    // The host acts; what it pushed this tick is learned (docs/API.md
+    // "Handing back").  A hand-back starts from a fresh segmenter, as
+    // observing does after a mode switch.
+    if (!was_handed_back) ++stats_.handbacks;
+    ++stats_.handback_ticks;
+    observe_tick(t);
+  } else if (was_handed_back) {
+    // The instance acts again: what the host was doing ends here.
+    close_open_events();
+  }
+  if (decision != nullptr)
+    write_last_decision(act_model(nullptr), s, decision);  // reads the action space alone
 }
 
 void Engine::write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const {
@@ -113,6 +130,10 @@ coil_status Engine::policy(coil_policy_table* t) const {
     return error_.set(COIL_ERR_BUFFER_TOO_SMALL,
                       "coil_policy_get: table->row_capacity is {} but the policy has {} rows",
                       t->row_capacity, rows);
+  // The fields appended to the first layout, where struct_size covers them.
+  double* confidence =
+      t->struct_size >= offsetof(coil_policy_table, confidence) + sizeof(double*) ? t->confidence
+                                                                                  : nullptr;
   Label state[kMaxChannels] = {0};
   Label best[kMaxChannels], second[kMaxChannels];
   for (std::uint32_t row = 0; row < rows; ++row) {
@@ -131,6 +152,7 @@ coil_status Engine::policy(coil_policy_table* t) const {
             as.slots[k].labels[sel.runner_up >= 0 ? second[k] : as.slots[k].rest_index];
     }
     if (t->outcome) t->outcome[row] = outcome_of(d);
+    if (confidence) confidence[row] = sel.item >= 0 ? sel.confidence : 0.0;
     Item it{};
     if (t->item_id)
       t->item_id[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).id

@@ -72,6 +72,7 @@ void default_config(coil_config* c) {
   c->relevance_alpha = 0.1;
   c->seed = 0x5EED;
   c->memory_budget = 0;
+  c->handback_below = 0.0;
   for (const Knob& k : kKnobs) c->experimental[slot_of(k)] = k.default_value;
 }
 
@@ -176,6 +177,10 @@ coil_status read_config(const coil_config* in, Config* out, ErrorText& error, co
                      "{}: config->allocator has only one of alloc and free (give both or "
                      "neither)",
                      fn);
+  if (!(c.handback_below >= 0.0 && c.handback_below <= 1.0))
+    return error.set(COIL_ERR_INVALID_ARGUMENT,
+                     "{}: config->handback_below is {} (expected 0..1; 0 always acts)", fn,
+                     c.handback_below);
   out->kappa = c.experimental[slot_of(*knob_of(COIL_EXPERIMENTAL_KAPPA))];
   out->mi_smoothing =
       static_cast<std::int32_t>(c.experimental[slot_of(*knob_of(COIL_EXPERIMENTAL_MI_SMOOTHING))]);

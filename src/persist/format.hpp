@@ -46,4 +46,13 @@ constexpr std::uint32_t kSections[] = {kSchema, kConfig, kLearner, kSegments,
                                        kStm,    kMtm,    kLtm,     kRelevance};
 constexpr std::size_t kSectionCount = sizeof kSections / sizeof kSections[0];
 
+// Optional sections (flag kOptional): what was appended to the first
+// layout.  A libcoil that knows them reads them when present and takes the
+// defaults when not (a file from before them); an older one skips them.
+constexpr std::uint32_t kConfigAppended = tag("CNF2");   // coil_config.handback_below
+constexpr std::uint32_t kLearnerAppended = tag("LRN2");  // last decision's confidence, counters
+constexpr std::uint32_t kOptionalSections[] = {kConfigAppended, kLearnerAppended};
+constexpr std::size_t kOptionalSectionCount =
+    sizeof kOptionalSections / sizeof kOptionalSections[0];
+
 }  // namespace coil::persist

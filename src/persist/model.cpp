@@ -56,6 +56,13 @@ void persist_config(Archive& ar, coil_config& c) {
   ar.f64s(c.experimental, sizeof c.experimental / sizeof c.experimental[0]);
 }
 
+// --- CNF2: the fields appended to coil_config's first layout -------------
+
+template <class Archive>
+void persist_config_appended(Archive& ar, coil_config& c) {
+  ar.f64(c.handback_below);
+}
+
 // --- SCHM: the channels -------------------------------------------------
 
 void write_string(Writer& w, const char* s) {
@@ -229,6 +236,9 @@ void write_section(Engine& e, std::uint32_t t, Writer& w) {
   } else if (t == kConfig) {
     coil_config c = e.config();
     persist_config(w, c);
+  } else if (t == kConfigAppended) {
+    coil_config c = e.config();
+    persist_config_appended(w, c);
   } else {
     e.persist(t, w);
   }
@@ -264,11 +274,16 @@ std::uint64_t write_model(const Engine& engine, Writer& w) {
   // The visitor functions take the state by reference for both
   // directions; a Writer only reads it.
   Engine& e = const_cast<Engine&>(engine);
-  std::uint64_t sizes[kSectionCount];
+  // The required sections of version 1, then the optional ones.
+  constexpr std::size_t kAll = kSectionCount + kOptionalSectionCount;
+  auto tag_at = [](std::size_t i) {
+    return i < kSectionCount ? kSections[i] : kOptionalSections[i - kSectionCount];
+  };
+  std::uint64_t sizes[kAll];
   std::uint64_t file_bytes = kHeaderBytes + kTrailerBytes;
-  for (std::size_t i = 0; i < kSectionCount; ++i) {
+  for (std::size_t i = 0; i < kAll; ++i) {
     Writer count(nullptr, nullptr);
-    write_section(e, kSections[i], count);
+    write_section(e, tag_at(i), count);
     sizes[i] = count.count();
     file_bytes += kSectionHeaderBytes + sizes[i];
   }
@@ -277,14 +292,14 @@ std::uint64_t write_model(const Engine& engine, Writer& w) {
   put_le(header + 8, kFormatVersion, 4);
   put_le(header + 12, kHeaderBytes, 4);
   put_le(header + 16, file_bytes, 8);
-  put_le(header + 24, kSectionCount, 4);
+  put_le(header + 24, kAll, 4);
   put_le(header + 28, crc32c(header, 28), 4);
   w.bytes(header, sizeof header);
-  for (std::size_t i = 0; i < kSectionCount; ++i) {
-    w.u32(kSections[i]);
-    w.u32(0);  // flags: every version-1 section is required
+  for (std::size_t i = 0; i < kAll; ++i) {
+    w.u32(tag_at(i));
+    w.u32(i < kSectionCount ? 0 : kOptional);
     w.u64(sizes[i]);
-    write_section(e, kSections[i], w);
+    write_section(e, tag_at(i), w);
   }
   const std::uint32_t crc = crc32c_end(w.crc_state());
   w.u32(crc);
@@ -352,7 +367,7 @@ coil_status load_model(const unsigned char* data, std::size_t size, const LoadSe
   struct Found {
     const unsigned char* data = nullptr;
     std::size_t size = 0;
-  } found[kSectionCount];
+  } found[kSectionCount + kOptionalSectionCount];
   Reader walk(data + kHeaderBytes, body - kHeaderBytes);
   for (std::uint32_t i = 0; i < h.sections; ++i) {
     std::uint32_t t = 0, flags = 0;
@@ -367,7 +382,10 @@ coil_status load_model(const unsigned char* data, std::size_t size, const LoadSe
     const unsigned char* payload = walk.take(static_cast<std::size_t>(n));
     std::size_t k = 0;
     while (k < kSectionCount && kSections[k] != t) ++k;
-    if (k == kSectionCount) {
+    if (k == kSectionCount)
+      while (k < kSectionCount + kOptionalSectionCount && kOptionalSections[k - kSectionCount] != t)
+        ++k;
+    if (k == kSectionCount + kOptionalSectionCount) {
       if ((flags & kOptional) != 0) continue;
       return err.set(COIL_ERR_MODEL_VERSION,
                      "{}: the model holds a section \"{}\" that this libcoil ({}) does not know: "
@@ -420,6 +438,19 @@ coil_status load_model(const unsigned char* data, std::size_t size, const LoadSe
     return err.set(COIL_ERR_BAD_MODEL, "{}: the model is corrupted: section \"CONF\": {}", fn,
                    conf.ok() ? "bytes left over" : conf.why());
   }
+  // The fields appended to the first layout: their defaults in a file from
+  // before them.
+  static_assert(kOptionalSections[0] == kConfigAppended, "CNF2 is the first optional section");
+  const Found& conf2 = found[kSectionCount + 0];
+  if (conf2.data != nullptr) {
+    Reader r(conf2.data, conf2.size);
+    persist_config_appended(r, config);
+    if (!r.ok() || r.left() != 0) {
+      load_free(setup.allocator, names, names_bytes);
+      return err.set(COIL_ERR_BAD_MODEL, "{}: the model is corrupted: section \"CNF2\": {}", fn,
+                     r.ok() ? "bytes left over" : r.why());
+    }
+  }
   config.allocator = setup.allocator;
   config.log = setup.log;
   config.log_user = setup.log_user;
@@ -439,15 +470,17 @@ coil_status load_model(const unsigned char* data, std::size_t size, const LoadSe
 
   // Everything learned, section by section, into the new instance.
   Engine& e = *reinterpret_cast<Engine*>(made);
-  for (std::size_t k = 2; k < kSectionCount; ++k) {
+  for (std::size_t k = 2; k < kSectionCount + kOptionalSectionCount; ++k) {
+    const std::uint32_t t = k < kSectionCount ? kSections[k] : kOptionalSections[k - kSectionCount];
+    if (t == kConfigAppended || found[k].data == nullptr) continue;  // read above / absent
     Reader r(found[k].data, found[k].size);
-    e.persist(kSections[k], r);
+    e.persist(t, r);
     if (!r.ok() || r.left() != 0) {
       char why[200];
       std::snprintf(why, sizeof why, "%s", r.ok() ? "bytes left over" : r.why());
       coil_destroy(made);
       return err.set(COIL_ERR_BAD_MODEL, "{}: the model is corrupted: section \"{}\": {}", fn,
-                     tag_name(kSections[k]).text, why);
+                     tag_name(t).text, why);
     }
   }
   *out = made;

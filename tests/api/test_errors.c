@@ -873,7 +873,8 @@ static void fire_bad_calls(coil_t* h, double last_t) {
   d.actions = short_actions;
   d.actions_capacity = 1;
   assert_fails(h, coil_query(h, perception, 1, &d), COIL_ERR_BUFFER_TOO_SMALL, "actions_capacity");
-  d.struct_size = (uint32_t)sizeof d - 1;
+  /* One byte short of the first layout (up to action_count). */
+  d.struct_size = (uint32_t)(offsetof(coil_decision, action_count) + sizeof(uint32_t) - 1);
   assert_fails(h, coil_query(h, perception, 1, &d), COIL_ERR_STRUCT_SIZE, "struct_size");
 
   /* Policy: too few rows; row_count still says how many. */

@@ -247,10 +247,18 @@ static void test_forged_sections(void** state) {
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
   size_t bytes0 = 0, bytes_last = 0, bytes3 = 0;
   const size_t at0 = section_at(&m, 0, &bytes0);
-  const size_t at_last = section_at(&m, count - 1, &bytes_last);
+  /* The 8 required sections of version 1, then the optional CNF2, LRN2. */
+  const uint32_t required = 8;
+  const size_t at_last = section_at(&m, required - 1, &bytes_last);
   const size_t at3 = section_at(&m, 3, &bytes3);
+  size_t bytes_cnf2 = 0, bytes_lrn2 = 0;
+  const size_t at_cnf2 = section_at(&m, required, &bytes_cnf2);
+  const size_t at_lrn2 = section_at(&m, required + 1, &bytes_lrn2);
   (void)state;
-  assert_int_equal(count, 8);
+  assert_int_equal(count, 10);
+  assert_memory_equal(m.data + at_cnf2, "CNF2", 4);
+  assert_memory_equal(m.data + at_lrn2, "LRN2", 4);
+  assert_true(at_lrn2 == at_cnf2 + bytes_cnf2);
   assert_memory_equal(m.data + at0, "SCHM", 4);
   { /* The resealed model itself loads: the forging is sound. */
     model same = spliced(&m, 0, 0);
@@ -267,7 +275,33 @@ static void test_forged_sections(void** state) {
     assert_load_fails(twice, NULL, COIL_ERR_BAD_MODEL, "section \"SCHM\" appears twice");
     free(twice.data);
   }
-  { /* The last section left out. */
+  { /* A file from before the optional sections (both left out) loads,
+     * with their defaults. */
+    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2));
+    coil_t* h = NULL;
+    coil_stats st;
+    reseal(&older, required);
+    assert_ok(NULL, coil_load(older.data, older.size, NULL, &h));
+    memset(&st, 0, sizeof st);
+    st.struct_size = (uint32_t)sizeof st;
+    assert_ok(h, coil_stats_get(h, &st));
+    assert_true(st.handbacks == 0 && st.handback_ticks == 0);
+    assert_ok(h, coil_destroy(h));
+    free(older.data);
+  }
+  { /* A byte more in an optional section than it reads. */
+    model longer = spliced(&m, at_lrn2 + bytes_lrn2, 1);
+    put_le(longer.data + at_lrn2 + 8, bytes_lrn2 - kSectionHead + 1, 8);
+    reseal(&longer, count);
+    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"LRN2\": bytes left over");
+    free(longer.data);
+    longer = spliced(&m, at_cnf2 + bytes_cnf2, 1);
+    put_le(longer.data + at_cnf2 + 8, bytes_cnf2 - kSectionHead + 1, 8);
+    reseal(&longer, count);
+    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"CNF2\": bytes left over");
+    free(longer.data);
+  }
+  { /* The last required section left out. */
     model fewer = spliced(&m, at_last, -(long)bytes_last);
     char tag[5] = {0};
     memcpy(tag, m.data + at_last, 4);
@@ -279,14 +313,14 @@ static void test_forged_sections(void** state) {
   { /* One section fewer counted than there are. */
     model uncounted = spliced(&m, 0, 0);
     reseal(&uncounted, count - 1);
-    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 7 sections");
+    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 9 sections");
     free(uncounted.data);
   }
   { /* The first section's size past the end of the file. */
     model past = spliced(&m, 0, 0);
     put_le(past.data + at0 + 8, past.size, 8);
     reseal(&past, count);
-    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 8 runs past the end");
+    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 10 runs past the end");
     free(past.data);
   }
   { /* A byte more in a state section than its state reads. */

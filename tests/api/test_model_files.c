@@ -186,6 +186,9 @@ static uint32_t crc32c(const unsigned char* p, size_t n) {
 static void put32(unsigned char* p, uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = (unsigned char)(v >> (8 * i));
 }
+static uint32_t get32(const unsigned char* p) {
+  return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
 static void put64(unsigned char* p, uint64_t v) {
   for (int i = 0; i < 8; ++i) p[i] = (unsigned char)(v >> (8 * i));
 }
@@ -409,7 +412,7 @@ static void test_newer_version_and_sections(void** state) {
     put64(s + 8, 8);
     memcpy(s + 16, "8 bytes!", 8);
     put64(x.data + 16, x.size);
-    put32(x.data + 24, 9);
+    put32(x.data + 24, get32(m.data + 24) + 1);
     reseal(x);
     coil_status st = coil_load(x.data, x.size, NULL, &out);
     if (required) {

@@ -1,6 +1,7 @@
 // Long-term memory and action selection (DESIGN.md step 5 end, step 6,
 // §V-F): filing and merging M-E items, and choosing among the items whose
 // P-category contains the perceptual state.
+#include <cmath>
 #include "stage_fixtures.hpp"
 
 using namespace coil;
@@ -41,10 +42,11 @@ class LtmBox {
   struct Choice {
     int item, runner_up;
     std::vector<Label> actions, runner_up_actions;
+    double confidence;
   };
   Choice select(const Value& state, bool fallback = true, int rule = COIL_CONFLICT_HIGHEST_MI) {
     const std::uint32_t na = ch_.a().channel_count;
-    Choice c{-2, -2, std::vector<Label>(na, 99), std::vector<Label>(na, 99)};
+    Choice c{-2, -2, std::vector<Label>(na, 99), std::vector<Label>(na, 99), -1.0};
     Selection sel;
     sel.actions = c.actions.data();
     sel.runner_up_actions = c.runner_up_actions.data();
@@ -53,6 +55,7 @@ class LtmBox {
     assert_int_equal(scratch_.arena().used(), 0);
     c.item = sel.item;
     c.runner_up = sel.runner_up;
+    c.confidence = sel.confidence;
     return c;
   }
 
@@ -403,6 +406,49 @@ void test_select_runner_up(void**) {
   assert_true(c.runner_up_actions[kR] == kRest && c.runner_up_actions[kM] == kRest);
 }
 
+// Confidence, by hand: each matching item's evidence is support x I (I
+// clamped to 0..1); the choice's confidence is the agreeing evidence over
+// all of it plus one.
+void test_select_confidence(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  LtmBox l(ch, 8);
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9, 4);     // 0: turn CW, evidence 3.6
+  l.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.5, 2);   // 1: the same action (nearest label), 1.0
+  l.add(true, M, v.fwd, B, v.b_cw, 0, 0, 0.3, 5);    // 2: forward, 1.5
+  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 3); // 3: does not match bearing CW
+  auto c = l.select(state(ch, kBCw));
+  assert_int_equal(c.item, 0);
+  assert_true(std::fabs(c.confidence - ((3.6 + 1.0) / (3.6 + 1.0 + 1.5 + 1.0))) <= 1e-12);
+  // Alone, one item of support 3 and I = 0.8: 2.4 / 3.4.
+  auto ahead = l.select(state(ch, kBAhead));
+  assert_int_equal(ahead.item, 3);
+  assert_true(std::fabs(ahead.confidence - (2.4 / 3.4)) <= 1e-12);
+  // Nothing matches: 0.
+  auto none = l.select(state(ch, kBAcw));
+  assert_int_equal(none.item, -1);
+  assert_true(std::fabs(none.confidence - (0.0)) <= 0.0);
+  // An I above 1 (a measure in bits) counts as 1.
+  LtmBox bits(ch, 2);
+  bits.add(true, R, v.cw, B, v.b_cw, 0, 0, 1.7, 2);
+  assert_true(std::fabs(bits.select(state(ch, kBCw)).confidence - (2.0 / 3.0)) <= 1e-12);
+}
+
+// A refinement's confidence weighs the refiners and the Motivation winner
+// it overrode.
+void test_select_confidence_refined(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  Value enemy(ch.p());
+  enemy.pure(kAff, kEnemy);
+  LtmBox l(ch, 4);
+  l.add(true, M, v.fwd, AFF, enemy, 0, 0, 0.9, 2);            // 0: {enemy} -> forward, 1.8
+  l.add(false, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.5, 6); // 1: refines: turn CW, 3.0
+  auto c = l.select(state(ch, kBCw, kEnemy), true, COIL_CONFLICT_NARROWEST);
+  assert_int_equal(c.item, 1);
+  assert_true(std::fabs(c.confidence - (3.0 / (3.0 + 1.8 + 1.0))) <= 1e-12);
+}
+
 // Channels outside the A-span get their rest label, whatever the
 // prototype's coordinates there; inside it, the label nearest the mean.
 void test_select_outside_span_rest(void**) {
@@ -521,6 +567,8 @@ int main(void) {
       cmocka_unit_test(test_select_expectation_fallback),
       cmocka_unit_test(test_select_expectation_refines),
       cmocka_unit_test(test_select_runner_up),
+      cmocka_unit_test(test_select_confidence),
+      cmocka_unit_test(test_select_confidence_refined),
       cmocka_unit_test(test_select_outside_span_rest),
       cmocka_unit_test(test_select_p_category),
       cmocka_unit_test(test_select_relevant_mask),
