@@ -100,7 +100,8 @@ enum {
   COIL_OUTCOME_REPEATED = 2,
   COIL_OUTCOME_NO_MATCH = 3,
   COIL_OUTCOME_RANDOM = 4,
-  COIL_OUTCOME_HELD = 5
+  COIL_OUTCOME_HELD = 5,
+  COIL_OUTCOME_HANDED_BACK = 6
 };
 enum { COIL_LOG_DEBUG = 0, COIL_LOG_INFO = 1, COIL_LOG_WARNING = 2 };
 enum {
@@ -144,6 +145,7 @@ typedef struct coil_config {
   coil_allocator allocator;
   coil_log_fn log;
   void* log_user;
+  double handback_below;
 } coil_config;
 typedef struct coil_channel_def {
   uint32_t struct_size;
@@ -167,6 +169,7 @@ typedef struct coil_decision {
   double* actions;
   uint32_t actions_capacity;
   uint32_t action_count;
+  double confidence;
 } coil_decision;
 typedef struct coil_policy_table {
   uint32_t struct_size;
@@ -183,6 +186,7 @@ typedef struct coil_policy_table {
   double* runner_up_actions;
   uint32_t* runner_up_item_id;
   double* runner_up_mutual_information;
+  double* confidence;
 } coil_policy_table;
 typedef struct coil_item_info {
   uint32_t struct_size;
@@ -226,6 +230,8 @@ typedef struct coil_stats {
   uint64_t relevant_capped;
   uint64_t span_sizes_dropped;
   uint64_t clock_resets;
+  uint64_t handbacks;
+  uint64_t handback_ticks;
 } coil_stats;
 typedef struct coil_view_cone {
   uint32_t struct_size;
@@ -674,8 +680,9 @@ Decision.__tostring = function(d)
   for _, name in ipairs(d.action_names) do
     if d.actions[name] then parts[#parts + 1] = ("%s=%g"):format(name, d.actions[name]) end
   end
-  return ("Decision(%s, item %s, I=%.4f, %s)"):format(M.OUTCOME_NAME[d.outcome] or d.outcome,
-    tostring(d.item_id), d.mutual_information, table.concat(parts, " "))
+  return ("Decision(%s, item %s, I=%.4f, confidence %.4f, %s)"):format(
+    M.OUTCOME_NAME[d.outcome] or d.outcome, tostring(d.item_id), d.mutual_information,
+    d.confidence, table.concat(parts, " "))
 end
 M.Decision = Decision
 
@@ -683,7 +690,8 @@ M.Decision = Decision
 function Decision:copy()
   local c = setmetatable({ outcome = self.outcome, item_id = self.item_id,
                            item_kind = self.item_kind, mutual_information = self.mutual_information,
-                           actions = {}, action_names = self.action_names }, Decision)
+                           confidence = self.confidence, actions = {},
+                           action_names = self.action_names }, Decision)
   for k, v in pairs(self.actions) do c.actions[k] = v end
   return c
 end
@@ -817,7 +825,7 @@ function Coil:decision()
   local actions = {}
   for _, name in ipairs(self.action_names) do actions[name] = 0 end
   return setmetatable({ outcome = 0, item_id = nil, item_kind = nil, mutual_information = 0,
-                        actions = actions, action_names = self.action_names,
+                        confidence = 0, actions = actions, action_names = self.action_names,
                         _raw = raw, _buf = buf, _n = na }, Decision)
 end
 
@@ -829,6 +837,7 @@ local function fill(d)  -- the C decision into the Lua table, allocating nothing
   local kind = raw.item_kind
   if kind < 0 then d.item_kind = nil else d.item_kind = kind end
   d.mutual_information = raw.mutual_information
+  d.confidence = raw.confidence
   local names, actions = d.action_names, d.actions
   local n = raw.action_count
   if n > d._n then n = d._n end
@@ -1002,7 +1011,7 @@ end
 --- The whole policy: an array of rows in odometer order, each
 -- {perception = {name = label}, actions = {name = label}, outcome,
 --  item_id, mutual_information, runner_up_actions, runner_up_item_id,
---  runner_up_mutual_information}.
+--  runner_up_mutual_information, confidence}.
 function Coil:policy()
   local h = handle(self, "coil_policy_get")
   local t = ffi.new("coil_policy_table")
@@ -1015,19 +1024,20 @@ function Coil:policy()
   local function ints(n) return ffi.new("int32_t[?]", math.max(n, 1)) end
   local function ids(n) return ffi.new("uint32_t[?]", math.max(n, 1)) end
   local perception, actions, runner = doubles(rows * pc), doubles(rows * ac), doubles(rows * ac)
-  local mi, runner_mi = doubles(rows), doubles(rows)
+  local mi, runner_mi, confidence = doubles(rows), doubles(rows), doubles(rows)
   local outcome, item, runner_item = ints(rows), ids(rows), ids(rows)
   t.row_capacity = rows
   t.perception, t.actions, t.runner_up_actions = perception, actions, runner
   t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
   t.outcome, t.item_id, t.runner_up_item_id = outcome, item, runner_item
+  t.confidence = confidence
   if rows > 0 then check(lib.coil_policy_get(h, t), h, "coil_policy_get") end
   local out = {}
   for r = 0, tonumber(t.row_count) - 1 do
     local row = { perception = {}, actions = {}, runner_up_actions = {},
                   outcome = tonumber(outcome[r]), item_id = id_or_nil(item[r]),
                   mutual_information = mi[r], runner_up_item_id = id_or_nil(runner_item[r]),
-                  runner_up_mutual_information = runner_mi[r] }
+                  runner_up_mutual_information = runner_mi[r], confidence = confidence[r] }
     for i, name in ipairs(self.perception_names) do
       row.perception[name] = perception[r * pc + i - 1]
     end

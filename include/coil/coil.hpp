@@ -103,7 +103,8 @@ enum class Outcome : int32_t {
   kRepeated = COIL_OUTCOME_REPEATED,
   kNoMatch = COIL_OUTCOME_NO_MATCH,
   kRandom = COIL_OUTCOME_RANDOM,
-  kHeld = COIL_OUTCOME_HELD
+  kHeld = COIL_OUTCOME_HELD,
+  kHandedBack = COIL_OUTCOME_HANDED_BACK
 };
 enum class LogLevel : int32_t {
   kDebug = COIL_LOG_DEBUG,
@@ -267,6 +268,8 @@ class Config {
   Config& max_relevant_channels(uint32_t v) { return set(raw_.max_relevant_channels, v); }
   Config& allocator(const coil_allocator& v) { return set(raw_.allocator, v); }
   Config& memory_budget(uint64_t bytes) { return set(raw_.memory_budget, bytes); }
+  // Act only where confidence >= v; under it, hand back (Outcome::kHandedBack).
+  Config& handback_below(double v) { return set(raw_.handback_below, v); }
   // fn is called synchronously on the thread using the instance.
   Config& log(coil_log_fn fn, void* user, LogLevel least = LogLevel::kInfo) {
     raw_.log = fn;
@@ -395,6 +398,7 @@ struct Decision {
   uint32_t item_id = COIL_NO_ITEM;
   ItemKind item_kind = ItemKind::kNone;
   double mutual_information = 0.0;
+  double confidence = 0.0;      // 0..1 (docs/API.md "Confidence")
   std::vector<double> actions;  // one label per action channel, in order
 };
 
@@ -420,6 +424,7 @@ struct PolicyRow {
   std::vector<double> runner_up_actions;
   uint32_t runner_up_item_id = COIL_NO_ITEM;
   double runner_up_mutual_information = 0.0;
+  double confidence = 0.0;
 };
 
 struct PolicyTable {
@@ -601,7 +606,7 @@ class Engine {
     const uint32_t pc = t.perception_count;
     const uint32_t ac = t.action_count;
     std::vector<double> perception(size_t{rows} * pc), actions(size_t{rows} * ac),
-        runner(size_t{rows} * ac), mi(rows), runner_mi(rows);
+        runner(size_t{rows} * ac), mi(rows), runner_mi(rows), confidence(rows);
     std::vector<int32_t> outcome(rows);
     std::vector<uint32_t> item(rows), runner_item(rows);
     t.row_capacity = rows;
@@ -613,6 +618,7 @@ class Engine {
     t.runner_up_actions = runner.data();
     t.runner_up_item_id = runner_item.data();
     t.runner_up_mutual_information = runner_mi.data();
+    t.confidence = confidence.data();
     if (rows > 0) {
       s = coil_policy_get(coil_, &t);
       if (s != COIL_OK) return detail::make_error(s, coil_);
@@ -631,6 +637,7 @@ class Engine {
       row.mutual_information = mi[r];
       row.runner_up_item_id = runner_item[r];
       row.runner_up_mutual_information = runner_mi[r];
+      row.confidence = confidence[r];
     }
     return table;
   }
@@ -776,6 +783,7 @@ class Engine {
     d.item_id = raw.item_id;
     d.item_kind = static_cast<ItemKind>(raw.item_kind);
     d.mutual_information = raw.mutual_information;
+    d.confidence = raw.confidence;
     d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
                                                              : raw.actions_capacity);
     return Status();
@@ -1014,6 +1022,7 @@ class Actor {
     d.item_id = raw.item_id;
     d.item_kind = static_cast<ItemKind>(raw.item_kind);
     d.mutual_information = raw.mutual_information;
+    d.confidence = raw.confidence;
     d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
                                                              : raw.actions_capacity);
     return Status();

@@ -283,6 +283,31 @@ static void test_learning_matches_the_c_api() {
   CHECK(d.actions == policy->rows[1].actions);  // bearing 0 is row 1
 }
 
+// Confidence and handing back through the facade: the policy row and the
+// step agree on the confidence; under Config::handback_below the step hands
+// back.
+static void test_confidence_and_handback() {
+  auto made = coil::Engine::create(task1_channels(), coil::Config().handback_below(1.0));
+  CHECK(made.ok());
+  if (!made.ok()) return;
+  coil::Engine e = std::move(*made);
+  feed_demo(e);
+  CHECK(e.set_mode(coil::Mode::kAct).ok());
+  auto policy = e.policy();
+  CHECK(policy.ok() && policy->rows.size() == 4);
+  if (!policy.ok() || policy->rows.size() != 4) return;
+  const coil::PolicyRow& ahead = policy->rows[1];  // bearing 0
+  CHECK(ahead.outcome == coil::Outcome::kMatched);
+  CHECK(ahead.confidence > 0.0 && ahead.confidence < 1.0);
+  coil::Decision d;
+  CHECK(e.push(2, 0).ok());
+  CHECK(e.step(1000.0, &d).ok());
+  CHECK(d.outcome == coil::Outcome::kHandedBack);
+  CHECK(d.confidence == ahead.confidence && d.actions == ahead.actions);
+  auto stats = e.stats();
+  CHECK(stats.ok() && stats->handbacks == 1 && stats->handback_ticks == 1);
+}
+
 static void test_memory_estimate() {
   auto bytes = coil::Engine::memory_estimate(task1_channels());
   CHECK(bytes.ok() && *bytes > 0);
@@ -470,6 +495,7 @@ int main() {
   test_save_and_load();
   test_recording();
   test_models_and_actors();
+  test_confidence_and_handback();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;

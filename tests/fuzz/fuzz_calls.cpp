@@ -210,7 +210,7 @@ void decode_config(Input& in, Setup& s) {
       c.struct_size = COIL_MAX_STRUCT_SIZE + 1;
       break;
     case 20:
-      c.struct_size = sizeof(coil_config) - 8;
+      c.struct_size = offsetof(coil_config, log_user) + sizeof(void*) - 8;  // the first layout's, short
       break;
     case 21:
       // Valid: the literal MI search, set through the experimental setter.
@@ -1090,10 +1090,11 @@ void op_stats(Input& in, Run& r) {
   uint8_t b = in.u8();
   coil_stats st[2];
   std::memset(st, 0xAB, sizeof st);
-  // The first version is the whole 1.0 struct.  A newer caller's larger
-  // struct (its tail zero) is accepted and its tail left alone; a smaller
-  // size (an older draft's) or a non-zero tail is refused.
-  const uint32_t v1 = sizeof(coil_stats);
+  // The first version ends at clock_resets (later fields are appended).  A
+  // newer caller's larger struct (its tail zero) is accepted and its tail
+  // left alone; a size under the first version's or a non-zero tail is
+  // refused.
+  const uint32_t v1 = offsetof(coil_stats, clock_resets) + sizeof(uint64_t);
   const bool newer = b >= 180 && b < 210;
   uint32_t size = b < 180   ? sizeof(coil_stats)
                   : newer   ? uint32_t(sizeof(coil_stats) + 8)

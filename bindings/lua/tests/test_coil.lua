@@ -251,6 +251,23 @@ test("mode", function()
   l:close()
 end)
 
+test("handing back under config.handback_below", function()
+  local l = coil.new({
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
+  }, { handback_below = 1.0 })
+  feed_demo(l)
+  l:set_mode(coil.MODE.ACT)
+  l:push("bearing", 0)
+  local d = l:step(1000)
+  eq(d.outcome, coil.OUTCOME.HANDED_BACK, "handed back")
+  assert(d.confidence > 0 and d.confidence < 1, "its confidence")
+  eq(d:copy().confidence, d.confidence, "copied")
+  eq(tonumber(l:stats().handbacks), 1, "counted")
+  l:close()
+end)
+
 test("policy, query and items after the demonstration", function()
   local l = task1()
   feed_demo(l)
@@ -264,6 +281,8 @@ test("policy, query and items after the demonstration", function()
     eq(d.actions.rotation, row.actions.rotation, "query = policy (rotation)")
     eq(d.actions.motion, row.actions.motion, "query = policy (motion)")
     eq(d.item_id, row.item_id, "item")
+    eq(d.confidence, row.confidence, "confidence")
+    assert(row.confidence >= 0 and row.confidence < 1, "confidence in 0..1")
     eq(l:query{ bearing = row.perception.bearing }.item_id, row.item_id, "by name")
   end
   raises(coil.STATUS.WRONG_LENGTH, l.query, l, { 0, 0 })

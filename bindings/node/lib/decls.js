@@ -51,6 +51,7 @@ module.exports = {
    "COIL_OUTCOME_NO_MATCH": 3,
    "COIL_OUTCOME_RANDOM": 4,
    "COIL_OUTCOME_HELD": 5,
+   "COIL_OUTCOME_HANDED_BACK": 6,
    "COIL_LOG_DEBUG": 0,
    "COIL_LOG_INFO": 1,
    "COIL_LOG_WARNING": 2,
@@ -112,7 +113,8 @@ module.exports = {
     ["double[8]", "experimental"],
     ["coil_allocator", "allocator"],
     ["coil_log_fn", "log"],
-    ["void*", "log_user"]
+    ["void*", "log_user"],
+    ["double", "handback_below"]
    ],
    "coil_channel_def": [
     ["uint32_t", "struct_size"],
@@ -135,7 +137,8 @@ module.exports = {
     ["double", "mutual_information"],
     ["double*", "actions"],
     ["uint32_t", "actions_capacity"],
-    ["uint32_t", "action_count"]
+    ["uint32_t", "action_count"],
+    ["double", "confidence"]
    ],
    "coil_policy_table": [
     ["uint32_t", "struct_size"],
@@ -151,7 +154,8 @@ module.exports = {
     ["double*", "mutual_information"],
     ["double*", "runner_up_actions"],
     ["uint32_t*", "runner_up_item_id"],
-    ["double*", "runner_up_mutual_information"]
+    ["double*", "runner_up_mutual_information"],
+    ["double*", "confidence"]
    ],
    "coil_item_info": [
     ["uint32_t", "struct_size"],
@@ -194,7 +198,9 @@ module.exports = {
     ["uint64_t", "relevant_channels"],
     ["uint64_t", "relevant_capped"],
     ["uint64_t", "span_sizes_dropped"],
-    ["uint64_t", "clock_resets"]
+    ["uint64_t", "clock_resets"],
+    ["uint64_t", "handbacks"],
+    ["uint64_t", "handback_ticks"]
    ],
    "coil_view_cone": [
     ["uint32_t", "struct_size"],

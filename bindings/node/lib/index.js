@@ -318,21 +318,21 @@ const learnerMemory = new FinalizationRegistry(({ h, log }) => {
 
 class Decision {
   // outcome (a coil.Outcome value), outcomeName, itemId (null: no item),
-  // itemKind (null: none), mutualInformation, actions (name -> label,
+  // itemKind (null: none), mutualInformation, confidence (0..1), actions (name -> label,
   // live: reads the native buffer).  copy() keeps the values.
   constructor(actionNames) {
     const T = types.structs.coil_decision;
     if (!decisionLayout) {
       decisionLayout = {};
       for (const f of ['struct_size', 'outcome', 'item_id', 'item_kind', 'mutual_information', 'actions',
-        'actions_capacity', 'action_count']) decisionLayout[f] = koffi.offsetof(T, f);
+        'actions_capacity', 'action_count', 'confidence']) decisionLayout[f] = koffi.offsetof(T, f);
     }
     const n = actionNames.length;
     this._ptr = koffi.alloc(T, 1);
     this._actionsPtr = koffi.alloc('double', Math.max(n, 1));
     koffi.encode(this._ptr, T, {
       struct_size: koffi.sizeof(T), outcome: 0, item_id: 0, item_kind: -1, mutual_information: 0,
-      actions: this._actionsPtr, actions_capacity: n, action_count: 0,
+      actions: this._actionsPtr, actions_capacity: n, action_count: 0, confidence: 0,
     });
     this._view = new DataView(koffi.view(this._ptr, koffi.sizeof(T)));
     this._values = new Float64Array(koffi.view(this._actionsPtr, 8 * Math.max(n, 1)));
@@ -358,12 +358,14 @@ class Decision {
   }
   get mutualInformation() { return this._view.getFloat64(decisionLayout.mutual_information, true); }
   get actionCount() { return this._view.getUint32(decisionLayout.action_count, true); }
+  get confidence() { return this._view.getFloat64(decisionLayout.confidence, true); }
 
   // A plain object with this decision's values, which no later call changes.
   copy() {
     return Object.freeze({
       outcome: this.outcome, outcomeName: this.outcomeName, itemId: this.itemId, itemKind: this.itemKind,
-      mutualInformation: this.mutualInformation, actions: Object.freeze({ ...this.actions }),
+      mutualInformation: this.mutualInformation, confidence: this.confidence,
+      actions: Object.freeze({ ...this.actions }),
     });
   }
 
@@ -371,7 +373,8 @@ class Decision {
 
   toString() {
     const acts = Object.entries(this.actions).map(([k, v]) => `${k}=${v}`).join(' ');
-    return `Decision(${this.outcomeName}, item ${this.itemId}, I=${this.mutualInformation.toFixed(4)}, ${acts})`;
+    return `Decision(${this.outcomeName}, item ${this.itemId}, I=${this.mutualInformation.toFixed(4)}, ` +
+      `confidence ${this.confidence.toFixed(4)}, ${acts})`;
   }
 }
 
@@ -637,6 +640,7 @@ class Coil {
       perception: alloc('double', rows * pc), actions: alloc('double', rows * ac), runner_up_actions: alloc('double', rows * ac),
       mutual_information: alloc('double', rows), runner_up_mutual_information: alloc('double', rows),
       outcome: alloc('int32_t', rows), item_id: alloc('uint32_t', rows), runner_up_item_id: alloc('uint32_t', rows),
+      confidence: alloc('double', rows),
     };
     try {
       koffi.encode(raw, T, { ...head, row_capacity: rows, ...p });
@@ -650,11 +654,12 @@ class Coil {
       const outcome = view(p.outcome, Int32Array, rows);
       const item = view(p.item_id, Uint32Array, rows);
       const runnerItem = view(p.runner_up_item_id, Uint32Array, rows);
+      const confidence = view(p.confidence, Float64Array, rows);
       const out = [];
       for (let r = 0; r < rows; r++) {
         const row = { perception: {}, actions: {}, runnerUpActions: {}, outcome: outcome[r], outcomeName: E.OutcomeName[outcome[r]],
           itemId: idOrNull(item[r]), mutualInformation: mi[r], runnerUpItemId: idOrNull(runnerItem[r]),
-          runnerUpMutualInformation: runnerMi[r] };
+          runnerUpMutualInformation: runnerMi[r], confidence: confidence[r] };
         this.perceptionNames.forEach((name, i) => { row.perception[name] = perception[r * pc + i]; });
         this.actionNames.forEach((name, i) => {
           row.actions[name] = actions[r * ac + i];

@@ -151,6 +151,8 @@ test('policy, query and items after the demonstration', () => {
     const d = l.query([row.perception.bearing]);
     assert.deepEqual({ ...d.actions }, row.actions);
     assert.equal(d.itemId, row.itemId);
+    assert.equal(d.confidence, row.confidence);
+    assert.ok(row.confidence >= 0 && row.confidence < 1);
     assert.equal(l.query({ bearing: row.perception.bearing }).itemId, row.itemId);
   }
   throwsCoil(() => l.query([0, 0]), coil.Status.WRONG_LENGTH);
@@ -166,6 +168,24 @@ test('policy, query and items after the demonstration', () => {
   throwsCoil(() => l.findItem(coil.NO_ITEM), coil.Status.NOT_FOUND);
   assert.ok(l.stats().ticks > 0);
   assert.ok(coil.memoryEstimate([coil.action('a', [0, 1]), coil.perception('p', [0, 1])]) > 0);
+  l.close();
+});
+
+test('handing back under config handback_below', () => {
+  const l = new coil.Coil([
+    coil.action('rotation', [-1, 0, 1], { rest: 0 }),
+    coil.action('motion', [-1, 0, 1], { rest: 0 }),
+    coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
+  ], { handback_below: 1.0 });
+  feed(l);
+  l.mode = coil.Mode.ACT;
+  l.push('bearing', 0);
+  const d = l.step(1000);
+  assert.equal(d.outcome, coil.Outcome.HANDED_BACK);
+  assert.equal(d.outcomeName, 'HANDED_BACK');
+  assert.ok(d.confidence > 0 && d.confidence < 1);
+  assert.equal(d.copy().confidence, d.confidence);
+  assert.equal(Number(l.stats().handbacks), 1);
   l.close();
 });
 

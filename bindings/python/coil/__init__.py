@@ -421,7 +421,8 @@ class _Actions(Mapping):
 
 class Decision:
     """A decision: outcome (Outcome), item_id (None when no item was used),
-    item_kind (ItemKind or None), mutual_information, actions (a mapping
+    item_kind (ItemKind or None), mutual_information, confidence (0..1,
+    docs/API.md "Confidence"), actions (a mapping
     action channel name -> label, in declaration order).  Its fields read
     its C decision, so a learner's own Decision shows the last step or
     query; copy() gives one that keeps its values."""
@@ -455,17 +456,22 @@ class Decision:
     def mutual_information(self):
         return self._raw.mutual_information
 
+    @property
+    def confidence(self):
+        return self._raw.confidence
+
     def copy(self) -> "Decision":
         """A Decision with this one's values, which no later call changes."""
         other = Decision(self.actions._names)
         ctypes.memmove(other._buf, self._buf, ctypes.sizeof(self._buf))
-        for name in ("outcome", "item_id", "item_kind", "mutual_information", "action_count"):
+        for name in ("outcome", "item_id", "item_kind", "mutual_information", "confidence",
+                     "action_count"):
             setattr(other._raw, name, getattr(self._raw, name))
         return other
 
     def _key(self):
         return (self.outcome, self.item_id, self.item_kind, self.mutual_information,
-                dict(self.actions))
+                self.confidence, dict(self.actions))
 
     def __eq__(self, other):
         return isinstance(other, Decision) and self._key() == other._key()
@@ -475,9 +481,10 @@ class Decision:
     def __repr__(self):
         outcome = self.outcome
         return "coil.Decision(outcome=%s, item_id=%r, item_kind=%s, mutual_information=%r, " \
-               "actions=%r)" % (getattr(outcome, "name", outcome), self.item_id,
-                                getattr(self.item_kind, "name", self.item_kind),
-                                self.mutual_information, self.actions)
+               "confidence=%r, actions=%r)" % (getattr(outcome, "name", outcome), self.item_id,
+                                               getattr(self.item_kind, "name", self.item_kind),
+                                               self.mutual_information, self.confidence,
+                                               self.actions)
 
 
 @dataclass(frozen=True)
@@ -489,6 +496,7 @@ class PolicyRow:
     runner_up_actions: Dict[str, float]
     runner_up_item_id: Optional[int]
     runner_up_mutual_information: float
+    confidence: float
 
 
 @dataclass(frozen=True)
@@ -806,6 +814,7 @@ class Coil:
         runner = (ctypes.c_double * max(1, rows * ac))()
         mi = (ctypes.c_double * max(1, rows))()
         runner_mi = (ctypes.c_double * max(1, rows))()
+        confidence = (ctypes.c_double * max(1, rows))()
         outcome = (ctypes.c_int32 * max(1, rows))()
         item = (ctypes.c_uint32 * max(1, rows))()
         runner_item = (ctypes.c_uint32 * max(1, rows))()
@@ -813,6 +822,7 @@ class Coil:
         t.perception, t.actions, t.runner_up_actions = perception, actions, runner
         t.mutual_information, t.runner_up_mutual_information = mi, runner_mi
         t.outcome, t.item_id, t.runner_up_item_id = outcome, item, runner_item
+        t.confidence = confidence
         if rows:
             _check(_lib.coil_policy_get(h, ctypes.byref(t)), h, "coil_policy_get")
         table = {}
@@ -825,7 +835,8 @@ class Coil:
                 mutual_information=mi[r],
                 runner_up_actions=dict(zip(self._actions, runner[r * ac:(r + 1) * ac])),
                 runner_up_item_id=_id(runner_item[r]),
-                runner_up_mutual_information=runner_mi[r])
+                runner_up_mutual_information=runner_mi[r],
+                confidence=confidence[r])
         return table
 
     def item_count(self) -> int:

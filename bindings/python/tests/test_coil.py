@@ -263,6 +263,25 @@ class Instance(unittest.TestCase):
         self.assertNotEqual(d.outcome, coil.Outcome.NONE)
         self.assertEqual(list(d.actions), ["rotation", "motion"])
 
+    def test_confidence_and_handing_back(self):
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        row = self.learner.policy()[(0.0,)]
+        self.assertTrue(0.0 < row.confidence < 1.0)
+        self.assertEqual(self.learner.query([0]).confidence, row.confidence)
+        self.assertEqual(self.learner.query([0]).copy().confidence, row.confidence)
+        with coil.Coil(task1_channels(), coil.Config(handback_below=1.0)) as unsure:
+            feed_demo(unsure)
+            unsure.mode = coil.Mode.ACT
+            unsure.push("bearing", 0)
+            d = unsure.step(1000.0)
+            self.assertIs(d.outcome, coil.Outcome.HANDED_BACK)
+            self.assertEqual(d.confidence, row.confidence)
+            self.assertEqual(unsure.stats().handbacks, 1)
+        with self.assertRaises(coil.CoilError) as cm:
+            coil.Coil(task1_channels(), coil.Config(handback_below=2.0))
+        self.assertIn("handback_below", cm.exception.message)
+
     def test_step_and_query_reuse_the_decision(self):
         feed_demo(self.learner)
         self.learner.mode = coil.Mode.ACT
