@@ -81,6 +81,7 @@ const Field kFields[] = {
     COIL_TOOL_FIELD(relevance_alpha, F64),
     COIL_TOOL_FIELD(seed, U64),
     COIL_TOOL_FIELD(memory_budget, U64),
+    COIL_TOOL_FIELD(handback_below, F64),
     COIL_TOOL_KNOB(kappa, COIL_EXPERIMENTAL_KAPPA, nullptr, 0),
     COIL_TOOL_KNOB(mi_smoothing, COIL_EXPERIMENTAL_MI_SMOOTHING, kSmoothing, 2),
     COIL_TOOL_KNOB(skip_universal_categories, COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES, nullptr,

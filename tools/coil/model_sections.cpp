@@ -186,6 +186,12 @@ ModelSections read_model_sections(const std::vector<unsigned char>& bytes,
   read_schema(schema, m);
   Cursor conf(found["CONF"].data, found["CONF"].size);
   read_config(conf, m.config);
+  // CNF2 (optional): the fields appended to coil_config's first layout.
+  if (found.find("CNF2") != found.end()) {
+    Cursor conf2(found["CNF2"].data, found["CNF2"].size);
+    m.config.handback_below = conf2.f64();
+    if (!conf2.ok()) unreadable(what, "section CNF2 is shorter than its layout");
+  }
   Cursor ltm(found["LTM_"].data, found["LTM_"].size);
   read_items(ltm, m);
   // RELV ends with u64 relevant, u64 collected, u32 capped.

@@ -21,6 +21,8 @@ const char* outcome_name(std::int32_t outcome) {
       return "random";
     case COIL_OUTCOME_HELD:
       return "held";
+    case COIL_OUTCOME_HANDED_BACK:
+      return "handed_back";
   }
   return "unknown";
 }
