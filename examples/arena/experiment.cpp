@@ -298,6 +298,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   r.coil = score_task1_across(learners.coil, contexts);
   r.peer = score_task1_across(learners.peer, contexts);
   r.tree = score_task1_across(learners.tree, contexts);
+  calibration_points1(r.coil.first, r.c.calibration);
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
     const bool fallback = cfg.learner.config.expectation_fallback != 0;
@@ -458,6 +459,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const Deciders learners = deciders_of(learner, peer, tree);
   Policy2 coil_p;
   score_learners(r, learners, contexts, score_task2_across, &coil_p);
+  calibration_points2(coil_p, r.c.calibration);
   // In the first context, the five states that cannot occur too.
   query_every_state(learner, kTask2Affiliations, contexts.front());
   if (po.line_of_fire) {
@@ -636,6 +638,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const Deciders learners = deciders_of(learner, peer, tree);
   Policy3 coil_p;
   score_learners(r, learners, contexts, score_task3_across, &coil_p);
+  calibration_points3(coil_p, r.c.calibration);
   // In the first context, the six states that cannot occur too.
   query_every_state(learner, kTask3Kinds, contexts.front());
   record_class_policy(r, learner, task3_classes(), &Task3Class::kind, coil_p);

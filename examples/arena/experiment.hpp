@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration.hpp"
 #include "channel_layout.hpp"
 #include "expert.hpp"
 #include "features.hpp"
@@ -68,6 +69,9 @@ struct TrialCommon {
   bool sampled = false;
   bool ties_checked = true;
   int actions = 2;  // action channels (Task 3: 3), for naming the perception channels
+  // COIL's scored decisions in the first context: confidence and whether
+  // each was right (calibration.hpp).
+  std::vector<CalibrationPoint> calibration;
   Paths paths;
 };
 

@@ -241,6 +241,7 @@ StateDecision Learner::decide(const std::vector<double>& perception) {
         "coil_query");
   StateDecision out;
   out.best.decided = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED;
+  out.confidence = d.confidence;
   out.best.actions.assign(actions_buf_.begin(), actions_buf_.end());
   const std::size_t np = perception_idx_.size(), na = action_idx_.size();
   if (rows_ == 0) return out;  // no table: too many states

@@ -118,6 +118,18 @@ int main(int argc, char** argv) {
       return 2;
     }
     (void)drawn;
+    // COIL's confidence against what was right, pooled over the tasks run.
+    Calibration calibration;
+    for (const Trial1& t : t1) calibration.add(t.c.calibration);
+    for (const Trial2& t : t2) calibration.add(t.c.calibration);
+    for (const Trial3& t : t3) calibration.add(t.c.calibration);
+    const std::string calibration_title =
+        "Confidence calibration: COIL's scored decisions (first context), tasks " +
+        std::string(do1 ? "1 " : "") + (do2 ? "2 " : "") + (do3 ? "3 " : "") + "pooled";
+    if (!o.calibration_svg.empty() &&
+        !write_calibration_svg(o.calibration_svg, calibration, calibration_title)) {
+      throw std::runtime_error("cannot write " + o.calibration_svg);
+    }
     if (o.json) {
       write_json(stdout, o.info, o.cfg.learner.config, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr,
                  do3 ? &t3 : nullptr);
@@ -128,6 +140,7 @@ int main(int argc, char** argv) {
       if (do2) print_task2(stdout, o.info, t2);
       if (do3) print_task3(stdout, o.info, t3);
       if (o.whatif) print_whatif(stdout, do1 ? &t1 : nullptr, do2 ? &t2 : nullptr);
+      if (o.calibration) print_calibration(stdout, calibration, calibration_title);
       if (o.trace) {
         if (do1) print_traces1(stdout, t1, o.trace_all);
         if (do2) print_traces2(stdout, t2, o.trace_all);

@@ -74,6 +74,10 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       o.whatif = true;
       continue;
     }
+    if (a == "--calibration") {
+      o.calibration = true;
+      continue;
+    }
     if (a == "--trace") {
       o.trace = true;
       continue;
@@ -94,7 +98,7 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
         a == "--dump" || a == "--svg-trial" || a == "--json-out" || a == "--set" ||
         a == "--world" || a == "--noise" || a == "--features" || a == "--distractors" ||
         a == "--distractor-role" || a == "--distractor-labels" || a == "--perception" ||
-        a == "--record" || a == "--record-trial") {
+        a == "--record" || a == "--record-trial" || a == "--calibration-svg") {
       if (!need(i, a, v)) return false;
     } else {
       if (error) *error = "unknown option '" + a + "' (see --help)";
@@ -141,6 +145,8 @@ bool parse_options(int argc, char** argv, Options& o, std::string* error) {
       }
     } else if (a == "--svg") {
       o.svg = v;
+    } else if (a == "--calibration-svg") {
+      o.calibration_svg = v;
     } else if (a == "--dump") {
       o.dump = v;
     } else if (a == "--svg-trial") {
@@ -286,6 +292,9 @@ void print_help(std::FILE* out) {
       "  --dump FILE         write that trial's demonstration, tick by tick, as libcoil\n"
       "                      heard it (timestamp and every channel's label)\n"
       "  --svg-trial K       the trial --svg and --dump take, counted from 0 over the run\n"
+      "  --calibration       also print COIL's confidence calibration: per confidence\n"
+      "                      bin, the share of its scored decisions that were right\n"
+      "  --calibration-svg FILE  the same as a reliability diagram (SVG)\n"
       "  --whatif            also score the policy re-selected from the learned items\n"
       "                      under other conflict rules (evidence for the engine)\n"
       "  --trace             print the learned items of the trials that failed\n"

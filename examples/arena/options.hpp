@@ -23,6 +23,8 @@ struct Options {
   std::string record;      // --record: that trial's demonstration, libcoil's recording format
   int record_trial = 0;    // which trial of the run (0 = the first) --record writes
   bool whatif = false;     // scores under other conflict rules (whatif.hpp)
+  bool calibration = false;     // --calibration: COIL's confidence against what was right
+  std::string calibration_svg;  // --calibration-svg FILE: the same as a reliability diagram
   bool trace = false;      // items of the failing trials
   bool trace_all = false;  // items of every trial
   int progress = -1;       // -1: when stderr is a terminal

@@ -19,6 +19,7 @@ struct Choice {
 // paper's "decimals arise ..." -- such a state counts half for each action.
 struct StateDecision {
   Choice best;
+  double confidence = 0;  // COIL's (coil_decision.confidence); 0 for the peers
   bool tie = false;
   Choice runner_up;  // meaningful when tie
 };

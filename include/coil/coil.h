@@ -363,9 +363,10 @@ typedef struct coil_decision {
   uint32_t actions_capacity;
   uint32_t action_count;
   /* --- Appended to the first layout (written if struct_size covers it). */
-  /* How sure the decision is, 0..1 (docs/API.md "Confidence"): the
-   * evidence of the matching items that propose this action over all the
-   * matching items' evidence and one unit more; 0 when no item decided. */
+  /* How sure the decision is, 0..1 (docs/API.md "Confidence"): (the
+   * evidence of the matching items that propose this action + 1/2) / (all
+   * the matching items' evidence + 1), an item's evidence its support
+   * times its I; 0 when no item decided. */
   double confidence;
 } coil_decision;
 

@@ -34,13 +34,14 @@ struct Selection {
 // 0..1, the normalised measure's range; the bit measures can exceed it).
 double item_evidence(const Item& item);
 
-// A decision's confidence (docs/API.md "Confidence"): `agreeing`, the
-// evidence of the matching items that propose the chosen action, over all
-// the matching items' evidence and one unit more, so that one item of
-// support 1 and I = 1 alone is an even bet and every agreeing recurrence
-// raises it, every dissenting one lowers it.
+// A decision's confidence (docs/API.md "Confidence"): the
+// Krichevsky-Trofimov estimate of "the proposed action is the one the
+// evidence supports", (agreeing + 1/2) / (all + 1), with `agreeing` the
+// evidence of the matching items that propose the chosen action and `all`
+// that of every matching item: half a unit of evidence for and half against
+// before any is seen.  0 when nothing matched (no decision from an item).
 inline double evidence_confidence(double agreeing, double all) {
-  return all > 0.0 ? agreeing / (all + 1.0) : 0.0;
+  return all > 0.0 ? (agreeing + 0.5) / (all + 1.0) : 0.0;
 }
 
 // The action an item proposes: for each action channel in its A-span the

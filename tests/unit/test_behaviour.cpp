@@ -407,8 +407,8 @@ void test_select_runner_up(void**) {
 }
 
 // Confidence, by hand: each matching item's evidence is support x I (I
-// clamped to 0..1); the choice's confidence is the agreeing evidence over
-// all of it plus one.
+// clamped to 0..1); the choice's confidence is (the agreeing evidence plus
+// a half) over (all of it plus one).
 void test_select_confidence(void**) {
   Channels ch(specs());
   Vals v(ch);
@@ -419,11 +419,11 @@ void test_select_confidence(void**) {
   l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 3); // 3: does not match bearing CW
   auto c = l.select(state(ch, kBCw));
   assert_int_equal(c.item, 0);
-  assert_true(std::fabs(c.confidence - ((3.6 + 1.0) / (3.6 + 1.0 + 1.5 + 1.0))) <= 1e-12);
-  // Alone, one item of support 3 and I = 0.8: 2.4 / 3.4.
+  assert_true(std::fabs(c.confidence - ((3.6 + 1.0 + 0.5) / (3.6 + 1.0 + 1.5 + 1.0))) <= 1e-12);
+  // Alone, one item of support 3 and I = 0.8: 2.9 / 3.4.
   auto ahead = l.select(state(ch, kBAhead));
   assert_int_equal(ahead.item, 3);
-  assert_true(std::fabs(ahead.confidence - (2.4 / 3.4)) <= 1e-12);
+  assert_true(std::fabs(ahead.confidence - (2.9 / 3.4)) <= 1e-12);
   // Nothing matches: 0.
   auto none = l.select(state(ch, kBAcw));
   assert_int_equal(none.item, -1);
@@ -431,7 +431,7 @@ void test_select_confidence(void**) {
   // An I above 1 (a measure in bits) counts as 1.
   LtmBox bits(ch, 2);
   bits.add(true, R, v.cw, B, v.b_cw, 0, 0, 1.7, 2);
-  assert_true(std::fabs(bits.select(state(ch, kBCw)).confidence - (2.0 / 3.0)) <= 1e-12);
+  assert_true(std::fabs(bits.select(state(ch, kBCw)).confidence - (2.5 / 3.0)) <= 1e-12);
 }
 
 // A refinement's confidence weighs the refiners and the Motivation winner
@@ -446,7 +446,7 @@ void test_select_confidence_refined(void**) {
   l.add(false, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.5, 6); // 1: refines: turn CW, 3.0
   auto c = l.select(state(ch, kBCw, kEnemy), true, COIL_CONFLICT_NARROWEST);
   assert_int_equal(c.item, 1);
-  assert_true(std::fabs(c.confidence - (3.0 / (3.0 + 1.8 + 1.0))) <= 1e-12);
+  assert_true(std::fabs(c.confidence - (3.5 / (3.0 + 1.8 + 1.0))) <= 1e-12);
 }
 
 // Channels outside the A-span get their rest label, whatever the
