@@ -82,6 +82,14 @@ struct Trial1 {
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
   double imitator_per_min = 0;  // the imitator alone, same world and time
+  // With the learner's handback_below set: the imitator acts, and the
+  // expert takes over while it hands back (imitator_per_min is then the
+  // pair's).  The share of acting ticks handed back, in the first and the
+  // last third of the acting phase, and the items it made while acting
+  // (from what it observed while handed back).
+  bool handback = false;
+  double handback_share = 0, handback_first_third = 0, handback_last_third = 0;
+  std::uint64_t items_after_acting = 0;
 };
 
 struct Trial2 {

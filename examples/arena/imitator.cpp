@@ -174,6 +174,23 @@ Choice Learner::act(double t, const std::vector<double>& perception, int* outcom
   return c;
 }
 
+Choice Learner::act_all(double t, const std::vector<double>& values, int* outcome) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    check(coil_channel_push(h_, static_cast<uint32_t>(i), values[i]), "coil_channel_push");
+  }
+  coil_decision d{};
+  d.struct_size = sizeof d;
+  d.actions = actions_buf_.data();
+  d.actions_capacity = static_cast<uint32_t>(actions_buf_.size());
+  check(coil_step(h_, t, &d), "coil_step");
+  policy_loaded_ = false;  // it may have learned
+  *outcome = d.outcome;
+  Choice c;
+  c.decided = true;
+  c.actions.assign(actions_buf_.begin(), actions_buf_.end());
+  return c;
+}
+
 void Learner::load_policy() {
   policy_loaded_ = true;
   // The table's size first: the product of the perception channels' label

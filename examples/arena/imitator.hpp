@@ -54,6 +54,9 @@ class Learner {
   void set_mode(int mode);
   // Act mode: push the imitator's own perception, step, return the decision.
   Choice act(double t, const std::vector<double>& perception, int* outcome = nullptr);
+  // Act mode with every channel pushed (the actions too): with
+  // handback_below, what the expert does while handed back is learned.
+  Choice act_all(double t, const std::vector<double>& values, int* outcome);
   // What the learner would do in a perceptual state (coil_query), with the
   // runner-up of coil_policy_get for the tie rule.  coil_policy_get has a row per
   // perceptual state; past kMaxPolicyRows (many distractors) it is not

@@ -260,6 +260,12 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
     j.field("demo_vials", t.demo_vials);
     j.field("imitator_vials_per_min", t.imitator_per_min);
     j.field("expert_vials_per_min", t.expert_per_min);
+    if (t.handback) {
+      j.field("handback_share", t.handback_share);
+      j.field("handback_first_third", t.handback_first_third);
+      j.field("handback_last_third", t.handback_last_third);
+      j.field("items_made_acting", static_cast<double>(t.items_after_acting));
+    }
     j.end_object();
   }
   j.end_array();

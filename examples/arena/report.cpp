@@ -196,6 +196,21 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                "expert while demonstrating %s\n",
                "for 60 s", num(vpm_i / n).c_str(), num(vpm_e / n).c_str(),
                num(demo_vials / static_cast<double>(n)).c_str());
+  if (!trials.empty() && trials.front().handback) {
+    double share = 0, first = 0, last = 0, items = 0;
+    for (const Trial1& x : trials) {
+      share += x.handback_share;
+      first += x.handback_first_third;
+      last += x.handback_last_third;
+      items += static_cast<double>(x.items_after_acting);
+    }
+    std::fprintf(out,
+                 "Handing back (handback_below set): the imitator's vials are with the expert "
+                 "taking over while handed back; ticks handed back %s%% (first third %s%%, last "
+                 "third %s%%); items made while acting %s\n",
+                 num(100 * share / n).c_str(), num(100 * first / n).c_str(),
+                 num(100 * last / n).c_str(), num(items / n).c_str());
+  }
   say_if_beats_coil(out, "peer", "Task 1: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 1: ", tt.mean, tc.mean, "%");
 }

@@ -76,6 +76,7 @@ const Field kFields[] = {
     ARENA_FIELD(min_a_subevent_seconds, F64),
     ARENA_FIELD(relevance_alpha, F64),
     ARENA_FIELD(max_relevant_channels, U32),
+    ARENA_FIELD(handback_below, F64),
     // Experimental (coil_experimental.h): not in the stable coil_config.
     ARENA_KNOB(kappa, COIL_EXPERIMENTAL_KAPPA),
     ARENA_KNOB_ENUM(mi_smoothing, COIL_EXPERIMENTAL_MI_SMOOTHING, kSmoothing),
