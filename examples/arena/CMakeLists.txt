@@ -36,6 +36,7 @@ arena_test(tree_peer coil_arena_sim)
 arena_test(distractors coil_arena_bots)
 arena_test(task3 coil_arena_bots)
 arena_test(record coil_arena_bots)
+arena_test(calibration coil_arena_sim)
 
 if(COIL_BUILD_TESTS)
   add_test(NAME arena_scoring COMMAND arena_test_scoring)
@@ -43,6 +44,7 @@ if(COIL_BUILD_TESTS)
   add_test(NAME arena_tree_peer COMMAND arena_test_tree_peer)
   add_test(NAME arena_world COMMAND arena_test_world)
   add_test(NAME arena_task3 COMMAND arena_test_task3)
+  add_test(NAME arena_calibration COMMAND arena_test_calibration)
   # --record's recording replays to what the trial learned.
   add_test(NAME arena_record COMMAND arena_test_record)
   # The same seed gives byte-identical output.
@@ -68,6 +70,13 @@ if(COIL_BUILD_TESTS)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism_task3_distractors
             "-DEXTRA=--task;3;--distractors;3"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/deterministic.cmake)
+  # Hand-backs after a 10 s demonstration: the learner hands back, learns
+  # items while handed back, and hands back less by the end.
+  add_test(NAME arena_handback
+    COMMAND coil-arena --task 1 --trials 1 --seed 7 --no-progress --world demo_seconds=10
+            --set handback_below=0.5)
+  set_tests_properties(arena_handback PROPERTIES
+    PASS_REGULAR_EXPRESSION "first third [1-9][0-9.]*%, last third 0%\\); items made while acting [1-9]")
   # A short run of all three tables.
   add_test(NAME arena_reproduction_all
     COMMAND coil-arena --task all --trials 1 --seed 7 --no-progress --trace)
