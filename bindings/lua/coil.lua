@@ -170,6 +170,8 @@ typedef struct coil_decision {
   uint32_t actions_capacity;
   uint32_t action_count;
   double confidence;
+  uint32_t expected_item_id;
+  int32_t surprise;
 } coil_decision;
 typedef struct coil_policy_table {
   uint32_t struct_size;
@@ -232,6 +234,8 @@ typedef struct coil_stats {
   uint64_t clock_resets;
   uint64_t handbacks;
   uint64_t handback_ticks;
+  uint64_t predictions;
+  uint64_t surprises;
 } coil_stats;
 typedef struct coil_view_cone {
   uint32_t struct_size;
@@ -690,7 +694,9 @@ M.Decision = Decision
 function Decision:copy()
   local c = setmetatable({ outcome = self.outcome, item_id = self.item_id,
                            item_kind = self.item_kind, mutual_information = self.mutual_information,
-                           confidence = self.confidence, actions = {},
+                           confidence = self.confidence,
+                           expected_item_id = self.expected_item_id, surprise = self.surprise,
+                           actions = {},
                            action_names = self.action_names }, Decision)
   for k, v in pairs(self.actions) do c.actions[k] = v end
   return c
@@ -825,7 +831,8 @@ function Coil:decision()
   local actions = {}
   for _, name in ipairs(self.action_names) do actions[name] = 0 end
   return setmetatable({ outcome = 0, item_id = nil, item_kind = nil, mutual_information = 0,
-                        confidence = 0, actions = actions, action_names = self.action_names,
+                        confidence = 0, expected_item_id = nil, surprise = 0,
+                        actions = actions, action_names = self.action_names,
                         _raw = raw, _buf = buf, _n = na }, Decision)
 end
 
@@ -838,6 +845,9 @@ local function fill(d)  -- the C decision into the Lua table, allocating nothing
   if kind < 0 then d.item_kind = nil else d.item_kind = kind end
   d.mutual_information = raw.mutual_information
   d.confidence = raw.confidence
+  local expected = raw.expected_item_id
+  if expected == NO_ITEM then d.expected_item_id = nil else d.expected_item_id = expected end
+  d.surprise = raw.surprise  -- 1: a surprise (a number: a boolean here made traces allocate)
   local names, actions = d.action_names, d.actions
   local n = raw.action_count
   if n > d._n then n = d._n end

@@ -368,6 +368,14 @@ typedef struct coil_decision {
    * the matching items' evidence + 1), an item's evidence its support
    * times its I; 0 when no item decided. */
   double confidence;
+  /* Act mode (coil_step, coil_actor_step; docs/API.md "Expectations"):
+   * the Expectation item that best predicts what this decision's action
+   * leads to, or COIL_NO_ITEM when none does (and in queries). */
+  uint32_t expected_item_id;
+  /* 1 when this decision's new state is one no Expectation item predicted
+   * for the last decision's action, though some predicted another (a
+   * surprise); else 0. */
+  int32_t surprise;
 } coil_decision;
 
 /* The whole policy: one row per combination of declared perception labels,
@@ -456,6 +464,11 @@ typedef struct coil_stats {
   uint64_t handbacks;        /* act-mode decisions handed back        */
   uint64_t handback_ticks;   /* act-mode ticks observed while handed
                                 back (learned online)                */
+  uint64_t predictions;      /* act-mode decisions on a new state that
+                                some Expectation item had predicted the
+                                outcome of (checked for a surprise)   */
+  uint64_t surprises;        /* of which the new state was none of the
+                                predicted ones                        */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */

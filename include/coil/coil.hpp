@@ -399,6 +399,10 @@ struct Decision {
   ItemKind item_kind = ItemKind::kNone;
   double mutual_information = 0.0;
   double confidence = 0.0;      // 0..1 (docs/API.md "Confidence")
+  // Act mode: the Expectation item predicting what the action leads to
+  // (COIL_NO_ITEM: none), and whether this state was a surprise.
+  uint32_t expected_item_id = COIL_NO_ITEM;
+  bool surprise = false;
   std::vector<double> actions;  // one label per action channel, in order
 };
 
@@ -784,6 +788,8 @@ class Engine {
     d.item_kind = static_cast<ItemKind>(raw.item_kind);
     d.mutual_information = raw.mutual_information;
     d.confidence = raw.confidence;
+    d.expected_item_id = raw.expected_item_id;
+    d.surprise = raw.surprise != 0;
     d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
                                                              : raw.actions_capacity);
     return Status();
@@ -1023,6 +1029,8 @@ class Actor {
     d.item_kind = static_cast<ItemKind>(raw.item_kind);
     d.mutual_information = raw.mutual_information;
     d.confidence = raw.confidence;
+    d.expected_item_id = raw.expected_item_id;
+    d.surprise = raw.surprise != 0;
     d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
                                                              : raw.actions_capacity);
     return Status();

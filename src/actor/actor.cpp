@@ -18,8 +18,11 @@ bool Actor::carve(Arena& arena, const Model& m) {
   actions_ = arena.alloc_array<Label>(na);
   work_.state = arena.alloc_array<double>(m.channels().perceptions().dims);
   work_.matched = arena.alloc_array<std::uint64_t>(matched_words(m.items()));
+  work_.action = arena.alloc_array<double>(m.channels().actions().dims);
+  work_.next = arena.alloc_array<double>(m.channels().perceptions().dims);
   return arena.measuring_only() ||
-         (perception_ && state_ && actions_ && work_.state && work_.matched && !arena.exhausted());
+         (perception_ && state_ && actions_ && work_.state && work_.matched && work_.action &&
+          work_.next && !arena.exhausted());
 }
 
 std::size_t Actor::block_bytes(const Model& m) {

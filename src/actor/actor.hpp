@@ -18,7 +18,7 @@ namespace coil {
 class Actor {
  public:
   // Bytes of an actor's block for this model: the header, 2P + A labels
-  // and ActWork (8 p_dims + 8 ceil(items / 64)), each 8-aligned.
+  // and ActWork (8 a_dims + 16 p_dims + 8 ceil(items / 64)), each 8-aligned.
   static std::size_t block_bytes(const Model& m);
   static constexpr std::size_t kBlockAlign = 16;
   // Builds the actor in `block` (block_bytes() long, kBlockAlign-aligned).
@@ -42,8 +42,8 @@ class Actor {
   Actor() = default;
   bool carve(Arena& arena, const Model& m);
   ActState state() {
-    return ActState{state_,   actions_,      item_id_, item_kind_, mi_,
-                    confidence_, outcome_, has_decision_, rng_};
+    return ActState{state_,      actions_,  item_id_, item_kind_, mi_,          confidence_,
+                    expected_id_, surprise_, outcome_, has_decision_, rng_};
   }
 
   const Model* model_ = nullptr;
@@ -57,6 +57,8 @@ class Actor {
   std::uint64_t rng_ = 0;
   double mi_ = 0.0;
   double confidence_ = 0.0;
+  std::uint32_t expected_id_ = COIL_NO_ITEM;
+  std::int32_t surprise_ = 0;
   std::uint32_t item_id_ = COIL_NO_ITEM;
   std::int32_t item_kind_ = COIL_ITEM_NONE;
   std::int32_t outcome_ = COIL_OUTCOME_NONE;

@@ -64,12 +64,58 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   }
 }
 
+Prediction predict(const ActModel& m, const Label* state, const Label* actions, const Label* next,
+                   const ActWork& work) {
+  const SideSpace& as = *m.actions;
+  const SideSpace& ps = *m.perceptions;
+  std::memset(work.action, 0, sizeof(double) * as.dims);
+  for (std::uint32_t k = 0; k < as.channel_count; ++k) as.set_pure(k, actions[k], work.action);
+  std::memset(work.state, 0, sizeof(double) * ps.dims);
+  for (std::uint32_t k = 0; k < ps.channel_count; ++k) ps.set_pure(k, state[k], work.state);
+  if (next != nullptr) {
+    std::memset(work.next, 0, sizeof(double) * ps.dims);
+    for (std::uint32_t k = 0; k < ps.channel_count; ++k) ps.set_pure(k, next[k], work.next);
+  }
+  Prediction out;
+  double best_value = -1.0;
+  const Ltm& ltm = *m.ltm;
+  for (std::uint32_t i = 0; i < ltm.size(); ++i) {
+    const Item it = ltm.at(i);
+    if (it.motivation) continue;
+    if (as.distance(it.a_span, it.a, work.action) > it.radius_a) continue;
+    // Already perceived: no prediction of a change.
+    if (ps.distance(it.p_span, it.p, work.state) <= it.radius_p) continue;
+    out.made = true;
+    if (next != nullptr && ps.distance(it.p_span, it.p, work.next) <= it.radius_p) out.met = true;
+    const double v = Ltm::value(it);
+    if (v > best_value) {
+      best_value = v;
+      out.best = static_cast<std::int32_t>(i);
+    }
+  }
+  return out;
+}
+
 void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work,
-              bool redecide) {
+              bool redecide, const ExpectationCounts* counts) {
   const std::uint32_t np = m.perceptions->channel_count;
-  if (!redecide && s.has_decision && std::memcmp(perception, s.state, np) == 0) {
+  const bool same_state = s.has_decision && std::memcmp(perception, s.state, np) == 0;
+  if (!redecide && same_state) {
     if (s.outcome != COIL_OUTCOME_HANDED_BACK) s.outcome = COIL_OUTCOME_REPEATED;
     return;
+  }
+  // The last decision's prediction, checked against the new state: a
+  // surprise when it predicted something and this is none of it.
+  s.surprise = 0;
+  if (s.has_decision && !same_state) {
+    const Prediction last = predict(m, s.state, s.actions, perception, work);
+    if (last.made) {
+      s.surprise = last.met ? 0 : 1;
+      if (counts != nullptr) {
+        ++*counts->predictions;
+        *counts->surprises += static_cast<std::uint64_t>(s.surprise);
+      }
+    }
   }
   Label actions[COIL_MAX_CHANNELS];
   Selection sel;
@@ -83,6 +129,11 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   // no-match decision has confidence 0, so it is always handed back.
   if (m.handback_below > 0.0 && sel.confidence < m.handback_below)
     s.outcome = COIL_OUTCOME_HANDED_BACK;
+  // What this decision's action is expected to lead to.
+  const Prediction next = predict(m, perception, actions, nullptr, work);
+  s.expected_item_id =
+      next.best >= 0 ? m.ltm->at(static_cast<std::uint32_t>(next.best)).id
+                     : static_cast<std::uint32_t>(COIL_NO_ITEM);
   if (sel.item >= 0) {
     Item it = m.ltm->at(static_cast<std::uint32_t>(sel.item));
     s.item_id = it.id;
@@ -104,6 +155,10 @@ void write_last_decision(const ActModel& m, const ActState& s, coil_decision* ou
   out->mutual_information = s.mi;
   if (out->struct_size >= offsetof(coil_decision, confidence) + sizeof(double))
     out->confidence = s.confidence;
+  if (out->struct_size >= offsetof(coil_decision, surprise) + sizeof(std::int32_t)) {
+    out->expected_item_id = s.expected_item_id;
+    out->surprise = s.surprise;
+  }
   out->action_count = as.channel_count;
   if (out->actions)
     for (std::uint32_t k = 0; k < as.channel_count; ++k)
@@ -125,6 +180,10 @@ void write_selection(const ActModel& m, std::int32_t outcome, const Selection& s
   }
   if (out->struct_size >= offsetof(coil_decision, confidence) + sizeof(double))
     out->confidence = sel.item >= 0 ? sel.confidence : 0.0;
+  if (out->struct_size >= offsetof(coil_decision, surprise) + sizeof(std::int32_t)) {
+    out->expected_item_id = COIL_NO_ITEM;  // a query has no consequence to predict
+    out->surprise = 0;
+  }
   out->action_count = as.channel_count;
   if (out->actions == nullptr) return;
   for (std::uint32_t k = 0; k < as.channel_count; ++k)

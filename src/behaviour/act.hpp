@@ -30,11 +30,15 @@ struct ActModel {
 struct ActWork {
   double* state;           // perceptions->dims coordinates
   std::uint64_t* matched;  // matched_words(ltm->size()) words
+  double* action;          // actions->dims coordinates (expectations)
+  double* next;            // perceptions->dims coordinates (expectations)
 };
 
-// Bytes of ActWork for these many P-space coordinates and LTM items.
-inline std::size_t act_work_bytes(std::uint32_t p_dims, std::uint32_t items) {
-  return std::size_t(p_dims) * sizeof(double) + matched_words(items) * sizeof(std::uint64_t);
+// Bytes of ActWork for these many coordinates and LTM items.
+inline std::size_t act_work_bytes(std::uint32_t a_dims, std::uint32_t p_dims,
+                                  std::uint32_t items) {
+  return (std::size_t(a_dims) + 2 * std::size_t(p_dims)) * sizeof(double) +
+         matched_words(items) * sizeof(std::uint64_t);
 }
 
 // One bot's act state, wherever it is held: references to the holder's
@@ -46,6 +50,8 @@ struct ActState {
   std::int32_t& item_kind;
   double& mi;
   double& confidence;
+  std::uint32_t& expected_item_id;  // the best prediction of the last decision's outcome
+  std::int32_t& surprise;           // the last decision's state was not predicted
   std::int32_t& outcome;
   bool& has_decision;
   std::uint64_t& rng;  // the COIL_NO_MATCH_RANDOM stream
@@ -62,12 +68,31 @@ std::int32_t outcome_of(Decided d);
 Decided decide(const ActModel& m, const Label* perception, const Label* held, std::uint64_t* rng,
                const ActWork& work, Selection* sel);
 
+// Expectations (docs/API.md "Expectations"): the Expectation items whose
+// A-category holds `actions` (labels) and whose P-category does not hold
+// `state`: what the expert was seen to perceive after doing this.  `made`:
+// there is one; `met`: `next` (labels, may be nullptr) is in one's
+// P-category; `best`: the LTM index of the one of most evidence (support x
+// I; the older on a tie), or -1.
+struct Prediction {
+  bool made = false, met = false;
+  std::int32_t best = -1;
+};
+Prediction predict(const ActModel& m, const Label* state, const Label* actions, const Label* next,
+                   const ActWork& work);
+
+// Counters of predictions checked and surprises, or nullptr (an actor).
+struct ExpectationCounts {
+  std::uint64_t* predictions;
+  std::uint64_t* surprises;
+};
+
 // An act-mode tick: the state unchanged since the last decision repeats it
 // (COIL_OUTCOME_REPEATED, or COIL_OUTCOME_HANDED_BACK again if it was
 // handed back); otherwise, or when `redecide`, a new decision is made and
 // kept in `s`, handed back when its confidence is under m.handback_below.
 void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work,
-              bool redecide = false);
+              bool redecide = false, const ExpectationCounts* counts = nullptr);
 
 // The last decision of `s` into the caller's decision (labels, not indices).
 void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out);

@@ -46,7 +46,7 @@ std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, st
                        std::size_t(c.mtm_capacity) * sizeof(std::uint32_t);
   // A decision (act mode, query, policy rows).
   std::size_t act = select_scratch_bytes(c.ltm_capacity, action_channels) +
-                    2 * dims * sizeof(double) + 4 * std::size_t(kMaxChannels);
+                    4 * dims * sizeof(double) + 4 * std::size_t(kMaxChannels);
   std::size_t most = close > filter ? close : filter;
   if (act > most) most = act;
   return most + slack;

@@ -140,6 +140,8 @@ class Engine {
   std::int32_t act_item_kind_ = COIL_ITEM_NONE;
   double act_mi_ = 0.0;
   double act_confidence_ = 0.0;
+  std::uint32_t act_expected_ = COIL_NO_ITEM;  // the last decision's prediction
+  std::int32_t act_surprise_ = 0;
   std::int32_t act_outcome_ = COIL_OUTCOME_NONE;
   bool has_decision_ = false;
 

@@ -29,9 +29,12 @@ void Engine::with_act_model(Use&& use) const {
       scratch_.alloc_array_uninit<Label>(std::size_t(n) * channels_.actions().channel_count);
   double* state = scratch_.alloc_array_uninit<double>(channels_.perceptions().dims);
   std::uint64_t* matched = scratch_.alloc_array_uninit<std::uint64_t>(matched_words(n));
-  if (actions != nullptr && state != nullptr && matched != nullptr) {
+  double* action = scratch_.alloc_array_uninit<double>(channels_.actions().dims);
+  double* next = scratch_.alloc_array_uninit<double>(channels_.perceptions().dims);
+  if (actions != nullptr && state != nullptr && matched != nullptr && action != nullptr &&
+      next != nullptr) {
     item_actions(ltm_, channels_.actions(), actions);
-    use(act_model(actions), ActWork{state, matched});
+    use(act_model(actions), ActWork{state, matched, action, next});
   }
   scratch_.release(mark);
 }
@@ -51,12 +54,14 @@ void Engine::act_tick(double t, coil_decision* decision) {
     state[k] = held_[channels_.global_index(COIL_KIND_PERCEPTION, k)];
   ++stats_.decisions;
   const bool was_handed_back = handing_back();
-  const ActState s{act_state_, act_actions_,    act_item_id_, act_item_kind_, act_mi_,
-                   act_confidence_, act_outcome_, has_decision_, rng_};
+  const ActState s{act_state_,    act_actions_,      act_item_id_,  act_item_kind_,
+                   act_mi_,       act_confidence_,   act_expected_, act_surprise_,
+                   act_outcome_,  has_decision_,     rng_};
+  const ExpectationCounts counts{&stats_.predictions, &stats_.surprises};
   with_act_model([&](const ActModel& m, const ActWork& work) {
     // Handed back, it decides afresh every tick: what it learns from the
     // host may have made it sure of this state.
-    act_step(m, s, state, work, was_handed_back);
+    act_step(m, s, state, work, was_handed_back, &counts);
   });
   if (handing_back()) {
     // The host acts; what it pushed this tick is learned (docs/API.md

@@ -90,8 +90,14 @@ bool Engine::persist(std::uint32_t tag, Archive& ar) {
       return true;
     case persist::kLearnerAppended:
       ar.real(act_confidence_, 0.0, 1.0, "the last decision's confidence");
+      ar.u32(act_expected_);
+      ar.i32(act_surprise_);
+      ar.check(act_surprise_ == 0 || act_surprise_ == 1, "the last decision's surprise is {}",
+               act_surprise_);
       ar.u64(stats_.handbacks);
       ar.u64(stats_.handback_ticks);
+      ar.u64(stats_.predictions);
+      ar.u64(stats_.surprises);
       return true;
     default:
       return false;

@@ -10,7 +10,10 @@
  *    exactly what observing the same ticks learns;
  *  - the hand-back survives a save and load; an actor of a shared model
  *    hands back too (and learns nothing);
- *  - handback_below outside 0..1 is refused with a sentence naming it. */
+ *  - handback_below outside 0..1 is refused with a sentence naming it;
+ *  - Expectation items predict what an act-mode decision leads to, and a
+ *    new state none of them predicted is a surprise, on the decision and in
+ *    the stats. */
 #include <stddef.h>
 
 #include "api_support.h"
@@ -291,6 +294,57 @@ static void test_handback_below_checked(void** state) {
   }
 }
 
+/* The demonstration's expert, turning clockwise in its search, saw a vial
+ * appear clockwise (often) or anticlockwise (once in three episodes): two
+ * Expectation items.  In act mode, turning clockwise with nothing in view
+ * names the stronger; a vial appearing clockwise meets it; turning on with
+ * the vial clockwise leaves only "anticlockwise" predicted (clockwise is
+ * already seen), so the vial coming ahead is a surprise; moving forward
+ * predicts nothing (the pick-up is not checked). */
+static void test_expectations(void** state) {
+  coil_t* h = create_task1(NULL, COIL_SCALE_NOMINAL);
+  demo_clock clock = demo_start();
+  double a[2];
+  coil_decision d = decision_into(a, 2);
+  coil_item_info info = item_info_into(NULL, 0);
+  (void)state;
+  demo_run(h, &clock, 1, 60.0);
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+  const double walk[] = {100, 1, 0, 100};
+  const int32_t surprise[] = {0, 0, 1, 0};
+  const double predicted[] = {1, -1, NAN, 1}; /* the bearing the named item expects */
+  for (int k = 0; k < 4; ++k) {
+    assert_ok(h, coil_channel_push(h, 2, walk[k]));
+    assert_ok(h, coil_step(h, 0.1 * k, &d));
+    assert_int_equal(d.outcome, COIL_OUTCOME_MATCHED);
+    assert_int_equal(d.surprise, surprise[k]);
+    if (isnan(predicted[k])) {
+      assert_true(a[1] == 1); /* forward: nothing predicted */
+      assert_true(d.expected_item_id == COIL_NO_ITEM);
+      continue;
+    }
+    double proto[3];
+    info = item_info_into(proto, 3);
+    assert_true(a[0] == 1); /* turning clockwise */
+    assert_ok(h, coil_item_find(h, d.expected_item_id, &info));
+    assert_int_equal(info.kind, COIL_ITEM_EXPECTATION);
+    assert_true(info.p_span == 4 && proto[2] == predicted[k]); /* the bearing, channel 2 */
+  }
+  const coil_stats st = stats_of(h);
+  assert_int_equal(st.predictions, 2); /* after the first and the second decision */
+  assert_int_equal(st.surprises, 1);
+  /* The same state again: a repetition checks nothing. */
+  assert_ok(h, coil_step(h, 0.5, &d));
+  assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
+  assert_int_equal(stats_of(h).predictions, 2);
+  /* A query names no expectation and no surprise. */
+  d.surprise = 7;
+  d.expected_item_id = 7;
+  assert_ok(h, coil_query(h, &walk[0], 1, &d));
+  assert_true(d.expected_item_id == COIL_NO_ITEM && d.surprise == 0);
+  assert_ok(h, coil_destroy(h));
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_confidence_everywhere),
@@ -299,6 +353,7 @@ int main(void) {
       cmocka_unit_test(test_handback_saved),
       cmocka_unit_test(test_actor_hands_back),
       cmocka_unit_test(test_handback_below_checked),
+      cmocka_unit_test(test_expectations),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -304,6 +304,7 @@ static void test_confidence_and_handback() {
   CHECK(e.step(1000.0, &d).ok());
   CHECK(d.outcome == coil::Outcome::kHandedBack);
   CHECK(d.confidence == ahead.confidence && d.actions == ahead.actions);
+  CHECK(!d.surprise);  // a first decision has nothing to check
   auto stats = e.stats();
   CHECK(stats.ok() && stats->handbacks == 1 && stats->handback_ticks == 1);
 }

@@ -2,6 +2,7 @@
 // §V-F): filing and merging M-E items, and choosing among the items whose
 // P-category contains the perceptual state.
 #include <cmath>
+#include "behaviour/act.hpp"
 #include "stage_fixtures.hpp"
 
 using namespace coil;
@@ -449,6 +450,42 @@ void test_select_confidence_refined(void**) {
   assert_true(std::fabs(c.confidence - (3.5 / (3.0 + 1.8 + 1.0))) <= 1e-12);
 }
 
+// Expectations, by hand: the Expectation items whose A-category holds the
+// action and whose P-category does not hold the state predict; a next state
+// in one of their P-categories meets the prediction; the best is the one of
+// most support x I.
+void test_predict(void**) {
+  Channels ch(specs());
+  Vals v(ch);
+  Value b_none(ch.p());
+  b_none.pure(kB, kBNone);
+  LtmBox l(ch, 8);
+  l.add(false, M, v.fwd, B, b_none, 0, 0, 0.9, 5);       // 0: forward -> nothing in view
+  l.add(false, R, v.cw, B, v.b_cw, 0, 0, 0.4, 3);        // 1: turn CW -> item CW (1.2)
+  l.add(false, R, v.cw, B, v.b_ahead, 0, 0, 0.4, 2);     // 2: turn CW -> item ahead (0.8)
+  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 9);     // 3: a Motivation item: no prediction
+  std::vector<Label> item_labels(std::size_t(l.ltm.size()) * ch.a().channel_count);
+  item_actions(l.ltm, ch.a(), item_labels.data());
+  const ActModel m{&l.ltm,  &ch.a(), &ch.p(), SelectParams{true, COIL_CONFLICT_NARROWEST},
+                   COIL_NO_MATCH_NONE, item_labels.data(), 0.0};
+  std::vector<double> state(ch.p().dims), next(ch.p().dims), action(ch.a().dims);
+  std::vector<std::uint64_t> matched(matched_words(l.ltm.size()));
+  const ActWork work{state.data(), matched.data(), action.data(), next.data()};
+  const Label forward[2] = {kRest, kPos}, turn_cw[2] = {kPos, kRest}, rest[2] = {kRest, kRest};
+  const Label ahead[2] = {kBAhead, 0}, none[2] = {kBNone, 0}, acw[2] = {kBAcw, 0},
+              cw[2] = {kBCw, 0};
+  Prediction p = predict(m, ahead, forward, none, work);
+  assert_true(p.made && p.met && p.best == 0);
+  p = predict(m, none, turn_cw, acw, work);  // CW or ahead predicted; ACW is neither
+  assert_true(p.made && !p.met && p.best == 1);
+  p = predict(m, cw, turn_cw, ahead, work);  // item CW already seen: only item 2 predicts
+  assert_true(p.made && p.met && p.best == 2);
+  p = predict(m, ahead, rest, none, work);  // resting predicts nothing
+  assert_true(!p.made && !p.met && p.best == -1);
+  p = predict(m, none, forward, nullptr, work);  // already nothing in view
+  assert_true(!p.made && p.best == -1);
+}
+
 // Channels outside the A-span get their rest label, whatever the
 // prototype's coordinates there; inside it, the label nearest the mean.
 void test_select_outside_span_rest(void**) {
@@ -569,6 +606,7 @@ int main(void) {
       cmocka_unit_test(test_select_runner_up),
       cmocka_unit_test(test_select_confidence),
       cmocka_unit_test(test_select_confidence_refined),
+      cmocka_unit_test(test_predict),
       cmocka_unit_test(test_select_outside_span_rest),
       cmocka_unit_test(test_select_p_category),
       cmocka_unit_test(test_select_relevant_mask),

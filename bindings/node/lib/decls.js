@@ -138,7 +138,9 @@ module.exports = {
     ["double*", "actions"],
     ["uint32_t", "actions_capacity"],
     ["uint32_t", "action_count"],
-    ["double", "confidence"]
+    ["double", "confidence"],
+    ["uint32_t", "expected_item_id"],
+    ["int32_t", "surprise"]
    ],
    "coil_policy_table": [
     ["uint32_t", "struct_size"],
@@ -200,7 +202,9 @@ module.exports = {
     ["uint64_t", "span_sizes_dropped"],
     ["uint64_t", "clock_resets"],
     ["uint64_t", "handbacks"],
-    ["uint64_t", "handback_ticks"]
+    ["uint64_t", "handback_ticks"],
+    ["uint64_t", "predictions"],
+    ["uint64_t", "surprises"]
    ],
    "coil_view_cone": [
     ["uint32_t", "struct_size"],

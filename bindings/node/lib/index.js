@@ -325,7 +325,8 @@ class Decision {
     if (!decisionLayout) {
       decisionLayout = {};
       for (const f of ['struct_size', 'outcome', 'item_id', 'item_kind', 'mutual_information', 'actions',
-        'actions_capacity', 'action_count', 'confidence']) decisionLayout[f] = koffi.offsetof(T, f);
+        'actions_capacity', 'action_count', 'confidence', 'expected_item_id', 'surprise'])
+        decisionLayout[f] = koffi.offsetof(T, f);
     }
     const n = actionNames.length;
     this._ptr = koffi.alloc(T, 1);
@@ -333,6 +334,7 @@ class Decision {
     koffi.encode(this._ptr, T, {
       struct_size: koffi.sizeof(T), outcome: 0, item_id: 0, item_kind: -1, mutual_information: 0,
       actions: this._actionsPtr, actions_capacity: n, action_count: 0, confidence: 0,
+      expected_item_id: 0, surprise: 0,
     });
     this._view = new DataView(koffi.view(this._ptr, koffi.sizeof(T)));
     this._values = new Float64Array(koffi.view(this._actionsPtr, 8 * Math.max(n, 1)));
@@ -359,12 +361,19 @@ class Decision {
   get mutualInformation() { return this._view.getFloat64(decisionLayout.mutual_information, true); }
   get actionCount() { return this._view.getUint32(decisionLayout.action_count, true); }
   get confidence() { return this._view.getFloat64(decisionLayout.confidence, true); }
+  // Act mode: the Expectation item predicting what the action leads to (null: none).
+  get expectedItemId() {
+    const id = this._view.getUint32(decisionLayout.expected_item_id, true);
+    return id === NO_ITEM ? null : id;
+  }
+  get surprise() { return this._view.getInt32(decisionLayout.surprise, true) !== 0; }
 
   // A plain object with this decision's values, which no later call changes.
   copy() {
     return Object.freeze({
       outcome: this.outcome, outcomeName: this.outcomeName, itemId: this.itemId, itemKind: this.itemKind,
       mutualInformation: this.mutualInformation, confidence: this.confidence,
+      expectedItemId: this.expectedItemId, surprise: this.surprise,
       actions: Object.freeze({ ...this.actions }),
     });
   }

@@ -185,6 +185,8 @@ test('handing back under config handback_below', () => {
   assert.equal(d.outcomeName, 'HANDED_BACK');
   assert.ok(d.confidence > 0 && d.confidence < 1);
   assert.equal(d.copy().confidence, d.confidence);
+  assert.equal(d.surprise, false);
+  assert.equal(d.copy().expectedItemId, d.expectedItemId);
   assert.equal(Number(l.stats().handbacks), 1);
   l.close();
 });

@@ -422,7 +422,8 @@ class _Actions(Mapping):
 class Decision:
     """A decision: outcome (Outcome), item_id (None when no item was used),
     item_kind (ItemKind or None), mutual_information, confidence (0..1,
-    docs/API.md "Confidence"), actions (a mapping
+    docs/API.md "Confidence"), expected_item_id and surprise (act mode,
+    docs/API.md "Expectations"), actions (a mapping
     action channel name -> label, in declaration order).  Its fields read
     its C decision, so a learner's own Decision shows the last step or
     query; copy() gives one that keeps its values."""
@@ -460,12 +461,24 @@ class Decision:
     def confidence(self):
         return self._raw.confidence
 
+    @property
+    def expected_item_id(self):
+        """Act mode: the Expectation item predicting what the action leads
+        to, or None."""
+        value = self._raw.expected_item_id
+        return None if value == NO_ITEM else value
+
+    @property
+    def surprise(self):
+        """Act mode: this new state is none that was predicted."""
+        return bool(self._raw.surprise)
+
     def copy(self) -> "Decision":
         """A Decision with this one's values, which no later call changes."""
         other = Decision(self.actions._names)
         ctypes.memmove(other._buf, self._buf, ctypes.sizeof(self._buf))
         for name in ("outcome", "item_id", "item_kind", "mutual_information", "confidence",
-                     "action_count"):
+                     "expected_item_id", "surprise", "action_count"):
             setattr(other._raw, name, getattr(self._raw, name))
         return other
 

@@ -277,6 +277,11 @@ class Instance(unittest.TestCase):
             d = unsure.step(1000.0)
             self.assertIs(d.outcome, coil.Outcome.HANDED_BACK)
             self.assertEqual(d.confidence, row.confidence)
+            self.assertFalse(d.surprise)  # a first decision has nothing to check
+            kept = d.copy()
+            self.assertEqual((kept.expected_item_id, kept.surprise), (d.expected_item_id, False))
+            if d.expected_item_id is not None:
+                self.assertIs(unsure.find_item(d.expected_item_id).kind, coil.ItemKind.EXPECTATION)
             self.assertEqual(unsure.stats().handbacks, 1)
         with self.assertRaises(coil.CoilError) as cm:
             coil.Coil(task1_channels(), coil.Config(handback_below=2.0))
