@@ -289,6 +289,33 @@ static void test_forged_sections(void** state) {
     assert_ok(h, coil_destroy(h));
     free(older.data);
   }
+  { /* A byte more in SCHM and in CONF than they read; a CONF whose
+     * configuration coil_create refuses (stm_capacity 0); header version 0. */
+    for (uint32_t k = 0; k < 2; ++k) {
+      size_t bytes_k = 0;
+      const size_t at_k = section_at(&m, k, &bytes_k);
+      model longer = spliced(&m, at_k + bytes_k, 1);
+      put_le(longer.data + at_k + 8, bytes_k - kSectionHead + 1, 8);
+      reseal(&longer, count);
+      assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL,
+                        k == 0 ? "section \"SCHM\": bytes left over"
+                               : "section \"CONF\": bytes left over");
+      free(longer.data);
+    }
+    size_t bytes1 = 0;
+    const size_t at1 = section_at(&m, 1, &bytes1);
+    model refused = spliced(&m, 0, 0);
+    put_le(refused.data + at1 + kSectionHead, 0, 4); /* CONF's first field: stm_capacity */
+    reseal(&refused, count);
+    assert_load_fails(refused, NULL, COIL_ERR_BAD_MODEL, "configuration are refused");
+    assert_error_names(NULL, "stm_capacity");
+    free(refused.data);
+    model v0 = spliced(&m, 0, 0);
+    put_le(v0.data + 8, 0, 4);
+    reseal(&v0, count);
+    assert_load_fails(v0, NULL, COIL_ERR_BAD_MODEL, "its header says version 0");
+    free(v0.data);
+  }
   { /* A byte more in an optional section than it reads. */
     model longer = spliced(&m, at_lrn2 + bytes_lrn2, 1);
     put_le(longer.data + at_lrn2 + 8, bytes_lrn2 - kSectionHead + 1, 8);
