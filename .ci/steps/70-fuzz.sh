@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The libFuzzer targets (tests/fuzz, docs/FUZZING.md): built with clang and
 # -fsanitize=fuzzer,address,undefined, each run for COIL_FUZZ_SECONDS
-# (default 60) from a scratch copy of its committed seed corpus.  Any
-# finding (a crash, a sanitizer report, a leak, a broken status contract, a
-# timeout) fails the step; the input that found it is printed as hex so it
-# can be rebuilt from the log (docs/FUZZING.md says how to reproduce it).
+# (default 60), COIL_JOBS at a time, from a scratch copy of its committed
+# seed corpus.  Any finding (a crash, a sanitizer report, a leak, a broken
+# status contract, a timeout, a unit slower than 20 s) fails the step; the
+# input that found it is printed as hex so it can be rebuilt from the log
+# (docs/FUZZING.md says how to reproduce it).
 # Nothing is written into the source tree.
 #
 #   COIL_FUZZ_SECONDS=600 .ci/steps/70-fuzz.sh     (a longer run)
@@ -40,19 +41,34 @@ mapfile -t targets <"$build/tests/fuzz/fuzz-targets.txt"
 [[ ${#targets[@]} -gt 0 ]] || die "no fuzz targets in $build/tests/fuzz/fuzz-targets.txt"
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# The targets run COIL_JOBS at a time (each is one process on one core),
+# then each is reported in order.
+run_target() {
+  local t=$1 corpus=$work/corpus/$1 artifacts=$work/artifacts/$1
+  local status=0
+  "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=25 -report_slow_units=20 \
+    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" \
+    >"$work/$t.log" 2>&1 || status=$?
+  echo "$status" >"$work/$t.status"
+}
+for t in "${targets[@]}"; do
+  mkdir -p "$work/corpus/$t" "$work/artifacts/$t"
+  [[ -d $COIL_ROOT/tests/fuzz/corpus/$t ]] || die "no seed corpus tests/fuzz/corpus/$t"
+  cp "$COIL_ROOT/tests/fuzz/corpus/$t"/* "$work/corpus/$t/"
+done
+jobs_at_once=${COIL_JOBS:-2}
+for ((i = 0; i < ${#targets[@]}; i += jobs_at_once)); do
+  batch=("${targets[@]:i:jobs_at_once}")
+  for t in "${batch[@]}"; do
+    say "$t: $(find "$work/corpus/$t" -type f | wc -l) seeds, ${seconds} s"
+    run_target "$t" &
+  done
+  wait
+done
 failed=0
 for t in "${targets[@]}"; do
-  corpus=$work/corpus/$t
   artifacts=$work/artifacts/$t
-  mkdir -p "$corpus" "$artifacts"
-  [[ -d $COIL_ROOT/tests/fuzz/corpus/$t ]] || die "no seed corpus tests/fuzz/corpus/$t"
-  cp "$COIL_ROOT/tests/fuzz/corpus/$t"/* "$corpus/"
-  seeds=$(find "$corpus" -type f | wc -l)
-  say "$t: $seeds seeds, ${seconds} s"
-  status=0
-  "$build/tests/fuzz/$t" -max_total_time="$seconds" -timeout=25 -report_slow_units=20 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$work/$t.log" 2>&1 ||
-    status=$?
+  status=$(cat "$work/$t.status" 2>/dev/null || echo 1)
   stats=$(sed -n 's/^stat::\(number_of_executed_units\|average_exec_per_sec\|new_units_added\|peak_rss_mb\): *\([0-9]*\)/\1=\2/p' \
     "$work/$t.log" | tr '\n' ' ')
   found=$(find "$artifacts" -type f | head -n 5)

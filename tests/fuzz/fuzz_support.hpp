@@ -224,7 +224,10 @@ inline bool counters_grew(const coil_stats& a, const coil_stats& b) {
          b.items_evicted >= a.items_evicted && b.timeline_evicted >= a.timeline_evicted &&
          b.subevents_dropped >= a.subevents_dropped && b.pairs_dropped >= a.pairs_dropped &&
          b.decisions >= a.decisions && a.arena_bytes == b.arena_bytes &&
-         a.allocator_calls == b.allocator_calls && b.span_sizes_dropped >= a.span_sizes_dropped;
+         a.allocator_calls == b.allocator_calls && b.span_sizes_dropped >= a.span_sizes_dropped &&
+         b.handbacks >= a.handbacks && b.handback_ticks >= a.handback_ticks &&
+         b.predictions >= a.predictions && b.surprises >= a.surprises &&
+         b.surprises <= b.predictions && b.handbacks <= b.handback_ticks;
 }
 
 // What a call may not change: the counters, the LTM size and the mode.
