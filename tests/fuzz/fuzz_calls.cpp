@@ -514,6 +514,26 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
       FUZZ_REQUIRE(d.item_id == COIL_NO_ITEM && d.item_kind == COIL_ITEM_NONE,
                    "%s: outcome %d with item %u kind %d", call, d.outcome, d.item_id, d.item_kind);
     }
+    // Confidence: in 0..1, never 1; above 0 exactly when an item decided.
+    FUZZ_REQUIRE(d.confidence >= 0.0 && d.confidence < 1.0, "%s: confidence %g", call,
+                 d.confidence);
+    if (d.outcome != COIL_OUTCOME_REPEATED)
+      FUZZ_REQUIRE((d.confidence > 0.0) == (d.outcome == COIL_OUTCOME_MATCHED),
+                   "%s: outcome %d with confidence %g", call, d.outcome, d.confidence);
+    // Expectations: none in a query; on a new decision, an Expectation item.
+    FUZZ_REQUIRE(d.surprise == 0 || (d.surprise == 1 && !query), "%s: surprise %d", call,
+                 d.surprise);
+    if (query) {
+      FUZZ_REQUIRE(d.expected_item_id == COIL_NO_ITEM, "%s: a query expects item %u", call,
+                   d.expected_item_id);
+    } else if (d.outcome != COIL_OUTCOME_REPEATED && d.expected_item_id != COIL_NO_ITEM) {
+      coil_item_info it{};
+      it.struct_size = sizeof it;
+      FUZZ_REQUIRE(coil_item_find(r.h, d.expected_item_id, &it) == COIL_OK &&
+                       it.kind == COIL_ITEM_EXPECTATION,
+                   "%s: expects item %u, not an Expectation item in LTM", call,
+                   d.expected_item_id);
+    }
   }
   if (d.actions == nullptr) return;
   for (uint32_t k = 0; k < n; ++k) {
