@@ -50,7 +50,6 @@ void print_calibration(std::FILE* out, const Calibration& c, const std::string& 
 // --calibration-svg FILE: the reliability diagram (share right against mean
 // confidence per bin, the diagonal, the count beside each point).  false if
 // the file cannot be written.
-bool write_calibration_svg(const std::string& file, const Calibration& c,
-                           const std::string& title);
+bool write_calibration_svg(const std::string& file, const Calibration& c, const std::string& title);
 
 }  // namespace arena

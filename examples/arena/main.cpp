@@ -123,9 +123,9 @@ int main(int argc, char** argv) {
     for (const Trial1& t : t1) calibration.add(t.c.calibration);
     for (const Trial2& t : t2) calibration.add(t.c.calibration);
     for (const Trial3& t : t3) calibration.add(t.c.calibration);
-    const std::string calibration_title =
-        "COIL's confidence calibration, tasks " +
-        std::string(do1 ? "1 " : "") + (do2 ? "2 " : "") + (do3 ? "3 " : "") + "pooled";
+    const std::string calibration_title = "COIL's confidence calibration, tasks " +
+                                          std::string(do1 ? "1 " : "") + (do2 ? "2 " : "") +
+                                          (do3 ? "3 " : "") + "pooled";
     if (!o.calibration_svg.empty() &&
         !write_calibration_svg(o.calibration_svg, calibration, calibration_title)) {
       throw std::runtime_error("cannot write " + o.calibration_svg);

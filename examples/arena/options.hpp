@@ -15,19 +15,19 @@ struct Options {
   int trials = 10;  // per tactic
   std::uint64_t seed = 1;
   std::vector<Tactic> tactics = {Tactic::CW, Tactic::ACW, Tactic::Mix};
-  bool json = false;       // JSON on stdout instead of the tables
-  std::string json_file;   // JSON to a file, tables on stdout
-  std::string svg;         // draw one trial
-  std::string dump;        // write that trial's demonstration ticks to FILE
-  int svg_trial = 0;       // which trial of the run (0 = the first), for --svg and --dump
-  std::string record;      // --record: that trial's demonstration, libcoil's recording format
-  int record_trial = 0;    // which trial of the run (0 = the first) --record writes
-  bool whatif = false;     // scores under other conflict rules (whatif.hpp)
+  bool json = false;            // JSON on stdout instead of the tables
+  std::string json_file;        // JSON to a file, tables on stdout
+  std::string svg;              // draw one trial
+  std::string dump;             // write that trial's demonstration ticks to FILE
+  int svg_trial = 0;            // which trial of the run (0 = the first), for --svg and --dump
+  std::string record;           // --record: that trial's demonstration, libcoil's recording format
+  int record_trial = 0;         // which trial of the run (0 = the first) --record writes
+  bool whatif = false;          // scores under other conflict rules (whatif.hpp)
   bool calibration = false;     // --calibration: COIL's confidence against what was right
   std::string calibration_svg;  // --calibration-svg FILE: the same as a reliability diagram
-  bool trace = false;      // items of the failing trials
-  bool trace_all = false;  // items of every trial
-  int progress = -1;       // -1: when stderr is a terminal
+  bool trace = false;           // items of the failing trials
+  bool trace_all = false;       // items of every trial
+  int progress = -1;            // -1: when stderr is a terminal
   bool help = false;
   bool list = false;  // --list-params
   ArenaConfig cfg;

@@ -179,12 +179,12 @@ enum {
 
 /* Decision outcomes. */
 enum {
-  COIL_OUTCOME_NONE = 0,     /* observe mode: no decision was made          */
-  COIL_OUTCOME_MATCHED = 1,  /* an item matched the new perceptual state    */
-  COIL_OUTCOME_REPEATED = 2, /* state unchanged: the last decision again    */
-  COIL_OUTCOME_NO_MATCH = 3, /* nothing matched: rest labels                */
-  COIL_OUTCOME_RANDOM = 4,   /* nothing matched: a seeded random action     */
-  COIL_OUTCOME_HELD = 5,     /* nothing matched: the last action held       */
+  COIL_OUTCOME_NONE = 0,       /* observe mode: no decision was made          */
+  COIL_OUTCOME_MATCHED = 1,    /* an item matched the new perceptual state    */
+  COIL_OUTCOME_REPEATED = 2,   /* state unchanged: the last decision again    */
+  COIL_OUTCOME_NO_MATCH = 3,   /* nothing matched: rest labels                */
+  COIL_OUTCOME_RANDOM = 4,     /* nothing matched: a seeded random action     */
+  COIL_OUTCOME_HELD = 5,       /* nothing matched: the last action held       */
   COIL_OUTCOME_HANDED_BACK = 6 /* act mode, confidence under
                                   config->handback_below: the host acts (the
                                   expert or a person) and pushes what it
@@ -461,14 +461,14 @@ typedef struct coil_stats {
   uint64_t clock_resets;       /* coil_clock_reset calls and mode
                                   switches (each restarts the clock)   */
   /* --- Appended to the first layout (written if struct_size covers it). */
-  uint64_t handbacks;        /* act-mode decisions handed back        */
-  uint64_t handback_ticks;   /* act-mode ticks observed while handed
-                                back (learned online)                */
-  uint64_t predictions;      /* act-mode decisions on a new state that
-                                some Expectation item had predicted the
-                                outcome of (checked for a surprise)   */
-  uint64_t surprises;        /* of which the new state was none of the
-                                predicted ones                        */
+  uint64_t handbacks;      /* hand-backs begun (act mode)           */
+  uint64_t handback_ticks; /* act-mode ticks observed while handed
+                              back (learned online)                */
+  uint64_t predictions;    /* act-mode decisions on a new state that
+                              some Expectation item had predicted the
+                              outcome of (checked for a surprise)   */
+  uint64_t surprises;      /* of which the new state was none of the
+                              predicted ones                        */
 } coil_stats;
 
 /* Parameters of the bearing helper.  Angles in radians. */

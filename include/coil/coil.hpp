@@ -398,7 +398,7 @@ struct Decision {
   uint32_t item_id = COIL_NO_ITEM;
   ItemKind item_kind = ItemKind::kNone;
   double mutual_information = 0.0;
-  double confidence = 0.0;      // 0..1 (docs/API.md "Confidence")
+  double confidence = 0.0;  // 0..1 (docs/API.md "Confidence")
   // Act mode: the Expectation item predicting what the action leads to
   // (COIL_NO_ITEM: none), and whether this state was a surprise.
   uint32_t expected_item_id = COIL_NO_ITEM;

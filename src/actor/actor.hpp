@@ -42,7 +42,7 @@ class Actor {
   Actor() = default;
   bool carve(Arena& arena, const Model& m);
   ActState state() {
-    return ActState{state_,      actions_,  item_id_, item_kind_, mi_,          confidence_,
+    return ActState{state_,       actions_,  item_id_, item_kind_,    mi_, confidence_,
                     expected_id_, surprise_, outcome_, has_decision_, rng_};
   }
 

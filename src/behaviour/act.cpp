@@ -131,9 +131,8 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
     s.outcome = COIL_OUTCOME_HANDED_BACK;
   // What this decision's action is expected to lead to.
   const Prediction next = predict(m, perception, actions, nullptr, work);
-  s.expected_item_id =
-      next.best >= 0 ? m.ltm->at(static_cast<std::uint32_t>(next.best)).id
-                     : static_cast<std::uint32_t>(COIL_NO_ITEM);
+  s.expected_item_id = next.best >= 0 ? m.ltm->at(static_cast<std::uint32_t>(next.best)).id
+                                      : static_cast<std::uint32_t>(COIL_NO_ITEM);
   if (sel.item >= 0) {
     Item it = m.ltm->at(static_cast<std::uint32_t>(sel.item));
     s.item_id = it.id;

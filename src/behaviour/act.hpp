@@ -35,8 +35,7 @@ struct ActWork {
 };
 
 // Bytes of ActWork for these many coordinates and LTM items.
-inline std::size_t act_work_bytes(std::uint32_t a_dims, std::uint32_t p_dims,
-                                  std::uint32_t items) {
+inline std::size_t act_work_bytes(std::uint32_t a_dims, std::uint32_t p_dims, std::uint32_t items) {
   return (std::size_t(a_dims) + 2 * std::size_t(p_dims)) * sizeof(double) +
          matched_words(items) * sizeof(std::uint64_t);
 }

@@ -54,9 +54,9 @@ void Engine::act_tick(double t, coil_decision* decision) {
     state[k] = held_[channels_.global_index(COIL_KIND_PERCEPTION, k)];
   ++stats_.decisions;
   const bool was_handed_back = handing_back();
-  const ActState s{act_state_,    act_actions_,      act_item_id_,  act_item_kind_,
-                   act_mi_,       act_confidence_,   act_expected_, act_surprise_,
-                   act_outcome_,  has_decision_,     rng_};
+  const ActState s{act_state_,   act_actions_,    act_item_id_,  act_item_kind_,
+                   act_mi_,      act_confidence_, act_expected_, act_surprise_,
+                   act_outcome_, has_decision_,   rng_};
   const ExpectationCounts counts{&stats_.predictions, &stats_.surprises};
   with_act_model([&](const ActModel& m, const ActWork& work) {
     // Handed back, it decides afresh every tick: what it learns from the
@@ -136,9 +136,9 @@ coil_status Engine::policy(coil_policy_table* t) const {
                       "coil_policy_get: table->row_capacity is {} but the policy has {} rows",
                       t->row_capacity, rows);
   // The fields appended to the first layout, where struct_size covers them.
-  double* confidence =
-      t->struct_size >= offsetof(coil_policy_table, confidence) + sizeof(double*) ? t->confidence
-                                                                                  : nullptr;
+  double* confidence = t->struct_size >= offsetof(coil_policy_table, confidence) + sizeof(double*)
+                           ? t->confidence
+                           : nullptr;
   Label state[kMaxChannels] = {0};
   Label best[kMaxChannels], second[kMaxChannels];
   for (std::uint32_t row = 0; row < rows; ++row) {

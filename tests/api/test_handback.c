@@ -152,9 +152,9 @@ static void test_handback_learns_online(void** state) {
   assert_int_equal(after.handback_ticks - before.handback_ticks, ticks_back);
   assert_int_equal(after.handbacks - before.handbacks, starts);
   assert_true(starts > 0 && taken[2] > 0);
-  assert_true(after.items > before.items);        /* it learned while handed back */
-  assert_true(after.a_events > before.a_events);  /* from events it segmented then */
-  assert_true(handed[2] < handed[0]);             /* and hands back less for it */
+  assert_true(after.items > before.items);       /* it learned while handed back */
+  assert_true(after.a_events > before.a_events); /* from events it segmented then */
+  assert_true(handed[2] < handed[0]);            /* and hands back less for it */
   free(r.rows);
   assert_ok(h, coil_destroy(h));
 }

@@ -297,9 +297,9 @@ static void test_forged_sections(void** state) {
       model longer = spliced(&m, at_k + bytes_k, 1);
       put_le(longer.data + at_k + 8, bytes_k - kSectionHead + 1, 8);
       reseal(&longer, count);
-      assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL,
-                        k == 0 ? "section \"SCHM\": bytes left over"
-                               : "section \"CONF\": bytes left over");
+      assert_load_fails(
+          longer, NULL, COIL_ERR_BAD_MODEL,
+          k == 0 ? "section \"SCHM\": bytes left over" : "section \"CONF\": bytes left over");
       free(longer.data);
     }
     size_t bytes1 = 0;

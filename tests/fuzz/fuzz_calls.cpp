@@ -210,7 +210,8 @@ void decode_config(Input& in, Setup& s) {
       c.struct_size = COIL_MAX_STRUCT_SIZE + 1;
       break;
     case 20:
-      c.struct_size = offsetof(coil_config, log_user) + sizeof(void*) - 8;  // the first layout's, short
+      c.struct_size =
+          offsetof(coil_config, log_user) + sizeof(void*) - 8;  // the first layout's, short
       break;
     case 21:
       // Valid: the literal MI search, set through the experimental setter.
@@ -531,8 +532,7 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
       it.struct_size = sizeof it;
       FUZZ_REQUIRE(coil_item_find(r.h, d.expected_item_id, &it) == COIL_OK &&
                        it.kind == COIL_ITEM_EXPECTATION,
-                   "%s: expects item %u, not an Expectation item in LTM", call,
-                   d.expected_item_id);
+                   "%s: expects item %u, not an Expectation item in LTM", call, d.expected_item_id);
     }
   }
   if (d.actions == nullptr) return;

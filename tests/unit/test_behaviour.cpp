@@ -2,6 +2,7 @@
 // §V-F): filing and merging M-E items, and choosing among the items whose
 // P-category contains the perceptual state.
 #include <cmath>
+
 #include "behaviour/act.hpp"
 #include "stage_fixtures.hpp"
 
@@ -414,10 +415,10 @@ void test_select_confidence(void**) {
   Channels ch(specs());
   Vals v(ch);
   LtmBox l(ch, 8);
-  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9, 4);     // 0: turn CW, evidence 3.6
-  l.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.5, 2);   // 1: the same action (nearest label), 1.0
-  l.add(true, M, v.fwd, B, v.b_cw, 0, 0, 0.3, 5);    // 2: forward, 1.5
-  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 3); // 3: does not match bearing CW
+  l.add(true, R, v.cw, B, v.b_cw, 0, 0, 0.9, 4);      // 0: turn CW, evidence 3.6
+  l.add(true, R, v.cw75, B, v.b_cw, 0, 0, 0.5, 2);    // 1: the same action (nearest label), 1.0
+  l.add(true, M, v.fwd, B, v.b_cw, 0, 0, 0.3, 5);     // 2: forward, 1.5
+  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 3);  // 3: does not match bearing CW
   auto c = l.select(state(ch, kBCw));
   assert_int_equal(c.item, 0);
   assert_true(std::fabs(c.confidence - ((3.6 + 1.0 + 0.5) / (3.6 + 1.0 + 1.5 + 1.0))) <= 1e-12);
@@ -443,8 +444,8 @@ void test_select_confidence_refined(void**) {
   Value enemy(ch.p());
   enemy.pure(kAff, kEnemy);
   LtmBox l(ch, 4);
-  l.add(true, M, v.fwd, AFF, enemy, 0, 0, 0.9, 2);            // 0: {enemy} -> forward, 1.8
-  l.add(false, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.5, 6); // 1: refines: turn CW, 3.0
+  l.add(true, M, v.fwd, AFF, enemy, 0, 0, 0.9, 2);             // 0: {enemy} -> forward, 1.8
+  l.add(false, R, v.cw, B | AFF, v.b_cw_enemy, 0, 0, 0.5, 6);  // 1: refines: turn CW, 3.0
   auto c = l.select(state(ch, kBCw, kEnemy), true, COIL_CONFLICT_NARROWEST);
   assert_int_equal(c.item, 1);
   assert_true(std::fabs(c.confidence - (3.5 / (3.0 + 1.8 + 1.0))) <= 1e-12);
@@ -460,14 +461,19 @@ void test_predict(void**) {
   Value b_none(ch.p());
   b_none.pure(kB, kBNone);
   LtmBox l(ch, 8);
-  l.add(false, M, v.fwd, B, b_none, 0, 0, 0.9, 5);       // 0: forward -> nothing in view
-  l.add(false, R, v.cw, B, v.b_cw, 0, 0, 0.4, 3);        // 1: turn CW -> item CW (1.2)
-  l.add(false, R, v.cw, B, v.b_ahead, 0, 0, 0.4, 2);     // 2: turn CW -> item ahead (0.8)
-  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 9);     // 3: a Motivation item: no prediction
+  l.add(false, M, v.fwd, B, b_none, 0, 0, 0.9, 5);    // 0: forward -> nothing in view
+  l.add(false, R, v.cw, B, v.b_cw, 0, 0, 0.4, 3);     // 1: turn CW -> item CW (1.2)
+  l.add(false, R, v.cw, B, v.b_ahead, 0, 0, 0.4, 2);  // 2: turn CW -> item ahead (0.8)
+  l.add(true, M, v.fwd, B, v.b_ahead, 0, 0, 0.8, 9);  // 3: a Motivation item: no prediction
   std::vector<Label> item_labels(std::size_t(l.ltm.size()) * ch.a().channel_count);
   item_actions(l.ltm, ch.a(), item_labels.data());
-  const ActModel m{&l.ltm,  &ch.a(), &ch.p(), SelectParams{true, COIL_CONFLICT_NARROWEST},
-                   COIL_NO_MATCH_NONE, item_labels.data(), 0.0};
+  const ActModel m{&l.ltm,
+                   &ch.a(),
+                   &ch.p(),
+                   SelectParams{true, COIL_CONFLICT_NARROWEST},
+                   COIL_NO_MATCH_NONE,
+                   item_labels.data(),
+                   0.0};
   std::vector<double> state(ch.p().dims), next(ch.p().dims), action(ch.a().dims);
   std::vector<std::uint64_t> matched(matched_words(l.ltm.size()));
   const ActWork work{state.data(), matched.data(), action.data(), next.data()};

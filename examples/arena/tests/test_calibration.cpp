@@ -48,8 +48,7 @@ void test_bins_and_brier() {
   CHECK(c.bins[4].n == 1 && c.bins[4].right == 1);
   CHECK(c.bins[9].n == 3 && c.bins[9].right == 2);  // 1.0 goes in the last bin
   CHECK(std::fabs(c.bins[9].confidence_sum - 2.9) < 1e-12);
-  const double brier =
-      (0.05 * 0.05 + 0.05 * 0.05 + 0.95 * 0.95 + 0.0 + 0.55 * 0.55) / 5.0;
+  const double brier = (0.05 * 0.05 + 0.05 * 0.05 + 0.95 * 0.95 + 0.0 + 0.55 * 0.55) / 5.0;
   CHECK(std::fabs(c.brier - brier) < 1e-12);
 }
 
