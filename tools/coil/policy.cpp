@@ -46,6 +46,8 @@ std::vector<PolicyRow> compute_policy(const Model& model) {
   t.runner_up_actions = runner_actions.data();
   t.runner_up_item_id = runner_item.data();
   t.runner_up_mutual_information = runner_mi.data();
+  std::vector<double> confidence(n);
+  t.confidence = confidence.data();
   st = coil_policy_get(model.coil.get(), &t);
   if (st != COIL_OK) fail_with(st, model.coil.get(), model.path);
   std::vector<PolicyRow> rows(n);
@@ -56,6 +58,7 @@ std::vector<PolicyRow> compute_policy(const Model& model) {
     row.outcome = outcome[r];
     row.item_id = item[r];
     row.mutual_information = mi[r];
+    row.confidence = confidence[r];
     row.runner_up_actions.assign(runner_actions.begin() + r * na,
                                  runner_actions.begin() + (r + 1) * na);
     row.runner_up_item_id = runner_item[r];
@@ -144,6 +147,7 @@ void policy_json(JsonWriter& j, const Model& model, const std::vector<PolicyRow>
     j.field("outcome", outcome_name(r.outcome));
     j.field("item", r.item_id);
     j.field("mutual_information", r.mutual_information);
+    j.field("confidence", r.confidence);
     j.key("runner_up").begin_object();
     j.field("item", r.runner_up_item_id);
     j.field("mutual_information", r.runner_up_mutual_information);

@@ -18,6 +18,7 @@ struct PolicyRow {
   std::int32_t outcome = 0;
   std::uint32_t item_id = 0;
   double mutual_information = 0;
+  double confidence = 0;  // coil_policy_table.confidence
   std::vector<double> runner_up_actions;
   std::uint32_t runner_up_item_id = 0;
   double runner_up_mutual_information = 0;
