@@ -263,6 +263,16 @@ static inline void demo_run(coil_t* h, demo_clock* c, uint64_t seed, double seco
   while (demo_now(c) < end) demo_episode(h, c, &rng, (n++ % 3) == 1);
 }
 
+/* About `seconds` of demo_run's demonstration (seeded), as rows. */
+static inline demo_recording demo_record(uint64_t seed, double seconds) {
+  demo_recording r;
+  demo_clock c = demo_start();
+  memset(&r, 0, sizeof r);
+  c.record = &r;
+  demo_run(NULL, &c, seed, seconds);
+  return r;
+}
+
 /* ------------------------------------------------------------------ */
 /* Snapshots of what an instance learned.                              */
 /* ------------------------------------------------------------------ */

@@ -18,15 +18,6 @@
 
 #include "api_support.h"
 
-static demo_recording record_demo(uint64_t seed, double seconds) {
-  demo_recording r;
-  demo_clock c = demo_start();
-  memset(&r, 0, sizeof r);
-  c.record = &r;
-  demo_run(NULL, &c, seed, seconds);
-  return r;
-}
-
 static coil_config config_with_handback(double below) {
   coil_config c;
   assert_ok(NULL, coil_config_init(&c, sizeof c));
@@ -118,7 +109,7 @@ static void test_handback_learns_online(void** state) {
   coil_config config = config_with_handback(below);
   coil_t* h = create_task1(&config, COIL_SCALE_NOMINAL);
   demo_clock clock = demo_start();
-  demo_recording r = record_demo(7, 180.0);
+  demo_recording r = demo_record(7, 180.0);
   uint64_t handed[3] = {0, 0, 0}, taken[3] = {0, 0, 0}, ticks_back = 0, starts = 0;
   int32_t last = COIL_OUTCOME_NONE;
   (void)state;
@@ -166,7 +157,7 @@ static void test_handback_everything_is_observing(void** state) {
   coil_config config = config_with_handback(1.0);
   coil_t* back = create_task1(&config, COIL_SCALE_NOMINAL);
   coil_t* watch = create_task1(NULL, COIL_SCALE_NOMINAL);
-  demo_recording first = record_demo(3, 20.0), then = record_demo(11, 60.0);
+  demo_recording first = demo_record(3, 20.0), then = demo_record(11, 60.0);
   snapshot a, b;
   (void)state;
   for (size_t k = 0; k < first.count; ++k) {

@@ -231,15 +231,6 @@ static void test_channels_are_copied(void** state) {
 /* Determinism and independence.                                       */
 /* ------------------------------------------------------------------ */
 
-static demo_recording record(uint64_t seed, double seconds) {
-  demo_recording r;
-  demo_clock c = demo_start();
-  memset(&r, 0, sizeof r);
-  c.record = &r;
-  demo_run(NULL, &c, seed, seconds);
-  return r;
-}
-
 static void test_determinism(void** state) {
   snapshot s[3];
   (void)state;
@@ -282,7 +273,7 @@ static coil_t* create_task2(void) {
 }
 
 static void test_instances_independent(void** state) {
-  demo_recording ra = record(81, 60.0), rc = record(82, 50.0);
+  demo_recording ra = demo_record(81, 60.0), rc = demo_record(82, 50.0);
   const size_t nb = 700;
   snapshot alone[3], together[3];
   coil_t* h[3];
