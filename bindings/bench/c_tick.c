@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
       check(coil, coil_mode_set(coil, mode));
     }
     double actions[2], t = 1000.0;
-    coil_decision decision = {sizeof decision, 0, 0, 0, 0, actions, 2, 0};
+    coil_decision decision = {
+        .struct_size = sizeof decision, .actions = actions, .actions_capacity = 2};
     for (int r = 0; r < rounds; r++) {
       double start = now_ns();
       for (int i = 0; i < ticks; i++) {

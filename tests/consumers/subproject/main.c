@@ -18,7 +18,7 @@ int main(void) {
   coil_channel_def ch[3];
   coil_t* coil = NULL;
   double t = 0, actions[2], label = 0, target[2] = {1.0, 0.0};
-  coil_view_cone cone = {sizeof cone, 0, 1.0, 0.1, 0.0};
+  coil_view_cone cone = {.struct_size = sizeof cone, .half_angle = 1.0, .ahead_half_angle = 0.1};
   int i, k, b;
   uint32_t c;
   for (i = 0; i < 3; i++) {
@@ -37,8 +37,8 @@ int main(void) {
   }
   if (coil_mode_set(coil, COIL_MODE_ACT) != COIL_OK) return fail(coil, "set_mode");
   for (b = 0; b < 4; b++) {
-    coil_decision d = {sizeof d, 0, 0, 0, 0.0, NULL, 2, 0};
-    d.actions = actions;
+    /* Designated: coil_decision grows at the end (docs/ABI.md). */
+    coil_decision d = {.struct_size = sizeof d, .actions = actions, .actions_capacity = 2};
     if (coil_query(coil, &bearings[b], 1, &d) != COIL_OK) return fail(coil, "query");
     printf("bearing %3g -> rotation %2g, motion %2g\n", bearings[b], actions[0], actions[1]);
   }
