@@ -77,6 +77,21 @@ std::string tail(const char* sentence) {
   return colon ? colon : sentence;
 }
 
+// coil_error_get's sentences are cut at 319 bytes (support/error.hpp,
+// ErrorText::kCapacity - 1).  The stream reader's function name is longer
+// than the buffer reader's, so a sentence that long (a channel name of
+// multi-byte characters quoted whole) is cut earlier in its tail: two
+// readers agree when their tails are the same, or when one was cut and the
+// shorter is a prefix of the longer.
+constexpr std::size_t kSentenceBytes = 319;
+bool same_sentence(const std::string& a, const std::string& b, std::size_t a_cut_at,
+                   std::size_t b_cut_at) {
+  if (a == b) return true;
+  const bool cut = a.size() >= a_cut_at || b.size() >= b_cut_at;
+  const std::size_t n = a.size() < b.size() ? a.size() : b.size();
+  return cut && a.compare(0, n, b, 0, n) == 0;
+}
+
 struct Entry {
   int32_t kind;
   double t;
@@ -261,8 +276,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const coil_status s = coil_recording_reader_open_stream(read_chunks, &chunks, &o, &r);
     const Reading streamed = read_all(r, s);
     coil_recording_reader_close(s == COIL_OK ? r : nullptr);
+    // The tails' lengths at which each reader's sentence was cut.
+    const std::size_t direct_cut = kSentenceBytes - std::strlen("coil_recording_reader_open");
+    const std::size_t streamed_cut =
+        kSentenceBytes - std::strlen("coil_recording_reader_open_stream");
     if (streamed.open != direct.open || streamed.last != direct.last ||
-        streamed.sentence != direct.sentence || !(streamed.entries == direct.entries))
+        !same_sentence(streamed.sentence, direct.sentence, streamed_cut, direct_cut) ||
+        !(streamed.entries == direct.entries))
       broken("the stream and the buffer readers disagree", streamed.last);
   }
   if (heap.held != 0) broken("memory left allocated by a stream reader", 0);
