@@ -335,12 +335,13 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   // --- acting: the imitator alone, then the expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), false);
   const int act_ticks = ticks_for(w.act_seconds, w);
-  if (cfg.learner.config.handback_below > 0) {
-    // Handing back (docs/ARENA.md "Confidence and handing back"): the
-    // imitator acts; while it hands back, an expert steers the bot, and
-    // what it does is pushed on the action channels, as heard while
-    // observing, so the learner learns from it.
-    r.handback = true;
+  {
+    // With handback_below set (docs/ARENA.md "Confidence and handing
+    // back"), while the imitator hands back an expert steers the bot, and
+    // every channel is pushed -- the bot's own motion as the imitator's
+    // sensors label it -- so the learner learns from what the expert does.
+    const bool handback = cfg.learner.config.handback_below > 0;
+    r.handback = handback;
     VialField f2(w);
     Body bot = start;
     Expert1 takeover(tactic, cfg.noise, w, derive_seed(seed, kExpertAct));
@@ -351,10 +352,10 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       const double t = (demo_ticks + k) * sdt;
       dv.clear();
       distractors.sample(t, dv);
-      // The bot's own perception, and its last tick's motion as labels.
-      const Task1Labels l = self.observe1(bot, bot, f2);
       int outcome = 0;
-      Choice c = learner.act_all(t, channels1(l, po, dv), &outcome);
+      const Choice c =
+          handback ? learner.act_all(t, channels1(self.observe1(bot, bot, f2), po, dv), &outcome)
+                   : learner.act(t, perception1(own_perception1(bot, f2, w), po, dv));
       const bool back = outcome == COIL_OUTCOME_HANDED_BACK;
       handed += back ? 1 : 0;
       if (back && k < act_ticks / 3) ++thirds[0];
@@ -362,36 +363,20 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       const Command own = execute(c, 1, w);
       if (record_paths) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
-        const double tp = k * sdt + j * pdt;
-        const Command cmd = back ? takeover.control(tp, bot, f2, p) : own;
+        const Command cmd = back ? takeover.control(k * sdt + j * pdt, bot, f2, p) : own;
         bot.step(cmd, pdt, w);
-        p = f2.update(tp + pdt, bot);
+        p = f2.update(k * sdt + (j + 1) * pdt, bot);
         got += p;
       }
     }
     r.imitator_per_min = w.act_seconds > 0 ? got * 60.0 / (act_ticks * sdt) : 0.0;
-    const int third = act_ticks / 3 > 0 ? act_ticks / 3 : 1;
-    r.handback_share = act_ticks > 0 ? double(handed) / act_ticks : 0.0;
-    r.handback_first_third = double(thirds[0]) / third;
-    r.handback_last_third = double(thirds[1]) / third;
-    r.items_after_acting = learner.stats().items - r.c.stats.items;
-  } else {
-    VialField f2(w);
-    Body bot = start;
-    int got = 0;
-    for (int k = 0; k < act_ticks; ++k) {
-      const double t = (demo_ticks + k) * sdt;
-      dv.clear();
-      distractors.sample(t, dv);
-      Choice c = learner.act(t, perception1(own_perception1(bot, f2, w), po, dv));
-      Command cmd = execute(c, 1, w);
-      if (record_paths) r.c.paths.acting.push_back(bot.pos());
-      for (int j = 0; j < w.physics_substeps; ++j) {
-        bot.step(cmd, pdt, w);
-        got += f2.update(k * sdt + (j + 1) * pdt, bot);
-      }
+    if (handback) {
+      const int third = act_ticks / 3 > 0 ? act_ticks / 3 : 1;
+      r.handback_share = act_ticks > 0 ? double(handed) / act_ticks : 0.0;
+      r.handback_first_third = double(thirds[0]) / third;
+      r.handback_last_third = double(thirds[1]) / third;
+      r.items_after_acting = learner.stats().items - r.c.stats.items;
     }
-    r.imitator_per_min = w.act_seconds > 0 ? got * 60.0 / (act_ticks * sdt) : 0.0;
   }
   {
     VialField f2(w);

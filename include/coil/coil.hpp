@@ -406,6 +406,30 @@ struct Decision {
   std::vector<double> actions;  // one label per action channel, in order
 };
 
+namespace detail {
+// A C decision over d's action storage (one slot per action channel), and
+// the C decision's fields back into d: shared by Engine and Actor.
+inline coil_decision prepare_decision(Decision& d, uint32_t actions) {
+  d.actions.resize(actions);
+  coil_decision raw{};
+  raw.struct_size = static_cast<uint32_t>(sizeof raw);
+  raw.actions = d.actions.empty() ? nullptr : d.actions.data();
+  raw.actions_capacity = static_cast<uint32_t>(d.actions.size());
+  return raw;
+}
+inline void read_decision(const coil_decision& raw, Decision& d) {
+  d.outcome = static_cast<Outcome>(raw.outcome);
+  d.item_id = raw.item_id;
+  d.item_kind = static_cast<ItemKind>(raw.item_kind);
+  d.mutual_information = raw.mutual_information;
+  d.confidence = raw.confidence;
+  d.expected_item_id = raw.expected_item_id;
+  d.surprise = raw.surprise != 0;
+  d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
+                                                           : raw.actions_capacity);
+}
+}  // namespace detail
+
 struct Item {
   uint32_t id = COIL_NO_ITEM;
   ItemKind kind = ItemKind::kMotivation;
@@ -773,25 +797,10 @@ class Engine {
                                                                         : info.prototype_capacity);
     return out;
   }
-  coil_decision prepare(Decision& d) const {
-    d.actions.resize(actions_);
-    coil_decision raw{};
-    raw.struct_size = static_cast<uint32_t>(sizeof raw);
-    raw.actions = d.actions.empty() ? nullptr : d.actions.data();
-    raw.actions_capacity = static_cast<uint32_t>(d.actions.size());
-    return raw;
-  }
+  coil_decision prepare(Decision& d) const { return detail::prepare_decision(d, actions_); }
   Status fill_decision(coil_status s, const coil_decision& raw, Decision& d) const {
     if (s != COIL_OK) return detail::make_error(s, coil_);
-    d.outcome = static_cast<Outcome>(raw.outcome);
-    d.item_id = raw.item_id;
-    d.item_kind = static_cast<ItemKind>(raw.item_kind);
-    d.mutual_information = raw.mutual_information;
-    d.confidence = raw.confidence;
-    d.expected_item_id = raw.expected_item_id;
-    d.surprise = raw.surprise != 0;
-    d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
-                                                             : raw.actions_capacity);
+    detail::read_decision(raw, d);
     return Status();
   }
 
@@ -1014,25 +1023,10 @@ class Actor {
 
  private:
   static Status check(coil_status s) { return detail::check(s, nullptr); }
-  coil_decision prepare(Decision& d) const {
-    d.actions.resize(actions_);
-    coil_decision raw{};
-    raw.struct_size = static_cast<uint32_t>(sizeof raw);
-    raw.actions = d.actions.empty() ? nullptr : d.actions.data();
-    raw.actions_capacity = static_cast<uint32_t>(d.actions.size());
-    return raw;
-  }
+  coil_decision prepare(Decision& d) const { return detail::prepare_decision(d, actions_); }
   static Status fill(coil_status s, const coil_decision& raw, Decision& d) {
     if (s != COIL_OK) return detail::make_error(s, nullptr);
-    d.outcome = static_cast<Outcome>(raw.outcome);
-    d.item_id = raw.item_id;
-    d.item_kind = static_cast<ItemKind>(raw.item_kind);
-    d.mutual_information = raw.mutual_information;
-    d.confidence = raw.confidence;
-    d.expected_item_id = raw.expected_item_id;
-    d.surprise = raw.surprise != 0;
-    d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
-                                                             : raw.actions_capacity);
+    detail::read_decision(raw, d);
     return Status();
   }
 

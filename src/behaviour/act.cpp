@@ -178,7 +178,7 @@ void write_selection(const ActModel& m, std::int32_t outcome, const Selection& s
     out->mutual_information = it.mi;
   }
   if (out->struct_size >= offsetof(coil_decision, confidence) + sizeof(double))
-    out->confidence = sel.item >= 0 ? sel.confidence : 0.0;
+    out->confidence = sel.confidence;  // 0 when no item decided (select_action)
   if (out->struct_size >= offsetof(coil_decision, surprise) + sizeof(std::int32_t)) {
     out->expected_item_id = COIL_NO_ITEM;  // a query has no consequence to predict
     out->surprise = 0;

@@ -157,7 +157,7 @@ coil_status Engine::policy(coil_policy_table* t) const {
             as.slots[k].labels[sel.runner_up >= 0 ? second[k] : as.slots[k].rest_index];
     }
     if (t->outcome) t->outcome[row] = outcome_of(d);
-    if (confidence) confidence[row] = sel.item >= 0 ? sel.confidence : 0.0;
+    if (confidence) confidence[row] = sel.confidence;  // 0 when no item decided
     Item it{};
     if (t->item_id)
       t->item_id[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).id
