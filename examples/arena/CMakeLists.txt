@@ -77,6 +77,19 @@ if(COIL_BUILD_TESTS)
             --set handback_below=0.5)
   set_tests_properties(arena_handback PROPERTIES
     PASS_REGULAR_EXPRESSION "first third [1-9][0-9.]*%, last third 0%\\); items made while acting [1-9]")
+  # Tasks 2 and 3 after a 10 s demonstration (COIL right in 0-7 % of the
+  # classes): the expert takes over, mostly early, and what the instance
+  # learns from it online lifts COIL's % correct after acting.
+  add_test(NAME arena_handback_task2
+    COMMAND coil-arena --task 2 --trials 1 --seed 7 --no-progress --world task2_cap=10
+            --set handback_below=0.5)
+  set_tests_properties(arena_handback_task2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "Total   COIL        0     3     0     0      0%.*first third [4-9][0-9.]*%, last third [0-9.]*%\\); items made while acting [1-9][0-9.]*; COIL's mean correct after acting [2-9][0-9.]*%")
+  add_test(NAME arena_handback_task3
+    COMMAND coil-arena --task 3 --trials 1 --seed 7 --no-progress --world task3_seconds=10
+            --set handback_below=0.5)
+  set_tests_properties(arena_handback_task3 PROPERTIES
+    PASS_REGULAR_EXPRESSION "Total   COIL      3.33%.*first third [4-9][0-9.]*%, last third 0%\\); items made while acting [1-9][0-9.]*; COIL's mean correct after acting [2-9][0-9.]*%")
   # A short run of all three tables.
   add_test(NAME arena_reproduction_all
     COMMAND coil-arena --task all --trials 1 --seed 7 --no-progress --trace)

@@ -226,6 +226,24 @@ struct Weapon {
 
 }  // namespace
 
+Handback HandbackCounter::finish(std::uint64_t items_made) const {
+  Handback h;
+  h.on = true;
+  h.items_made = items_made;
+  const std::size_t n = backs_.size(), third = n / 3;
+  std::size_t handed = 0, first = 0, last = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    handed += backs_[k];
+    if (k < third) first += backs_[k];
+    if (k >= n - third) last += backs_[k];
+  }
+  const double d = third > 0 ? double(third) : 1.0;
+  h.share = n > 0 ? double(handed) / double(n) : 0.0;
+  h.first_third = double(first) / d;
+  h.last_third = double(last) / d;
+  return h;
+}
+
 std::uint64_t trial_seed(std::uint64_t base, int task, Tactic tactic, int index) {
   return derive_seed(base, static_cast<std::uint64_t>(task), static_cast<std::uint64_t>(tactic) + 1,
                      static_cast<std::uint64_t>(index));
@@ -341,13 +359,12 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     // every channel is pushed -- the bot's own motion as the imitator's
     // sensors label it -- so the learner learns from what the expert does.
     const bool handback = cfg.learner.config.handback_below > 0;
-    r.handback = handback;
     VialField f2(w);
     Body bot = start;
     Expert1 takeover(tactic, cfg.noise, w, derive_seed(seed, kExpertAct));
     ExpertObserver self(w, cfg.features);
-    int got = 0, p = 0, handed = 0;
-    int thirds[2] = {0, 0};
+    HandbackCounter backs;
+    int got = 0, p = 0;
     for (int k = 0; k < act_ticks; ++k) {
       const double t = (demo_ticks + k) * sdt;
       dv.clear();
@@ -357,9 +374,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
           handback ? learner.act_all(t, channels1(self.observe1(bot, bot, f2), po, dv), &outcome)
                    : learner.act(t, perception1(own_perception1(bot, f2, w), po, dv));
       const bool back = outcome == COIL_OUTCOME_HANDED_BACK;
-      handed += back ? 1 : 0;
-      if (back && k < act_ticks / 3) ++thirds[0];
-      if (back && k >= act_ticks - act_ticks / 3) ++thirds[1];
+      backs.tick(back);
       const Command own = execute(c, 1, w);
       if (record_paths) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
@@ -369,14 +384,11 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
         got += p;
       }
     }
-    r.imitator_per_min = w.act_seconds > 0 ? got * 60.0 / (act_ticks * sdt) : 0.0;
     if (handback) {
-      const int third = act_ticks / 3 > 0 ? act_ticks / 3 : 1;
-      r.handback_share = act_ticks > 0 ? double(handed) / act_ticks : 0.0;
-      r.handback_first_third = double(thirds[0]) / third;
-      r.handback_last_third = double(thirds[1]) / third;
-      r.items_after_acting = learner.stats().items - r.c.stats.items;
+      r.c.handback = backs.finish(learner.stats().items - r.c.stats.items);
+      r.c.handback.right_after = score_task1_across(learners.coil, contexts).percent;
     }
+    r.imitator_per_min = w.act_seconds > 0 ? got * 60.0 / (act_ticks * sdt) : 0.0;
   }
   {
     VialField f2(w);
@@ -526,36 +538,59 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const int act_ticks = ticks_for(w.act_seconds, w);
   // The imitator alone; `dis` continues the distractors from the
   // demonstration (a copy, so that both learners see the same values).
+  // With handback_below set, the instance that learned hands back, and an
+  // expert steers and fires while it does, every channel pushed (the bot's
+  // own motion and trigger as the imitator's sensors label them) so that
+  // it learns from what the expert does (Task 1's acting loop explains).
   auto act_alone = [&](Learner& who, const PerceptionOptions& p, Distractors dis, Tally& tally,
-                       bool record) {
+                       bool record, bool handback) {
     BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
     if (record) record_bots(f2, r.c.paths.act_targets_start, r.c.paths.act_target_team);
     Body bot = start;
     Weapon g2;
     Rng spread(derive_seed(seed, kShotsImitator));
+    Expert2 takeover(tactic, cfg.noise, w, derive_seed(seed, kExpertAct));
+    ExpertObserver self(w, cfg.features);
+    HandbackCounter backs;
+    bool own_trigger = false, dn = false;
     std::vector<double> dvs;
     int kk = 0;
     for (; kk < act_ticks && f2.enemies_alive() > 0; ++kk) {
       const double t = (demo_ticks + kk) * sdt;
       dvs.clear();
       dis.sample(t, dvs);
-      Choice c = who.act(t, perception2(own_perception2(bot, f2, w), p, dvs));
-      Command cmd = execute(c, 2, w);
+      int outcome = 0;
+      const Choice c =
+          handback ? who.act_all(t, channels2(self.observe2(bot, bot, own_trigger, f2), p, dvs),
+                                 &outcome)
+                   : who.act(t, perception2(own_perception2(bot, f2, w), p, dvs));
+      const bool back = outcome == COIL_OUTCOME_HANDED_BACK;
+      backs.tick(back);
+      const Command own = execute(c, 2, w);
       if (record) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
         const double tp = kk * sdt + j * pdt;
+        const Command cmd = back ? takeover.control(tp, bot, f2, dn) : own;
+        dn = false;
+        own_trigger = cmd.fire;
         bot.step(cmd, pdt, w);
         f2.step(pdt);
         if (g2.pull(tp, cmd.fire, w.fire_rate)) {
-          tally.add(f2.shoot(bot, spread.normal(0.0, w.shot_spread)), f2);
+          const ShotResult s = f2.shoot(bot, spread.normal(0.0, w.shot_spread));
+          tally.add(s, f2);
+          dn = s.downed;
         }
       }
     }
+    if (handback) r.c.handback = backs.finish(who.stats().items - r.c.stats.items);
     return kk * sdt;
   };
   if (plain)
-    act_alone(*plain, co_plain.perception, distractors, r.imitator_act_without_line, false);
-  r.act_seconds_imitator = act_alone(learner, po, distractors, r.imitator_act, record_paths);
+    act_alone(*plain, co_plain.perception, distractors, r.imitator_act_without_line, false, false);
+  r.act_seconds_imitator = act_alone(learner, po, distractors, r.imitator_act, record_paths,
+                                     cfg.learner.config.handback_below > 0);
+  if (r.c.handback.on)
+    r.c.handback.right_after = score_task2_across(learners.coil, contexts).percent;
   {
     BotField f2(w, derive_seed(seed, kBotsAct), start.pos());
     Body bot = start;
@@ -684,22 +719,46 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     Rng spread(derive_seed(seed, kShotsImitator));
     Distractors dis = distractors;  // continues from the demonstration
     std::vector<double> dvs;
+    // With handback_below set, an expert steers and fires while the
+    // imitator hands back, as in Tasks 1 and 2.
+    const bool handback = cfg.learner.config.handback_below > 0;
+    Expert3 takeover(tactic, cfg.noise, w, derive_seed(seed, kExpertAct));
+    ExpertObserver self(w, cfg.features);
+    HandbackCounter backs;
+    bool own_trigger = false, dn = false;
+    int p = 0;
     for (int kk = 0; kk < act_ticks; ++kk) {
       const double t = (demo_ticks + kk) * sdt;
       dvs.clear();
       dis.sample(t, dvs);
-      Choice c = learner.act(t, perception3(own_perception3(bot, v2, f2, w), dvs));
-      Command cmd = execute(c, 3, w);
+      int outcome = 0;
+      const Choice c =
+          handback ? learner.act_all(
+                         t, channels3(self.observe3(bot, bot, own_trigger, v2, f2), dvs), &outcome)
+                   : learner.act(t, perception3(own_perception3(bot, v2, f2, w), dvs));
+      const bool back = outcome == COIL_OUTCOME_HANDED_BACK;
+      backs.tick(back);
+      const Command own = execute(c, 3, w);
       if (record_paths) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
         const double tp = kk * sdt + j * pdt;
+        const Command cmd = back ? takeover.control(tp, bot, v2, f2, p, dn) : own;
+        dn = false;
+        own_trigger = cmd.fire;
         bot.step(cmd, pdt, w);
         f2.step(pdt);
-        r.imitator_vials += v2.update(tp + pdt, bot);
+        p = v2.update(tp + pdt, bot);
+        r.imitator_vials += p;
         if (g2.pull(tp, cmd.fire, w.fire_rate)) {
-          r.imitator_act.add(f2.shoot(bot, spread.normal(0.0, w.shot_spread)), f2);
+          const ShotResult s = f2.shoot(bot, spread.normal(0.0, w.shot_spread));
+          r.imitator_act.add(s, f2);
+          dn = s.downed;
         }
       }
+    }
+    if (handback) {
+      r.c.handback = backs.finish(learner.stats().items - r.c.stats.items);
+      r.c.handback.right_after = score_task3_across(learners.coil, contexts).percent;
     }
   }
   {

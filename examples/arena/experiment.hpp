@@ -47,6 +47,31 @@ struct Paths {
   std::vector<std::vector<double>> ticks;
 };
 
+// With the learner's handback_below set (docs/ARENA.md "Confidence and
+// handing back"): the imitator acts, and the task's expert takes over
+// while it hands back (the acting figures are then the pair's).  The share
+// of acting ticks handed back, in the first and the last third of the
+// acting phase, the items made while acting (from what the instance
+// observed while handed back), and COIL's % correct scored again after
+// acting, as after the demonstration.
+struct Handback {
+  bool on = false;
+  double share = 0, first_third = 0, last_third = 0;
+  std::uint64_t items_made = 0;
+  double right_after = 0;
+};
+
+// Counts the hand-backs of an acting phase, tick by tick; the thirds are
+// of the ticks it ran (Task 2's ends when every enemy is down).
+class HandbackCounter {
+ public:
+  void tick(bool back) { backs_.push_back(back ? 1 : 0); }
+  Handback finish(std::uint64_t items_made) const;
+
+ private:
+  std::vector<unsigned char> backs_;
+};
+
 struct TrialCommon {
   Tactic tactic = Tactic::CW;
   int index = 0;
@@ -69,6 +94,7 @@ struct TrialCommon {
   bool sampled = false;
   bool ties_checked = true;
   int actions = 2;  // action channels (Task 3: 3), for naming the perception channels
+  Handback handback;
   // COIL's scored decisions in the first context: confidence and whether
   // each was right (calibration.hpp).
   std::vector<CalibrationPoint> calibration;
@@ -81,15 +107,7 @@ struct Trial1 {
   std::array<Mean1, kRules> whatif{};
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
-  double imitator_per_min = 0;  // the imitator alone, same world and time
-  // With the learner's handback_below set: the imitator acts, and the
-  // expert takes over while it hands back (imitator_per_min is then the
-  // pair's).  The share of acting ticks handed back, in the first and the
-  // last third of the acting phase, and the items it made while acting
-  // (from what it observed while handed back).
-  bool handback = false;
-  double handback_share = 0, handback_first_third = 0, handback_last_third = 0;
-  std::uint64_t items_after_acting = 0;
+  double imitator_per_min = 0;  // the imitator alone (with hand-backs: the pair), same world
 };
 
 struct Trial2 {

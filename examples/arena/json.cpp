@@ -226,6 +226,16 @@ void trial_identity(JsonWriter& j, const Trial& t) {
   j.field("seed", hex(t.c.seed));
 }
 
+// With handback_below set, a trial's hand-backs (experiment.hpp Handback).
+void handback_fields(JsonWriter& j, const Handback& h) {
+  if (!h.on) return;
+  j.field("handback_share", h.share);
+  j.field("handback_first_third", h.first_third);
+  j.field("handback_last_third", h.last_third);
+  j.field("items_made_acting", static_cast<double>(h.items_made));
+  j.field("correct_after_acting", h.right_after);
+}
+
 void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials) {
   j.begin_object("task1");
   double vi = 0, ve = 0;
@@ -260,12 +270,7 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
     j.field("demo_vials", t.demo_vials);
     j.field("imitator_vials_per_min", t.imitator_per_min);
     j.field("expert_vials_per_min", t.expert_per_min);
-    if (t.handback) {
-      j.field("handback_share", t.handback_share);
-      j.field("handback_first_third", t.handback_first_third);
-      j.field("handback_last_third", t.handback_last_third);
-      j.field("items_made_acting", static_cast<double>(t.items_after_acting));
-    }
+    handback_fields(j, t.c.handback);
     j.end_object();
   }
   j.end_array();
@@ -335,6 +340,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.field("imitator_friend_hits", t.imitator_act.friend_hits);
     j.field("expert_enemies_down", t.expert_act.enemies_down);
     j.field("expert_friend_hits", t.expert_act.friend_hits);
+    handback_fields(j, t.c.handback);
     j.end_object();
   }
   j.end_array();
@@ -390,6 +396,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     j.field("expert_enemies_down", t.expert_act.enemies_down);
     j.field("imitator_friend_hits", t.imitator_act.friend_hits);
     j.field("expert_friend_hits", t.expert_act.friend_hits);
+    handback_fields(j, t.c.handback);
     j.end_object();
   }
   j.end_array();

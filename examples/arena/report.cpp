@@ -83,6 +83,29 @@ void say_if_beats_coil(std::FILE* out, const char* who, const char* what, double
   }
 }
 
+// With handback_below set, the acting phase's hand-backs (experiment.hpp
+// Handback): `what` names the acting figures that are then the pair's.
+template <class Trial>
+void print_handback(std::FILE* out, const std::vector<Trial>& trials, const char* what) {
+  if (trials.empty() || !trials.front().c.handback.on) return;
+  double share = 0, first = 0, last = 0, items = 0, after = 0;
+  for (const Trial& x : trials) {
+    after += x.c.handback.right_after;
+    share += x.c.handback.share;
+    first += x.c.handback.first_third;
+    last += x.c.handback.last_third;
+    items += static_cast<double>(x.c.handback.items_made);
+  }
+  const double n = static_cast<double>(trials.size());
+  std::fprintf(out,
+               "Handing back (handback_below set): the imitator's %s are with the expert "
+               "taking over while handed back; ticks handed back %s%% (first third %s%%, last "
+               "third %s%%); items made while acting %s; COIL's mean correct after acting "
+               "%s%%\n",
+               what, num(100 * share / n).c_str(), num(100 * first / n).c_str(),
+               num(100 * last / n).c_str(), num(items / n).c_str(), num(after / n).c_str());
+}
+
 }  // namespace
 
 std::string num(double v) {
@@ -196,21 +219,7 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
                "expert while demonstrating %s\n",
                "for 60 s", num(vpm_i / n).c_str(), num(vpm_e / n).c_str(),
                num(demo_vials / static_cast<double>(n)).c_str());
-  if (!trials.empty() && trials.front().handback) {
-    double share = 0, first = 0, last = 0, items = 0;
-    for (const Trial1& x : trials) {
-      share += x.handback_share;
-      first += x.handback_first_third;
-      last += x.handback_last_third;
-      items += static_cast<double>(x.items_after_acting);
-    }
-    std::fprintf(out,
-                 "Handing back (handback_below set): the imitator's vials are with the expert "
-                 "taking over while handed back; ticks handed back %s%% (first third %s%%, last "
-                 "third %s%%); items made while acting %s\n",
-                 num(100 * share / n).c_str(), num(100 * first / n).c_str(),
-                 num(100 * last / n).c_str(), num(items / n).c_str());
-  }
+  print_handback(out, trials, "vials");
   say_if_beats_coil(out, "peer", "Task 1: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 1: ", tt.mean, tc.mean, "%");
 }
@@ -315,6 +324,7 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
         num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials,
         num(line_tree).c_str(), tt.trials);
   }
+  print_handback(out, trials, "enemies down and friend hits");
   say_if_beats_coil(out, "peer", "Task 2 in the key states: Good ", tp.g, tc.g, "");
   say_if_beats_coil(out, "peer", "Task 2 in mean % correct: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 2 in the key states: Good ", tt.g, tc.g, "");
@@ -393,6 +403,7 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
                num(ee.enemies_down / dn).c_str(), num(ei.friend_hits / dn).c_str(),
                num(ee.friend_hits / dn).c_str(), num(ei.shots / dn).c_str(),
                num(ee.shots / dn).c_str());
+  print_handback(out, trials, "vials, enemies down and friend hits");
   say_if_beats_coil(out, "peer", "Task 3: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 3: ", tt.mean, tc.mean, "%");
 }
