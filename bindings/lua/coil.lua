@@ -400,7 +400,8 @@ enum {
   COIL_EXPERIMENTAL_KAPPA = 1000,
   COIL_EXPERIMENTAL_MI_SMOOTHING = 1001,
   COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES = 1002,
-  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003
+  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003,
+  COIL_EXPERIMENTAL_RECURRENCE = 1004
 };
 enum {
   COIL_SMOOTHING_GLOBAL = 0,
@@ -410,6 +411,10 @@ enum {
   COIL_PROTOTYPE_SEED = 0,
   COIL_PROTOTYPE_CENTROID = 1,
   COIL_PROTOTYPE_MAJORITY = 2
+};
+enum {
+  COIL_RECURRENCE_STM = 0,
+  COIL_RECURRENCE_EPISODIC = 1
 };
 coil_status coil_config_set_experimental(coil_config* config, int32_t knob, double value);
 coil_status coil_config_get_experimental(const coil_config* config, int32_t knob,
@@ -433,7 +438,7 @@ local GROUPS = {
   { "ITEM", "COIL_ITEM_" }, { "OUTCOME", "COIL_OUTCOME_" }, { "LOG", "COIL_LOG_" },
   { "BEARING", "COIL_BEARING_" }, { "MAX", "COIL_MAX_" },
   { "EXPERIMENTAL", "COIL_EXPERIMENTAL_" }, { "SMOOTHING", "COIL_SMOOTHING_" },
-  { "PROTOTYPE", "COIL_PROTOTYPE_" },
+  { "PROTOTYPE", "COIL_PROTOTYPE_" }, { "RECURRENCE", "COIL_RECURRENCE_" },
 }
 M.constants = {}
 for _, block in ipairs({ CDEF, EXPERIMENTAL_CDEF }) do

@@ -5,8 +5,8 @@
  * included: the knobs, their numbers, their ranges, the functions.  Its
  * symbols are exported (coil_*) but the ABI guard (abi/abi.sh) does not
  * pin them: every function here has "experimental" in its name, which is
- * how abi/experimental.abignore leaves it out of the baseline.  Define COIL_EXPERIMENTAL_API before including this header to
- * say you know that (zstd's ZSTD_STATIC_LINKING_ONLY is the model):
+ * how abi/experimental.abignore leaves it out of the baseline.  Define COIL_EXPERIMENTAL_API before
+ * including this header to say you know that (zstd's ZSTD_STATIC_LINKING_ONLY is the model):
  *
  *     #define COIL_EXPERIMENTAL_API
  *     #include <coil/coil_experimental.h>
@@ -49,7 +49,9 @@ enum {
   COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES = 1002,
   /* Where a new item's A-prototype comes from: COIL_PROTOTYPE_*
    * [COIL_PROTOTYPE_SEED]. */
-  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003
+  COIL_EXPERIMENTAL_ITEM_PROTOTYPE = 1003,
+  /* How recurrence is found: COIL_RECURRENCE_* [COIL_RECURRENCE_STM]. */
+  COIL_EXPERIMENTAL_RECURRENCE = 1004
 };
 
 /* Values of COIL_EXPERIMENTAL_MI_SMOOTHING. */
@@ -67,6 +69,18 @@ enum {
                                   candidates are nearest to               */
 };
 
+/* Values of COIL_EXPERIMENTAL_RECURRENCE (docs/DESIGN.md "Episodic
+ * memory"). */
+enum {
+  COIL_RECURRENCE_STM = 0,     /* a pair recurs when one of the last
+                                  stm_capacity AP-events holds it (the
+                                  paper's STM, within t_a and t_p)        */
+  COIL_RECURRENCE_EPISODIC = 1 /* when any earlier AP-event held it
+                                  exactly: the paper's SVII-B episodic
+                                  memory, stm_capacity x
+                                  max_pairs_per_ap_event distinct pairs
+                                  with counts; t_a and t_p must be 0      */
+};
 /* Set knob `knob` of a config filled by coil_config_init.  An unknown knob
  * or a value outside its range is COIL_ERR_INVALID_ARGUMENT (the config is
  * left as it was).  Thread: any. */

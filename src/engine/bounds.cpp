@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/params.hpp"
 #include "relevance/relevance.hpp"
 
 namespace coil {
@@ -48,8 +49,12 @@ WorkBound tick_work_bound(const coil_config& c, const coil_channel_def* defs, st
       {2 * s * s * dims / 8 + 2 * s * dims, "max_subevents_per_event"},
       // coinciding pairs
       {s * s, "max_subevents_per_event"},
-      // recurrence against every STM entry: values compared, then pairs
-      {stm * (2 * s * q * distance + q * s * s), "stm_capacity"},
+      // recurrence against every STM entry: values compared, then pairs;
+      // or each pair looked up in the episode, and one forgotten for it
+      // (a scan of the episode) when it is full
+      {recurrence_of(c) == COIL_RECURRENCE_EPISODIC ? s * (dims + stm * q)
+                                                    : stm * (2 * s * q * distance + q * s * s),
+       "stm_capacity"},
       // candidates into MTM
       {s * s * (action_dims + perception_dims) / 8, "max_subevents_per_event"},
   };

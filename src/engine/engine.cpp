@@ -61,7 +61,18 @@ bool Engine::carve(Arena& arena, const coil_channel_def* defs, std::uint32_t cou
     (defs[i].kind == COIL_KIND_ACTION ? a_dims : p_dims) += d;
   }
   ok = timeline_.init(arena, config_.timeline_capacity, count) && ok;
-  ok = stm_.init(arena, config_.stm_capacity, config_.max_pairs_per_ap_event, a_dims, p_dims) && ok;
+  // One recurrence memory takes the room; the other is a token one of a
+  // single entry.
+  const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
+  ok = stm_.init(arena, episodic ? 1 : config_.stm_capacity,
+                 episodic ? 1 : config_.max_pairs_per_ap_event, a_dims, p_dims) &&
+       ok;
+  ok = episode_.init(arena,
+                     episodic ? static_cast<std::uint32_t>(std::uint64_t(config_.stm_capacity) *
+                                                           config_.max_pairs_per_ap_event)
+                              : 1,
+                     a_dims, p_dims) &&
+       ok;
   ok = mtm_.init(arena, config_.mtm_capacity, a_dims, p_dims) && ok;
   ok = ltm_.init(arena, config_.ltm_capacity, a_dims, p_dims) && ok;
   ok = relevance_.init(arena, channels_, defs, count, config_.relevance_alpha,

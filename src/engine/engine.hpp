@@ -16,6 +16,7 @@
 #include "model/channels.hpp"
 #include "mutual_information/filter.hpp"
 #include "mutual_information/mtm.hpp"
+#include "recurrence/episode.hpp"
 #include "recurrence/stm.hpp"
 #include "relevance/relevance.hpp"
 #include "segmentation/segmenter.hpp"
@@ -126,7 +127,8 @@ class Engine {
   ChannelSet channels_;
   Timeline timeline_;
   Segmenter segmenter_;
-  Stm stm_;
+  Stm stm_;          // COIL_RECURRENCE_STM (a token one otherwise)
+  Episode episode_;  // COIL_RECURRENCE_EPISODIC (a token one otherwise)
   Mtm mtm_;
   Ltm ltm_;
   Relevance relevance_;

@@ -109,7 +109,11 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, p_limits, tmp,
                               tmp + dims, xp));
     std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped);
-    stm_.find_recurrences(as, ps, rp, xa, xp, triples, nt, scratch_, recurred);
+    const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
+    if (episodic)
+      episode_.find_recurrences(xa, xp, triples, nt, recurred);
+    else
+      stm_.find_recurrences(as, ps, rp, xa, xp, triples, nt, scratch_, recurred);
     for (std::uint32_t i = 0; i < nt; ++i) {
       if (!recurred[i]) continue;
       const Triple& tr = triples[i];
@@ -119,7 +123,10 @@ void Engine::close_a_event(const ClosedAEvent& a) {
       ++stats_.candidates;
       candidates_arrived_ = true;
     }
-    if (stm_.push(xa, xp, triples, nt, &stats_.pairs_dropped)) ++stats_.stm_evicted;
+    if (episodic)
+      stats_.stm_evicted += episode_.push(xa, xp, triples, nt);  // pairs forgotten
+    else if (stm_.push(xa, xp, triples, nt, &stats_.pairs_dropped))
+      ++stats_.stm_evicted;
     ++stats_.ap_events;
   }
   scratch_.release(mark);

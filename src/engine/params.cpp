@@ -25,6 +25,8 @@ constexpr Knob kKnobs[] = {
      1.0, 0.0, 1.0, true},
     {COIL_EXPERIMENTAL_ITEM_PROTOTYPE, "COIL_EXPERIMENTAL_ITEM_PROTOTYPE", COIL_PROTOTYPE_SEED,
      COIL_PROTOTYPE_SEED, COIL_PROTOTYPE_MAJORITY, true},
+    {COIL_EXPERIMENTAL_RECURRENCE, "COIL_EXPERIMENTAL_RECURRENCE", COIL_RECURRENCE_STM,
+     COIL_RECURRENCE_STM, COIL_RECURRENCE_EPISODIC, true},
 };
 constexpr std::int32_t kFirstKnob = 1000;
 constexpr std::size_t kSlots = sizeof(coil_config::experimental) / sizeof(double);
@@ -188,6 +190,24 @@ coil_status read_config(const coil_config* in, Config* out, ErrorText& error, co
       c.experimental[slot_of(*knob_of(COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES))]);
   out->item_prototype = static_cast<std::int32_t>(
       c.experimental[slot_of(*knob_of(COIL_EXPERIMENTAL_ITEM_PROTOTYPE))]);
+  out->recurrence =
+      static_cast<std::int32_t>(c.experimental[slot_of(*knob_of(COIL_EXPERIMENTAL_RECURRENCE))]);
+  if (out->recurrence == COIL_RECURRENCE_EPISODIC) {
+    // The episode matches pairs exactly, and holds stm_capacity x
+    // max_pairs_per_ap_event of them.
+    if (c.t_a != 0.0 || c.t_p != 0.0)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "{}: config->t_a is {} and config->t_p {}, but COIL_EXPERIMENTAL_RECURRENCE "
+                       "is COIL_RECURRENCE_EPISODIC, which matches pairs exactly (set both to 0)",
+                       fn, c.t_a, c.t_p);
+    const std::uint64_t pairs = std::uint64_t(c.stm_capacity) * c.max_pairs_per_ap_event;
+    if (pairs > kMaxEpisodePairs)
+      return error.set(COIL_ERR_INVALID_ARGUMENT,
+                       "{}: config->stm_capacity x config->max_pairs_per_ap_event is {}, the "
+                       "pairs an episode holds with COIL_RECURRENCE_EPISODIC (at most {}: lower "
+                       "stm_capacity)",
+                       fn, pairs, kMaxEpisodePairs);
+  }
   return COIL_OK;
 }
 

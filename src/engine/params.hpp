@@ -19,7 +19,18 @@ struct Config : coil_config {
   std::int32_t mi_smoothing = COIL_SMOOTHING_GLOBAL;
   std::int32_t skip_universal_categories = 1;
   std::int32_t item_prototype = COIL_PROTOTYPE_SEED;
+  std::int32_t recurrence = COIL_RECURRENCE_STM;
 };
+
+// The recurrence knob of a config that read_config has not unpacked
+// (bounds.cpp reads the public struct).
+inline std::int32_t recurrence_of(const coil_config& c) {
+  return static_cast<std::int32_t>(c.experimental[COIL_EXPERIMENTAL_RECURRENCE - 1000]);
+}
+
+// The most pairs an episode holds (COIL_RECURRENCE_EPISODIC): 2^24, 16.7
+// million, a few GB at most.
+constexpr std::uint64_t kMaxEpisodePairs = std::uint64_t(1) << 24;
 
 // The struct_size of the first version of coil_config (1.0.0): every field
 // up to its last, log_user (232 bytes on LP64).

@@ -181,6 +181,8 @@ static void test_experimental_knobs(void** state) {
   assert_true(v == 1.0);
   assert_ok(NULL, coil_config_get_experimental(&c, COIL_EXPERIMENTAL_ITEM_PROTOTYPE, &v));
   assert_true(v == COIL_PROTOTYPE_SEED);
+  assert_ok(NULL, coil_config_get_experimental(&c, COIL_EXPERIMENTAL_RECURRENCE, &v));
+  assert_true(v == COIL_RECURRENCE_STM);
 
   assert_ok(NULL, coil_config_set_experimental(&c, COIL_EXPERIMENTAL_KAPPA, 0.5));
   assert_ok(NULL, coil_config_set_experimental(&c, COIL_EXPERIMENTAL_ITEM_PROTOTYPE,
@@ -211,7 +213,7 @@ static void test_experimental_knobs(void** state) {
                COIL_ERR_NULL_ARGUMENT, "out_value");
   assert_fails(NULL, coil_config_get_experimental(NULL, COIL_EXPERIMENTAL_KAPPA, &v),
                COIL_ERR_NULL_ARGUMENT, "config");
-  assert_fails(NULL, coil_config_get_experimental(&c, 1004, &v), COIL_ERR_INVALID_ARGUMENT, "knob");
+  assert_fails(NULL, coil_config_get_experimental(&c, 1005, &v), COIL_ERR_INVALID_ARGUMENT, "knob");
   c.struct_size = 8;
   assert_fails(NULL, coil_config_set_experimental(&c, COIL_EXPERIMENTAL_KAPPA, 1.0),
                COIL_ERR_STRUCT_SIZE, "config->struct_size");
@@ -426,7 +428,9 @@ static void test_policy_cap(void** state) {
 
 static void test_label_names(void** state) {
   coil_channel_def ch[T1_CHANNELS];
-  char names[3][16] = {"anticlockwise", "none", "clockwise"};
+  /* 87 bytes with their NULs: more than the 64 the estimate rounds to. */
+  char names[3][40] = {"turning anticlockwise, to the left", "not turning at all",
+                       "turning clockwise, to the right"};
   const char* ptrs[3] = {names[0], names[1], names[2]};
   const char* got = "unset";
   coil_t* h = NULL;
@@ -440,9 +444,9 @@ static void test_label_names(void** state) {
   assert_ok(NULL, coil_create(NULL, ch, T1_CHANNELS, &h));
   strcpy(names[2], "changed"); /* the instance holds its own copies */
   assert_ok(h, coil_channel_get_label_name(h, T1_ROTATION, 2, &got));
-  assert_string_equal(got, "clockwise");
+  assert_string_equal(got, "turning clockwise, to the right");
   assert_ok(h, coil_channel_get_label_name(h, T1_ROTATION, 0, &got));
-  assert_string_equal(got, "anticlockwise");
+  assert_string_equal(got, "turning anticlockwise, to the left");
   /* A channel declared without names: NULL. */
   assert_ok(h, coil_channel_get_label_name(h, T1_BEARING, 3, &got));
   assert_null(got);

@@ -247,18 +247,22 @@ static void test_forged_sections(void** state) {
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
   size_t bytes0 = 0, bytes_last = 0, bytes3 = 0;
   const size_t at0 = section_at(&m, 0, &bytes0);
-  /* The 8 required sections of version 1, then the optional CNF2, LRN2. */
+  /* The 8 required sections of version 1, then the optional CNF2, LRN2,
+   * EPIS. */
   const uint32_t required = 8;
   const size_t at_last = section_at(&m, required - 1, &bytes_last);
   const size_t at3 = section_at(&m, 3, &bytes3);
-  size_t bytes_cnf2 = 0, bytes_lrn2 = 0;
+  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0;
   const size_t at_cnf2 = section_at(&m, required, &bytes_cnf2);
   const size_t at_lrn2 = section_at(&m, required + 1, &bytes_lrn2);
+  const size_t at_epis = section_at(&m, required + 2, &bytes_epis);
   (void)state;
-  assert_int_equal(count, 10);
+  assert_int_equal(count, 11);
   assert_memory_equal(m.data + at_cnf2, "CNF2", 4);
   assert_memory_equal(m.data + at_lrn2, "LRN2", 4);
+  assert_memory_equal(m.data + at_epis, "EPIS", 4);
   assert_true(at_lrn2 == at_cnf2 + bytes_cnf2);
+  assert_true(at_epis == at_lrn2 + bytes_lrn2);
   assert_memory_equal(m.data + at0, "SCHM", 4);
   { /* The resealed model itself loads: the forging is sound. */
     model same = spliced(&m, 0, 0);
@@ -275,9 +279,9 @@ static void test_forged_sections(void** state) {
     assert_load_fails(twice, NULL, COIL_ERR_BAD_MODEL, "section \"SCHM\" appears twice");
     free(twice.data);
   }
-  { /* A file from before the optional sections (both left out) loads,
+  { /* A file from before the optional sections (all left out) loads,
      * with their defaults. */
-    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2));
+    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis));
     coil_t* h = NULL;
     coil_stats st;
     reseal(&older, required);
@@ -327,6 +331,11 @@ static void test_forged_sections(void** state) {
     reseal(&longer, count);
     assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"CNF2\": bytes left over");
     free(longer.data);
+    longer = spliced(&m, at_epis + bytes_epis, 1);
+    put_le(longer.data + at_epis + 8, bytes_epis - kSectionHead + 1, 8);
+    reseal(&longer, count);
+    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"EPIS\": bytes left over");
+    free(longer.data);
   }
   { /* The last required section left out. */
     model fewer = spliced(&m, at_last, -(long)bytes_last);
@@ -340,14 +349,14 @@ static void test_forged_sections(void** state) {
   { /* One section fewer counted than there are. */
     model uncounted = spliced(&m, 0, 0);
     reseal(&uncounted, count - 1);
-    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 9 sections");
+    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 10 sections");
     free(uncounted.data);
   }
   { /* The first section's size past the end of the file. */
     model past = spliced(&m, 0, 0);
     put_le(past.data + at0 + 8, past.size, 8);
     reseal(&past, count);
-    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 10 runs past the end");
+    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 11 runs past the end");
     free(past.data);
   }
   { /* A byte more in a state section than its state reads. */

@@ -42,7 +42,7 @@ const GROUPS = {
   ConflictRule: ['COIL_CONFLICT_'], ItemKind: ['COIL_ITEM_'], Outcome: ['COIL_OUTCOME_'],
   LogLevel: ['COIL_LOG_'], Bearing: ['COIL_BEARING_'], Limit: ['COIL_MAX_'],
   Experimental: ['COIL_EXPERIMENTAL_'], Smoothing: ['COIL_SMOOTHING_'], Prototype: ['COIL_PROTOTYPE_'],
-  RecordingEntry: ['COIL_RECORDING_'],
+  Recurrence: ['COIL_RECURRENCE_'], RecordingEntry: ['COIL_RECORDING_'],
 };
 const E = {};
 for (const [name, [prefix, extra]] of Object.entries(GROUPS)) {
@@ -188,7 +188,7 @@ const HIDDEN = new Set(['struct_size', 'allocator', 'log', 'log_user', 'log_leve
 const CONFIG_FIELDS = Object.freeze(decls.stable.structs.coil_config.map(([, n]) => n)
   .filter((n) => !HIDDEN.has(n) && !n.startsWith('reserved')));
 const CONFIG_ENUMS = { no_match_policy: 'NoMatch', mi_measure: 'MiMeasure', conflict_rule: 'ConflictRule' };
-const EXPERIMENTAL_ENUMS = { mi_smoothing: 'Smoothing', item_prototype: 'Prototype' };
+const EXPERIMENTAL_ENUMS = { mi_smoothing: 'Smoothing', item_prototype: 'Prototype', recurrence: 'Recurrence' };
 
 function configBuffer(fields, where) {
   const fn = need();

@@ -40,7 +40,8 @@ from . import _capi
 __all__ = [
     "Action", "Actor", "Bearing", "ChannelInfo", "Coil", "CoilError", "Config", "ConflictRule", "Decision",
     "Experimental", "Item", "ItemKind", "Kind", "Limit", "LogLevel", "MiMeasure", "Mode", "Model",
-    "NO_ITEM", "NoMatch", "Outcome", "Perception", "PolicyRow", "Prototype", "Role", "Scale",
+    "NO_ITEM", "NoMatch", "Outcome", "Perception", "PolicyRow", "Prototype", "Recurrence", "Role",
+    "Scale",
     "Smoothing", "Stats", "Status", "bearing", "load", "motion", "turn", "version",
     "version_string", "wrap_angle",
 ]
@@ -102,6 +103,8 @@ Smoothing = _group("Smoothing", "COIL_SMOOTHING_",
                    "Values of Experimental.MI_SMOOTHING (may change in any release).")
 Prototype = _group("Prototype", "COIL_PROTOTYPE_",
                    "Values of Experimental.ITEM_PROTOTYPE (may change in any release).")
+Recurrence = _group("Recurrence", "COIL_RECURRENCE_",
+                    "Values of Experimental.RECURRENCE (may change in any release).")
 
 
 def _enum(cls, value):
@@ -190,7 +193,8 @@ class Config:
     ENUMS = {"no_match_policy": NoMatch, "mi_measure": MiMeasure, "conflict_rule": ConflictRule}
     BOOLS = ("expectation_fallback",)
     EXPERIMENTAL = tuple(k.name.lower() for k in Experimental)
-    EXPERIMENTAL_ENUMS = {"mi_smoothing": Smoothing, "item_prototype": Prototype}
+    EXPERIMENTAL_ENUMS = {"mi_smoothing": Smoothing, "item_prototype": Prototype,
+                          "recurrence": Recurrence}
 
     def __init__(self, experimental=None, **fields):
         raw = _capi.coil_config()

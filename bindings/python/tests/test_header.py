@@ -221,7 +221,7 @@ class HeaderAgreement(unittest.TestCase):
     def test_experimental_enums(self):
         values = constants(self.experimental)
         groups = [(coil.Experimental, "COIL_EXPERIMENTAL_"), (coil.Smoothing, "COIL_SMOOTHING_"),
-                  (coil.Prototype, "COIL_PROTOTYPE_")]
+                  (coil.Prototype, "COIL_PROTOTYPE_"), (coil.Recurrence, "COIL_RECURRENCE_")]
         seen = set()
         for cls, prefix in groups:
             theirs = {k[len(prefix):]: v for k, v in values.items() if k.startswith(prefix)}
