@@ -34,6 +34,8 @@ const Named kNoMatch[] = {
 const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED},
                              {"centroid", COIL_PROTOTYPE_CENTROID},
                              {"majority", COIL_PROTOTYPE_MAJORITY}};
+const Named kRecurrence[] = {{"stm", COIL_RECURRENCE_STM},
+                             {"episodic", COIL_RECURRENCE_EPISODIC}};
 const Named kScales[] = {{"ordinal", COIL_SCALE_ORDINAL}, {"nominal", COIL_SCALE_NOMINAL}};
 
 struct Field {
@@ -82,6 +84,7 @@ const Field kFields[] = {
     ARENA_KNOB_ENUM(mi_smoothing, COIL_EXPERIMENTAL_MI_SMOOTHING, kSmoothing),
     ARENA_KNOB(skip_universal_categories, COIL_EXPERIMENTAL_SKIP_UNIVERSAL_CATEGORIES),
     ARENA_KNOB_ENUM(item_prototype, COIL_EXPERIMENTAL_ITEM_PROTOTYPE, kPrototypes),
+    ARENA_KNOB_ENUM(recurrence, COIL_EXPERIMENTAL_RECURRENCE, kRecurrence),
 };
 
 #undef ARENA_FIELD
