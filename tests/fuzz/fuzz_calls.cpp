@@ -120,7 +120,15 @@ void decode_config(Input& in, Setup& s) {
   c.max_segments_per_subevent = in.pick(1, 4);
   c.max_span_channels = in.pick(1, 8);
   c.max_a_event_seconds = kSeconds[in.u8() % 8];
-  c.expectation_fallback = in.u8() & 1;
+  const uint8_t fallback = in.u8();
+  c.expectation_fallback = fallback & 1;
+  if (fallback & 2) {  // the episodic memory, which matches exactly
+    FUZZ_EXPECT(
+        nullptr,
+        coil_config_set_experimental(&c, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC),
+        COIL_OK);
+    c.t_a = c.t_p = 0.0;
+  }
   c.no_match_policy = static_cast<int32_t>(in.u8() % 3);
   c.seed = 0x9E3779B97F4A7C15ull * (1u + in.u8());
   c.ltm_capacity = in.pick(1, 80);

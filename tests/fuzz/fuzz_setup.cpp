@@ -151,7 +151,7 @@ void edit_config(Input& in, coil_config& c) {
         break;
       case 20:
         c.experimental[4 + in.u8() % 4] = f64_value(in);
-        break;  // unused slots
+        break;  // the recurrence knob (slot 4) and the unused slots
       case 21:
         c.memory_budget = in.u8() < 128 ? 0 : in.u64() >> (in.u8() % 64);
         break;

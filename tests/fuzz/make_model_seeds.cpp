@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "coil/coil.h"
+#define COIL_EXPERIMENTAL_API  // the episodic memory's seed
+#include "coil/coil_experimental.h"
 
 namespace {
 
@@ -138,6 +140,14 @@ int main(int argc, char** argv) {
   ok = ok && coil_create(&c, t2, 4, &h) == COIL_OK;
   task2(h, 2, 600);
   ok = ok && write(dir, "task2_label_names.coil", h);
+  coil_destroy(h);
+  // The episodic memory (section EPIS), full: it has forgotten pairs.
+  coil_config e = c;
+  e.stm_capacity = 1;  // room for 8 pairs
+  coil_config_set_experimental(&e, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC);
+  ok = ok && coil_create(&e, t2, 4, &h) == COIL_OK;
+  task2(h, 3, 600);
+  ok = ok && write(dir, "task2_episodic.coil", h);
   coil_destroy(h);
   return ok ? 0 : 1;
 }
