@@ -4,6 +4,8 @@
  * well-sealed models whose sections are wrong; and label names kept across
  * a save. */
 #include "api_support.h"
+#define COIL_EXPERIMENTAL_API /* the episodic memory's section */
+#include "coil/coil_experimental.h"
 
 typedef struct model {
   unsigned char* data;
@@ -372,11 +374,87 @@ static void test_forged_sections(void** state) {
   free(m.data);
 }
 
+/* Section EPIS (docs/FORMAT.md) of an episodic Task 2 instance, forged:
+ * the same pair twice, a pair seen in no AP-event, a span naming no
+ * channel, more pairs than room. */
+static void test_forged_episode(void** state) {
+  coil_channel_def ch[4];
+  coil_config c;
+  coil_t* h = NULL;
+  (void)state;
+  task2_channels(ch);
+  assert_ok(NULL, coil_config_init(&c, (uint32_t)sizeof c));
+  c.stm_capacity = 1; /* 32 pairs */
+  assert_ok(NULL, coil_config_set_experimental(&c, COIL_EXPERIMENTAL_RECURRENCE,
+                                               COIL_RECURRENCE_EPISODIC));
+  assert_ok(NULL, coil_create(&c, ch, 4, &h));
+  /* An enemy ahead, fired at; a friend to the side, turned from: twice. */
+  for (int k = 0; k < 120; ++k) {
+    const int phase = (k / 10) % 4;
+    assert_ok(h, coil_channel_push(h, 0, phase == 2 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 1, phase == 0 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 2, phase == 0 ? 2.0 : phase == 2 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 3, phase == 0 ? 0.0 : phase == 2 ? 1.0 : 100.0));
+    assert_ok(h, coil_step(h, k / 10.0, NULL));
+  }
+  model m = save_of(h);
+  assert_ok(h, coil_destroy(h));
+  const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
+  size_t bytes = 0;
+  const size_t at = section_at(&m, count - 1, &bytes);
+  assert_memory_equal(m.data + at, "EPIS", 4);
+  const size_t body = at + kSectionHead;
+  const uint32_t pairs = (uint32_t)get_le(m.data + body, 4);
+  /* Ad = 2 (two ordinal actions), Pd = 4 (nominal affiliation, ordinal
+   * bearing): span, 2 f64, span, 4 f64, u32 count, u64 seen, u64 born. */
+  const size_t entry = 8 + 2 * 8 + 8 + 4 * 8 + 4 + 8 + 8, first = body + 4 + 8 + 8;
+  assert_true(pairs >= 2);
+  assert_int_equal(bytes, kSectionHead + 20 + pairs * entry);
+  {
+    model twice = spliced(&m, 0, 0);
+    memcpy(twice.data + first + entry, twice.data + first, entry);
+    reseal(&twice, count);
+    assert_load_fails(twice, NULL, COIL_ERR_BAD_MODEL, "the same pair twice");
+    free(twice.data);
+  }
+  {
+    model unseen = spliced(&m, 0, 0);
+    put_le(unseen.data + first + entry - 20, 0, 4); /* the first pair's count */
+    reseal(&unseen, count);
+    assert_load_fails(unseen, NULL, COIL_ERR_BAD_MODEL, "was seen in 0 AP-events");
+    free(unseen.data);
+  }
+  {
+    model nowhere = spliced(&m, 0, 0);
+    put_le(nowhere.data + first, 0, 8); /* the first pair's A-span */
+    reseal(&nowhere, count);
+    assert_load_fails(nowhere, NULL, COIL_ERR_BAD_MODEL, "name no channel");
+    free(nowhere.data);
+  }
+  {
+    model more = spliced(&m, 0, 0);
+    put_le(more.data + body, 33, 4);
+    reseal(&more, count);
+    assert_load_fails(more, NULL, COIL_ERR_BAD_MODEL, "more than its capacity 32");
+    free(more.data);
+  }
+  { /* The model itself loads and saves back to the same bytes. */
+    coil_t* back = NULL;
+    assert_ok(NULL, coil_load(m.data, m.size, NULL, &back));
+    model again = save_of(back);
+    assert_int_equal(again.size, m.size);
+    assert_memory_equal(again.data, m.data, (size_t)m.size);
+    free(again.data);
+    assert_ok(back, coil_destroy(back));
+  }
+  free(m.data);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_load_options_refused), cmocka_unit_test(test_schema_first_difference),
       cmocka_unit_test(test_label_names_saved),    cmocka_unit_test(test_bytes_after_the_model),
-      cmocka_unit_test(test_forged_sections),
+      cmocka_unit_test(test_forged_sections),      cmocka_unit_test(test_forged_episode),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
