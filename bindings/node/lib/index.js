@@ -154,7 +154,7 @@ function load(path) {
     try {
       handle = koffi.load(name);
     } catch (e) {
-      errors.push(e.message);
+      errors.push(`${name}: ${e.message}`);  // koffi's message does not name the file
       continue;
     }
     const fn = { ...bind(handle, decls.stable, name), ...bind(handle, decls.experimental, name) };

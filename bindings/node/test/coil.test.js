@@ -388,3 +388,13 @@ test('actors dropped with their models are collected, actors first', async () =>
   await new Promise((resolve) => setTimeout(resolve, 10));
   gc();
 });
+
+test('a library that cannot be loaded is named in the error', () => {
+  // A fresh process: this one has loaded the library already.
+  const { spawnSync } = require('node:child_process');
+  const script = "try { require('..').load('/nonexistent/dir/libcoil.so.1'); } " +
+    'catch (e) { process.stdout.write(e.message); }';
+  const r = spawnSync(process.execPath, ['-e', script], { cwd: __dirname, encoding: 'utf8' });
+  assert.match(r.stdout, /cannot load the libcoil shared library/);
+  assert.match(r.stdout, /\/nonexistent\/dir\/libcoil\.so\.1: /);
+});
