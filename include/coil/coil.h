@@ -343,7 +343,7 @@ typedef struct coil_channel_def {
   int32_t scale;                  /* COIL_SCALE_*                         */
   int32_t snap;                   /* 1: off-label values snap to the
                                      nearest label; 0: they are an error   */
-  double weight;                  /* distance weight, > 0 (1)             */
+  double weight;                  /* distance weight, 1e-100..1e100 (1)   */
 } coil_channel_def;
 
 /* ------------------------------------------------------------------ */

@@ -154,11 +154,12 @@ coil_status ChannelSet::validate(const coil_channel_def* defs, std::uint32_t cou
       return error.set(COIL_ERR_INVALID_ARGUMENT,
                        "{}: channels[{}] (\"{}\").snap is {} (expected 0 or 1)", fn, i, d.name,
                        d.snap);
-    if (!std::isfinite(d.weight) || d.weight <= 0.0)
+    // Bounded both ways, so that a distance (a mean of weighted label
+    // distances) is never infinite and never rounds a difference to 0.
+    if (!(d.weight >= 1e-100 && d.weight <= 1e100))
       return error.set(COIL_ERR_INVALID_ARGUMENT,
-                       "{}: channels[{}] (\"{}\").weight is {} (expected a finite "
-                       "number > 0)",
-                       fn, i, d.name, d.weight);
+                       "{}: channels[{}] (\"{}\").weight is {} (expected 1e-100..1e100)", fn, i,
+                       d.name, d.weight);
     (action ? actions : perceptions) += 1;
   }
   if (actions == 0)

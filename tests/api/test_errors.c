@@ -552,7 +552,9 @@ static void test_bad_channels(void** state) {
     }
   }
   {
-    const double bad_weights[] = {0.0, -1.0, -0.0, NAN, INFINITY, -INFINITY};
+    /* Past 1e100, two channels' weighted distances summed overflowed to
+     * infinity. */
+    const double bad_weights[] = {0.0, -1.0, -0.0, NAN, INFINITY, -INFINITY, 1e-101, 2e100, 1e308};
     for (size_t i = 0; i < sizeof bad_weights / sizeof bad_weights[0]; ++i) {
       task1_channels(ch, COIL_SCALE_NOMINAL);
       ch[1].weight = bad_weights[i];
