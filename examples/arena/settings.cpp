@@ -34,8 +34,7 @@ const Named kNoMatch[] = {
 const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED},
                              {"centroid", COIL_PROTOTYPE_CENTROID},
                              {"majority", COIL_PROTOTYPE_MAJORITY}};
-const Named kRecurrence[] = {{"stm", COIL_RECURRENCE_STM},
-                             {"episodic", COIL_RECURRENCE_EPISODIC}};
+const Named kRecurrence[] = {{"stm", COIL_RECURRENCE_STM}, {"episodic", COIL_RECURRENCE_EPISODIC}};
 const Named kScales[] = {{"ordinal", COIL_SCALE_ORDINAL}, {"nominal", COIL_SCALE_NOMINAL}};
 
 struct Field {
