@@ -114,7 +114,7 @@ coil_status schema_check(const Engine& e, const Parser& p, ErrorText& err, const
       field = "label count";
     else if (std::memcmp(w.labels, h.labels, sizeof(double) * h.label_count) != 0)
       field = "labels";
-    else if (std::memcmp(&w.rest, &h.rest, sizeof(double)) != 0)
+    else if (!(w.rest == h.rest))  // as coil_create finds it among the labels: -0 is 0
       field = "rest";
     else if (h.kind == COIL_KIND_PERCEPTION && w.role != h.role)
       field = "role";

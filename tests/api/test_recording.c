@@ -876,6 +876,32 @@ static void test_replay_task2_bit_identical(void** state) {
   sink_free(&s);
 }
 
+/* A channel whose labels hold -0 and whose rest is written 0: the instance
+ * made from the reader's channels takes -0 as its rest (0 == -0), and a
+ * replay into it is no schema mismatch (fuzz_recording found it). */
+static void test_replay_rest_minus_zero(void** state) {
+  static const char kText[] =
+      "coil-recording 1\nchannels 2\n"
+      "channel \"rotation\" kind action role event scale ordinal snap 0 weight 1 rest 0 "
+      "labels 3\nlabel -0\nlabel 5\nlabel 1\n"
+      "channel \"bearing\" kind perception role event scale nominal snap 0 weight 1 rest 1 "
+      "labels 2\nlabel 1\nlabel 2\n"
+      "ticks\n0 5 1\n0.1 -0 2\nend\n";
+  coil_channel_def ch[2];
+  coil_t* h = NULL;
+  (void)state;
+  coil_recording_reader* r = open_text(kText);
+  for (uint32_t i = 0; i < 2; ++i) {
+    assert_ok(NULL, coil_channel_def_init(&ch[i], (uint32_t)sizeof ch[i]));
+    assert_ok(NULL, coil_recording_reader_get_channel(r, i, &ch[i]));
+  }
+  assert_ok(NULL, coil_create(NULL, ch, 2, &h));
+  assert_ok(h, coil_recording_replay(h, r));
+  assert_int_equal(stats_of(h).ticks, 2);
+  coil_recording_reader_close(r);
+  assert_ok(h, coil_destroy(h));
+}
+
 static void test_replay_refusals(void** state) {
   (void)state;
   coil_t* h = create_task(1);
@@ -961,6 +987,7 @@ int main(void) {
       cmocka_unit_test(test_replay_task1_bit_identical),
       cmocka_unit_test(test_replay_task2),
       cmocka_unit_test(test_replay_task2_bit_identical),
+      cmocka_unit_test(test_replay_rest_minus_zero),
       cmocka_unit_test(test_replay_refusals),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
