@@ -67,10 +67,7 @@ bool Engine::carve(Arena& arena, const coil_channel_def* defs, std::uint32_t cou
   ok = stm_.init(arena, episodic ? 1 : config_.stm_capacity,
                  episodic ? 1 : config_.max_pairs_per_ap_event, a_dims, p_dims) &&
        ok;
-  ok = episode_.init(arena,
-                     episodic ? static_cast<std::uint32_t>(std::uint64_t(config_.stm_capacity) *
-                                                           config_.max_pairs_per_ap_event)
-                              : 1,
+  ok = episode_.init(arena, episodic ? static_cast<std::uint32_t>(episode_pairs(config_)) : 1,
                      a_dims, p_dims) &&
        ok;
   ok = mtm_.init(arena, config_.mtm_capacity, a_dims, p_dims) && ok;

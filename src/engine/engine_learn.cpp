@@ -101,6 +101,7 @@ void Engine::close_a_event(const ClosedAEvent& a) {
                                           splitting & channels_.event_role_mask());
   if (np > 0) p_limits.max_occurrences = s / np;
   const RecurrenceParams rp{config_.t_a, config_.t_p};
+  const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
   for (std::uint32_t e = 0; e < np; ++e) {
     const PEventRange& pe = p_events[e];
     std::uint32_t n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq,
@@ -109,7 +110,6 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, p_limits, tmp,
                               tmp + dims, xp));
     std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped);
-    const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
     if (episodic)
       episode_.find_recurrences(xa, xp, triples, nt, recurred);
     else

@@ -200,7 +200,7 @@ coil_status read_config(const coil_config* in, Config* out, ErrorText& error, co
                        "{}: config->t_a is {} and config->t_p {}, but COIL_EXPERIMENTAL_RECURRENCE "
                        "is COIL_RECURRENCE_EPISODIC, which matches pairs exactly (set both to 0)",
                        fn, c.t_a, c.t_p);
-    const std::uint64_t pairs = std::uint64_t(c.stm_capacity) * c.max_pairs_per_ap_event;
+    const std::uint64_t pairs = episode_pairs(c);
     if (pairs > kMaxEpisodePairs)
       return error.set(COIL_ERR_INVALID_ARGUMENT,
                        "{}: config->stm_capacity x config->max_pairs_per_ap_event is {}, the "

@@ -28,6 +28,11 @@ inline std::int32_t recurrence_of(const coil_config& c) {
   return static_cast<std::int32_t>(c.experimental[COIL_EXPERIMENTAL_RECURRENCE - 1000]);
 }
 
+// The pairs an episode holds: the room STM would take.
+inline std::uint64_t episode_pairs(const coil_config& c) {
+  return std::uint64_t(c.stm_capacity) * c.max_pairs_per_ap_event;
+}
+
 // The most pairs an episode holds (COIL_RECURRENCE_EPISODIC): 2^24, 16.7
 // million, a few GB at most.
 constexpr std::uint64_t kMaxEpisodePairs = std::uint64_t(1) << 24;
