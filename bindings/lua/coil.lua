@@ -419,6 +419,18 @@ enum {
 coil_status coil_config_set_experimental(coil_config* config, int32_t knob, double value);
 coil_status coil_config_get_experimental(const coil_config* config, int32_t knob,
                                                   double* out_value);
+typedef struct coil_experimental_candidate {
+  uint32_t struct_size;
+  int32_t kind;
+  uint64_t a_span;
+  uint64_t p_span;
+  double* labels;
+  uint32_t label_capacity;
+  uint32_t label_count;
+} coil_experimental_candidate;
+coil_status coil_experimental_candidate_count(const coil_t* coil, uint32_t* out_count);
+coil_status coil_experimental_candidate_get(const coil_t* coil, uint32_t index,
+                                                     coil_experimental_candidate* out);
 ]==]
 -- END GENERATED DECLARATIONS
 

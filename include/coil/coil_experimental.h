@@ -89,6 +89,33 @@ COIL_API coil_status coil_config_set_experimental(coil_config* config, int32_t k
 COIL_API coil_status coil_config_get_experimental(const coil_config* config, int32_t knob,
                                                   double* out_value);
 
+/* One M-E candidate of mid-term memory in symbolic form (docs/API.md
+ * "Candidates"): on each channel of its spans, the declared label nearest
+ * its prototype (the mean label of an ordinal channel, the most frequent
+ * label of a nominal one); NaN outside them.  `labels` is the caller's
+ * buffer with one double per channel (declaration order).  The paper's
+ * SVII-A decision tree learns from these (the arena's "cand" row). */
+typedef struct coil_experimental_candidate {
+  uint32_t struct_size;
+  int32_t kind;    /* COIL_ITEM_MOTIVATION (the perception started first)
+                      or COIL_ITEM_EXPECTATION (the action did)           */
+  uint64_t a_span; /* bit i set: channel i is in the A-span              */
+  uint64_t p_span; /* bit i set: channel i is in the P-span              */
+  double* labels;
+  uint32_t label_capacity;
+  uint32_t label_count;
+} coil_experimental_candidate;
+/* The candidates mid-term memory holds now (at most mtm_capacity; the
+ * newest last, so that after a step the coil_stats.candidates made since
+ * the last call are the last ones, when no more than this).  Thread:
+ * instance. */
+COIL_API coil_status coil_experimental_candidate_count(const coil_t* coil, uint32_t* out_count);
+/* Candidate `index`, 0 the oldest.  An index past the count is
+ * COIL_ERR_OUT_OF_RANGE; out->labels too small for the channels,
+ * COIL_ERR_BUFFER_TOO_SMALL (nothing written).  Thread: instance. */
+COIL_API coil_status coil_experimental_candidate_get(const coil_t* coil, uint32_t index,
+                                                     coil_experimental_candidate* out);
+
 /* COIL_CDEF_END (experimental) */
 
 #ifdef __cplusplus

@@ -48,6 +48,7 @@ constexpr std::uint32_t kDecisionV1 = COIL_V1_SIZE(coil_decision, action_count);
 constexpr std::uint32_t kPolicyV1 = COIL_V1_SIZE(coil_policy_table, runner_up_mutual_information);
 constexpr std::uint32_t kItemInfoV1 = COIL_V1_SIZE(coil_item_info, prototype_count);
 constexpr std::uint32_t kStatsV1 = COIL_V1_SIZE(coil_stats, clock_resets);
+constexpr std::uint32_t kCandidateV1 = COIL_V1_SIZE(coil_experimental_candidate, label_count);
 
 // The same for an init function's struct_size argument (the struct is
 // being written, so there is no tail to read).
@@ -209,6 +210,25 @@ coil_status check_item_out(const Engine& e, const coil_item_info* out, const cha
     return s;
   return check_out_array(err, fn, out->prototype, out->prototype_capacity, e.channels().count(),
                          "out->prototype", "channels");
+}
+
+// Writes one MTM candidate, symbolically, into the caller's struct.
+void write_candidate(const Engine& e, const coil::CandidateRef& c,
+                     coil_experimental_candidate* out) {
+  const coil::ChannelSet& ch = e.channels();
+  out->kind = c.perception_first ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
+  out->a_span = out->p_span = 0;
+  for (std::uint32_t g = 0; g < ch.count(); ++g) {
+    const coil::Channel& k = ch.at(g);
+    const bool action = k.kind == COIL_KIND_ACTION;
+    const bool in = (((action ? c.a_span : c.p_span) >> k.side_index) & 1) != 0;
+    if (in) (action ? out->a_span : out->p_span) |= std::uint64_t(1) << g;
+    const coil::SideSpace& side = ch.side(k.kind);
+    out->labels[g] =
+        in ? side.slots[k.side_index].labels[side.nearest_label(k.side_index, action ? c.a : c.p)]
+           : std::nan("");
+  }
+  out->label_count = ch.count();
 }
 
 }  // namespace
@@ -584,6 +604,39 @@ COIL_API coil_status coil_item_find(const coil_t* h, uint32_t id, coil_item_info
                            "not reused)",
                            fn, id, e.ltm().size());
     return write_item(e, e.ltm().at(static_cast<std::uint32_t>(index)), out);
+  });
+}
+
+COIL_API coil_status coil_experimental_candidate_count(const coil_t* h, uint32_t* out_count) {
+  constexpr const char* fn = "coil_experimental_candidate_count";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    if (out_count == nullptr)
+      return e.error().set(COIL_ERR_NULL_ARGUMENT, "{}: out_count is NULL", fn);
+    *out_count = e.mtm().size();
+    return COIL_OK;
+  });
+}
+
+COIL_API coil_status coil_experimental_candidate_get(const coil_t* h, uint32_t index,
+                                                     coil_experimental_candidate* out) {
+  constexpr const char* fn = "coil_experimental_candidate_get";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    ErrorText& err = e.error();
+    if (out == nullptr) return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out is NULL", fn);
+    if (coil_status s = check_struct_size(out, out->struct_size, kCandidateV1,
+                                          sizeof(coil_experimental_candidate), "out->",
+                                          "coil_experimental_candidate", err, fn))
+      return s;
+    if (out->labels == nullptr)
+      return err.set(COIL_ERR_NULL_ARGUMENT, "{}: out->labels is NULL", fn);
+    if (coil_status s = check_out_array(err, fn, out->labels, out->label_capacity,
+                                        e.channels().count(), "out->labels", "channels"))
+      return s;
+    if (index >= e.mtm().size())
+      return err.set(COIL_ERR_OUT_OF_RANGE, "{}: index is {} but MTM holds {} candidates", fn,
+                     index, e.mtm().size());
+    write_candidate(e, e.mtm().at(index), out);
+    return COIL_OK;
   });
 }
 

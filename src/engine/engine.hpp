@@ -60,6 +60,7 @@ class Engine {
   coil_status policy(coil_policy_table* table) const;
 
   const Ltm& ltm() const { return ltm_; }
+  const Mtm& mtm() const { return mtm_; }
   // The perception channels decisions may depend on (relevance gate; until
   // one clears the bar, the collected ones: Relevance::usable()).
   Span relevant_perceptions() const { return relevance_.usable(); }

@@ -814,7 +814,17 @@ module.exports = {
   },
   "typedefs": {},
   "opaque": [],
-  "structs": {},
+  "structs": {
+   "coil_experimental_candidate": [
+    ["uint32_t", "struct_size"],
+    ["int32_t", "kind"],
+    ["uint64_t", "a_span"],
+    ["uint64_t", "p_span"],
+    ["double*", "labels"],
+    ["uint32_t", "label_capacity"],
+    ["uint32_t", "label_count"]
+   ]
+  },
   "callbacks": {},
   "functions": {
    "coil_config_set_experimental": {
@@ -831,6 +841,21 @@ module.exports = {
      ["const coil_config*", "config"],
      ["int32_t", "knob"],
      ["double*", "out_value"]
+    ]
+   },
+   "coil_experimental_candidate_count": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["uint32_t*", "out_count"]
+    ]
+   },
+   "coil_experimental_candidate_get": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["uint32_t", "index"],
+     ["coil_experimental_candidate*", "out"]
     ]
    }
   }
