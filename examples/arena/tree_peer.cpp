@@ -22,11 +22,13 @@ double normal_upper_quantile(double p) {
   return 0.5 * (lo + hi);
 }
 
-double entropy(const std::map<std::vector<double>, long>& counts, long n) {
+using Counts = std::map<std::vector<double>, double>;
+
+double entropy(const Counts& counts, double n) {
   double h = 0.0;
   for (const auto& kv : counts) {
     if (kv.second <= 0) continue;
-    const double p = double(kv.second) / double(n);
+    const double p = kv.second / n;
     h -= p * std::log2(p);
   }
   return h;
@@ -37,10 +39,10 @@ double entropy(const std::map<std::vector<double>, long>& counts, long n) {
 struct Majority {
   const std::vector<double>* best = nullptr;
   const std::vector<double>* second = nullptr;
-  long best_n = -1, second_n = -1;
+  double best_n = -1, second_n = -1;
 };
 
-Majority majority(const std::map<std::vector<double>, long>& counts) {
+Majority majority(const Counts& counts) {
   Majority m;
   for (const auto& [action, n] : counts) {
     if (n > m.best_n) {
@@ -56,8 +58,8 @@ Majority majority(const std::map<std::vector<double>, long>& counts) {
   return m;
 }
 
-long total(const std::map<std::vector<double>, long>& counts) {
-  long n = 0;
+double total(const Counts& counts) {
+  double n = 0;
   for (const auto& kv : counts) n += kv.second;
   return n;
 }
@@ -80,31 +82,33 @@ double pessimistic_extra_errors(double n, double e, double cf) {
   return r * n - e;
 }
 
-void TreeCloner::record(const std::vector<double>& perception, const std::vector<double>& actions) {
+void TreeCloner::record(const std::vector<double>& perception, const std::vector<double>& actions,
+                        double weight) {
   x_.push_back(perception);
   y_.push_back(actions);
+  w_.push_back(weight);
 }
 
 void TreeCloner::fit(bool prune_tree) {
   nodes_.clear();
   if (x_.empty()) return;
-  std::vector<std::size_t> rows(x_.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = i;
+  std::vector<Row> rows(x_.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) rows[i] = {i, w_[i]};
   std::vector<bool> used(x_[0].size(), false);
   grow(rows, used);
   if (prune_tree) prune(0);
 }
 
-int TreeCloner::grow(const std::vector<std::size_t>& rows, std::vector<bool>& used) {
+int TreeCloner::grow(const std::vector<Row>& rows, std::vector<bool>& used) {
   const int index = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
-  for (std::size_t r : rows) ++nodes_[std::size_t(index)].counts[y_[r]];
-  const auto counts = nodes_[std::size_t(index)].counts;
-  const long n = static_cast<long>(rows.size());
+  for (const Row& r : rows) nodes_[std::size_t(index)].counts[y_[r.at]] += r.weight;
+  const Counts counts = nodes_[std::size_t(index)].counts;
+  const double n = total(counts);
   if (counts.size() < 2 || n < 2 * kMinTicksPerBranch) return index;
-  const double h = entropy(counts, n);
 
-  // Candidate splits: each unused channel, by its labels at this node.
+  // Candidate splits: each unused channel, by its labels at this node
+  // among the cases that know it.
   struct Candidate {
     int channel;
     double gain, ratio;
@@ -112,20 +116,28 @@ int TreeCloner::grow(const std::vector<std::size_t>& rows, std::vector<bool>& us
   std::vector<Candidate> candidates;
   for (std::size_t c = 0; c < used.size(); ++c) {
     if (used[c]) continue;
-    std::map<double, std::map<std::vector<double>, long>> by_label;
-    for (std::size_t r : rows) ++by_label[x_[r][c]][y_[r]];
+    std::map<double, Counts> by_label;
+    Counts known;
+    for (const Row& r : rows) {
+      const double v = x_[r.at][c];
+      if (std::isnan(v)) continue;
+      by_label[v][y_[r.at]] += r.weight;
+      known[y_[r.at]] += r.weight;
+    }
     if (by_label.size() < 2) continue;
+    const double k = total(known);
     int big_branches = 0;
     double rest = 0.0, split_info = 0.0;
     for (const auto& [label, sub] : by_label) {
-      const long m = total(sub);
+      const double m = total(sub);
       big_branches += m >= kMinTicksPerBranch;
-      const double w = double(m) / double(n);
-      rest += w * entropy(sub, m);
+      rest += m / k * entropy(sub, m);
+      const double w = m / n;
       split_info -= w * std::log2(w);
     }
+    if (k < n) split_info -= (n - k) / n * std::log2((n - k) / n);  // the unknown "branch"
     if (big_branches < 2) continue;
-    const double gain = h - rest;
+    const double gain = k / n * (entropy(known, k) - rest);
     if (!(gain > 1e-12) || !(split_info > 0.0)) continue;
     candidates.push_back({static_cast<int>(c), gain, gain / split_info});
   }
@@ -138,16 +150,29 @@ int TreeCloner::grow(const std::vector<std::size_t>& rows, std::vector<bool>& us
     if (k.gain + 1e-12 < mean_gain) continue;
     if (best == nullptr || k.ratio > best->ratio) best = &k;
   }
-  const int channel = best->channel;
-  std::map<double, std::vector<std::size_t>> parts;
-  for (std::size_t r : rows) parts[x_[r][std::size_t(channel)]].push_back(r);
-  nodes_[std::size_t(index)].channel = channel;
-  used[std::size_t(channel)] = true;
+  const std::size_t channel = std::size_t(best->channel);
+  std::map<double, std::vector<Row>> parts;
+  std::map<double, double> part_weight;
+  double known_weight = 0.0;
+  for (const Row& r : rows) {
+    const double v = x_[r.at][channel];
+    if (std::isnan(v)) continue;
+    parts[v].push_back(r);
+    part_weight[v] += r.weight;
+    known_weight += r.weight;
+  }
+  for (const Row& r : rows) {  // an unknown value goes down every branch
+    if (!std::isnan(x_[r.at][channel])) continue;
+    for (auto& [label, sub] : parts)
+      sub.push_back({r.at, r.weight * part_weight[label] / known_weight});
+  }
+  nodes_[std::size_t(index)].channel = best->channel;
+  used[channel] = true;
   for (const auto& [label, sub] : parts) {
     const int child = grow(sub, used);
     nodes_[std::size_t(index)].child[label] = child;
   }
-  used[std::size_t(channel)] = false;
+  used[channel] = false;
   return index;
 }
 

@@ -12,6 +12,15 @@
 // alone); no split leaves fewer than two branches with two ticks each;
 // then pessimistic (subtree-replacement) pruning at confidence 0.25.  A
 // label a split never saw is decided by that node's majority.
+//
+// Cases may carry weights and unknown values (NaN), handled as C4.5 does:
+// a split's gain is computed on the cases that know the channel and
+// scaled by their share of the weight, its split information counts the
+// unknown ones as one more branch, and an unknown case goes down every
+// branch with its weight shared in proportion to the known weight there.
+// The per-tick tree has neither; the SVII-A tree on symbolic candidates
+// (candidate_peer.hpp) has both: a candidate says nothing of a channel
+// outside its P-span.
 #pragma once
 
 #include <cstddef>
@@ -24,7 +33,9 @@ namespace arena {
 
 class TreeCloner {
  public:
-  void record(const std::vector<double>& perception, const std::vector<double>& actions);
+  // One case: NaN in `perception` is an unknown value.
+  void record(const std::vector<double>& perception, const std::vector<double>& actions,
+              double weight = 1.0);
   // Grows and (unless told not to, for the tests) prunes the tree on
   // everything recorded; call before decide.
   void fit(bool prune_tree = true);
@@ -41,15 +52,20 @@ class TreeCloner {
   struct Node {
     int channel = -1;                            // -1: a leaf
     std::map<double, int> child;                 // label -> node index
-    std::map<std::vector<double>, long> counts;  // action vector -> ticks here
+    std::map<std::vector<double>, double> counts;  // action vector -> weight here
   };
-  int grow(const std::vector<std::size_t>& rows, std::vector<bool>& used);
+  struct Row {
+    std::size_t at;  // index of the case
+    double weight;   // its weight at this node
+  };
+  int grow(const std::vector<Row>& rows, std::vector<bool>& used);
   // Estimated errors of the subtree at `node` (pruning it where a leaf
   // would do no worse).
   double prune(int node);
 
   std::vector<std::vector<double>> x_;
   std::vector<std::vector<double>> y_;
+  std::vector<double> w_;
   std::vector<Node> nodes_;
 };
 

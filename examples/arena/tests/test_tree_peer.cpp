@@ -1,7 +1,7 @@
 // The tree peer (tree_peer.hpp): C4.5's pessimistic error estimate against
 // hand-computed values, a tree that splits only on the channel the action
 // depends on and generalises to unseen combinations of the others, pruning
-// of splits on noise, unseen labels and ties.
+// of splits on noise, unseen labels and ties, unknown values and weights.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -112,6 +112,38 @@ void test_unseen_label_and_ties() {
   CHECK(d.runner_up.actions == std::vector<double>{1.0});
 }
 
+// Unknown values (NaN) and weights, as C4.5 handles them.  Six cases say
+// action A (1) at c0 = 0, six say B (-1) at c0 = 1, neither knows c1;
+// four know only c1 = 0, with A.  c1 cannot split (one known label), so
+// c0 does, and the four go down both branches with half their weight
+// each: c0 = 0 holds A 6 + 2, c0 = 1 holds B 6 against A 2.  Weighted 5
+// each, they bring A 10 to c0 = 1, which then outweighs B's 6.
+void test_unknown_values_and_weights() {
+  const double nan = std::nan("");
+  auto grow = [&](double weight) {
+    TreeCloner t;
+    for (int k = 0; k < 6; ++k) {
+      t.record({0.0, nan}, {1.0});
+      t.record({1.0, nan}, {-1.0});
+    }
+    for (int k = 0; k < 4; ++k) t.record({nan, 0.0}, {1.0}, weight);
+    t.fit(false);
+    return t;
+  };
+  const TreeCloner even = grow(1.0);
+  CHECK(even.split_channels() == std::vector<int>{0});
+  CHECK(even.leaves() == 2);
+  CHECK(even.decide({0.0, 0.0}).best.actions == std::vector<double>{1.0});
+  const StateDecision b = even.decide({1.0, 0.0});
+  CHECK(b.best.actions == std::vector<double>{-1.0} && !b.tie);
+  const TreeCloner heavy = grow(5.0);
+  CHECK(heavy.split_channels() == std::vector<int>{0});
+  CHECK(heavy.decide({1.0, 0.0}).best.actions == std::vector<double>{1.0});
+  // Weight 1.5 brings A 3 to c0 = 1 against B's 6; weight 3, A 6: a tie.
+  CHECK(grow(1.5).decide({1.0, 0.0}).best.actions == std::vector<double>{-1.0});
+  CHECK(grow(3.0).decide({1.0, 0.0}).tie);
+}
+
 }  // namespace
 
 int main() {
@@ -119,5 +151,6 @@ int main() {
   test_splits_only_on_the_relevant_channel();
   test_pruning_removes_splits_on_noise();
   test_unseen_label_and_ties();
+  test_unknown_values_and_weights();
   return checks_exit_status("tree peer");
 }
