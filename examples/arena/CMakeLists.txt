@@ -4,7 +4,7 @@
 
 # The simulation, the expert, the scorer and the peer: no libcoil calls.
 add_library(coil_arena_sim STATIC
-  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp scoring_across.cpp peer.cpp tree_peer.cpp svg.cpp
+  world.cpp task1.cpp task2.cpp expert.cpp scoring.cpp scoring_across.cpp peer.cpp tree_peer.cpp candidate_peer.cpp svg.cpp
   progress.cpp distractors.cpp combinations.cpp calibration.cpp)
 target_include_directories(coil_arena_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The report's types name coil_stats; the header is all it needs.

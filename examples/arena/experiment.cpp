@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "candidate_peer.hpp"
 #include "combinations.hpp"
 #include "peer.hpp"
 #include "report.hpp"
@@ -86,13 +87,17 @@ void start_common(TrialCommon& c, Tactic tactic, int index, std::uint64_t seed) 
 
 // What every task keeps of its learners once the demonstration is scored:
 // COIL's items and statistics, the size of the peer and of the tree.
-void finish_common(TrialCommon& c, Learner& l, const Cloner& peer, const TreeCloner& tree) {
+void finish_common(TrialCommon& c, Learner& l, const Cloner& peer, const TreeCloner& tree,
+                   const CandidateTree& cand) {
   for (const ItemTrace& it : l.items()) c.items.push_back(l.describe(it));
   c.stats = l.stats();
   c.ties_checked = l.ties_checked();
   c.peer_states = peer.states();
   c.tree_leaves = tree.leaves();
   c.tree_channels = tree.split_channels();
+  c.cand_cases = cand.cases();
+  c.cand_leaves = cand.leaves();
+  c.cand_missed = l.candidates_missed();
 }
 
 Combinations combinations_of(const ChannelOptions& co, std::uint64_t seed) {
@@ -148,11 +153,12 @@ std::vector<double> state_perception(double bearing, double second, const Contex
 }
 
 // One line of a Task 2 or Task 3 policy: the class, COIL's choice in the
-// first context (and the one it tied with), the three learners' credit.
+// first context (and the one it tied with), the four learners' credit.
 std::string class_policy_line(const Learner& learner, const char* name, const StateDecision& d,
-                              double coil, double peer, double tree, int contexts) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g]", coil, peer, tree);
+                              double coil, double peer, double tree, double cand, int contexts) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, " [credit %.2g; peer %.2g; tree %.2g; cand %.2g]", coil, peer,
+                tree, cand);
   std::string line = std::string(name) + ": " + choice_text(learner, d.best);
   if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
   line += buf;
@@ -174,21 +180,25 @@ void record_class_policy(Trial& r, const Learner& learner, const std::array<Clas
     const StateDecision& d =
         coil_p[static_cast<std::size_t>(cl.bearing)][static_cast<std::size_t>(cl.*second)];
     r.c.policy.push_back(class_policy_line(learner, cl.name, d, r.coil.credit[kk],
-                                           r.peer.credit[kk], r.tree.credit[kk], r.c.contexts));
+                                           r.peer.credit[kk], r.tree.credit[kk], r.cand.credit[kk],
+                                           r.c.contexts));
   }
 }
 
-// The three learners as the scorers ask them; the tree is fitted here, on
-// all it recorded, so that it is never asked before.
+// The four learners as the scorers ask them; the trees are fitted here, on
+// all they recorded (the SVII-A tree on the candidates the learner read), so
+// that they are never asked before.
 struct Deciders {
-  Decider coil, peer, tree;
+  Decider coil, peer, tree, cand;
 };
 
-Deciders deciders_of(Learner& learner, Cloner& peer, TreeCloner& tree) {
+Deciders deciders_of(Learner& learner, Cloner& peer, TreeCloner& tree, CandidateTree& cand) {
   tree.fit();
+  cand.fit(learner.candidates());
   return {[&learner](const std::vector<double>& p) { return learner.decide(p); },
           [&peer](const std::vector<double>& p) { return peer.decide(p); },
-          [&tree](const std::vector<double>& p) { return tree.decide(p); }};
+          [&tree](const std::vector<double>& p) { return tree.decide(p); },
+          [&cand](const std::vector<double>& p) { return cand.decide(p); }};
 }
 
 // COIL's, the peer's and the tree's scores in every context by the task's
@@ -201,6 +211,7 @@ void score_learners(Trial& r, const Deciders& learners, const std::vector<Contex
   r.coil = score(learners.coil, contexts, coil_policy);
   r.peer = score(learners.peer, contexts, nullptr);
   r.tree = score(learners.tree, contexts, nullptr);
+  r.cand = score(learners.cand, contexts, nullptr);
 }
 
 // Asks COIL in every state of a bearing and its `second` channel, those that
@@ -272,6 +283,7 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   if (record_to != nullptr) learner.record_start(*record_to);  // --record
   Cloner peer;
   TreeCloner tree;
+  CandidateTree cand;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) record_vials(field, r.c.paths.targets_start, r.c.paths.target_team);
   const int demo_ticks = ticks_for(w.demo_seconds, w);
@@ -312,10 +324,11 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts(bands, band_none, combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Deciders learners = deciders_of(learner, peer, tree);
+  const Deciders learners = deciders_of(learner, peer, tree, cand);
   r.coil = score_task1_across(learners.coil, contexts);
   r.peer = score_task1_across(learners.peer, contexts);
   r.tree = score_task1_across(learners.tree, contexts);
+  r.cand = score_task1_across(learners.cand, contexts);
   calibration_points1(r.coil.first, r.c.calibration);
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
@@ -339,16 +352,17 @@ Trial1 run_trial1(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
              act1_name(r.coil.learned[k]);
       if (d.tie) line += " (tie with " + choice_text(learner, d.runner_up) + ")";
       line += std::string("; peer: ") + act1_name(r.peer.learned[k]) +
-              "; tree: " + act1_name(r.tree.learned[k]);
+              "; tree: " + act1_name(r.tree.learned[k]) + "; cand: " + act1_name(r.cand.learned[k]);
     } else {
       line = std::string(task1_class_name(i)) + ": " + act_shares(r.coil.act_share[k]) + " of " +
              std::to_string(r.c.contexts) + " contexts (first: " + choice_text(learner, d.best) +
              ")" + "; peer: " + act_shares(r.peer.act_share[k]) +
-             "; tree: " + act_shares(r.tree.act_share[k]);
+             "; tree: " + act_shares(r.tree.act_share[k]) +
+             "; cand: " + act_shares(r.cand.act_share[k]);
     }
     r.c.policy.push_back(line);
   }
-  finish_common(r.c, learner, peer, tree);
+  finish_common(r.c, learner, peer, tree, cand);
 
   // --- acting: the imitator alone, then the expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), false);
@@ -441,6 +455,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   if (po.line_of_fire) plain = std::make_unique<Learner>(task2_layout(co_plain), cfg.learner);
   Cloner peer;
   TreeCloner tree;
+  CandidateTree cand;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) record_bots(bots, r.c.paths.targets_start, r.c.paths.target_team);
   const int cap_ticks = ticks_for(w.task2_cap, w);
@@ -493,7 +508,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts(clear, clear[0], combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Deciders learners = deciders_of(learner, peer, tree);
+  const Deciders learners = deciders_of(learner, peer, tree, cand);
   Policy2 coil_p;
   score_learners(r, learners, contexts, score_task2_across, &coil_p);
   calibration_points2(coil_p, r.c.calibration);
@@ -506,6 +521,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     r.line_fire_coil = firing_share(learners.coil, ks1, in_line);
     r.line_fire_peer = firing_share(learners.peer, ks1, in_line);
     r.line_fire_tree = firing_share(learners.tree, ks1, in_line);
+    r.line_fire_cand = firing_share(learners.cand, ks1, in_line);
   }
   if (cfg.whatif) {
     const std::vector<ItemTrace> items = learner.items();
@@ -531,7 +547,7 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     }
   }
   record_class_policy(r, learner, task2_classes(), &Task2Class::affiliation, coil_p);
-  finish_common(r.c, learner, peer, tree);
+  finish_common(r.c, learner, peer, tree, cand);
 
   // --- acting: 60 s or until every enemy is down
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);
@@ -644,6 +660,7 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   if (record_to != nullptr) learner.record_start(*record_to);  // --record
   Cloner peer;
   TreeCloner tree;
+  CandidateTree cand;
   for (const ChannelSpec& c : learner.channels()) r.c.paths.channels.push_back(c.name);
   if (record_paths) {
     record_vials(vials, r.c.paths.targets_start, r.c.paths.target_team);
@@ -695,14 +712,14 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
   const std::vector<Context> contexts = make_contexts({{}}, {}, combos.values);
   r.c.contexts = static_cast<int>(contexts.size());
   r.c.sampled = combos.sampled;
-  const Deciders learners = deciders_of(learner, peer, tree);
+  const Deciders learners = deciders_of(learner, peer, tree, cand);
   Policy3 coil_p;
   score_learners(r, learners, contexts, score_task3_across, &coil_p);
   calibration_points3(coil_p, r.c.calibration);
   // In the first context, the six states that cannot occur too.
   query_every_state(learner, kTask3Kinds, contexts.front());
   record_class_policy(r, learner, task3_classes(), &Task3Class::kind, coil_p);
-  finish_common(r.c, learner, peer, tree);
+  finish_common(r.c, learner, peer, tree, cand);
 
   // --- acting: act_seconds, imitator alone then expert alone, same world
   const Body start = random_start(w, derive_seed(seed, kStartAct), true);

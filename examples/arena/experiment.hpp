@@ -84,6 +84,11 @@ struct TrialCommon {
   std::size_t peer_states = 0;
   std::size_t tree_leaves = 0;     // the tree peer's, after pruning
   std::vector<int> tree_channels;  // perception channels it splits on
+  // The SVII-A tree on the candidates (candidate_peer.hpp): its cases, its
+  // leaves, and the candidates MTM had dropped before they could be read
+  // (should stay 0).
+  std::size_t cand_cases = 0, cand_leaves = 0;
+  std::uint64_t cand_missed = 0;
   // States where the arena's re-selection by libcoil's own rule disagreed
   // with coil_query (whatif.hpp; should stay 0).
   int whatif_mismatches = 0;
@@ -103,7 +108,7 @@ struct TrialCommon {
 
 struct Trial1 {
   TrialCommon c;
-  Mean1 coil, peer, tree;
+  Mean1 coil, peer, tree, cand;
   std::array<Mean1, kRules> whatif{};
   int demo_vials = 0;           // expert, during the demonstration
   double expert_per_min = 0;    // vials per minute, expert alone, acting world
@@ -112,7 +117,7 @@ struct Trial1 {
 
 struct Trial2 {
   TrialCommon c;
-  Score2 coil, peer, tree;
+  Score2 coil, peer, tree, cand;
   std::array<Score2, kRules> whatif{};
   Tally demo;  // the expert during the demonstration
   Tally expert_act, imitator_act;
@@ -121,7 +126,7 @@ struct Trial2 {
   // for (enemy ahead, friend in the line of fire) fires, COIL and peer; and
   // the same trial acted by a learner without the channel (same
   // demonstration, same acting world), to see whether friend hits drop.
-  double line_fire_coil = 0, line_fire_peer = 0, line_fire_tree = 0;
+  double line_fire_coil = 0, line_fire_peer = 0, line_fire_tree = 0, line_fire_cand = 0;
   Tally imitator_act_without_line;
 };
 
@@ -130,7 +135,7 @@ struct Trial2 {
 // the same fresh world.
 struct Trial3 {
   TrialCommon c;
-  Score3 coil, peer, tree;
+  Score3 coil, peer, tree, cand;
   int demo_vials = 0;  // expert, during the demonstration
   Tally demo;          // the expert's shots during the demonstration
   int expert_vials = 0, imitator_vials = 0;

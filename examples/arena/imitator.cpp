@@ -1,10 +1,13 @@
 #include "imitator.hpp"
 
+#define COIL_EXPERIMENTAL_API
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "coil/coil_experimental.h"
 
 namespace arena {
 
@@ -151,11 +154,40 @@ void Learner::observe(double t, const std::vector<double>& values) {
   }
   check(coil_step(h_, t, nullptr), "coil_step");
   policy_loaded_ = false;
+  gather_candidates();
 }
 
 void Learner::set_mode(int mode) {
   check(coil_mode_set(h_, mode), "coil_mode_set");
   policy_loaded_ = false;
+  gather_candidates();
+}
+
+void Learner::gather_candidates() {
+  const coil_stats st = stats();
+  const std::uint64_t made = st.candidates - candidates_seen_;
+  candidates_seen_ = st.candidates;
+  if (made == 0) return;
+  uint32_t held = 0;
+  check(coil_experimental_candidate_count(h_, &held), "coil_experimental_candidate_count");
+  const std::uint64_t readable = made < held ? made : held;
+  candidates_missed_ += made - readable;
+  candidate_labels_.assign(specs_.size(), 0.0);
+  for (std::uint64_t k = held - readable; k < held; ++k) {
+    coil_experimental_candidate c{};
+    c.struct_size = sizeof c;
+    c.labels = candidate_labels_.data();
+    c.label_capacity = static_cast<uint32_t>(candidate_labels_.size());
+    check(coil_experimental_candidate_get(h_, static_cast<uint32_t>(k), &c),
+          "coil_experimental_candidate_get");
+    SymbolicCandidate sc;
+    sc.motivation = c.kind == COIL_ITEM_MOTIVATION;
+    for (uint32_t g : perception_idx_) sc.perception.push_back(candidate_labels_[g]);
+    for (uint32_t g : action_idx_)
+      sc.actions.push_back(std::isnan(candidate_labels_[g]) ? specs_[g].rest
+                                                            : candidate_labels_[g]);
+    candidates_.push_back(std::move(sc));
+  }
 }
 
 Choice Learner::act(double t, const std::vector<double>& perception, int* outcome) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "candidate_peer.hpp"
 #include "coil/coil.h"
 #include "scoring.hpp"
 #include "settings.hpp"
@@ -71,6 +72,13 @@ class Learner {
   int inconsistencies() const { return inconsistencies_; }
   const std::vector<ChannelSpec>& channels() const { return specs_; }
 
+  // Every candidate that arrived in MTM, in order: read after each step of
+  // observe() and after set_mode() (which closes the open event), for the
+  // SVII-A tree (candidate_peer.hpp).  `missed` counts those MTM had
+  // already dropped when read (more made in one step than it holds).
+  const std::vector<SymbolicCandidate>& candidates() const { return candidates_; }
+  std::uint64_t candidates_missed() const { return candidates_missed_; }
+
   // --record: what the instance observes from now on, written to `path`
   // by libcoil's recorder (docs/FORMAT.md "Recorded demonstrations");
   // record_stop() writes the end line and closes the file.  Both throw
@@ -81,6 +89,7 @@ class Learner {
  private:
   void check(coil_status s, const char* what) const;
   void load_policy();
+  void gather_candidates();
 
   coil_t* h_ = nullptr;
   std::vector<ChannelSpec> specs_;
@@ -96,6 +105,9 @@ class Learner {
   std::vector<int32_t> p_outcome_;
   std::vector<uint32_t> p_item_, p_ru_item_;
   int inconsistencies_ = 0;
+  std::vector<SymbolicCandidate> candidates_;
+  std::uint64_t candidates_seen_ = 0, candidates_missed_ = 0;
+  std::vector<double> candidate_labels_;
   std::FILE* record_file_ = nullptr;
   std::string record_path_;
 };

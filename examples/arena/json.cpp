@@ -199,6 +199,7 @@ void run_learners(JsonWriter& j, const std::vector<Trial>& trials) {
   contexts_fields(j, trials);
   learner(j, "peer", s.peer);
   learner(j, "tree", s.tree);
+  learner(j, "cand", s.cand);
 }
 
 // The "tactics" array: the three learners over each tactic's trials.
@@ -213,6 +214,7 @@ void tactics_array(JsonWriter& j, const RunInfo& info, const std::vector<Trial>&
     learner(j, nullptr, s.coil);
     learner(j, "peer", s.peer);
     learner(j, "tree", s.tree);
+    learner(j, "cand", s.cand);
     j.end_object();
   }
   j.end_array();
@@ -266,6 +268,7 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
     j.end_array();
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
+    j.field("cand_correct", t.cand.percent);
     j.field("items", static_cast<int>(t.c.items.size()));
     j.field("demo_vials", t.demo_vials);
     j.field("imitator_vials_per_min", t.imitator_per_min);
@@ -303,17 +306,19 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.field("imitator_friend_hits", fi / n);
   j.field("expert_friend_hits", fe / n);
   if (info.channels.perception.line_of_fire) {
-    double plain = 0, lc = 0, lp = 0, lt = 0;
+    double plain = 0, lc = 0, lp = 0, lt = 0, ld = 0;
     for (const Trial2& t : trials) {
       plain += t.imitator_act_without_line.friend_hits;
       lc += t.line_fire_coil;
       lp += t.line_fire_peer;
       lt += t.line_fire_tree;
+      ld += t.line_fire_cand;
     }
     j.field("imitator_friend_hits_without_friend_in_line", plain / n);
     j.field("coil_fires_with_friend_in_line", lc);
     j.field("peer_fires_with_friend_in_line", lp);
     j.field("tree_fires_with_friend_in_line", lt);
+    j.field("cand_fires_with_friend_in_line", ld);
   }
   j.end_object();
   tactics_array<Sum2>(j, info, trials);
@@ -334,6 +339,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
+    j.field("cand_correct", t.cand.percent);
     j.field("items", static_cast<int>(t.c.items.size()));
     j.field("demo_seconds", t.c.demo_seconds);
     j.field("imitator_enemies_down", t.imitator_act.enemies_down);
@@ -387,6 +393,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     j.end_array();
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
+    j.field("cand_correct", t.cand.percent);
     j.field("items", static_cast<int>(t.c.items.size()));
     j.field("demo_vials", t.demo_vials);
     j.field("demo_enemies_down", t.demo.enemies_down);

@@ -176,7 +176,7 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
       demo_vials += x->demo_vials;
     }
     s.finish();
-    const Hist1 &hc = s.coil, &hp = s.peer, &ht = s.tree;
+    const Hist1 &hc = s.coil, &hp = s.peer, &ht = s.tree, &hd = s.cand;
     const int* pp = kPaper1[tactic_index(t)];
     for (int i = 0; i < 5; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n",
@@ -189,9 +189,12 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
     std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "tree", num(ht.count[0]).c_str(),
                  num(ht.count[1]).c_str(), num(ht.count[2]).c_str(), num(ht.count[3]).c_str(),
                  num(ht.count[4]).c_str(), num(ht.mean).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "cand", num(hd.count[0]).c_str(),
+                 num(hd.count[1]).c_str(), num(hd.count[2]).c_str(), num(hd.count[3]).c_str(),
+                 num(hd.count[4]).c_str(), num(hd.mean).c_str());
   }
   total.finish();
-  const Hist1 &tc = total.coil, &tp = total.peer, &tt = total.tree;
+  const Hist1 &tc = total.coil, &tp = total.peer, &tt = total.tree, &td = total.cand;
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%   %10d %2d %2d %2d %1d\n", "Total", "COIL",
                num(tc.count[0]).c_str(), num(tc.count[1]).c_str(), num(tc.count[2]).c_str(),
                num(tc.count[3]).c_str(), num(tc.count[4]).c_str(), num(tc.mean).c_str(),
@@ -202,13 +205,17 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
   std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "tree", num(tt.count[0]).c_str(),
                num(tt.count[1]).c_str(), num(tt.count[2]).c_str(), num(tt.count[3]).c_str(),
                num(tt.count[4]).c_str(), num(tt.mean).c_str());
+  std::fprintf(out, "%-7s %-7s %5s %4s %4s %4s %4s %6s%%\n", "", "cand", num(td.count[0]).c_str(),
+               num(td.count[1]).c_str(), num(td.count[2]).c_str(), num(td.count[3]).c_str(),
+               num(td.count[4]).c_str(), num(td.mean).c_str());
   std::fprintf(out,
-               "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%%, tree %s%% (paper's "
-               "decision tree 100%%)\n",
-               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str());
-  std::fprintf(out, "Fully correct: COIL %s/%d (paper 14/30); peer %s/%d, tree %s/%d\n",
+               "Mean correct behaviour: COIL %s%% (paper 85%%); peer %s%%, tree %s%%, cand %s%% "
+               "(paper's decision tree on the candidates 100%%)\n",
+               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str(),
+               num(td.mean).c_str());
+  std::fprintf(out, "Fully correct: COIL %s/%d (paper 14/30); peer %s/%d, tree %s/%d, cand %s/%d\n",
                num(tc.count[0]).c_str(), tc.trials, num(tp.count[0]).c_str(), tp.trials,
-               num(tt.count[0]).c_str(), tt.trials);
+               num(tt.count[0]).c_str(), tt.trials, num(td.count[0]).c_str(), td.trials);
   std::fprintf(out,
                "Closest Table I policy, COIL: O1 %s, O2 %s, NO1 %s, NO2 %s (paper 15, 11, 2, 1)\n",
                num(tc.policy[0]).c_str(), num(tc.policy[1]).c_str(), num(tc.policy[2]).c_str(),
@@ -222,6 +229,7 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
   print_handback(out, trials, "vials");
   say_if_beats_coil(out, "peer", "Task 1: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 1: ", tt.mean, tc.mean, "%");
+  say_if_beats_coil(out, "cand", "Task 1: ", td.mean, tc.mean, "%");
 }
 
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials) {
@@ -239,7 +247,7 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
   double paper_total[5] = {0, 0, 0, 0, 0};
   double demo_secs = 0;
   Tally demo, ei, ee, plain;
-  double line_coil = 0, line_peer = 0, line_tree = 0;
+  double line_coil = 0, line_peer = 0, line_tree = 0, line_cand = 0;
   for (Tactic t : info.tactics) {
     LearnerSums<Sum2> s;
     for (const Trial2* x : of_tactic(trials, t)) {
@@ -261,9 +269,10 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
       line_coil += x->line_fire_coil;
       line_peer += x->line_fire_peer;
       line_tree += x->line_fire_tree;
+      line_cand += x->line_fire_cand;
     }
     s.finish();
-    const Sum2 &c = s.coil, &p = s.peer, &tr = s.tree;
+    const Sum2 &c = s.coil, &p = s.peer, &tr = s.tree, &cd = s.cand;
     const double* pp = kPaper2[tactic_index(t)];
     for (int i = 0; i < 4; ++i) paper_total[i] += pp[i];
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", tactic_name(t),
@@ -274,9 +283,11 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                  num(p.s).c_str(), num(p.t).c_str(), num(p.b).c_str(), num(p.mean).c_str());
     std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "tree", num(tr.g).c_str(),
                  num(tr.s).c_str(), num(tr.t).c_str(), num(tr.b).c_str(), num(tr.mean).c_str());
+    std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "cand", num(cd.g).c_str(),
+                 num(cd.s).c_str(), num(cd.t).c_str(), num(cd.b).c_str(), num(cd.mean).c_str());
   }
   total.finish();
-  const Sum2 &tc = total.coil, &tp = total.peer, &tt = total.tree;
+  const Sum2 &tc = total.coil, &tp = total.peer, &tt = total.tree, &td = total.cand;
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%   %9s %3s %3s %3s %4s%%\n", "Total", "COIL",
                num(tc.g).c_str(), num(tc.s).c_str(), num(tc.t).c_str(), num(tc.b).c_str(),
                num(tc.mean).c_str(), num(paper_total[0]).c_str(), num(paper_total[1]).c_str(),
@@ -285,11 +296,13 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                num(tp.s).c_str(), num(tp.t).c_str(), num(tp.b).c_str(), num(tp.mean).c_str());
   std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "tree", num(tt.g).c_str(),
                num(tt.s).c_str(), num(tt.t).c_str(), num(tt.b).c_str(), num(tt.mean).c_str());
+  std::fprintf(out, "%-7s %-7s %5s %5s %5s %5s %6s%%\n", "", "cand", num(td.g).c_str(),
+               num(td.s).c_str(), num(td.t).c_str(), num(td.b).c_str(), num(td.mean).c_str());
   std::fprintf(out,
-               "Good in the key states: COIL %s/%d (paper 21.5/30); peer %s/%d, tree %s/%d "
-               "(paper's decision tree 30/30, mean 70%%)\n",
+               "Good in the key states: COIL %s/%d (paper 21.5/30); peer %s/%d, tree %s/%d, cand "
+               "%s/%d (paper's decision tree on the candidates 30/30, mean 70%%)\n",
                num(tc.g).c_str(), tc.trials, num(tp.g).c_str(), tp.trials, num(tt.g).c_str(),
-               tt.trials);
+               tt.trials, num(td.g).c_str(), td.trials);
   const int n = tc.trials > 0 ? tc.trials : 1;
   const double dn = n;
   std::fprintf(out,
@@ -320,15 +333,17 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
     std::fprintf(
         out,
         "Enemy ahead with a friend in the line of fire (the expert holds fire): COIL fires "
-        "in %s/%d, peer in %s/%d, tree in %s/%d\n",
+        "in %s/%d, peer in %s/%d, tree in %s/%d, cand in %s/%d\n",
         num(line_coil).c_str(), tc.trials, num(line_peer).c_str(), tp.trials,
-        num(line_tree).c_str(), tt.trials);
+        num(line_tree).c_str(), tt.trials, num(line_cand).c_str(), td.trials);
   }
   print_handback(out, trials, "enemies down and friend hits");
   say_if_beats_coil(out, "peer", "Task 2 in the key states: Good ", tp.g, tc.g, "");
   say_if_beats_coil(out, "peer", "Task 2 in mean % correct: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 2 in the key states: Good ", tt.g, tc.g, "");
   say_if_beats_coil(out, "tree", "Task 2 in mean % correct: ", tt.mean, tc.mean, "%");
+  say_if_beats_coil(out, "cand", "Task 2 in the key states: Good ", td.g, tc.g, "");
+  say_if_beats_coil(out, "cand", "Task 2 in mean % correct: ", td.mean, tc.mean, "%");
 }
 
 void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>& trials) {
@@ -350,29 +365,31 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
       total.add(*x);
     }
     s.finish();
-    const Sum3 &c = s.coil, &p = s.peer, &tr = s.tree;
-    row(tactic_name(t), "COIL", c);
-    row("", "peer", p);
-    row("", "tree", tr);
+    row(tactic_name(t), "COIL", s.coil);
+    row("", "peer", s.peer);
+    row("", "tree", s.tree);
+    row("", "cand", s.cand);
   }
   total.finish();
-  const Sum3 &tc = total.coil, &tp = total.peer, &tt = total.tree;
+  const Sum3 &tc = total.coil, &tp = total.peer, &tt = total.tree, &td = total.cand;
   row("Total", "COIL", tc);
   row("", "peer", tp);
   row("", "tree", tt);
+  row("", "cand", td);
   std::fprintf(out,
                "Per perceptual class, the share of trials whose decision is the optimal one:\n");
-  std::fprintf(out, "%-14s %-35s %6s %6s %6s\n", "class", "optimal (rotation, motion, firing)",
-               "COIL", "peer", "tree");
+  std::fprintf(out, "%-14s %-35s %6s %6s %6s %6s\n", "class", "optimal (rotation, motion, firing)",
+               "COIL", "peer", "tree", "cand");
   for (std::size_t k = 0; k < task3_classes().size(); ++k) {
     const Task3Class& cl = task3_classes()[k];
-    std::fprintf(out, "%-14s %-35s %6s %6s %6s\n", cl.name, cl.optimal,
+    std::fprintf(out, "%-14s %-35s %6s %6s %6s %6s\n", cl.name, cl.optimal,
                  num(tc.credit[k] * tc.trials).c_str(), num(tp.credit[k] * tp.trials).c_str(),
-                 num(tt.credit[k] * tt.trials).c_str());
+                 num(tt.credit[k] * tt.trials).c_str(), num(td.credit[k] * td.trials).c_str());
   }
   std::fprintf(out, "(counts out of %d trials; a tie counts half)\n", tc.trials);
-  std::fprintf(out, "Mean correct behaviour: COIL %s%%; peer %s%%, tree %s%%\n",
-               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str());
+  std::fprintf(out, "Mean correct behaviour: COIL %s%%; peer %s%%, tree %s%%, cand %s%%\n",
+               num(tc.mean).c_str(), num(tp.mean).c_str(), num(tt.mean).c_str(),
+               num(td.mean).c_str());
   double demo_secs = 0, dv = 0, vi = 0, ve = 0;
   Tally demo, ei, ee;
   for (const Trial3& x : trials) {
@@ -406,6 +423,7 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
   print_handback(out, trials, "vials, enemies down and friend hits");
   say_if_beats_coil(out, "peer", "Task 3: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 3: ", tt.mean, tc.mean, "%");
+  say_if_beats_coil(out, "cand", "Task 3: ", td.mean, tc.mean, "%");
 }
 
 namespace {
@@ -429,7 +447,7 @@ void trace_common(std::FILE* out, const TrialCommon& c) {
   std::fprintf(out,
                "  demo %s s: %llu ticks, %llu A-events (%llu cut), %llu P-events, %llu AP-events, "
                "%llu candidates (%llu evicted), %llu MI runs, %llu items (%llu merged); peer "
-               "states %zu; tree leaves %zu on %s\n",
+               "states %zu; tree leaves %zu on %s; cand tree %zu leaves on %zu candidates\n",
                num(c.demo_seconds).c_str(), static_cast<unsigned long long>(c.stats.ticks),
                static_cast<unsigned long long>(c.stats.a_events),
                static_cast<unsigned long long>(c.stats.a_events_cut),
@@ -440,7 +458,11 @@ void trace_common(std::FILE* out, const TrialCommon& c) {
                static_cast<unsigned long long>(c.stats.mi_runs),
                static_cast<unsigned long long>(c.stats.items),
                static_cast<unsigned long long>(c.stats.items_merged), c.peer_states, c.tree_leaves,
-               tree_channels_text(c).c_str());
+               tree_channels_text(c).c_str(), c.cand_leaves, c.cand_cases);
+  if (c.cand_missed) {
+    std::fprintf(out, "  WARNING: %llu candidates were dropped from MTM before they were read\n",
+                 static_cast<unsigned long long>(c.cand_missed));
+  }
   if (c.inconsistencies) {
     std::fprintf(out, "  WARNING: coil_query and coil_policy_get disagreed in %d states\n",
                  c.inconsistencies);

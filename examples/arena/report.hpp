@@ -58,17 +58,19 @@ struct Sum3 {
 // trial by trial so that the sums run in the order the tables list them.
 template <class Sum>
 struct LearnerSums {
-  Sum coil, peer, tree;
+  Sum coil, peer, tree, cand;
   template <class Trial>
   void add(const Trial& t) {
     coil.add(t.coil);
     peer.add(t.peer);
     tree.add(t.tree);
+    cand.add(t.cand);
   }
   void finish() {
     coil.finish();
     peer.finish();
     tree.finish();
+    cand.finish();
   }
 };
 

@@ -50,8 +50,8 @@ class TreeCloner {
 
  private:
   struct Node {
-    int channel = -1;                            // -1: a leaf
-    std::map<double, int> child;                 // label -> node index
+    int channel = -1;                              // -1: a leaf
+    std::map<double, int> child;                   // label -> node index
     std::map<std::vector<double>, double> counts;  // action vector -> weight here
   };
   struct Row {

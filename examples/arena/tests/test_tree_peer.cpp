@@ -1,12 +1,14 @@
 // The tree peer (tree_peer.hpp): C4.5's pessimistic error estimate against
 // hand-computed values, a tree that splits only on the channel the action
 // depends on and generalises to unseen combinations of the others, pruning
-// of splits on noise, unseen labels and ties, unknown values and weights.
+// of splits on noise, unseen labels and ties, unknown values and weights;
+// the SVII-A tree on symbolic candidates.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
 
+#include "candidate_peer.hpp"
 #include "check.hpp"
 #include "tree_peer.hpp"
 
@@ -144,6 +146,35 @@ void test_unknown_values_and_weights() {
   CHECK(grow(3.0).decide({1.0, 0.0}).tie);
 }
 
+// The SVII-A tree on symbolic candidates (candidate_peer.hpp): every
+// candidate is a case, Motivation or Expectation, and a channel outside
+// its P-span is unknown.  Six candidates fire at an enemy (affiliation 2,
+// bearing outside the span); four turn right toward bearing 1 and four
+// left toward -1, affiliation outside the span.  Affiliation has one known
+// label, so bearing splits: gain 8/14 x 1 bit.  The six go down both
+// branches with weight 3, outvoted there by the turns (4); at a bearing no
+// candidate had, the root's majority (fire, 6) decides.
+void test_candidate_tree() {
+  const double nan = std::nan("");
+  std::vector<SymbolicCandidate> cs;
+  for (int k = 0; k < 6; ++k) cs.push_back({k % 2 == 0, {2.0, nan}, {0.0, 1.0}});
+  for (int k = 0; k < 4; ++k) {
+    cs.push_back({true, {nan, 1.0}, {1.0, 0.0}});
+    cs.push_back({false, {nan, -1.0}, {-1.0, 0.0}});
+  }
+  CandidateTree t;
+  t.fit(cs);
+  CHECK(t.cases() == 14);
+  CHECK(t.split_channels() == std::vector<int>{1});
+  CHECK(t.leaves() == 2);
+  CHECK(t.decide({2.0, 1.0}).best.actions == (std::vector<double>{1.0, 0.0}));
+  CHECK(t.decide({2.0, -1.0}).best.actions == (std::vector<double>{-1.0, 0.0}));
+  CHECK(t.decide({2.0, 0.0}).best.actions == (std::vector<double>{0.0, 1.0}));
+  CandidateTree none;
+  none.fit({});
+  CHECK(none.cases() == 0 && !none.decide({2.0, 1.0}).best.decided);
+}
+
 }  // namespace
 
 int main() {
@@ -152,5 +183,6 @@ int main() {
   test_pruning_removes_splits_on_noise();
   test_unseen_label_and_ties();
   test_unknown_values_and_weights();
+  test_candidate_tree();
   return checks_exit_status("tree peer");
 }

@@ -1,0 +1,15 @@
+#include "candidate_peer.hpp"
+
+namespace arena {
+
+void CandidateTree::fit(const std::vector<SymbolicCandidate>& candidates) {
+  tree_ = TreeCloner();
+  cases_ = 0;
+  for (const SymbolicCandidate& c : candidates) {
+    tree_.record(c.perception, c.actions);
+    ++cases_;
+  }
+  tree_.fit();
+}
+
+}  // namespace arena
