@@ -210,12 +210,11 @@ void Engine::filter_candidates(double now) {
     }
     if (config_.log != nullptr && config_.log_level <= COIL_LOG_INFO) {
       char text[160];
-      auto r = fmt::format_to_n(text, sizeof text - 1,
-                                "{} {} item: I={:.4f} r_a={:.4f} r_p={:.4f} support={} at t={}",
-                                added == Ltm::Added::merged ? "merged" : "new",
-                                m.perception_first ? "Motivation" : "Expectation", m.score,
-                                m.radius_a, m.radius_p, m.support, now);
-      text[r.size < sizeof text - 1 ? r.size : sizeof text - 1] = '\0';
+      const char* how = added == Ltm::Added::merged ? "merged" : "new";
+      const char* kind = m.perception_first ? "Motivation" : "Expectation";
+      format_into(
+          text, sizeof text, "{} {} item: I={:.4f} r_a={:.4f} r_p={:.4f} support={} at t={}",
+          fmt::make_format_args(how, kind, m.score, m.radius_a, m.radius_p, m.support, now));
       log(COIL_LOG_INFO, text);
     }
   }

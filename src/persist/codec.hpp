@@ -25,6 +25,7 @@
 #include <cstring>
 
 #include "persist/crc32c.hpp"
+#include "support/error.hpp"
 
 namespace coil::persist {
 
@@ -167,8 +168,7 @@ class Reader {
   void fail(fmt::format_string<Args...> format, Args&&... args) {
     if (!ok_) return;
     ok_ = false;
-    auto r = fmt::format_to_n(why_, sizeof why_ - 1, format, std::forward<Args>(args)...);
-    why_[r.size < sizeof why_ - 1 ? r.size : sizeof why_ - 1] = '\0';
+    format_into(why_, sizeof why_, format, fmt::make_format_args(args...));
   }
   bool ok() const { return ok_; }
   const char* why() const { return why_; }

@@ -257,9 +257,9 @@ coil_status Parser::read_header(ErrorText& err, const char* fn) {
   // The definitions as coil_create checks them; its sentence names the
   // channel and the field, prefixed with where the header is.
   char where[64];
-  const auto r = fmt::format_to_n(where, sizeof where - 1, "the header (lines {} to {})", first,
-                                  source_.line_number() - 1);
-  where[r.size < sizeof where - 1 ? r.size : sizeof where - 1] = '\0';
+  const std::uint64_t last = source_.line_number() - 1;
+  format_into(where, sizeof where, "the header (lines {} to {})",
+              fmt::make_format_args(first, last));
   if (ChannelSet::validate(defs_, count_, failure_, where) != COIL_OK) {
     status_ = COIL_ERR_BAD_RECORDING;
     return report(err, fn);
