@@ -52,6 +52,15 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/CoilToolchain.cmake)
 if(COIL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
+    # clang links a C program with UBSan's C runtime alone; libcoil is C++,
+    # and its vptr and function checks need the C++ one (and libstdc++).
+    if(CMAKE_VERSION VERSION_LESS 3.18)
+      add_compile_options(-fno-sanitize=vptr,function)
+    else()
+      add_link_options("$<$<LINK_LANGUAGE:C>:-fsanitize-link-c++-runtime;-lstdc++>")
+    endif()
+  endif()
 endif()
 if(COIL_BUILD_FUZZ)
   # Everything built here gets libFuzzer's coverage instrumentation and the

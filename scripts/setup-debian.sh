@@ -4,7 +4,8 @@
 #
 #   scripts/setup-debian.sh [--ci] [--fuzz] [--coverage] [extra-package ...]
 #
-#   --ci             also what .ci/run needs (clang, for the clang build)
+#   --ci             also what .ci/run needs (clang and its sanitizer runtimes,
+#                    for the sanitizer build)
 #   --fuzz           clang with libFuzzer and the sanitizer runtimes
 #                    (tests/fuzz, docs/FUZZING.md)
 #   --coverage       gcovr (scripts/coverage.sh, docs/COVERAGE.md)
@@ -27,7 +28,7 @@ packages=(
 )
 for arg in "$@"; do
   case $arg in
-    --ci) packages+=(clang) ;;
+    --ci) packages+=(clang libclang-rt-dev) ;;
     --fuzz) packages+=(clang libclang-rt-dev) ;;
     --coverage) packages+=(gcovr) ;;
     -*) echo "setup-debian.sh: unknown option $arg" >&2; exit 2 ;;
