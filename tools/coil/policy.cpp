@@ -74,7 +74,7 @@ std::string policy_table(const Model& model, const std::vector<PolicyRow>& rows)
     head.push_back(model.perception(k).name);
   head.emplace_back("->");
   for (std::size_t k = 0; k < model.actions.size(); ++k) head.push_back(model.action(k).name);
-  for (const char* h : {"outcome", "item", "I", "runner-up"}) head.emplace_back(h);
+  for (const char* h : {"outcome", "item", "I", "confidence", "runner-up"}) head.emplace_back(h);
   cells.push_back(head);
   for (const PolicyRow& r : rows) {
     std::vector<std::string> line;
@@ -86,6 +86,7 @@ std::string policy_table(const Model& model, const std::vector<PolicyRow>& rows)
     line.emplace_back(outcome_name(r.outcome));
     line.push_back(r.item_id ? std::to_string(r.item_id) : "-");
     line.push_back(r.item_id ? fmt::format("{:.2f}", r.mutual_information) : "-");
+    line.push_back(r.item_id ? fmt::format("{:.2f}", r.confidence) : "-");
     std::string runner = "-";
     if (r.runner_up_item_id) {
       runner =

@@ -54,7 +54,7 @@ expect 2 "policy without MODEL" "$coil" policy
 # The fixture's expert turns toward an item to the side, walks onto one
 # ahead, and searches clockwise when none is in view: the learned policy.
 expect 0 "policy one.coil" "$coil" policy one.coil
-has out.txt "bearing  ->  rotation  motion  outcome  item  I     runner-up" "the policy table's header"
+has out.txt "bearing  ->  rotation  motion  outcome  item  I     confidence  runner-up" "the policy table's header"
 expect 0 "policy --json one.coil" "$coil" policy --json one.coil
 for row in '"state":{"bearing":-1},"actions":{"rotation":-1,"motion":0},"outcome":"matched"' \
   '"state":{"bearing":0},"actions":{"rotation":0,"motion":1},"outcome":"matched"' \
