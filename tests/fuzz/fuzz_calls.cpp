@@ -122,6 +122,10 @@ void decode_config(Input& in, Setup& s) {
   c.max_a_event_seconds = kSeconds[in.u8() % 8];
   const uint8_t fallback = in.u8();
   c.expectation_fallback = fallback & 1;
+  // Bits 2-4: automatic switching (docs/API.md "Handing back"), off in
+  // half the inputs.
+  static const double kHandback[] = {0, 0, 0, 0, 0.25, 0.5, 0.9, 1};
+  c.handback_below = kHandback[(fallback >> 2) & 7];
   if (fallback & 2) {  // the episodic memory, which matches exactly
     FUZZ_EXPECT(
         nullptr,
@@ -502,9 +506,11 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
     FUZZ_REQUIRE(d.outcome == COIL_OUTCOME_NONE && d.item_id == COIL_NO_ITEM,
                  "%s in observe mode: outcome %d item %u", call, d.outcome, d.item_id);
   } else {
+    const bool handing_back = r.config.handback_below > 0.0;
     bool ok = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_NO_MATCH ||
               d.outcome == COIL_OUTCOME_RANDOM || d.outcome == COIL_OUTCOME_HELD ||
-              (!query && d.outcome == COIL_OUTCOME_REPEATED);
+              (!query && d.outcome == COIL_OUTCOME_REPEATED) ||
+              (!query && handing_back && d.outcome == COIL_OUTCOME_HANDED_BACK);
     FUZZ_REQUIRE(ok, "%s: outcome %d", call, d.outcome);
     int32_t policy = r.config.no_match_policy;
     FUZZ_REQUIRE(d.outcome != COIL_OUTCOME_RANDOM || policy == COIL_NO_MATCH_RANDOM,
@@ -526,9 +532,17 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
     // Confidence: in 0..1, never 1; above 0 exactly when an item decided.
     FUZZ_REQUIRE(d.confidence >= 0.0 && d.confidence < 1.0, "%s: confidence %g", call,
                  d.confidence);
-    if (d.outcome != COIL_OUTCOME_REPEATED)
+    if (d.outcome == COIL_OUTCOME_HANDED_BACK)
+      FUZZ_REQUIRE(d.confidence < r.config.handback_below,
+                   "%s: handed back with confidence %g, handback_below %g", call, d.confidence,
+                   r.config.handback_below);
+    else if (d.outcome != COIL_OUTCOME_REPEATED)
       FUZZ_REQUIRE((d.confidence > 0.0) == (d.outcome == COIL_OUTCOME_MATCHED),
                    "%s: outcome %d with confidence %g", call, d.outcome, d.confidence);
+    if (d.outcome == COIL_OUTCOME_MATCHED && handing_back && !query)  // a query never hands back
+      FUZZ_REQUIRE(d.confidence >= r.config.handback_below,
+                   "%s: acted with confidence %g under handback_below %g", call, d.confidence,
+                   r.config.handback_below);
     // Expectations: none in a query; on a new decision, an Expectation item.
     FUZZ_REQUIRE(d.surprise == 0 || (d.surprise == 1 && !query), "%s: surprise %d", call,
                  d.surprise);
@@ -714,7 +728,8 @@ void after_step(Run& r, coil_status s, const Snapshot& before, double t, Decisio
   FUZZ_EXPECT(r.h, coil_item_count(r.h, &items), COIL_OK);
   FUZZ_REQUIRE(items <= r.config.ltm_capacity, "LTM holds %u items, ltm_capacity %u", items,
                r.config.ltm_capacity);
-  if (mode_before == COIL_MODE_ACT)
+  // Handed back, act mode learns (docs/API.md "Handing back").
+  if (mode_before == COIL_MODE_ACT && r.config.handback_below == 0.0)
     FUZZ_REQUIRE(items == before.items, "a step in act mode changed LTM (%u -> %u items)",
                  before.items, items);
   if (a.given) check_decision(r, a.d, "coil_step", mode_before == COIL_MODE_OBSERVE, false);
@@ -837,7 +852,7 @@ void op_clock_reset(Run& r) {
   FUZZ_REQUIRE(now.stats.clock_resets == before.stats.clock_resets + 1,
                "coil_clock_reset did not count");
   FUZZ_REQUIRE(now.items <= r.config.ltm_capacity, "LTM over capacity after coil_clock_reset");
-  if (r.mode == COIL_MODE_ACT)
+  if (r.mode == COIL_MODE_ACT && r.config.handback_below == 0.0)
     FUZZ_REQUIRE(now.items == before.items, "coil_clock_reset in act mode changed LTM");
   r.has_time = false;
 }

@@ -134,6 +134,19 @@ int main(int argc, char** argv) {
     learn_and_act(s, 4);
     ok &= write(calls, proto == 1 ? "task2-prototype-centroid" : "task2-prototype-majority", s);
   }
+  {  // Task 2 handing back (handback_below 0.5): act-mode steps that learn.
+    Seed s;
+    s.b(kFlagConfig);
+    config_bytes(s);
+    s.bytes[1 + 10] = static_cast<uint8_t>(1 | (5 << 2));  // fallback on, handback_below 0.5
+    task2_channels(s);
+    learn_and_act(s, 2);
+    s.op(kOpSetMode).b(1);
+    s.op(kOpBurst).b(255).b(91).op(kOpClockReset).op(kOpBurst).b(120).b(92);
+    s.op(kOpStats).b(0);
+    s.op(kOpPolicy).b(0).b(0).b(1);
+    ok &= write(calls, "task2-handback", s);
+  }
   {  // A failing allocator, then re-created with a working one.
     Seed s;
     s.b(kAllocFails << kFlagAllocShift);
