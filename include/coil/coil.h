@@ -776,10 +776,11 @@ enum {
 };
 
 /* Start recording: the header (format line and channel schema) is written
- * at once through `write`, then every observe-mode coil_step writes its
- * tick (the labels held at that step, the timestamp) and every clock
- * restart (coil_clock_reset, or coil_mode_set leaving observe mode) its
- * line, each in one call to `write`.  The recorder's buffer (about 4 KiB)
+ * at once through `write`, then every coil_step that learns (observe mode,
+ * or act mode handed back) writes its tick (the labels held at that step,
+ * the timestamp) and every close of what it learned (coil_clock_reset,
+ * coil_mode_set leaving observe mode or a hand-back, the end of a
+ * hand-back) a reset line, each in one call to `write`.  The recorder's buffer (about 4 KiB)
  * is the one allocation made here, from the instance's allocator; a tick
  * never allocates.  When `write` returns non-zero, the call that wrote
  * (coil_step, coil_clock_reset, coil_mode_set) has still done its work

@@ -158,6 +158,7 @@ coil_status Engine::step(double t, coil_decision* decision) {
                       "coil_step: timestamp {} does not increase (the previous step was at {}; "
                       "coil_clock_reset restarts the clock)",
                       t, last_t_);
+  const double previous_t = last_t_;
   if (has_time_) last_dt_ = t - last_t_;
   has_time_ = true;
   last_t_ = t;
@@ -169,7 +170,15 @@ coil_status Engine::step(double t, coil_decision* decision) {
       return recorder_->tick(t, held_, channels_, error_, "coil_step",
                              "the tick was learned, but ");
   } else {
-    act_tick(t, decision);
+    const ActTick what = act_tick(t, previous_t, decision);
+    // A recording holds what the instance learns: a tick handed back is
+    // written as an observed one, and the hand-back's end (its events
+    // closed) as a reset line, so a replay learns what the hand-back did.
+    if (recorder_ != nullptr && what == ActTick::handed_back)
+      return recorder_->tick(t, held_, channels_, error_, "coil_step",
+                             "the tick was learned, but ");
+    if (recorder_ != nullptr && what == ActTick::handback_ended)
+      return recorder_->reset(error_, "coil_step", "the decision was made, but ");
   }
   return COIL_OK;
 }
@@ -180,46 +189,45 @@ coil_status Engine::set_mode(std::int32_t mode) {
                       "coil_mode_set: mode is {} (expected COIL_MODE_OBSERVE or COIL_MODE_ACT)",
                       mode);
   if (mode == mode_) return COIL_OK;
-  const bool leaving_observe = mode_ == COIL_MODE_OBSERVE;
-  close_open_events();
+  const bool was_observing = observing();  // observe mode, or handed back
+  close_at_last_tick(was_observing);
   has_decision_ = false;
   mode_ = mode;
   has_time_ = false;  // a mode switch restarts the clock
   ++stats_.clock_resets;
-  // A recording holds what observing learns: leaving observe mode closes
-  // the open events and restarts the clock, as a reset line does.
-  if (leaving_observe && recorder_ != nullptr)
+  // A recording holds what observing learns: leaving observe mode (or a
+  // hand-back) closes the open events and restarts the clock, as a reset
+  // line does.
+  if (was_observing && recorder_ != nullptr)
     return recorder_->reset(error_, "coil_mode_set", "the mode was set, but ");
   return COIL_OK;
 }
 
 coil_status Engine::reset_clock() {
-  const bool observing = mode_ == COIL_MODE_OBSERVE;
-  close_open_events();
+  const bool was_observing = observing();  // observe mode, or handed back
+  close_at_last_tick(was_observing);
   has_time_ = false;
   ++stats_.clock_resets;
-  if (observing && recorder_ != nullptr)
+  if (was_observing && recorder_ != nullptr)
     return recorder_->reset(error_, "coil_clock_reset", "the clock was reset, but ");
   return COIL_OK;
 }
 
-void Engine::close_open_events() {
-  if (observing() && segmenter_.a_open() && has_time_) {
-    // The open A-event ends with the last tick, taken to be as long as the
-    // one before it.  When that end is no finite time after the last step
-    // (a step at DBL_MAX, a first tick of unknown length, t + dt == t), the
-    // event has no length to read and is dropped.
-    const double end = last_t_ + last_dt_;
+void Engine::close_open_events(bool learning, double end, double learned) {
+  if (learning && segmenter_.a_open() && has_time_) {
+    // When the end is no finite time after the last tick learned (a step
+    // at DBL_MAX, a first tick of unknown length, t + dt == t), the event
+    // has no length to read and is dropped.
     ClosedAEvent closed{0, 0, 0, 0, false};
     Label none[kMaxChannels];
     std::memcpy(none, held_, channels_.count());
     for (std::uint32_t k = 0; k < channels_.actions().channel_count; ++k)
       none[channels_.global_index(COIL_KIND_ACTION, k)] =
           static_cast<Label>(channels_.actions().slots[k].rest_index);
-    if (std::isfinite(end) && end > last_t_ && segmenter_.closes(end, none, &closed)) {
+    if (std::isfinite(end) && end > learned && segmenter_.closes(end, none, &closed)) {
       candidates_arrived_ = false;
       close_a_event(closed);
-      filter_candidates(last_t_);
+      filter_candidates(learned);
     }
   }
   segmenter_.reset();

@@ -103,9 +103,17 @@ class Engine {
     kItemsEvicted = 8
   };
   void warn_once(Cause cause, const char* text);
-  // Closes the open A-event at the end of the last tick and files what it
-  // yields (mode switch, clock reset); the segmenter starts afresh.
-  void close_open_events();
+  // Closes the open A-event at `end` (when that is a finite time after the
+  // last tick learned, `learned`) and files what it yields, when steps
+  // were feeding the learner (`learning`: observe mode, or handed back);
+  // the segmenter starts afresh either way.  A mode switch or a clock
+  // reset ends it with the last tick, taken to be as long as the one
+  // before it (close_at_last_tick); the end of a hand-back, at the tick the
+  // instance acts again.
+  void close_open_events(bool learning, double end, double learned);
+  void close_at_last_tick(bool learning) {
+    close_open_events(learning, last_t_ + last_dt_, last_t_);
+  }
   const double* representative_a(const CandidateRef& seed, const NewItem& item, double* out) const;
 
   // Acting (engine_act.cpp, over behaviour/act.hpp, which actors share).
@@ -114,7 +122,11 @@ class Engine {
   template <class Use>
   void with_act_model(Use&& use) const;
   Decided decide(const Label* perception_labels, std::uint64_t* rng, Selection* sel) const;
-  void act_tick(double t, coil_decision* decision);
+  // What an act-mode tick did, for the recorder: acted, learned a tick
+  // handed back, or acted again after a hand-back (its events closed).
+  enum class ActTick { acted, handed_back, handback_ended };
+  // `previous_t`: the step before this one.
+  ActTick act_tick(double t, double previous_t, coil_decision* decision);
   // Act mode, the last decision handed back: the instance observes what
   // the host pushes (config_.handback_below).
   bool handing_back() const {

@@ -47,7 +47,7 @@ Decided Engine::decide(const Label* perception, std::uint64_t* rng, Selection* s
   return d;
 }
 
-void Engine::act_tick(double t, coil_decision* decision) {
+Engine::ActTick Engine::act_tick(double t, double previous_t, coil_decision* decision) {
   const SideSpace& ps = channels_.perceptions();
   Label state[kMaxChannels];
   for (std::uint32_t k = 0; k < ps.channel_count; ++k)
@@ -63,6 +63,7 @@ void Engine::act_tick(double t, coil_decision* decision) {
     // host may have made it sure of this state.
     act_step(m, s, state, work, was_handed_back, &counts);
   });
+  ActTick what = ActTick::acted;
   if (handing_back()) {
     // The host acts; what it pushed this tick is learned (docs/API.md
     // "Handing back").  A hand-back starts from a fresh segmenter, as
@@ -70,12 +71,17 @@ void Engine::act_tick(double t, coil_decision* decision) {
     if (!was_handed_back) ++stats_.handbacks;
     ++stats_.handback_ticks;
     observe_tick(t);
+    what = ActTick::handed_back;
   } else if (was_handed_back) {
-    // The instance acts again: what the host was doing ends here.
-    close_open_events();
+    // The instance acts again: what the host was doing ends now, and is
+    // filed (handing_back() is already false, so the close is told).  The
+    // last tick learned was the step before this one.
+    close_open_events(true, t, previous_t);
+    what = ActTick::handback_ended;
   }
   if (decision != nullptr)
     write_last_decision(act_model(nullptr), s, decision);  // reads the action space alone
+  return what;
 }
 
 void Engine::write_decision(std::int32_t outcome, const Selection& sel, coil_decision* out) const {

@@ -247,6 +247,65 @@ static void test_what_is_recorded(void** state) {
   sink_free(&s);
 }
 
+/* Handing back (docs/API.md "Handing back"): the ticks an act-mode
+ * instance learns while handed back are recorded as observed ones, and the
+ * end of each hand-back (its events closed) as a reset line, so a fresh
+ * instance replaying the recording learns exactly what the one that
+ * demonstrated, acted and handed back learned. */
+static void test_handback_recorded(void** state) {
+  (void)state;
+  coil_config c;
+  assert_ok(NULL, coil_config_init(&c, (uint32_t)sizeof c));
+  c.handback_below = 0.9;
+  coil_t* h = create_task1(&c, COIL_SCALE_NOMINAL);
+  sink s = {0};
+  assert_ok(h, coil_recording_start(h, sink_write, &s));
+  demo_clock clock = demo_start();
+  demo_run(h, &clock, 1, 8.0); /* short: unsure of much, so it hands back */
+  assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+  demo_recording then = demo_record(7, 120.0);
+  uint32_t handed = 0, acted = 0;
+  for (size_t k = 0; k < then.count; ++k) {
+    double a[2];
+    coil_decision d = decision_into(a, 2);
+    for (uint32_t ch = 0; ch < T1_CHANNELS; ++ch)
+      assert_ok(h, coil_channel_push(h, ch, then.rows[k][ch]));
+    assert_ok(h, coil_step(h, (double)k / 10.0, &d));
+    if (d.outcome == COIL_OUTCOME_HANDED_BACK)
+      ++handed;
+    else
+      ++acted;
+  }
+  assert_ok(h, coil_mode_set(h, COIL_MODE_OBSERVE)); /* closes the last hand-back */
+  assert_ok(h, coil_recording_stop(h));
+  const coil_stats sh = stats_of(h);
+  printf("hand-backs %llu, ticks handed back %u, acted %u\n", (unsigned long long)sh.handbacks,
+         handed, acted);
+  assert_true(sh.handbacks >= 2 && handed > 0 && acted > 0); /* gaps between hand-backs */
+  assert_int_equal(sh.handback_ticks, handed);
+
+  coil_t* fresh = create_task1(&c, COIL_SCALE_NOMINAL);
+  coil_recording_reader* r = open_text(s.data);
+  assert_ok(fresh, coil_recording_replay(fresh, r));
+  coil_recording_reader_close(r);
+  const coil_stats sf = stats_of(fresh);
+  assert_int_equal(sf.ticks, sh.ticks - acted); /* every tick but those it acted on */
+  assert_int_equal(sf.a_events, sh.a_events);
+  assert_int_equal(sf.candidates, sh.candidates);
+  assert_int_equal(sf.items, sh.items);
+  assert_true(sh.items > 0);
+  snapshot a, b;
+  snapshot_take(h, &a);
+  snapshot_take(fresh, &b);
+  assert_same_learning(&a, &b);
+  snapshot_free(&a);
+  snapshot_free(&b);
+  free(then.rows);
+  coil_destroy(fresh);
+  coil_destroy(h);
+  sink_free(&s);
+}
+
 /* ------------------------------------------------------------------ */
 /* Malformed recordings.                                               */
 /* ------------------------------------------------------------------ */
@@ -979,6 +1038,7 @@ int main(void) {
       cmocka_unit_test(test_hand_written_recording),
       cmocka_unit_test(test_round_trip_unusual_labels),
       cmocka_unit_test(test_what_is_recorded),
+      cmocka_unit_test(test_handback_recorded),
       cmocka_unit_test(test_malformed_recordings),
       cmocka_unit_test(test_nul_and_long_lines),
       cmocka_unit_test(test_arguments),
