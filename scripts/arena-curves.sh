@@ -3,8 +3,8 @@
 # per task, demonstrations of 10 to 120 s (Task 1 demo_seconds, Task 2
 # task2_cap -- its demonstration also ends when every enemy is down --,
 # Task 3 task3_seconds), per length the mean over the seeds of
-#   - the share of the scored states right, for COIL, the peer and the tree
-#     (the paper's scoring, 30 trials a seed);
+#   - the share of the scored states right, for COIL, the peer, the tree and
+#     the SVII-A tree on the candidates (the paper's scoring, 30 trials a seed);
 #   - acting alone (COIL's imitator, and the expert in the same worlds):
 #     Task 1 vials a minute; Task 2 enemies down and friend hits; Task 3
 #     vials, enemies down and friend hits in 60 s;
@@ -78,7 +78,7 @@ acting = {
 }
 names = {"1": "Task 1 (vials)", "2": "Task 2 (friends and enemies)", "3": "Task 3 (all three)"}
 for task in tasks:
-    cols = ["demo (s)", "COIL right", "peer right", "tree right"]
+    cols = ["demo (s)", "COIL right", "peer right", "tree right", "cand right"]
     for title, _, _, _ in acting[task]:
         cols += ["%s COIL alone" % title, "%s expert" % title,
                  "%s, hand-backs below %s" % (title, handback)]
@@ -94,7 +94,8 @@ for task in tasks:
         demo = n if task != "2" else "%s (%.1f)" % (n, mean([t["demo_seconds"] for t in pt]))
         row = [demo, pct(mean([p["mean_correct"] for p in plain])),
                pct(mean([p["peer"]["mean_correct"] for p in plain])),
-               pct(mean([p["tree"]["mean_correct"] for p in plain]))]
+               pct(mean([p["tree"]["mean_correct"] for p in plain])),
+               pct(mean([p["cand"]["mean_correct"] for p in plain]))]
         for _, where, mine, theirs in acting[task]:
             if where == "acting":
                 row += ["%.2f" % mean([p["acting"][mine] for p in plain]),

@@ -289,7 +289,10 @@ StateDecision Learner::decide(const std::vector<double>& perception) {
   check(coil_query(h_, perception.data(), static_cast<uint32_t>(perception.size()), &d),
         "coil_query");
   StateDecision out;
-  out.best.decided = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED;
+  // The SVII-A tree's leaf (COIL_NO_MATCH_TREE) is a decision too; hold
+  // and random are not (they are not learned).
+  out.best.decided = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED ||
+                     d.outcome == COIL_OUTCOME_TREE;
   out.confidence = d.confidence;
   out.best.actions.assign(actions_buf_.begin(), actions_buf_.end());
   const std::size_t np = perception_idx_.size(), na = action_idx_.size();

@@ -29,8 +29,10 @@ const Named kSmoothing[] = {{"global", COIL_SMOOTHING_GLOBAL}, {"support", COIL_
 const Named kConflict[] = {{"highest_mi", COIL_CONFLICT_HIGHEST_MI},
                            {"most_specific", COIL_CONFLICT_MOST_SPECIFIC},
                            {"narrowest", COIL_CONFLICT_NARROWEST}};
-const Named kNoMatch[] = {
-    {"none", COIL_NO_MATCH_NONE}, {"hold", COIL_NO_MATCH_HOLD}, {"random", COIL_NO_MATCH_RANDOM}};
+const Named kNoMatch[] = {{"none", COIL_NO_MATCH_NONE},
+                          {"hold", COIL_NO_MATCH_HOLD},
+                          {"random", COIL_NO_MATCH_RANDOM},
+                          {"tree", COIL_NO_MATCH_TREE}};
 const Named kPrototypes[] = {{"seed", COIL_PROTOTYPE_SEED},
                              {"centroid", COIL_PROTOTYPE_CENTROID},
                              {"majority", COIL_PROTOTYPE_MAJORITY}};

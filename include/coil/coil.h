@@ -147,9 +147,13 @@ enum { COIL_MODE_OBSERVE = 0, COIL_MODE_ACT = 1 };
 
 /* What to do in act mode when no item matches the perceptual state. */
 enum {
-  COIL_NO_MATCH_NONE = 0,  /* no decision: rest labels, outcome NO_MATCH   */
-  COIL_NO_MATCH_HOLD = 1,  /* hold the last action, outcome HELD           */
-  COIL_NO_MATCH_RANDOM = 2 /* a seeded random action, outcome RANDOM       */
+  COIL_NO_MATCH_NONE = 0,   /* no decision: rest labels, outcome NO_MATCH   */
+  COIL_NO_MATCH_HOLD = 1,   /* hold the last action, outcome HELD           */
+  COIL_NO_MATCH_RANDOM = 2, /* a seeded random action, outcome RANDOM      */
+  COIL_NO_MATCH_TREE = 3    /* the paper's SVII-A decision tree on the
+                               M-E candidates in mid-term memory decides
+                               (docs/DESIGN.md "The SVII-A tree"), outcome
+                               TREE; NO_MATCH while it has no candidate  */
 };
 
 /* What the mutual-information filter maximises (and the unit of
@@ -179,17 +183,20 @@ enum {
 
 /* Decision outcomes. */
 enum {
-  COIL_OUTCOME_NONE = 0,       /* observe mode: no decision was made          */
-  COIL_OUTCOME_MATCHED = 1,    /* an item matched the new perceptual state    */
-  COIL_OUTCOME_REPEATED = 2,   /* state unchanged: the last decision again    */
-  COIL_OUTCOME_NO_MATCH = 3,   /* nothing matched: rest labels                */
-  COIL_OUTCOME_RANDOM = 4,     /* nothing matched: a seeded random action     */
-  COIL_OUTCOME_HELD = 5,       /* nothing matched: the last action held       */
-  COIL_OUTCOME_HANDED_BACK = 6 /* act mode, confidence under
-                                  config->handback_below: the host acts (the
-                                  expert or a person) and pushes what it
-                                  did, which the instance learns from;
-                                  actions hold what it would have done    */
+  COIL_OUTCOME_NONE = 0,        /* observe mode: no decision was made          */
+  COIL_OUTCOME_MATCHED = 1,     /* an item matched the new perceptual state    */
+  COIL_OUTCOME_REPEATED = 2,    /* state unchanged: the last decision again    */
+  COIL_OUTCOME_NO_MATCH = 3,    /* nothing matched: rest labels                */
+  COIL_OUTCOME_RANDOM = 4,      /* nothing matched: a seeded random action     */
+  COIL_OUTCOME_HELD = 5,        /* nothing matched: the last action held       */
+  COIL_OUTCOME_HANDED_BACK = 6, /* act mode, confidence under
+                                   config->handback_below: the host acts (the
+                                   expert or a person) and pushes what it
+                                   did, which the instance learns from;
+                                   actions hold what it would have done   */
+  COIL_OUTCOME_TREE = 7         /* nothing matched: the SVII-A tree decided
+                                   (COIL_NO_MATCH_TREE); no item, confidence
+                                   0                                        */
 };
 
 /* Log levels passed to the log callback. */

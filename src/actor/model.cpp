@@ -29,6 +29,8 @@ bool Model::carve(Arena& arena, const Engine& e) {
   ok = ltm_.init_copy(arena, e.ltm()) && ok;
   const std::uint32_t na = e.channels().actions().channel_count;
   item_actions_ = arena.alloc_array<Label>(std::size_t(e.ltm().size()) * na + 1);
+  const bool has_tree = e.tree().ready();
+  if (has_tree) ok = tree_.copy_of(arena, e.tree()) && ok;
   if (arena.measuring_only()) return true;
   if (!ok || item_actions_ == nullptr) return false;
   item_actions(ltm_, channels_.actions(), item_actions_);
@@ -40,7 +42,8 @@ bool Model::carve(Arena& arena, const Engine& e) {
                SelectParams{c.expectation_fallback != 0, c.conflict_rule, e.relevant_perceptions()},
                c.no_match_policy,
                item_actions_,
-               c.handback_below};
+               c.handback_below,
+               has_tree ? &tree_ : nullptr};
   seed_ = c.seed;
   return true;
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "behaviour/act.hpp"
+#include "behaviour/candidate_tree.hpp"
 #include "behaviour/ltm.hpp"
 #include "coil/coil.h"
 #include "model/channels.hpp"
@@ -51,6 +52,7 @@ class Model {
 
   ChannelSet channels_;
   Ltm ltm_;
+  CandidateTree tree_;  // a copy of the engine's fitted SVII-A tree, if it has one
   Label* item_actions_ = nullptr;
   ActModel act_{};
   std::uint64_t seed_ = 0;

@@ -15,6 +15,8 @@ std::int32_t outcome_of(Decided d) {
       return COIL_OUTCOME_RANDOM;
     case Decided::held:
       return COIL_OUTCOME_HELD;
+    case Decided::tree:
+      return COIL_OUTCOME_TREE;
     default:
       return COIL_OUTCOME_NO_MATCH;
   }
@@ -29,6 +31,11 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   select_action(*m.ltm, as, ps, work.state, m.select, m.item_actions, work.matched, sel);
   if (sel->item >= 0) return Decided::matched;
   switch (m.no_match_policy) {
+    case COIL_NO_MATCH_TREE:
+      // The SVII-A tree on the candidates decides (candidate_tree.hpp);
+      // no item, so confidence 0.
+      if (m.tree != nullptr && m.tree->decide(perception, sel->actions)) return Decided::tree;
+      return Decided::no_match;
     case COIL_NO_MATCH_HOLD:
       if (held == nullptr) return Decided::no_match;
       std::memcpy(sel->actions, held, as.channel_count);

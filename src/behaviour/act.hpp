@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "behaviour/candidate_tree.hpp"
 #include "behaviour/ltm.hpp"
 #include "behaviour/select.hpp"
 #include "coil/coil.h"
@@ -24,6 +25,7 @@ struct ActModel {
   std::int32_t no_match_policy;  // COIL_NO_MATCH_*
   const Label* item_actions;     // item_actions() of ltm
   double handback_below;         // coil_config.handback_below: 0 always acts
+  const CandidateTree* tree;     // COIL_NO_MATCH_TREE's, or nullptr
 };
 
 // Working memory of one decision, owned by the caller.
@@ -56,7 +58,7 @@ struct ActState {
   std::uint64_t& rng;  // the COIL_NO_MATCH_RANDOM stream
 };
 
-enum class Decided { matched, no_match, random, held };
+enum class Decided { matched, no_match, random, held, tree };
 
 // COIL_OUTCOME_* of a decision.
 std::int32_t outcome_of(Decided d);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "behaviour/candidate_tree.hpp"
 #include "engine/params.hpp"
 #include "relevance/relevance.hpp"
 
@@ -57,6 +58,11 @@ WorkBound tick_work_bound(const coil_config& c, const coil_channel_def* defs, st
        "stm_capacity"},
       // candidates into MTM
       {s * s * (action_dims + perception_dims) / 8, "max_subevents_per_event"},
+      // COIL_NO_MATCH_TREE: the SVII-A tree refitted on a full MTM
+      {c.no_match_policy == COIL_NO_MATCH_TREE
+           ? CandidateTree::fit_steps(n, perception_channels, action_channels)
+           : 0.0,
+       "mtm_capacity"},
   };
   WorkBound b{0, 0, "timeline_capacity"};
   double largest = 0;

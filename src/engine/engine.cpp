@@ -72,6 +72,11 @@ bool Engine::carve(Arena& arena, const coil_channel_def* defs, std::uint32_t cou
        ok;
   ok = mtm_.init(arena, config_.mtm_capacity, a_dims, p_dims) && ok;
   ok = ltm_.init(arena, config_.ltm_capacity, a_dims, p_dims) && ok;
+  if (config_.no_match_policy == COIL_NO_MATCH_TREE) {
+    std::uint32_t actions = 0;
+    for (std::uint32_t i = 0; i < count; ++i) actions += defs[i].kind == COIL_KIND_ACTION;
+    ok = tree_.init(arena, config_.mtm_capacity, count - actions, actions) && ok;
+  }
   ok = relevance_.init(arena, channels_, defs, count, config_.relevance_alpha,
                        config_.max_relevant_channels) &&
        ok;
@@ -227,6 +232,7 @@ void Engine::close_open_events(bool learning, double end, double learned) {
     if (std::isfinite(end) && end > learned && segmenter_.closes(end, none, &closed)) {
       candidates_arrived_ = false;
       close_a_event(closed);
+      fit_tree();
       filter_candidates(learned);
     }
   }

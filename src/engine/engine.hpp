@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "behaviour/act.hpp"
+#include "behaviour/candidate_tree.hpp"
 #include "behaviour/ltm.hpp"
 #include "behaviour/select.hpp"
 #include "coil/coil.h"
@@ -61,6 +62,9 @@ class Engine {
 
   const Ltm& ltm() const { return ltm_; }
   const Mtm& mtm() const { return mtm_; }
+  const CandidateTree& tree() const { return tree_; }
+  // After a model file's sections are read: what is derived from them.
+  void after_load() { fit_tree(); }
   // The perception channels decisions may depend on (relevance gate; until
   // one clears the bar, the collected ones: Relevance::usable()).
   Span relevant_perceptions() const { return relevance_.usable(); }
@@ -93,6 +97,10 @@ class Engine {
   // Learning (engine_learn.cpp).
   void observe_tick(double t);
   void close_a_event(const ClosedAEvent& a);
+  void fit_tree() {
+    if (tree_.ready())
+      tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable());
+  }
   void filter_candidates(double now);
   void log(std::int32_t level, const char* text) const;
   // Logs `text` at warning level the first time `cause` happens.
@@ -144,6 +152,10 @@ class Engine {
   Episode episode_;  // COIL_RECURRENCE_EPISODIC (a token one otherwise)
   Mtm mtm_;
   Ltm ltm_;
+  // The SVII-A tree on MTM's candidates (COIL_NO_MATCH_TREE; otherwise
+  // carved empty): refitted after every closing A-event, when MTM and the
+  // usable channels may have changed, and after a load.
+  CandidateTree tree_;
   Relevance relevance_;
   mutable Arena scratch_;
   mutable ErrorText error_;

@@ -15,7 +15,8 @@ ActModel Engine::act_model(const Label* item_actions) const {
       SelectParams{config_.expectation_fallback != 0, config_.conflict_rule, relevance_.usable()},
       config_.no_match_policy,
       item_actions,
-      config_.handback_below};
+      config_.handback_below,
+      tree_.ready() ? &tree_ : nullptr};
 }
 
 template <class Use>

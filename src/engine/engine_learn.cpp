@@ -12,7 +12,10 @@ void Engine::observe_tick(double t) {
   candidates_arrived_ = false;
   ClosedAEvent closed{0, 0, 0, 0, false};
   bool closes = segmenter_.closes(t, held_, &closed);
-  if (closes) close_a_event(closed);
+  if (closes) {
+    close_a_event(closed);
+    fit_tree();
+  }
   bool dropped = false;
   const bool had_record = !timeline_.empty();
   const std::uint64_t last = had_record ? timeline_.last_seq() : 0;

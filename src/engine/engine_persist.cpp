@@ -29,7 +29,7 @@ bool Engine::persist(std::uint32_t tag, Archive& ar) {
       ar.i32(act_outcome_);
       ar.check((mode_ == COIL_MODE_OBSERVE || mode_ == COIL_MODE_ACT) &&
                    act_item_kind_ >= COIL_ITEM_NONE && act_item_kind_ <= COIL_ITEM_EXPECTATION &&
-                   act_outcome_ >= COIL_OUTCOME_NONE && act_outcome_ <= COIL_OUTCOME_HANDED_BACK,
+                   act_outcome_ >= COIL_OUTCOME_NONE && act_outcome_ <= COIL_OUTCOME_TREE,
                "the mode is {}, the last decision's item kind {} and outcome {}", mode_,
                act_item_kind_, act_outcome_);
       ar.u8s(held_, channels_.count());

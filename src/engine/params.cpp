@@ -150,7 +150,7 @@ coil_status read_config(const coil_config* in, Config* out, ErrorText& error, co
     return s;
   if ((s = count_at_least(c.max_relevant_channels, 1, 64, "max_relevant_channels"))) return s;
   if ((s = one_of(c.expectation_fallback, 1, "expectation_fallback"))) return s;
-  if ((s = one_of(c.no_match_policy, COIL_NO_MATCH_RANDOM, "no_match_policy"))) return s;
+  if ((s = one_of(c.no_match_policy, COIL_NO_MATCH_TREE, "no_match_policy"))) return s;
   if ((s = one_of(c.mi_measure, COIL_MI_NORMALISED_MIN, "mi_measure"))) return s;
   if ((s = one_of(c.conflict_rule, COIL_CONFLICT_NARROWEST, "conflict_rule"))) return s;
   if ((s = one_of(c.log_level, COIL_LOG_WARNING + 1, "log_level"))) return s;

@@ -483,6 +483,7 @@ coil_status load_model(const unsigned char* data, std::size_t size, const LoadSe
                      tag_name(t).text, why);
     }
   }
+  e.after_load();
   *out = made;
   return COIL_OK;
 }

@@ -473,7 +473,8 @@ void test_predict(void**) {
                    SelectParams{true, COIL_CONFLICT_NARROWEST},
                    COIL_NO_MATCH_NONE,
                    item_labels.data(),
-                   0.0};
+                   0.0,
+                   nullptr};
   std::vector<double> state(ch.p().dims), next(ch.p().dims), action(ch.a().dims);
   std::vector<std::uint64_t> matched(matched_words(l.ltm.size()));
   const ActWork work{state.data(), matched.data(), action.data(), next.data()};

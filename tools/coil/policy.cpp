@@ -23,6 +23,8 @@ const char* outcome_name(std::int32_t outcome) {
       return "held";
     case COIL_OUTCOME_HANDED_BACK:
       return "handed_back";
+    case COIL_OUTCOME_TREE:
+      return "tree";
   }
   return "unknown";
 }

@@ -1,0 +1,136 @@
+// The paper's SVII-A decision tree, for the states no item matches
+// (COIL_NO_MATCH_TREE, docs/DESIGN.md "The SVII-A tree").
+//
+// Wood & Bryson's best result was not COIL's items but a decision tree on
+// "a purely symbolic form of the M-E Candidates that arrived in MTM": 100 %
+// on Task 1.  Items decide where they match; where none does, this tree,
+// grown on the candidates mid-term memory holds, decides instead.  A case
+// is one candidate: on each usable perception channel of its P-span, the
+// declared label nearest its P-prototype; its class, the action labels
+// nearest its A-prototype on its A-span (rest labels elsewhere: what an
+// item over that span would do).  A channel outside the P-span is unknown:
+// the candidate does not condition on it.
+//
+// C4.5 on nominal attributes, as Quinlan wrote it (Weka's J48 defaults): a
+// multiway split per channel, chosen by gain ratio among the channels whose
+// information gain is at least the mean; a split needs two branches with
+// two cases' weight each.  Unknown values as C4.5 handles them: gain on the
+// cases that know the channel, scaled by their share of the weight; split
+// information with the unknown ones as one more branch; an unknown case
+// goes down every branch, its weight shared in proportion to the known
+// weight there.  Pessimistic subtree-replacement pruning at confidence
+// 0.25, done as each subtree is finished.  A label a split never saw is
+// decided by that node's majority.  Majority ties go to the action labels
+// declared first (per channel, in order).
+//
+// Bounded: the tree is grown in storage carved at create for a full MTM of
+// N candidates: at most 4N + 1 nodes, 8N + 8 row copies on the growing
+// path, and 64 row visits per candidate and usable channel; a split past
+// any of them is not made (the node stays a leaf) and counted.  Fitting is
+// O(64 N (P + 1)) row visits plus O(N A) to read the cases.  Decisions walk
+// at most P nodes.  No allocation after init.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "model/space.hpp"
+#include "mutual_information/mtm.hpp"
+#include "segmentation/timeline.hpp"
+#include "support/arena.hpp"
+
+namespace coil {
+
+class CandidateTree {
+ public:
+  // Storage for a full MTM of `capacity` candidates over `perceptions`
+  // perception and `actions` action channels (measuring arenas only count).
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions, std::uint32_t actions);
+  bool ready() const { return capacity_ > 0; }
+
+  // Grows and prunes the tree on the candidates `mtm` holds, over the
+  // perception channels in `usable` (side indices).
+  void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable);
+
+  // The majority action labels of the leaf `perception` (one label index
+  // per perception channel) leads to, into `actions`; false when the tree
+  // has no case.
+  bool decide(const Label* perception, Label* actions) const;
+
+  std::uint32_t cases() const { return cases_; }
+  std::uint32_t nodes() const { return nodes_; }
+  std::uint32_t leaves() const;
+  // Splits not made for want of room or work at the last fit.
+  std::uint32_t splits_dropped() const { return splits_dropped_; }
+
+  // The worst-case steps of one fit (docs/DESIGN.md "Bounded cost").
+  static double fit_steps(double capacity, double perceptions, double actions);
+
+  // A read-only copy of `other`'s fitted tree into `arena` (a shared
+  // model, actor/model.cpp): only what decide() reads.
+  bool copy_of(Arena& arena, const CandidateTree& other);
+
+  static constexpr std::uint8_t kUnknown = 0xFF;
+  static constexpr std::uint8_t kLeaf = 0xFF;
+  static constexpr double kConfidence = 0.25;    // C4.5's pruning confidence
+  static constexpr double kMinBranchWeight = 2;  // C4.5's minimum cases per branch
+  static constexpr std::uint32_t kWorkPerCase = 64;
+
+ private:
+  struct Row {
+    std::uint32_t at;  // the case
+    double weight;     // its weight at this node
+  };
+  struct Split {
+    double gain, ratio;
+    bool valid;
+  };
+  // Grows the node for rows_[begin, end) and returns its estimated errors
+  // (pruned as it finishes).
+  double grow(std::uint32_t begin, std::uint32_t end);
+  // Class weights of the rows rows_[order[0..n)] into hist_ (the classes
+  // touched listed in touched_, *touched of them): the total weight, the
+  // entropy and the majority class.  untally() clears them again.
+  double tally(const std::uint32_t* order, std::uint32_t n, double* entropy, std::uint32_t* best,
+               std::uint32_t* touched);
+  void untally(std::uint32_t touched);
+  // Class a before class b: more weight, or on a tie the action labels
+  // declared first.
+  bool better_class(std::uint32_t a, double wa, std::uint32_t b, double wb) const;
+  Split evaluate(std::uint32_t begin, std::uint32_t end, std::uint32_t channel, double n);
+
+  std::uint32_t capacity_ = 0, np_ = 0, na_ = 0;
+  std::uint32_t cases_ = 0, classes_ = 0, nodes_ = 0, children_ = 0, rows_used_ = 0;
+  std::uint32_t max_nodes_ = 0, max_rows_ = 0;
+  std::uint64_t work_ = 0, max_work_ = 0;
+  std::uint32_t splits_dropped_ = 0;
+  Span usable_ = 0;
+  Span used_ = 0;  // channels split on along the growing path
+
+  // The cases: labels (np_ per case, kUnknown outside the P-span) and
+  // class; the classes' action labels (na_ each).
+  std::uint8_t* case_labels_ = nullptr;
+  std::uint32_t* case_class_ = nullptr;
+  Label* class_actions_ = nullptr;
+  std::uint32_t* class_table_ = nullptr;  // open addressing over action vectors, class + 1
+  std::uint32_t class_mask_ = 0;
+  // The tree: per node its channel (kLeaf), first child slot and count,
+  // and majority class; per child slot its label and node.
+  std::uint8_t* node_channel_ = nullptr;
+  std::uint32_t* node_first_ = nullptr;
+  std::uint16_t* node_count_ = nullptr;
+  std::uint32_t* node_class_ = nullptr;
+  std::uint8_t* child_label_ = nullptr;
+  std::uint32_t* child_node_ = nullptr;
+  // Growing: the row pool, and scratch.
+  Row* rows_ = nullptr;
+  double* hist_ = nullptr;                  // per class
+  std::uint32_t* touched_ = nullptr;        // classes touched by a tally
+  std::uint32_t* order_ = nullptr;          // max_rows_ row indices
+  double* label_weight_ = nullptr;          // per label (256)
+  std::uint32_t* label_rows_ = nullptr;     // per label: row count, then fill position
+  std::uint8_t* labels_touched_ = nullptr;  // the labels a pass met (256)
+  Split* splits_ = nullptr;                 // per perception channel, one node's
+};
+
+}  // namespace coil
