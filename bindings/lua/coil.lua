@@ -433,6 +433,7 @@ typedef struct coil_experimental_candidate {
 coil_status coil_experimental_candidate_count(const coil_t* coil, uint32_t* out_count);
 coil_status coil_experimental_candidate_get(const coil_t* coil, uint32_t index,
                                                      coil_experimental_candidate* out);
+coil_status coil_experimental_usable_channels(const coil_t* coil, uint64_t* out_mask);
 ]==]
 -- END GENERATED DECLARATIONS
 

@@ -36,6 +36,7 @@ arena_test(tree_peer coil_arena_sim)
 arena_test(distractors coil_arena_bots)
 arena_test(task3 coil_arena_bots)
 arena_test(record coil_arena_bots)
+arena_test(library_tree coil_arena_bots)
 arena_test(calibration coil_arena_sim)
 
 if(COIL_BUILD_TESTS)
@@ -47,6 +48,7 @@ if(COIL_BUILD_TESTS)
   add_test(NAME arena_calibration COMMAND arena_test_calibration)
   # --record's recording replays to what the trial learned.
   add_test(NAME arena_record COMMAND arena_test_record)
+  add_test(NAME arena_library_tree COMMAND arena_test_library_tree)
   # The same seed gives byte-identical output.
   add_test(NAME arena_deterministic
     COMMAND ${CMAKE_COMMAND} -DARENA=$<TARGET_FILE:coil-arena>

@@ -115,6 +115,12 @@ COIL_API coil_status coil_experimental_candidate_count(const coil_t* coil, uint3
  * COIL_ERR_BUFFER_TOO_SMALL (nothing written).  Thread: instance. */
 COIL_API coil_status coil_experimental_candidate_get(const coil_t* coil, uint32_t index,
                                                      coil_experimental_candidate* out);
+/* The perception channels decisions may depend on now, as a mask of
+ * channel indices (bit i: channel i): the relevant ones, or the collected
+ * ones standing in until one is (docs/DESIGN.md "Relevance").  Items over
+ * others are not used, and COIL_NO_MATCH_TREE's tree splits on these
+ * alone.  Thread: instance. */
+COIL_API coil_status coil_experimental_usable_channels(const coil_t* coil, uint64_t* out_mask);
 
 /* COIL_CDEF_END (experimental) */
 

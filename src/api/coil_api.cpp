@@ -640,6 +640,21 @@ COIL_API coil_status coil_experimental_candidate_get(const coil_t* h, uint32_t i
   });
 }
 
+COIL_API coil_status coil_experimental_usable_channels(const coil_t* h, uint64_t* out_mask) {
+  constexpr const char* fn = "coil_experimental_usable_channels";
+  return guarded(h, fn, [&](const Engine& e) -> coil_status {
+    if (out_mask == nullptr)
+      return e.error().set(COIL_ERR_NULL_ARGUMENT, "{}: out_mask is NULL", fn);
+    const coil::ChannelSet& ch = e.channels();
+    const coil::Span usable = e.relevant_perceptions();
+    std::uint64_t mask = 0;
+    for (std::uint32_t k = 0; k < ch.perceptions().channel_count; ++k)
+      if ((usable >> k) & 1) mask |= std::uint64_t(1) << ch.global_index(COIL_KIND_PERCEPTION, k);
+    *out_mask = mask;
+    return COIL_OK;
+  });
+}
+
 COIL_API coil_status coil_stats_get(const coil_t* h, coil_stats* out) {
   constexpr const char* fn = "coil_stats_get";
   return guarded(h, fn, [&](const Engine& e) -> coil_status {

@@ -421,6 +421,7 @@ static void test_no_allocation_after_warm_up(void** state) {
   zero_allocations(COIL_NO_MATCH_NONE, COIL_MI_BITS);
   zero_allocations(COIL_NO_MATCH_RANDOM, COIL_MI_NORMALISED_MIN);
   zero_allocations(COIL_NO_MATCH_HOLD, COIL_MI_BITS);
+  zero_allocations(COIL_NO_MATCH_TREE, COIL_MI_NORMALISED_MIN);
 }
 
 /* The library's default allocator: no malloc after coil_create either. */

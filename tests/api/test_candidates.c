@@ -9,7 +9,8 @@
  *   item's prototype is the symbolic form of the candidate that seeded it,
  *   so each item has a candidate with its kind, spans and labels;
  * - the count is what was made less what MTM dropped;
- * - every error path, naming the argument, with nothing written.
+ * - every error path, naming the argument, with nothing written;
+ * - coil_experimental_usable_channels: the channels decisions use.
  */
 #include <math.h>
 #include <stdint.h>
@@ -174,6 +175,15 @@ static void test_errors(void** state) {
   /* nothing written on any refusal */
   for (uint32_t g = 0; g < T1_CHANNELS; ++g) assert_true(labels[g] == 5.0);
   assert_int_equal(c.label_count, 0);
+
+  uint64_t mask = 7;
+  assert_int_equal(coil_experimental_usable_channels(NULL, &mask), COIL_ERR_NULL_ARGUMENT);
+  assert_int_equal(coil_experimental_usable_channels(h, NULL), COIL_ERR_NULL_ARGUMENT);
+  assert_error_names(h, "out_mask");
+  assert_true(mask == 7);
+  /* Task 1's one perception channel, bearing, is what decisions use. */
+  assert_ok(h, coil_experimental_usable_channels(h, &mask));
+  assert_true(mask == (1u << T1_BEARING));
 
   /* the instance is unharmed */
   assert_ok(h, coil_experimental_candidate_get(h, n - 1, &c));

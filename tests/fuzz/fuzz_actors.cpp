@@ -56,7 +56,7 @@ coil_t* learn(Input& in, uint64_t* seed) {
   }
   coil_config cfg;
   coil_config_init(&cfg, sizeof cfg);
-  cfg.no_match_policy = in.byte() % 3;
+  cfg.no_match_policy = in.byte() % 4;
   cfg.seed = *seed = in.byte();
   coil_t* h = nullptr;
   expect_status(coil_create(&cfg, ch, kChannels, &h), COIL_OK);

@@ -133,7 +133,7 @@ void decode_config(Input& in, Setup& s) {
         COIL_OK);
     c.t_a = c.t_p = 0.0;
   }
-  c.no_match_policy = static_cast<int32_t>(in.u8() % 3);
+  c.no_match_policy = static_cast<int32_t>(in.u8() % 4);
   c.seed = 0x9E3779B97F4A7C15ull * (1u + in.u8());
   c.ltm_capacity = in.pick(1, 80);
   c.timeline_capacity = 2 + 2u * in.u8();
@@ -509,7 +509,7 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
     const bool handing_back = r.config.handback_below > 0.0;
     bool ok = d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_NO_MATCH ||
               d.outcome == COIL_OUTCOME_RANDOM || d.outcome == COIL_OUTCOME_HELD ||
-              (!query && d.outcome == COIL_OUTCOME_REPEATED) ||
+              d.outcome == COIL_OUTCOME_TREE || (!query && d.outcome == COIL_OUTCOME_REPEATED) ||
               (!query && handing_back && d.outcome == COIL_OUTCOME_HANDED_BACK);
     FUZZ_REQUIRE(ok, "%s: outcome %d", call, d.outcome);
     int32_t policy = r.config.no_match_policy;
@@ -517,6 +517,8 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
                  "%s: outcome RANDOM with no_match_policy %d", call, policy);
     FUZZ_REQUIRE(d.outcome != COIL_OUTCOME_HELD || policy == COIL_NO_MATCH_HOLD,
                  "%s: outcome HELD with no_match_policy %d", call, policy);
+    FUZZ_REQUIRE(d.outcome != COIL_OUTCOME_TREE || policy == COIL_NO_MATCH_TREE,
+                 "%s: outcome TREE with no_match_policy %d", call, policy);
     if (d.outcome == COIL_OUTCOME_MATCHED) {
       FUZZ_REQUIRE(d.item_id != COIL_NO_ITEM && item_id_exists(r, d.item_id),
                    "%s: MATCHED names item %u, not in LTM", call, d.item_id);
@@ -525,7 +527,8 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
       FUZZ_REQUIRE(std::isfinite(d.mutual_information), "%s: mutual_information %g", call,
                    d.mutual_information);
     }
-    if (d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_RANDOM) {
+    if (d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_RANDOM ||
+        d.outcome == COIL_OUTCOME_TREE) {
       FUZZ_REQUIRE(d.item_id == COIL_NO_ITEM && d.item_kind == COIL_ITEM_NONE,
                    "%s: outcome %d with item %u kind %d", call, d.outcome, d.item_id, d.item_kind);
     }

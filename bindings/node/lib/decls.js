@@ -859,6 +859,13 @@ module.exports = {
      ["uint32_t", "index"],
      ["coil_experimental_candidate*", "out"]
     ]
+   },
+   "coil_experimental_usable_channels": {
+    "result": "coil_status",
+    "params": [
+     ["const coil_t*", "coil"],
+     ["uint64_t*", "out_mask"]
+    ]
    }
   }
  }

@@ -548,4 +548,9 @@ DECLS = {'stable': {'constants': {'COIL_OK': 0,
                                                                                ['uint32_t',
                                                                                 'index'],
                                                                                ['coil_experimental_candidate*',
-                                                                                'out']]}}}}
+                                                                                'out']]},
+                                'coil_experimental_usable_channels': {'result': 'coil_status',
+                                                                      'params': [['const coil_t*',
+                                                                                  'coil'],
+                                                                                 ['uint64_t*',
+                                                                                  'out_mask']]}}}}

@@ -1,0 +1,204 @@
+// The SVII-A tree on MTM's candidates (behaviour/candidate_tree.hpp), on
+// candidates written by hand into an Mtm:
+//  - a channel outside a candidate's P-span is unknown, and such a
+//    candidate goes down every branch with its weight shared: worked by
+//    hand below (six fire at an enemy without a bearing, four turn right
+//    and four left toward a bearing without an affiliation);
+//  - weights decide: the same with more firing candidates flips the
+//    branches; ties go to the action labels declared first;
+//  - pruning removes a split on a channel the action does not depend on;
+//  - channels outside `usable` are never split on, and a candidate over
+//    none of them is no case;
+//  - the caps: a tree grown in the room of one candidate stays one leaf;
+//  - a copy decides as its original.
+#include "behaviour/candidate_tree.hpp"
+#include "mutual_information/mtm.hpp"
+#include "stage_fixtures.hpp"
+
+using namespace coil;
+using namespace fx;
+
+namespace {
+
+// Task 2's channels: rotation (-1 0 1, rest 0), firing (0 1, rest 0);
+// affiliation (nominal 0 none, 1 friend, 2 enemy), bearing (-1 0 1 100).
+std::vector<ChannelSpec> specs() {
+  return {action("rotation", {-1, 0, 1}, 0), action("firing", {0, 1}, 0),
+          perception("affiliation", {0, 1, 2}, 0, COIL_ROLE_EVENT, COIL_SCALE_NOMINAL),
+          perception("bearing", {-1, 0, 1, 100}, 100, COIL_ROLE_SEGMENT)};
+}
+constexpr unsigned kRot = 0, kFire = 1, kAff = 0, kBear = 1;
+constexpr Label kLeft = 0, kStill = 1, kRight = 2;  // rotation label indices
+constexpr Label kHold = 0, kShoot = 1;              // firing
+constexpr Label kEnemy = 2;                         // affiliation
+constexpr Label kBLeft = 0, kBAhead = 1, kBRight = 2, kBNone = 3;
+
+struct Box {
+  explicit Box(const Channels& ch, std::uint32_t capacity = 64)
+      : ch_(ch), mem_(std::size_t(capacity) * 512 + (1 << 16)) {
+    if (!mtm.init(mem_.arena(), capacity, ch.a().dims, ch.p().dims)) std::abort();
+    if (!tree.init(mem_.arena(), capacity, ch.p().channel_count, ch.a().channel_count))
+      std::abort();
+  }
+  // A candidate: action labels on `as` (side indices -> label), perception
+  // labels on `ps`.
+  void add(Span as, std::vector<Label> a, Span ps, std::vector<Label> p, int times = 1) {
+    Value va(ch_.a()), vp(ch_.p());
+    for (unsigned k = 0; k < a.size(); ++k)
+      if ((as >> k) & 1) va.pure(k, a[k]);
+    for (unsigned k = 0; k < p.size(); ++k)
+      if ((ps >> k) & 1) vp.pure(k, p[k]);
+    for (int i = 0; i < times; ++i) mtm.push(as, va.data(), ps, vp.data(), true);
+  }
+  void fit(Span usable = ~Span(0)) { tree.fit(mtm, ch_.a(), ch_.p(), usable); }
+  // The decision for (affiliation, bearing), as (rotation, firing).
+  std::pair<Label, Label> decide(Label aff, Label bear) const {
+    const Label state[2] = {aff, bear};
+    Label out[2] = {99, 99};
+    if (!tree.decide(state, out)) return {255, 255};
+    return {out[kRot], out[kFire]};
+  }
+
+  const Channels& ch_;
+  Memory mem_;
+  Mtm mtm;
+  CandidateTree tree;
+};
+
+const Span kRotOnly = bit(kRot), kFireOnly = bit(kFire);
+const Span kAffOnly = bit(kAff), kBearOnly = bit(kBear);
+
+void unknown_values(void**) {
+  Channels ch(specs());
+  Box b(ch);
+  // Six fire at an enemy (bearing outside the span); four turn right
+  // toward bearing CW and four left toward bearing ACW (affiliation
+  // outside).  Affiliation has one known label, so bearing splits: gain
+  // 8/14 x 1 bit.  The six go down both branches with weight 3 each,
+  // outvoted there by the four turns; a bearing no case had (ahead) is
+  // decided by the root's majority, fire (6 against 4 and 4).
+  b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 6);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
+  b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 4);
+  b.fit();
+  assert_int_equal(b.tree.cases(), 14);
+  assert_int_equal(b.tree.nodes(), 3);
+  assert_int_equal(b.tree.leaves(), 2);
+  assert_true(b.decide(kEnemy, kBRight) == std::make_pair(kRight, kHold));
+  assert_true(b.decide(kEnemy, kBLeft) == std::make_pair(kLeft, kHold));
+  assert_true(b.decide(kEnemy, kBAhead) == std::make_pair(kStill, kShoot));
+  assert_true(b.decide(0, kBNone) == std::make_pair(kStill, kShoot));
+}
+
+void weights_and_ties(void**) {
+  Channels ch(specs());
+  {
+    // Twelve firing candidates bring weight 6 to each branch: 6 against 4,
+    // fire everywhere -- and then pruning finds the split worth nothing.
+    Box b(ch);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 12);
+    b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
+    b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 4);
+    b.fit();
+    assert_true(b.decide(kEnemy, kBRight) == std::make_pair(kStill, kShoot));
+    assert_true(b.decide(kEnemy, kBLeft) == std::make_pair(kStill, kShoot));
+    assert_int_equal(b.tree.leaves(), 1);
+  }
+  {
+    // A tie (two against two, no channel to split on): the action labels
+    // declared first, rotation -1 before rotation 1.
+    Box b(ch);
+    b.add(kRotOnly, {kRight, kHold}, kAffOnly, {kEnemy, 0}, 2);
+    b.add(kRotOnly, {kLeft, kHold}, kAffOnly, {kEnemy, 0}, 2);
+    b.fit();
+    assert_true(b.decide(kEnemy, kBNone) == std::make_pair(kLeft, kHold));
+  }
+}
+
+void pruning_and_usable(void**) {
+  Channels ch(specs());
+  {
+    // The action depends on bearing; affiliation is noise, known to every
+    // case.  The tree splits on bearing alone.
+    Box b(ch);
+    for (int k = 0; k < 8; ++k) {
+      const Label aff = static_cast<Label>(k % 3);
+      b.add(kRotOnly, {kRight, kHold}, kAffOnly | kBearOnly, {aff, kBRight});
+      b.add(kRotOnly, {kLeft, kHold}, kAffOnly | kBearOnly,
+            {static_cast<Label>((k + 1) % 3), kBLeft});
+      b.add(kFireOnly, {kStill, kShoot}, kAffOnly | kBearOnly,
+            {static_cast<Label>((k + 2) % 3), kBAhead});
+    }
+    b.fit();
+    assert_int_equal(b.tree.leaves(), 3);
+    for (Label aff = 0; aff < 3; ++aff) {
+      assert_true(b.decide(aff, kBRight) == std::make_pair(kRight, kHold));
+      assert_true(b.decide(aff, kBLeft) == std::make_pair(kLeft, kHold));
+      assert_true(b.decide(aff, kBAhead) == std::make_pair(kStill, kShoot));
+    }
+    // Only affiliation usable: bearing is never split on, and the
+    // candidates keep their affiliation alone (noise: one leaf).
+    b.fit(kAffOnly);
+    assert_int_equal(b.tree.cases(), 24);
+    assert_int_equal(b.tree.leaves(), 1);
+  }
+  {
+    // A candidate over no usable channel is no case.
+    Box b(ch);
+    b.add(kFireOnly, {kStill, kShoot}, kBearOnly, {0, kBAhead}, 5);
+    b.add(kRotOnly, {kRight, kHold}, kAffOnly, {kEnemy, 0}, 1);
+    b.fit(kAffOnly);
+    assert_int_equal(b.tree.cases(), 1);
+    assert_true(b.decide(kEnemy, kBAhead) == std::make_pair(kRight, kHold));
+    b.fit(0);
+    assert_int_equal(b.tree.cases(), 0);
+    Label state[2] = {kEnemy, kBAhead}, out[2] = {7, 7};
+    assert_false(b.tree.decide(state, out));
+    assert_int_equal(out[0], 7);
+  }
+}
+
+void caps_and_copy(void**) {
+  Channels ch(specs());
+  // Room for one candidate: MTM keeps the newest, the tree one leaf.
+  {
+    Box b(ch, 1);
+    b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 3);
+    b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 1);
+    b.fit();
+    assert_int_equal(b.tree.cases(), 1);
+    assert_int_equal(b.tree.leaves(), 1);
+    assert_true(b.decide(0, kBRight) == std::make_pair(kLeft, kHold));
+  }
+  // A copy (a shared model's) decides as its original, in every state.
+  Box b(ch);
+  b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 6);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
+  b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 4);
+  b.fit();
+  Memory mem(1 << 14);
+  CandidateTree copy;
+  assert_true(copy.copy_of(mem.arena(), b.tree));
+  for (Label aff = 0; aff < 3; ++aff)
+    for (Label bear = 0; bear < 4; ++bear) {
+      const Label state[2] = {aff, bear};
+      Label x[2], y[2];
+      assert_true(b.tree.decide(state, x) && copy.decide(state, y));
+      assert_memory_equal(x, y, 2);
+    }
+  // The work bound grows linearly in MTM's capacity.
+  assert_true(CandidateTree::fit_steps(200, 6, 2) ==
+              2 * CandidateTree::fit_steps(100, 6, 2) - (6 * 4.0));
+}
+
+}  // namespace
+
+int main() {
+  const struct CMUnitTest tests[] = {
+      cmocka_unit_test(unknown_values),
+      cmocka_unit_test(weights_and_ties),
+      cmocka_unit_test(pruning_and_usable),
+      cmocka_unit_test(caps_and_copy),
+  };
+  return cmocka_run_group_tests(tests, nullptr, nullptr);
+}
