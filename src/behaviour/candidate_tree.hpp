@@ -49,7 +49,8 @@ class CandidateTree {
   bool ready() const { return capacity_ > 0; }
 
   // Grows and prunes the tree on the candidates `mtm` holds, over the
-  // perception channels in `usable` (side indices).
+  // perception channels in `usable` (side indices).  The engine calls it
+  // when a decision first needs the tree after a change (Engine::tree()).
   void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable);
 
   // The majority action labels of the leaf `perception` (one label index

@@ -232,7 +232,7 @@ void Engine::close_open_events(bool learning, double end, double learned) {
     if (std::isfinite(end) && end > learned && segmenter_.closes(end, none, &closed)) {
       candidates_arrived_ = false;
       close_a_event(closed);
-      fit_tree();
+      tree_is_stale();
       filter_candidates(learned);
     }
   }

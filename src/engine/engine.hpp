@@ -62,9 +62,19 @@ class Engine {
 
   const Ltm& ltm() const { return ltm_; }
   const Mtm& mtm() const { return mtm_; }
-  const CandidateTree& tree() const { return tree_; }
+  // The SVII-A tree as the candidates and usable channels are now: fitted
+  // here, when a decision first needs it after a change (so observing
+  // pays nothing for it), under const because what is fitted is derived
+  // state, like a cache (an instance belongs to one thread at a time).
+  const CandidateTree& tree() const {
+    if (tree_stale_ && tree_.ready()) {
+      tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable());
+      tree_stale_ = false;
+    }
+    return tree_;
+  }
   // After a model file's sections are read: what is derived from them.
-  void after_load() { fit_tree(); }
+  void after_load() { tree_stale_ = true; }
   // The perception channels decisions may depend on (relevance gate; until
   // one clears the bar, the collected ones: Relevance::usable()).
   Span relevant_perceptions() const { return relevance_.usable(); }
@@ -97,10 +107,8 @@ class Engine {
   // Learning (engine_learn.cpp).
   void observe_tick(double t);
   void close_a_event(const ClosedAEvent& a);
-  void fit_tree() {
-    if (tree_.ready())
-      tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable());
-  }
+  // MTM or the usable channels may have changed (a closing A-event).
+  void tree_is_stale() { tree_stale_ = true; }
   void filter_candidates(double now);
   void log(std::int32_t level, const char* text) const;
   // Logs `text` at warning level the first time `cause` happens.
@@ -153,9 +161,10 @@ class Engine {
   Mtm mtm_;
   Ltm ltm_;
   // The SVII-A tree on MTM's candidates (COIL_NO_MATCH_TREE; otherwise
-  // carved empty): refitted after every closing A-event, when MTM and the
-  // usable channels may have changed, and after a load.
-  CandidateTree tree_;
+  // carved empty), refitted by tree() after a closing A-event (when MTM
+  // and the usable channels may have changed) or a load.
+  mutable CandidateTree tree_;
+  mutable bool tree_stale_ = true;
   Relevance relevance_;
   mutable Arena scratch_;
   mutable ErrorText error_;

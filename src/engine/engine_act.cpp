@@ -16,7 +16,7 @@ ActModel Engine::act_model(const Label* item_actions) const {
       config_.no_match_policy,
       item_actions,
       config_.handback_below,
-      tree_.ready() ? &tree_ : nullptr};
+      tree_.ready() ? &tree() : nullptr};
 }
 
 template <class Use>

@@ -14,7 +14,7 @@ void Engine::observe_tick(double t) {
   bool closes = segmenter_.closes(t, held_, &closed);
   if (closes) {
     close_a_event(closed);
-    fit_tree();
+    tree_is_stale();
   }
   bool dropped = false;
   const bool had_record = !timeline_.empty();

@@ -8,8 +8,10 @@
 // kappa 10, threshold 0.1, three segments per subevent, no minimum
 // A-subevent: the former defaults), and with the Task 1 channels
 // (defaults), and each again with the episodic memory in place of STM
-// (COIL_EXPERIMENTAL_RECURRENCE = COIL_RECURRENCE_EPISODIC, "_Episodic"):
-// compare each with its STM twin of the same run.  Its
+// (COIL_EXPERIMENTAL_RECURRENCE = COIL_RECURRENCE_EPISODIC, "_Episodic")
+// and with the SVII-A tree deciding the states no item matches
+// (no_match_policy = COIL_NO_MATCH_TREE, "_Tree": it is refitted on every
+// closing tick): compare each with its twin of the same run.  Its
 // percentiles come in wall time (p50_us, p99_us) and in the thread's CPU
 // time (p50_cpu_us, p99_cpu_us), which another process on the machine
 // does not inflate.
@@ -28,6 +30,16 @@
 #include "coil/coil_experimental.h"  // kappa for the bits settings, the recurrence knob
 
 namespace {
+
+// Which learner a benchmark runs: COIL as the defaults have it, with the
+// episodic memory, or with the SVII-A tree for the states no item matches.
+enum class Learner { coil, episodic, tree };
+
+void apply(coil_config* cfg, Learner l) {
+  if (l == Learner::episodic)
+    coil_config_set_experimental(cfg, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC);
+  if (l == Learner::tree) cfg->no_match_policy = COIL_NO_MATCH_TREE;
+}
 
 struct CountingAllocator {
   std::uint64_t calls = 0;
@@ -54,7 +66,8 @@ void bits_settings(coil_config* cfg) {
 
 // Six channels: rotation, motion, firing (actions); bearing, affiliation,
 // distance band (perceptions).
-coil_t* six_channel_instance(CountingAllocator* counter, bool bits = false, bool episodic = false) {
+coil_t* six_channel_instance(CountingAllocator* counter, bool bits = false,
+                             Learner learner = Learner::coil) {
   coil_channel_def ch[6];
   for (auto& c : ch) coil_channel_def_init(&c, sizeof c);
   const char* names[6] = {"rotation", "motion", "firing", "bearing", "affiliation", "band"};
@@ -73,8 +86,7 @@ coil_t* six_channel_instance(CountingAllocator* counter, bool bits = false, bool
   cfg.allocator.free = CountingAllocator::release;
   cfg.allocator.user = counter;
   if (bits) bits_settings(&cfg);
-  if (episodic)
-    coil_config_set_experimental(&cfg, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC);
+  apply(&cfg, learner);
   coil_t* h = nullptr;
   if (coil_create(&cfg, ch, 6, &h) != COIL_OK) {
     std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
@@ -123,9 +135,9 @@ void BM_Baseline_CoilVersion(benchmark::State& state) {
 BENCHMARK(BM_Baseline_CoilVersion);
 
 // A tick with no boundary: nothing changed since the last one.
-void idle_ticks(benchmark::State& state, bool episodic) {
+void idle_ticks(benchmark::State& state, Learner learner) {
   CountingAllocator counter;
-  coil_t* h = six_channel_instance(&counter, false, episodic);
+  coil_t* h = six_channel_instance(&counter, false, learner);
   play(h, 30);  // warm-up: STM, MTM and LTM filled
   push_phase(h, Phase{0, 0, 0, 100, 0, 0, 1});
   coil_step(h, g_t, nullptr), g_t += 0.1;
@@ -137,10 +149,14 @@ void idle_ticks(benchmark::State& state, bool episodic) {
   state.counters["allocator_calls"] = static_cast<double>(counter.calls - before);
   coil_destroy(h);
 }
-void BM_IdleTick_SixChannels(benchmark::State& state) { idle_ticks(state, false); }
+void BM_IdleTick_SixChannels(benchmark::State& state) { idle_ticks(state, Learner::coil); }
 BENCHMARK(BM_IdleTick_SixChannels);
-void BM_IdleTick_SixChannels_Episodic(benchmark::State& state) { idle_ticks(state, true); }
+void BM_IdleTick_SixChannels_Episodic(benchmark::State& state) {
+  idle_ticks(state, Learner::episodic);
+}
 BENCHMARK(BM_IdleTick_SixChannels_Episodic);
+void BM_IdleTick_SixChannels_Tree(benchmark::State& state) { idle_ticks(state, Learner::tree); }
+BENCHMARK(BM_IdleTick_SixChannels_Tree);
 
 double thread_cpu_us() {
   timespec ts;
@@ -195,9 +211,9 @@ void closing_ticks(benchmark::State& state, coil_t* h, CountingAllocator& counte
   coil_destroy(h);
 }
 
-void six_channel_closing(benchmark::State& state, bool bits, bool episodic = false) {
+void six_channel_closing(benchmark::State& state, bool bits, Learner learner = Learner::coil) {
   CountingAllocator counter;
-  coil_t* h = six_channel_instance(&counter, bits, episodic);
+  coil_t* h = six_channel_instance(&counter, bits, learner);
   play(h, 40);
   closing_ticks(
       state, h, counter, [h](std::size_t k) { push_phase(h, kEpisode[k % 4]); },
@@ -213,13 +229,20 @@ BENCHMARK(BM_ClosingTick_Stm25)->Iterations(2000);
 void BM_ClosingTick_Stm25_Bits(benchmark::State& state) { six_channel_closing(state, true); }
 BENCHMARK(BM_ClosingTick_Stm25_Bits)->Iterations(2000);
 
-void BM_ClosingTick_Episodic(benchmark::State& state) { six_channel_closing(state, false, true); }
+void BM_ClosingTick_Episodic(benchmark::State& state) {
+  six_channel_closing(state, false, Learner::episodic);
+}
 BENCHMARK(BM_ClosingTick_Episodic)->Iterations(2000);
+
+void BM_ClosingTick_Tree(benchmark::State& state) {
+  six_channel_closing(state, false, Learner::tree);
+}
+BENCHMARK(BM_ClosingTick_Tree)->Iterations(2000);
 
 // Task 1's channels (tests/api/test_task1_demo.c): rotation and motion
 // {-1, 0, 1} (actions), bearing {-1, 0, 1, 100} nominal, event role, rest
 // 100 = nothing visible (perception).
-coil_t* task1_instance(CountingAllocator* counter, bool episodic = false) {
+coil_t* task1_instance(CountingAllocator* counter, Learner learner = Learner::coil) {
   coil_channel_def ch[3];
   for (auto& c : ch) coil_channel_def_init(&c, sizeof c);
   ch[0].name = "rotation", ch[0].labels = kTri, ch[0].label_count = 3;
@@ -232,8 +255,7 @@ coil_t* task1_instance(CountingAllocator* counter, bool episodic = false) {
   cfg.allocator.alloc = CountingAllocator::alloc;
   cfg.allocator.free = CountingAllocator::release;
   cfg.allocator.user = counter;
-  if (episodic)
-    coil_config_set_experimental(&cfg, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC);
+  apply(&cfg, learner);
   coil_t* h = nullptr;
   if (coil_create(&cfg, ch, 3, &h) != COIL_OK) {
     std::fprintf(stderr, "coil_create: %s\n", coil_error_get(nullptr));
@@ -259,9 +281,9 @@ void push_task1(coil_t* h, double rot, double mot, double bearing) {
   coil_channel_push(h, 2, bearing);
 }
 
-void task1_closing(benchmark::State& state, bool episodic) {
+void task1_closing(benchmark::State& state, Learner learner) {
   CountingAllocator counter;
-  coil_t* h = task1_instance(&counter, episodic);
+  coil_t* h = task1_instance(&counter, learner);
   for (int e = 0; e < 40; ++e)  // warm-up: a few minutes of demonstration
     for (const Task1Phase& p : kTask1Episode) {
       push_task1(h, p.rot, p.mot, p.bearing);
@@ -277,11 +299,16 @@ void task1_closing(benchmark::State& state, bool episodic) {
       [h](std::size_t k) { push_task1(h, 0, 0, kTask1Episode[k % kPhases].bearing); });
 }
 
-void BM_ClosingTick_Stm25_Task1(benchmark::State& state) { task1_closing(state, false); }
+void BM_ClosingTick_Stm25_Task1(benchmark::State& state) { task1_closing(state, Learner::coil); }
 BENCHMARK(BM_ClosingTick_Stm25_Task1)->Iterations(2000);
 
-void BM_ClosingTick_Episodic_Task1(benchmark::State& state) { task1_closing(state, true); }
+void BM_ClosingTick_Episodic_Task1(benchmark::State& state) {
+  task1_closing(state, Learner::episodic);
+}
 BENCHMARK(BM_ClosingTick_Episodic_Task1)->Iterations(2000);
+
+void BM_ClosingTick_Tree_Task1(benchmark::State& state) { task1_closing(state, Learner::tree); }
+BENCHMARK(BM_ClosingTick_Tree_Task1)->Iterations(2000);
 
 // Default memory per instance, Task 1 and the six-channel set.
 void BM_DefaultMemory(benchmark::State& state) {
