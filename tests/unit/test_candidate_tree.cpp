@@ -7,6 +7,7 @@
 //  - weights decide: the same with more firing candidates flips the
 //    branches; ties go to the action labels declared first;
 //  - pruning removes a split on a channel the action does not depend on;
+//  - the split is chosen by gain ratio, not gain;
 //  - channels outside `usable` are never split on, and a candidate over
 //    none of them is no case;
 //  - the caps: a tree grown in the room of one candidate stays one leaf;
@@ -158,6 +159,25 @@ void pruning_and_usable(void**) {
   }
 }
 
+void gain_ratio(void**) {
+  // Both channels split the cases purely (gain 1 bit each), affiliation
+  // into three branches (2, 2, 4 cases: split information 1.5), bearing
+  // into two (4, 4: 1).  Gain ratio picks bearing.  So at affiliation 2
+  // with a bearing no case had, the root decides: a tie of 4 against 4,
+  // which the action labels declared first win (turn left); a tree split
+  // on affiliation (by gain alone) would fire there.
+  Channels ch(specs());
+  Box b(ch);
+  b.add(kRotOnly, {kLeft, kHold}, kAffOnly | kBearOnly, {0, kBLeft}, 2);
+  b.add(kRotOnly, {kLeft, kHold}, kAffOnly | kBearOnly, {1, kBLeft}, 2);
+  b.add(kFireOnly, {kStill, kShoot}, kAffOnly | kBearOnly, {kEnemy, kBRight}, 4);
+  b.fit();
+  assert_int_equal(b.tree.leaves(), 2);
+  assert_true(b.decide(kEnemy, kBAhead) == std::make_pair(kLeft, kHold));
+  assert_true(b.decide(kEnemy, kBRight) == std::make_pair(kStill, kShoot));
+  assert_true(b.decide(0, kBLeft) == std::make_pair(kLeft, kHold));
+}
+
 void caps_and_copy(void**) {
   Channels ch(specs());
   // Room for one candidate: MTM keeps the newest, the tree one leaf.
@@ -195,9 +215,8 @@ void caps_and_copy(void**) {
 
 int main() {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(unknown_values),
-      cmocka_unit_test(weights_and_ties),
-      cmocka_unit_test(pruning_and_usable),
+      cmocka_unit_test(unknown_values),     cmocka_unit_test(weights_and_ties),
+      cmocka_unit_test(pruning_and_usable), cmocka_unit_test(gain_ratio),
       cmocka_unit_test(caps_and_copy),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
