@@ -58,12 +58,13 @@ std::uint64_t hash_labels(const Label* x, std::uint32_t n) {
 }  // namespace
 
 bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions,
-                         std::uint32_t actions) {
+                         std::uint32_t actions, Limits limits) {
   capacity_ = capacity;
   np_ = perceptions;
   na_ = actions;
-  max_nodes_ = 4 * capacity + 1;
-  max_rows_ = 8 * capacity + 8;
+  max_nodes_ = limits.nodes_per_case * capacity + 1;
+  max_rows_ = limits.rows_per_case * capacity + 8;
+  work_per_case_ = limits.work_per_case;
   const std::uint32_t table = pow2_at_least(2 * std::uint64_t(capacity));
   class_mask_ = table - 1;
   case_labels_ = arena.alloc_array_uninit<std::uint8_t>(std::size_t(capacity) * perceptions);
@@ -96,7 +97,7 @@ double CandidateTree::fit_steps(double capacity, double perceptions, double acti
   // Reading the cases (a nearest label per channel, up to 255 labels each),
   // the row visits of the work budget, and a node's per-channel overhead.
   return capacity * (perceptions + actions) * 255.0 +
-         double(kWorkPerCase) * capacity * (perceptions + 1.0) +
+         double(kLimits.work_per_case) * capacity * (perceptions + 1.0) +
          (4.0 * capacity + 1.0) * perceptions * 4.0;
 }
 
@@ -147,7 +148,7 @@ void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpac
     ++cases_;
   }
   if (cases_ == 0) return;
-  max_work_ = std::uint64_t(kWorkPerCase) * cases_ * (usable_count + 1);
+  max_work_ = std::uint64_t(work_per_case_) * cases_ * (usable_count + 1);
   rows_used_ = cases_;
   grow(0, cases_);
 }

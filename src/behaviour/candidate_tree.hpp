@@ -43,9 +43,22 @@ namespace coil {
 
 class CandidateTree {
  public:
+  // The caps, per candidate of capacity (the tests lower them to reach the
+  // paths that drop a split).
+  struct Limits {
+    std::uint32_t nodes_per_case;  // nodes: this x capacity + 1
+    std::uint32_t rows_per_case;   // row copies: this x capacity + 8
+    std::uint32_t work_per_case;   // row visits per case and usable channel
+  };
+  static constexpr Limits kLimits{4, 8, 64};  // the documented ones
   // Storage for a full MTM of `capacity` candidates over `perceptions`
   // perception and `actions` action channels (measuring arenas only count).
-  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions, std::uint32_t actions);
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions, std::uint32_t actions,
+            Limits limits);
+  bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions,
+            std::uint32_t actions) {
+    return init(arena, capacity, perceptions, actions, kLimits);
+  }
   bool ready() const { return capacity_ > 0; }
 
   // Grows and prunes the tree on the candidates `mtm` holds, over the
@@ -75,7 +88,6 @@ class CandidateTree {
   static constexpr std::uint8_t kLeaf = 0xFF;
   static constexpr double kConfidence = 0.25;    // C4.5's pruning confidence
   static constexpr double kMinBranchWeight = 2;  // C4.5's minimum cases per branch
-  static constexpr std::uint32_t kWorkPerCase = 64;
 
  private:
   struct Row {
@@ -102,7 +114,7 @@ class CandidateTree {
 
   std::uint32_t capacity_ = 0, np_ = 0, na_ = 0;
   std::uint32_t cases_ = 0, classes_ = 0, nodes_ = 0, children_ = 0, rows_used_ = 0;
-  std::uint32_t max_nodes_ = 0, max_rows_ = 0;
+  std::uint32_t max_nodes_ = 0, max_rows_ = 0, work_per_case_ = 64;
   std::uint64_t work_ = 0, max_work_ = 0;
   std::uint32_t splits_dropped_ = 0;
   Span usable_ = 0;

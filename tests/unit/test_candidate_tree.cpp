@@ -35,10 +35,11 @@ constexpr Label kEnemy = 2;                         // affiliation
 constexpr Label kBLeft = 0, kBAhead = 1, kBRight = 2, kBNone = 3;
 
 struct Box {
-  explicit Box(const Channels& ch, std::uint32_t capacity = 64)
+  explicit Box(const Channels& ch, std::uint32_t capacity = 64,
+               CandidateTree::Limits limits = CandidateTree::kLimits)
       : ch_(ch), mem_(std::size_t(capacity) * 512 + (1 << 16)) {
     if (!mtm.init(mem_.arena(), capacity, ch.a().dims, ch.p().dims)) std::abort();
-    if (!tree.init(mem_.arena(), capacity, ch.p().channel_count, ch.a().channel_count))
+    if (!tree.init(mem_.arena(), capacity, ch.p().channel_count, ch.a().channel_count, limits))
       std::abort();
   }
   // A candidate: action labels on `as` (side indices -> label), perception
@@ -190,6 +191,19 @@ void caps_and_copy(void**) {
     assert_int_equal(b.tree.leaves(), 1);
     assert_true(b.decide(0, kBRight) == std::make_pair(kLeft, kHold));
   }
+  // Each cap, lowered, keeps the root a leaf and counts the split it drops
+  // (the default caps make a two-leaf tree of the same candidates).
+  auto with_limits = [&](CandidateTree::Limits limits) {
+    Box b(ch, 16, limits);
+    b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
+    b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 4);
+    b.fit();
+    return std::make_pair(b.tree.leaves(), b.tree.splits_dropped());
+  };
+  assert_true(with_limits(CandidateTree::kLimits) == std::make_pair(2u, 0u));
+  assert_true(with_limits(CandidateTree::Limits{0, 8, 64}) == std::make_pair(1u, 1u));  // nodes
+  assert_true(with_limits(CandidateTree::Limits{4, 0, 64}) == std::make_pair(1u, 1u));  // rows
+  assert_true(with_limits(CandidateTree::Limits{4, 8, 0}) == std::make_pair(1u, 1u));   // work
   // A copy (a shared model's) decides as its original, in every state.
   Box b(ch);
   b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 6);
