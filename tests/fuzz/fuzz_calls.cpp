@@ -1010,7 +1010,8 @@ void op_policy(Input& in, Run& r) {
     if (t.outcome) {
       int32_t o = t.outcome[row];
       FUZZ_REQUIRE(o == COIL_OUTCOME_MATCHED || o == COIL_OUTCOME_NO_MATCH ||
-                       o == COIL_OUTCOME_RANDOM || o == COIL_OUTCOME_HELD,
+                       o == COIL_OUTCOME_RANDOM || o == COIL_OUTCOME_HELD ||
+                       (o == COIL_OUTCOME_TREE && r.config.no_match_policy == COIL_NO_MATCH_TREE),
                    "policy row %llu: outcome %d", (unsigned long long)row, o);
       if (t.item_id)
         FUZZ_REQUIRE((o == COIL_OUTCOME_MATCHED) == (t.item_id[row] != COIL_NO_ITEM),
