@@ -25,14 +25,15 @@ double normal_upper_quantile(double p) {
 }
 
 // C4.5's pessimistic estimate: the errors to add to `e` observed among `n`
-// cases, the upper limit of the binomial at confidence cf (Weka's
-// Stats.addErrs).
-double extra_errors(double n, double e, double cf) {
+// cases, the upper limit of the binomial at CandidateTree::kConfidence
+// (Weka's Stats.addErrs).
+double extra_errors(double n, double e) {
+  const double cf = CandidateTree::kConfidence;
   if (n <= 0.0) return 0.0;
   if (e < 1.0) {
     const double base = n * (1.0 - std::pow(cf, 1.0 / n));
     if (e == 0.0) return base;
-    return base + e * (extra_errors(n, 1.0, cf) - base);
+    return base + e * (extra_errors(n, 1.0) - base);
   }
   if (e + 0.5 >= n) return std::max(n - e, 0.0);
   static const double z = normal_upper_quantile(cf);
@@ -81,14 +82,12 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   hist_ = arena.alloc_array<double>(capacity);
   touched_ = arena.alloc_array_uninit<std::uint32_t>(capacity);
   order_ = arena.alloc_array_uninit<std::uint32_t>(max_rows_);
-  label_weight_ = arena.alloc_array<double>(256);
   label_rows_ = arena.alloc_array<std::uint32_t>(256);
   labels_touched_ = arena.alloc_array_uninit<std::uint8_t>(256);
   splits_ = arena.alloc_array_uninit<Split>(perceptions);
   const bool ok = case_labels_ && case_class_ && class_actions_ && class_table_ && node_channel_ &&
                   node_first_ && node_count_ && node_class_ && child_label_ && child_node_ &&
-                  rows_ && hist_ && touched_ && order_ && label_weight_ && label_rows_ &&
-                  labels_touched_ && splits_;
+                  rows_ && hist_ && touched_ && order_ && label_rows_ && labels_touched_ && splits_;
   cases_ = classes_ = nodes_ = children_ = 0;
   return arena.measuring_only() || ok;
 }
@@ -103,7 +102,7 @@ double CandidateTree::fit_steps(double capacity, double perceptions, double acti
 
 void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
                         Span usable) {
-  cases_ = classes_ = nodes_ = children_ = rows_used_ = 0;
+  cases_ = classes_ = nodes_ = children_ = 0;
   splits_dropped_ = 0;
   work_ = 0;
   used_ = 0;
@@ -149,7 +148,6 @@ void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpac
   }
   if (cases_ == 0) return;
   max_work_ = std::uint64_t(work_per_case_) * cases_ * (usable_count + 1);
-  rows_used_ = cases_;
   grow(0, cases_);
 }
 
@@ -256,7 +254,7 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
   untally(touched);
   node_class_[node] = best;
   const double errors = n - best_weight;
-  const double as_leaf = errors + extra_errors(n, errors, kConfidence);
+  const double as_leaf = errors + extra_errors(n, errors);
   if (touched < 2 || n < 2 * kMinBranchWeight) return as_leaf;
 
   // The split: among the channels with at least the mean gain, the best
@@ -303,7 +301,6 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
     }
     if (label_rows_[l] == 0) labels_touched_[labels++] = l;
     ++label_rows_[l];
-    label_weight_[l] += rows_[i].weight;
     known_weight += rows_[i].weight;
   }
   std::sort(labels_touched_, labels_touched_ + labels);
@@ -313,10 +310,7 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
   const bool room = nodes_ + labels <= max_nodes_ && children_ + labels <= max_nodes_ &&
                     std::uint64_t(end) + largest + unknown <= max_rows_ && labels <= 0xFFFF;
   if (!room) {
-    for (std::uint32_t j = 0; j < labels; ++j) {
-      label_rows_[labels_touched_[j]] = 0;
-      label_weight_[labels_touched_[j]] = 0.0;
-    }
+    for (std::uint32_t j = 0; j < labels; ++j) label_rows_[labels_touched_[j]] = 0;
     ++splits_dropped_;
     return as_leaf;
   }
@@ -331,27 +325,26 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
     const std::uint8_t l = labels_touched_[j];
     child_label_[first + j] = l;
     label_rows_[l] = 0;
-    label_weight_[l] = 0.0;
   }
   used_ |= Span(1) << channel;
   double subtree = 0.0;
   for (std::uint32_t j = 0; j < labels; ++j) {
     const std::uint8_t l = child_label_[first + j];
-    // This branch's known weight, summed in row order (recomputed: the
-    // scratch is the children's now; counted in the work).
+    // The branch's known rows, and their weight summed in row order (the
+    // scratch is the children's now, so it is summed here).
     double branch = 0.0;
-    for (std::uint32_t i = begin; i < end; ++i)
-      if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == l) branch += rows_[i].weight;
-    const std::uint32_t child_begin = end;
     std::uint32_t top = end;
     for (std::uint32_t i = begin; i < end; ++i)
-      if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == l) rows_[top++] = rows_[i];
+      if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == l) {
+        branch += rows_[i].weight;
+        rows_[top++] = rows_[i];
+      }
     for (std::uint32_t i = begin; i < end; ++i)
       if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == kUnknown)
         rows_[top++] = Row{rows_[i].at, rows_[i].weight * branch / known_weight};
     work_ += end - begin;
     child_node_[first + j] = nodes_;
-    subtree += grow(child_begin, top);
+    subtree += grow(end, top);
   }
   used_ &= ~(Span(1) << channel);
   // Subtree replacement: a leaf that would do no worse (plus C4.5's 0.1

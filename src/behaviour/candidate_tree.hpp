@@ -113,7 +113,7 @@ class CandidateTree {
   Split evaluate(std::uint32_t begin, std::uint32_t end, std::uint32_t channel, double n);
 
   std::uint32_t capacity_ = 0, np_ = 0, na_ = 0;
-  std::uint32_t cases_ = 0, classes_ = 0, nodes_ = 0, children_ = 0, rows_used_ = 0;
+  std::uint32_t cases_ = 0, classes_ = 0, nodes_ = 0, children_ = 0;
   std::uint32_t max_nodes_ = 0, max_rows_ = 0, work_per_case_ = 64;
   std::uint64_t work_ = 0, max_work_ = 0;
   std::uint32_t splits_dropped_ = 0;
@@ -140,7 +140,6 @@ class CandidateTree {
   double* hist_ = nullptr;                  // per class
   std::uint32_t* touched_ = nullptr;        // classes touched by a tally
   std::uint32_t* order_ = nullptr;          // max_rows_ row indices
-  double* label_weight_ = nullptr;          // per label (256)
   std::uint32_t* label_rows_ = nullptr;     // per label: row count, then fill position
   std::uint8_t* labels_touched_ = nullptr;  // the labels a pass met (256)
   Split* splits_ = nullptr;                 // per perception channel, one node's

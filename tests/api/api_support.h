@@ -255,6 +255,23 @@ static inline void demo_episode(coil_t* h, demo_clock* c, uint64_t* rng, int ant
   if (demo_rand(rng, 0, 2) == 0) demo_hold(h, c, 0, 0, 100, demo_rand(rng, 2, 4)); /* pause */
 }
 
+/* A demonstration worked by hand (tests/api/test_candidates.c,
+ * test_tree.c): (rotation, motion, bearing) held for 5 ticks each: rest
+ * with nothing visible, turn CW with the vial CW, rest with nothing
+ * visible, move with the vial ahead; `episodes` times, then rest (the last
+ * A-event closes).  Each act is an A-event inside one P-event of its own,
+ * so the only candidates are (turn CW, vial CW) and (move, vial ahead). */
+static inline void demo_turn_then_move(coil_t* h, uint32_t episodes) {
+  demo_clock clock = demo_start();
+  for (uint32_t e = 0; e < episodes; ++e) {
+    demo_hold(h, &clock, 0, 0, 100, 5);
+    demo_hold(h, &clock, 1, 0, 1, 5);
+    demo_hold(h, &clock, 0, 0, 100, 5);
+    demo_hold(h, &clock, 0, 1, 0, 5);
+  }
+  demo_hold(h, &clock, 0, 0, 100, 5);
+}
+
 /* About `seconds` of demonstration, one anticlockwise episode in three. */
 static inline void demo_run(coil_t* h, demo_clock* c, uint64_t seed, double seconds) {
   uint64_t rng = seed;

@@ -35,21 +35,10 @@ static uint32_t candidate_count(const coil_t* h) {
   return n;
 }
 
-/* The hand-worked demonstration: (rotation, motion, bearing) held for
- * 5 ticks each: rest with nothing visible, turn CW with the vial CW, rest
- * with nothing visible, move with the vial ahead; `episodes` times. */
+/* The hand-worked demonstration (api_support.h demo_turn_then_move). */
 static coil_t* hand_worked(uint32_t episodes) {
-  coil_config c;
-  assert_ok(NULL, coil_config_init(&c, (uint32_t)sizeof c));
-  coil_t* h = create_task1(&c, COIL_SCALE_NOMINAL);
-  demo_clock clock = demo_start();
-  for (uint32_t e = 0; e < episodes; ++e) {
-    demo_hold(h, &clock, 0, 0, 100, 5);
-    demo_hold(h, &clock, 1, 0, 1, 5);
-    demo_hold(h, &clock, 0, 0, 100, 5);
-    demo_hold(h, &clock, 0, 1, 0, 5);
-  }
-  demo_hold(h, &clock, 0, 0, 100, 5); /* the last A-event closes */
+  coil_t* h = create_task1(NULL, COIL_SCALE_NOMINAL);
+  demo_turn_then_move(h, episodes);
   return h;
 }
 

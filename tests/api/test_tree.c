@@ -25,14 +25,7 @@ static coil_t* hand_worked(int32_t policy, uint32_t episodes) {
   assert_ok(NULL, coil_config_init(&c, (uint32_t)sizeof c));
   c.no_match_policy = policy;
   coil_t* h = create_task1(&c, COIL_SCALE_NOMINAL);
-  demo_clock clock = demo_start();
-  for (uint32_t e = 0; e < episodes; ++e) {
-    demo_hold(h, &clock, 0, 0, 100, 5);
-    demo_hold(h, &clock, 1, 0, 1, 5);
-    demo_hold(h, &clock, 0, 0, 100, 5);
-    demo_hold(h, &clock, 0, 1, 0, 5);
-  }
-  demo_hold(h, &clock, 0, 0, 100, 5);
+  demo_turn_then_move(h, episodes);
   assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
   return h;
 }
