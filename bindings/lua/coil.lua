@@ -429,6 +429,7 @@ typedef struct coil_experimental_candidate {
   double* labels;
   uint32_t label_capacity;
   uint32_t label_count;
+  int32_t batch_start;
 } coil_experimental_candidate;
 coil_status coil_experimental_candidate_count(const coil_t* coil, uint32_t* out_count);
 coil_status coil_experimental_candidate_get(const coil_t* coil, uint32_t index,

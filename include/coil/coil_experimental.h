@@ -104,6 +104,12 @@ typedef struct coil_experimental_candidate {
   double* labels;
   uint32_t label_capacity;
   uint32_t label_count;
+  /* --- Appended to the first layout (written if struct_size covers it). */
+  /* 1 when this is the first candidate its closing A-event brought (the
+   * candidates up to the next such one came from the same A-event; after
+   * eviction the oldest may be the rest of one); else 0.
+   * COIL_NO_MATCH_TREE's tree counts equal cases of one A-event once. */
+  int32_t batch_start;
 } coil_experimental_candidate;
 /* The candidates mid-term memory holds now (at most mtm_capacity; the
  * newest last, so that after a step the coil_stats.candidates made since

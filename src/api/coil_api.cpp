@@ -213,7 +213,7 @@ coil_status check_item_out(const Engine& e, const coil_item_info* out, const cha
 }
 
 // Writes one MTM candidate, symbolically, into the caller's struct.
-void write_candidate(const Engine& e, const coil::CandidateRef& c,
+void write_candidate(const Engine& e, const coil::CandidateRef& c, bool batch_start,
                      coil_experimental_candidate* out) {
   const coil::ChannelSet& ch = e.channels();
   out->kind = c.perception_first ? COIL_ITEM_MOTIVATION : COIL_ITEM_EXPECTATION;
@@ -229,6 +229,8 @@ void write_candidate(const Engine& e, const coil::CandidateRef& c,
            : std::nan("");
   }
   out->label_count = ch.count();
+  if (out->struct_size >= offsetof(coil_experimental_candidate, batch_start) + sizeof(std::int32_t))
+    out->batch_start = batch_start ? 1 : 0;
 }
 
 }  // namespace
@@ -635,7 +637,7 @@ COIL_API coil_status coil_experimental_candidate_get(const coil_t* h, uint32_t i
     if (index >= e.mtm().size())
       return err.set(COIL_ERR_OUT_OF_RANGE, "{}: index is {} but MTM holds {} candidates", fn,
                      index, e.mtm().size());
-    write_candidate(e, e.mtm().at(index), out);
+    write_candidate(e, e.mtm().at(index), e.mtm().batch_start(index), out);
     return COIL_OK;
   });
 }

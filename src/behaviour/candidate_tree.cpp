@@ -72,6 +72,8 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   case_class_ = arena.alloc_array_uninit<std::uint32_t>(capacity);
   class_actions_ = arena.alloc_array_uninit<Label>(std::size_t(capacity) * actions);
   class_table_ = arena.alloc_array_uninit<std::uint32_t>(table);
+  case_table_ = arena.alloc_array_uninit<std::uint32_t>(table);
+  case_batch_ = arena.alloc_array_uninit<std::uint32_t>(table);
   node_channel_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
   node_first_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
   node_count_ = arena.alloc_array_uninit<std::uint16_t>(max_nodes_);
@@ -85,9 +87,10 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   label_rows_ = arena.alloc_array<std::uint32_t>(256);
   labels_touched_ = arena.alloc_array_uninit<std::uint8_t>(256);
   splits_ = arena.alloc_array_uninit<Split>(perceptions);
-  const bool ok = case_labels_ && case_class_ && class_actions_ && class_table_ && node_channel_ &&
-                  node_first_ && node_count_ && node_class_ && child_label_ && child_node_ &&
-                  rows_ && hist_ && touched_ && order_ && label_rows_ && labels_touched_ && splits_;
+  const bool ok = case_labels_ && case_class_ && class_actions_ && class_table_ && case_table_ &&
+                  case_batch_ && node_channel_ && node_first_ && node_count_ && node_class_ &&
+                  child_label_ && child_node_ && rows_ && hist_ && touched_ && order_ &&
+                  label_rows_ && labels_touched_ && splits_;
   cases_ = classes_ = nodes_ = children_ = 0;
   return arena.measuring_only() || ok;
 }
@@ -103,18 +106,20 @@ double CandidateTree::fit_steps(double capacity, double perceptions, double acti
 void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
                         Span usable) {
   cases_ = classes_ = nodes_ = children_ = 0;
-  splits_dropped_ = 0;
+  splits_dropped_ = duplicates_ = 0;
   work_ = 0;
   used_ = 0;
   usable_ = usable;
   if (capacity_ == 0) return;
-  for (std::uint32_t i = 0; i <= class_mask_; ++i) class_table_[i] = 0;
+  for (std::uint32_t i = 0; i <= class_mask_; ++i) class_table_[i] = case_batch_[i] = 0;
+  std::uint32_t batch = 0;  // the current A-event's number (from 1)
   const std::uint32_t n = std::min(mtm.size(), capacity_);
   std::uint32_t usable_count = 0;
   for (std::uint32_t p = 0; p < np_; ++p) usable_count += (usable >> p) & 1;
   Label vec[kMaxChannels];
   for (std::uint32_t i = 0; i < n; ++i) {
     const CandidateRef c = mtm.at(i);
+    if (i == 0 || mtm.batch_start(i)) ++batch;
     // A candidate over none of the usable channels says nothing about them.
     if ((c.p_span & usable) == 0) continue;
     std::uint8_t* labels = case_labels_ + std::size_t(cases_) * np_;
@@ -142,6 +147,10 @@ void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpac
       }
       slot = (slot + 1) & class_mask_;
     }
+    if (taken_before(labels, klass, batch)) {
+      ++duplicates_;
+      continue;
+    }
     case_class_[cases_] = klass;
     rows_[cases_] = Row{cases_, 1.0};
     ++cases_;
@@ -149,6 +158,24 @@ void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpac
   if (cases_ == 0) return;
   max_work_ = std::uint64_t(work_per_case_) * cases_ * (usable_count + 1);
   grow(0, cases_);
+}
+
+bool CandidateTree::taken_before(const std::uint8_t* labels, std::uint32_t klass,
+                                 std::uint32_t batch) {
+  std::uint32_t slot =
+      static_cast<std::uint32_t>(hash_labels(labels, np_) ^ (klass * 0x9E3779B9u)) & class_mask_;
+  for (;;) {
+    if (case_batch_[slot] != batch) {  // free for this A-event: take the case
+      case_batch_[slot] = batch;
+      case_table_[slot] = cases_ + 1;
+      return false;
+    }
+    const std::uint32_t j = case_table_[slot] - 1;
+    if (case_class_[j] == klass &&
+        std::memcmp(case_labels_ + std::size_t(j) * np_, labels, np_) == 0)
+      return true;
+    slot = (slot + 1) & class_mask_;
+  }
 }
 
 bool CandidateTree::better_class(std::uint32_t a, double wa, std::uint32_t b, double wb) const {

@@ -11,6 +11,15 @@
 // item over that span would do).  A channel outside the P-span is unknown:
 // the candidate does not condition on it.
 //
+// One A-event, one vote per distinct case.  A closing A-event pairs its
+// A-subevents with the subevents of every P-event it overlaps, and a
+// channel outside the usable ones (a distractor that changes every second)
+// cuts those into more subevents the longer the A-event lasts: a long
+// "move forward" would then outvote a short "turn" by the churn of a
+// channel the tree never reads.  So among the candidates one A-event
+// brought (Mtm::batch_start), a case equal to one already taken (same
+// labels on the usable channels, same class) is taken once.
+//
 // C4.5 on nominal attributes, as Quinlan wrote it (Weka's J48 defaults): a
 // multiway split per channel, chosen by gain ratio among the channels whose
 // information gain is at least the mean; a split needs two branches with
@@ -74,6 +83,8 @@ class CandidateTree {
   std::uint32_t cases() const { return cases_; }
   std::uint32_t nodes() const { return nodes_; }
   std::uint32_t leaves() const;
+  // Candidates the last fit took once for their A-event (equal cases).
+  std::uint32_t duplicates() const { return duplicates_; }
   // Splits not made for want of room or work at the last fit.
   std::uint32_t splits_dropped() const { return splits_dropped_; }
 
@@ -107,6 +118,9 @@ class CandidateTree {
   double tally(const std::uint32_t* order, std::uint32_t n, double* entropy, std::uint32_t* best,
                std::uint32_t* touched);
   void untally(std::uint32_t touched);
+  // True when the A-event `batch` brought a case equal to (labels, klass)
+  // already; else notes the case about to be taken (cases_) and false.
+  bool taken_before(const std::uint8_t* labels, std::uint32_t klass, std::uint32_t batch);
   // Class a before class b: more weight, or on a tie the action labels
   // declared first.
   bool better_class(std::uint32_t a, double wa, std::uint32_t b, double wb) const;
@@ -127,6 +141,13 @@ class CandidateTree {
   Label* class_actions_ = nullptr;
   std::uint32_t* class_table_ = nullptr;  // open addressing over action vectors, class + 1
   std::uint32_t class_mask_ = 0;
+  // The cases the current A-event brought: open addressing over (labels,
+  // class), case + 1, valid where case_batch_ holds the current batch.
+  std::uint32_t* case_table_ = nullptr;
+  std::uint32_t* case_batch_ = nullptr;
+  // Candidates not taken as cases at the last fit: equal to one their
+  // A-event brought already.
+  std::uint32_t duplicates_ = 0;
   // The tree: per node its channel (kLeaf), first child slot and count,
   // and majority class; per child slot its label and node.
   std::uint8_t* node_channel_ = nullptr;

@@ -105,6 +105,7 @@ void Engine::close_a_event(const ClosedAEvent& a) {
   if (np > 0) p_limits.max_occurrences = s / np;
   const RecurrenceParams rp{config_.t_a, config_.t_p};
   const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
+  bool batch_start = true;  // the first candidate of this A-event
   for (std::uint32_t e = 0; e < np; ++e) {
     const PEventRange& pe = p_events[e];
     std::uint32_t n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq,
@@ -121,9 +122,10 @@ void Engine::close_a_event(const ClosedAEvent& a) {
       if (!recurred[i]) continue;
       const Triple& tr = triples[i];
       if (mtm_.push(xa.span(tr.a_value), xa.coords(tr.a_value), xp.span(tr.p_value),
-                    xp.coords(tr.p_value), tr.perception_first))
+                    xp.coords(tr.p_value), tr.perception_first, batch_start))
         ++stats_.candidates_evicted;
       ++stats_.candidates;
+      batch_start = false;
       candidates_arrived_ = true;
     }
     if (episodic)
@@ -179,7 +181,7 @@ void Engine::filter_candidates(double now) {
       const CandidateRef c = mtm_.at(j);
       if (!inside(c)) continue;
       full_index[view.size()] = j;
-      view.push(c.a_span, c.a, c.p_span, c.p, c.perception_first);
+      view.push(c.a_span, c.a, c.p_span, c.p, c.perception_first, false);
       if (c.absorbed) view.mark_absorbed(view.size() - 1);
     }
   ++stats_.mi_runs;

@@ -91,6 +91,9 @@ bool Engine::persist(std::uint32_t tag, Archive& ar) {
     case persist::kEpisode:
       episode_.persist(ar, as, ps);
       return true;
+    case persist::kMtmBatches:
+      mtm_.persist_batches(ar);
+      return true;
     case persist::kLearnerAppended:
       ar.real(act_confidence_, 0.0, 1.0, "the last decision's confidence");
       ar.u32(act_expected_);

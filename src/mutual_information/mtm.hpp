@@ -30,7 +30,13 @@ class Mtm {
 
   // Appends a candidate, evicting the oldest when full.  Returns true when
   // one was evicted.
-  bool push(Span a_span, const double* a, Span p_span, const double* p, bool perception_first);
+  // `batch_start` marks the first candidate a closing A-event brought.
+  bool push(Span a_span, const double* a, Span p_span, const double* p, bool perception_first,
+            bool batch_start);
+  // Whether candidate i is the first its A-event brought (the SVII-A tree
+  // counts an A-event's equal cases once).  After eviction the oldest
+  // candidates may be the rest of a batch whose first is gone.
+  bool batch_start(std::uint32_t i) const { return (flags_[ring_.slot(i)] & kBatchStart) != 0; }
 
   std::uint32_t size() const { return ring_.size(); }
   std::uint32_t capacity() const { return ring_.capacity(); }
@@ -56,17 +62,23 @@ class Mtm {
   // persist::Reader, which checks it (mtm_persist.cpp, docs/FORMAT.md).
   template <class Archive>
   void persist(Archive& ar, const SideSpace& a, const SideSpace& p);
+  // The batch marks, in their own optional section (MTMB) so that older
+  // readers load the rest; MTM_ loads each candidate as its own batch (a
+  // file from before the marks).
+  template <class Archive>
+  void persist_batches(Archive& ar);
 
  private:
   static constexpr std::uint8_t kPerceptionFirst = 1;
   static constexpr std::uint8_t kAbsorbed = 2;
+  static constexpr std::uint8_t kBatchStart = 4;
   Ring ring_;  // every array below has one entry (or dims values) per slot
   std::uint32_t a_dims_ = 0, p_dims_ = 0;
   Span* a_span_ = nullptr;
   Span* p_span_ = nullptr;
   double* a_ = nullptr;
   double* p_ = nullptr;
-  std::uint8_t* flags_ = nullptr;  // bit 0 perception first, bit 1 absorbed
+  std::uint8_t* flags_ = nullptr;  // bit 0 perception first, bit 1 absorbed, bit 2 batch start
 };
 
 }  // namespace coil

@@ -250,21 +250,24 @@ static void test_forged_sections(void** state) {
   size_t bytes0 = 0, bytes_last = 0, bytes3 = 0;
   const size_t at0 = section_at(&m, 0, &bytes0);
   /* The 8 required sections of version 1, then the optional CNF2, LRN2,
-   * EPIS. */
+   * EPIS, MTMB. */
   const uint32_t required = 8;
   const size_t at_last = section_at(&m, required - 1, &bytes_last);
   const size_t at3 = section_at(&m, 3, &bytes3);
-  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0;
+  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0, bytes_mtmb = 0;
   const size_t at_cnf2 = section_at(&m, required, &bytes_cnf2);
   const size_t at_lrn2 = section_at(&m, required + 1, &bytes_lrn2);
   const size_t at_epis = section_at(&m, required + 2, &bytes_epis);
+  const size_t at_mtmb = section_at(&m, required + 3, &bytes_mtmb);
   (void)state;
-  assert_int_equal(count, 11);
+  assert_int_equal(count, 12);
   assert_memory_equal(m.data + at_cnf2, "CNF2", 4);
   assert_memory_equal(m.data + at_lrn2, "LRN2", 4);
   assert_memory_equal(m.data + at_epis, "EPIS", 4);
+  assert_memory_equal(m.data + at_mtmb, "MTMB", 4);
   assert_true(at_lrn2 == at_cnf2 + bytes_cnf2);
   assert_true(at_epis == at_lrn2 + bytes_lrn2);
+  assert_true(at_mtmb == at_epis + bytes_epis);
   assert_memory_equal(m.data + at0, "SCHM", 4);
   { /* The resealed model itself loads: the forging is sound. */
     model same = spliced(&m, 0, 0);
@@ -283,7 +286,7 @@ static void test_forged_sections(void** state) {
   }
   { /* A file from before the optional sections (all left out) loads,
      * with their defaults. */
-    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis));
+    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis + bytes_mtmb));
     coil_t* h = NULL;
     coil_stats st;
     reseal(&older, required);
@@ -338,6 +341,11 @@ static void test_forged_sections(void** state) {
     reseal(&longer, count);
     assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"EPIS\": bytes left over");
     free(longer.data);
+    longer = spliced(&m, at_mtmb + bytes_mtmb, 1);
+    put_le(longer.data + at_mtmb + 8, bytes_mtmb - kSectionHead + 1, 8);
+    reseal(&longer, count);
+    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"MTMB\": bytes left over");
+    free(longer.data);
   }
   { /* The last required section left out. */
     model fewer = spliced(&m, at_last, -(long)bytes_last);
@@ -351,14 +359,14 @@ static void test_forged_sections(void** state) {
   { /* One section fewer counted than there are. */
     model uncounted = spliced(&m, 0, 0);
     reseal(&uncounted, count - 1);
-    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 10 sections");
+    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 11 sections");
     free(uncounted.data);
   }
   { /* The first section's size past the end of the file. */
     model past = spliced(&m, 0, 0);
     put_le(past.data + at0 + 8, past.size, 8);
     reseal(&past, count);
-    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 11 runs past the end");
+    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 12 runs past the end");
     free(past.data);
   }
   { /* A byte more in a state section than its state reads. */
@@ -370,6 +378,54 @@ static void test_forged_sections(void** state) {
     assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "bytes left over");
     assert_error_names(NULL, tag);
     free(longer.data);
+  }
+  free(m.data);
+}
+
+/* Section MTMB (docs/FORMAT.md) of a Task 2 instance that has learned,
+ * forged: a count other than MTM's, a mark other than 0 or 1. */
+static void test_forged_batches(void** state) {
+  coil_channel_def ch[4];
+  coil_t* h = NULL;
+  (void)state;
+  task2_channels(ch);
+  assert_ok(NULL, coil_create(NULL, ch, 4, &h));
+  /* An enemy ahead, fired at; a friend to the side, turned from: thrice. */
+  for (int k = 0; k < 120; ++k) {
+    const int phase = (k / 10) % 4;
+    assert_ok(h, coil_channel_push(h, 0, phase == 2 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 1, phase == 0 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 2, phase == 0 ? 2.0 : phase == 2 ? 1.0 : 0.0));
+    assert_ok(h, coil_channel_push(h, 3, phase == 0 ? 0.0 : phase == 2 ? 1.0 : 100.0));
+    assert_ok(h, coil_step(h, k / 10.0, NULL));
+  }
+  model m = save_of(h);
+  assert_ok(h, coil_destroy(h));
+  const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
+  size_t bytes_mtmb = 0;
+  const size_t at_mtmb = section_at(&m, 11, &bytes_mtmb);
+  assert_memory_equal(m.data + at_mtmb, "MTMB", 4);
+  { /* The resealed model itself loads. */
+    model same = spliced(&m, 0, 0);
+    coil_t* loaded = NULL;
+    reseal(&same, count);
+    assert_ok(NULL, coil_load(same.data, same.size, NULL, &loaded));
+    assert_ok(loaded, coil_destroy(loaded));
+    free(same.data);
+  }
+  {
+    model forged = spliced(&m, 0, 0);
+    const uint64_t marks = get_le(m.data + at_mtmb + kSectionHead, 4);
+    assert_true(marks > 0 && bytes_mtmb == kSectionHead + 4 + marks);
+    put_le(forged.data + at_mtmb + kSectionHead, marks + 1, 4);
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "MTM holds");
+    free(forged.data);
+    forged = spliced(&m, 0, 0);
+    forged.data[at_mtmb + kSectionHead + 4] = 2;
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "not 0 or 1");
+    free(forged.data);
   }
   free(m.data);
 }
@@ -401,7 +457,7 @@ static void test_forged_episode(void** state) {
   assert_ok(h, coil_destroy(h));
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
   size_t bytes = 0;
-  const size_t at = section_at(&m, count - 1, &bytes);
+  const size_t at = section_at(&m, 10, &bytes); /* 8 required, CNF2, LRN2, EPIS */
   assert_memory_equal(m.data + at, "EPIS", 4);
   const size_t body = at + kSectionHead;
   const uint32_t pairs = (uint32_t)get_le(m.data + body, 4);
@@ -455,6 +511,7 @@ int main(void) {
       cmocka_unit_test(test_load_options_refused), cmocka_unit_test(test_schema_first_difference),
       cmocka_unit_test(test_label_names_saved),    cmocka_unit_test(test_bytes_after_the_model),
       cmocka_unit_test(test_forged_sections),      cmocka_unit_test(test_forged_episode),
+      cmocka_unit_test(test_forged_batches),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

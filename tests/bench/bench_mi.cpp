@@ -119,7 +119,7 @@ struct Fixture {
     storage.resize(measure.used() / sizeof(double) + 8);
     Arena arena(storage.data(), storage.size() * sizeof(double));
     if (!mtm.init(arena, n, 2, 1)) std::abort();
-    for (const Candidate& c : cands) mtm.push(c.a_span, c.a, 1, c.p, c.perception_first);
+    for (const Candidate& c : cands) mtm.push(c.a_span, c.a, 1, c.p, c.perception_first, true);
     pristine = storage;
     scratch_block.resize(mi_filter_scratch_bytes(n) / sizeof(double) + 1);
   }

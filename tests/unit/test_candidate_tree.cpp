@@ -10,6 +10,9 @@
 //  - the split is chosen by gain ratio, not gain;
 //  - channels outside `usable` are never split on, and a candidate over
 //    none of them is no case;
+//  - one A-event, one vote: equal cases one A-event brought count once
+//    (a channel outside `usable` multiplies them), also for what is left of
+//    an A-event whose first candidates were evicted;
 //  - the caps: a tree grown in the room of one candidate stays one leaf;
 //  - a copy decides as its original.
 #include "behaviour/candidate_tree.hpp"
@@ -43,14 +46,18 @@ struct Box {
       std::abort();
   }
   // A candidate: action labels on `as` (side indices -> label), perception
-  // labels on `ps`.
-  void add(Span as, std::vector<Label> a, Span ps, std::vector<Label> p, int times = 1) {
+  // labels on `ps`; `times` of them, each its own A-event, or with
+  // `same_event` all brought by one A-event (after the last add's, when
+  // `continues`).
+  void add(Span as, std::vector<Label> a, Span ps, std::vector<Label> p, int times = 1,
+           bool same_event = false, bool continues = false) {
     Value va(ch_.a()), vp(ch_.p());
     for (unsigned k = 0; k < a.size(); ++k)
       if ((as >> k) & 1) va.pure(k, a[k]);
     for (unsigned k = 0; k < p.size(); ++k)
       if ((ps >> k) & 1) vp.pure(k, p[k]);
-    for (int i = 0; i < times; ++i) mtm.push(as, va.data(), ps, vp.data(), true);
+    for (int i = 0; i < times; ++i)
+      mtm.push(as, va.data(), ps, vp.data(), true, !same_event || (i == 0 && !continues));
   }
   void fit(Span usable = ~Span(0)) { tree.fit(mtm, ch_.a(), ch_.p(), usable); }
   // The decision for (affiliation, bearing), as (rotation, firing).
@@ -90,6 +97,51 @@ void unknown_values(void**) {
   assert_true(b.decide(kEnemy, kBLeft) == std::make_pair(kLeft, kHold));
   assert_true(b.decide(kEnemy, kBAhead) == std::make_pair(kStill, kShoot));
   assert_true(b.decide(0, kBNone) == std::make_pair(kStill, kShoot));
+}
+
+void one_event_one_vote(void**) {
+  Channels ch(specs());
+  {
+    // One A-event fires at an enemy: its candidate over affiliation, and
+    // five over affiliation and bearing (the bearing churning under it).
+    // Two short A-events turn right with the enemy in view.  With bearing
+    // not usable, the six firing candidates are one case (enemy -> fire),
+    // outvoted by the two turns; counted each, they would win 6 to 2.
+    Box b(ch);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 1, true);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly | kBearOnly, {kEnemy, kBAhead}, 3, true, true);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly | kBearOnly, {kEnemy, kBLeft}, 2, true, true);
+    b.add(kRotOnly, {kRight, kHold}, kAffOnly, {kEnemy, 0}, 2);
+    b.fit(kAffOnly);
+    assert_int_equal(b.tree.cases(), 3);
+    assert_int_equal(b.tree.duplicates(), 5);
+    assert_true(b.decide(kEnemy, kBAhead) == std::make_pair(kRight, kHold));
+    // With bearing usable the firing cases differ (bearing unknown, ahead,
+    // left): three of the six are cases, and the fire wins 3 to 2.
+    b.fit();
+    assert_int_equal(b.tree.cases(), 5);
+    assert_int_equal(b.tree.duplicates(), 3);
+    assert_true(b.decide(kEnemy, kBNone) == std::make_pair(kStill, kShoot));
+  }
+  {
+    // Equal cases of different A-events are each a vote.
+    Box b(ch);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 3);
+    b.fit();
+    assert_int_equal(b.tree.cases(), 3);
+    assert_int_equal(b.tree.duplicates(), 0);
+  }
+  {
+    // Room for four: an A-event of three equal candidates, then one of
+    // two evicts its first.  The two left of it are still one A-event's.
+    Box b(ch, 4);
+    b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 3, true);
+    b.add(kRotOnly, {kRight, kHold}, kAffOnly, {kEnemy, 0}, 2, true);
+    assert_int_equal(b.mtm.size(), 4);
+    b.fit();
+    assert_int_equal(b.tree.cases(), 2);
+    assert_int_equal(b.tree.duplicates(), 2);
+  }
 }
 
 void weights_and_ties(void**) {
@@ -229,9 +281,9 @@ void caps_and_copy(void**) {
 
 int main() {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(unknown_values),     cmocka_unit_test(weights_and_ties),
-      cmocka_unit_test(pruning_and_usable), cmocka_unit_test(gain_ratio),
-      cmocka_unit_test(caps_and_copy),
+      cmocka_unit_test(unknown_values),   cmocka_unit_test(one_event_one_vote),
+      cmocka_unit_test(weights_and_ties), cmocka_unit_test(pruning_and_usable),
+      cmocka_unit_test(gain_ratio),       cmocka_unit_test(caps_and_copy),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

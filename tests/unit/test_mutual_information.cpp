@@ -187,9 +187,9 @@ struct MtmBox {
   // records; marks the absorbed ones.
   void fill(const std::vector<Record>& records, std::uint32_t junk) {
     const std::vector<double> za(mtm.a_dims(), 0.0), zp(mtm.p_dims(), 0.0);
-    for (std::uint32_t i = 0; i < junk; ++i) mtm.push(1, za.data(), 1, zp.data(), true);
+    for (std::uint32_t i = 0; i < junk; ++i) mtm.push(1, za.data(), 1, zp.data(), true, true);
     for (const Record& r : records)
-      mtm.push(r.a_span, r.a.data(), r.p_span, r.p.data(), r.perception_first);
+      mtm.push(r.a_span, r.a.data(), r.p_span, r.p.data(), r.perception_first, true);
     const std::uint32_t first = mtm.size() - std::uint32_t(records.size());
     for (std::uint32_t i = 0; i < records.size(); ++i)
       if (records[i].absorbed) mtm.mark_absorbed(first + i);

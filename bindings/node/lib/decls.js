@@ -824,7 +824,8 @@ module.exports = {
     ["uint64_t", "p_span"],
     ["double*", "labels"],
     ["uint32_t", "label_capacity"],
-    ["uint32_t", "label_count"]
+    ["uint32_t", "label_count"],
+    ["int32_t", "batch_start"]
    ]
   },
   "callbacks": {},

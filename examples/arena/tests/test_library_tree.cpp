@@ -7,12 +7,15 @@
 // demonstration is recorded, replayed into an instance with
 // no_match_policy = tree, and the arena's tree is grown on that instance's
 // MTM (coil_experimental_candidate_get) restricted to its usable channels
-// (coil_experimental_usable_channels); then every perceptual state whose
+// (coil_experimental_usable_channels), each A-event's equal cases once
+// (coil_experimental_candidate.batch_start); then every perceptual state whose
 // decision coil_query says the tree made (COIL_OUTCOME_TREE) must carry the
 // arena tree's action, or one of its tied actions.
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #define COIL_EXPERIMENTAL_API
@@ -67,18 +70,28 @@ void check_against_arena(const ArenaConfig& cfg, const std::string& path,
   CHECK(coil_experimental_candidate_count(fresh.h, &held) == COIL_OK);
   std::vector<SymbolicCandidate> cands;
   std::vector<double> labels(n);
+  // The cases of the current A-event, as (perception, actions) with NaN
+  // written as a value no label has.
+  std::set<std::pair<std::vector<double>, std::vector<double>>> this_event;
+  auto key_of = [](std::vector<double> v) {
+    for (double& x : v)
+      if (std::isnan(x)) x = -1e300;
+    return v;
+  };
   for (uint32_t i = 0; i < held; ++i) {
     coil_experimental_candidate c{};
     c.struct_size = sizeof c;
     c.labels = labels.data();
     c.label_capacity = n;
     CHECK(coil_experimental_candidate_get(fresh.h, i, &c) == COIL_OK);
+    if (i == 0 || c.batch_start) this_event.clear();
     if ((c.p_span & usable) == 0) continue;  // no case (candidate_tree.hpp)
     SymbolicCandidate s;
     for (uint32_t g : perception)
       s.perception.push_back((usable >> g) & 1 ? labels[g] : std::nan(""));
     for (uint32_t g : action)
       s.actions.push_back(std::isnan(labels[g]) ? layout[g].rest : labels[g]);
+    if (!this_event.insert({key_of(s.perception), s.actions}).second) continue;
     cands.push_back(std::move(s));
   }
   CandidateTree oracle;
