@@ -13,6 +13,7 @@
  * - coil_experimental_usable_channels: the channels decisions use.
  */
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -49,12 +50,21 @@ static void test_hand_worked_demonstration(void** state) {
   const uint32_t n = candidate_count(h);
   assert_true(n > 0);
   assert_int_equal(n, s.candidates - s.candidates_evicted);
-  uint32_t turns = 0, moves = 0;
+  uint32_t turns = 0, moves = 0, batches = 0;
+  uint64_t last_a_span = 0;
   for (uint32_t i = 0; i < n; ++i) {
     double labels[T1_CHANNELS];
     coil_experimental_candidate c = candidate_into(labels, T1_CHANNELS);
+    c.batch_start = 7;
     assert_ok(h, coil_experimental_candidate_get(h, i, &c));
     assert_int_equal(c.label_count, T1_CHANNELS);
+    /* Each A-event here is a turn or a move: the candidates one brought
+     * share its A-span, and the first candidate starts one. */
+    assert_true(c.batch_start == 0 || c.batch_start == 1);
+    if (i == 0) assert_int_equal(c.batch_start, 1);
+    if (c.batch_start == 0) assert_int_equal(c.a_span, last_a_span);
+    batches += (uint32_t)c.batch_start;
+    last_a_span = c.a_span;
     assert_int_equal(c.p_span, 1u << T1_BEARING);
     assert_true(c.kind == COIL_ITEM_MOTIVATION || c.kind == COIL_ITEM_EXPECTATION);
     if (c.a_span == (1u << T1_ROTATION)) {
@@ -72,6 +82,17 @@ static void test_hand_worked_demonstration(void** state) {
     }
   }
   assert_true(turns > 0 && moves > 0);
+  /* (Here each A-event brings one candidate at most; test_model_errors.c
+   * has A-events that bring several.) */
+  assert_true(batches >= 2 && batches <= s.a_events);
+  { /* The first layout's struct_size: batch_start is not written. */
+    double labels[T1_CHANNELS];
+    coil_experimental_candidate c = candidate_into(labels, T1_CHANNELS);
+    c.struct_size = (uint32_t)offsetof(coil_experimental_candidate, batch_start);
+    c.batch_start = 7;
+    assert_ok(h, coil_experimental_candidate_get(h, 0, &c));
+    assert_int_equal(c.batch_start, 7);
+  }
   assert_ok(h, coil_destroy(h));
 }
 

@@ -405,6 +405,13 @@ static void test_forged_batches(void** state) {
   size_t bytes_mtmb = 0;
   const size_t at_mtmb = section_at(&m, 11, &bytes_mtmb);
   assert_memory_equal(m.data + at_mtmb, "MTMB", 4);
+  { /* Some A-event brought several candidates (a 0 after the first 1). */
+    const uint32_t marks = (uint32_t)get_le(m.data + at_mtmb + kSectionHead, 4);
+    uint32_t starts = 0;
+    for (uint32_t i = 0; i < marks; ++i) starts += m.data[at_mtmb + kSectionHead + 4 + i];
+    assert_true(marks > 0 && m.data[at_mtmb + kSectionHead + 4] == 1);
+    assert_true(starts >= 2 && starts < marks);
+  }
   { /* The resealed model itself loads. */
     model same = spliced(&m, 0, 0);
     coil_t* loaded = NULL;
