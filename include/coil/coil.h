@@ -195,8 +195,8 @@ enum {
                                    did, which the instance learns from;
                                    actions hold what it would have done   */
   COIL_OUTCOME_TREE = 7         /* nothing matched: the SVII-A tree decided
-                                   (COIL_NO_MATCH_TREE); no item, confidence
-                                   0                                        */
+                                   (COIL_NO_MATCH_TREE); no item, the
+                                   confidence of the tree's leaf            */
 };
 
 /* Log levels passed to the log callback. */
@@ -373,7 +373,8 @@ typedef struct coil_decision {
   /* How sure the decision is, 0..1 (docs/API.md "Confidence"): (the
    * evidence of the matching items that propose this action + 1/2) / (all
    * the matching items' evidence + 1), an item's evidence its support
-   * times its I; 0 when no item decided. */
+   * times its I; for COIL_OUTCOME_TREE, C4.5's estimate of its leaf's
+   * accuracy; 0 when neither decided. */
   double confidence;
   /* Act mode (coil_step, coil_actor_step; docs/API.md "Expectations"):
    * the Expectation item that best predicts what this decision's action

@@ -32,9 +32,15 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   if (sel->item >= 0) return Decided::matched;
   switch (m.no_match_policy) {
     case COIL_NO_MATCH_TREE:
-      // The SVII-A tree on the candidates decides (candidate_tree.hpp);
-      // no item, so confidence 0.
-      if (m.tree != nullptr && m.tree->decide(perception, sel->actions)) return Decided::tree;
+      // The SVII-A tree on the candidates decides (candidate_tree.hpp),
+      // as sure as its leaf's cases say.
+      if (m.tree != nullptr) {
+        CandidateTree::Leaf leaf;
+        if (m.tree->decide(perception, sel->actions, &leaf)) {
+          sel->confidence = CandidateTree::confidence(leaf);
+          return Decided::tree;
+        }
+      }
       return Decided::no_match;
     case COIL_NO_MATCH_HOLD:
       if (held == nullptr) return Decided::no_match;

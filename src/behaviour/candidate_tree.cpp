@@ -78,6 +78,8 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   node_first_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
   node_count_ = arena.alloc_array_uninit<std::uint16_t>(max_nodes_);
   node_class_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
+  node_cases_ = arena.alloc_array_uninit<double>(max_nodes_);
+  node_agreeing_ = arena.alloc_array_uninit<double>(max_nodes_);
   child_label_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
   child_node_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
   rows_ = arena.alloc_array_uninit<Row>(max_rows_);
@@ -88,9 +90,9 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   labels_touched_ = arena.alloc_array_uninit<std::uint8_t>(256);
   splits_ = arena.alloc_array_uninit<Split>(perceptions);
   const bool ok = case_labels_ && case_class_ && class_actions_ && class_table_ && case_table_ &&
-                  case_batch_ && node_channel_ && node_first_ && node_count_ && node_class_ &&
-                  child_label_ && child_node_ && rows_ && hist_ && touched_ && order_ &&
-                  label_rows_ && labels_touched_ && splits_;
+                  case_batch_ && node_channel_ && node_cases_ && node_agreeing_ && node_first_ &&
+                  node_count_ && node_class_ && child_label_ && child_node_ && rows_ && hist_ &&
+                  touched_ && order_ && label_rows_ && labels_touched_ && splits_;
   cases_ = classes_ = nodes_ = children_ = 0;
   return arena.measuring_only() || ok;
 }
@@ -280,6 +282,8 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
   const double best_weight = hist_[best];
   untally(touched);
   node_class_[node] = best;
+  node_cases_[node] = n;
+  node_agreeing_[node] = best_weight;
   const double errors = n - best_weight;
   const double as_leaf = errors + extra_errors(n, errors);
   if (touched < 2 || n < 2 * kMinBranchWeight) return as_leaf;
@@ -387,7 +391,14 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
   return subtree;
 }
 
-bool CandidateTree::decide(const Label* perception, Label* actions) const {
+double CandidateTree::confidence(const Leaf& leaf) {
+  if (!(leaf.cases > 0.0)) return 0.0;
+  const double errors = std::max(leaf.cases - leaf.agreeing, 0.0);
+  const double upper = (errors + extra_errors(leaf.cases, errors)) / leaf.cases;
+  return std::min(std::max(1.0 - upper, 0.0), 1.0);
+}
+
+bool CandidateTree::decide(const Label* perception, Label* actions, Leaf* leaf) const {
   if (nodes_ == 0) return false;
   std::uint32_t at = 0;
   while (node_channel_[at] != kLeaf) {
@@ -399,6 +410,7 @@ bool CandidateTree::decide(const Label* perception, Label* actions) const {
     at = child_node_[node_first_[at] + std::uint32_t(it - child_label_ - node_first_[at])];
   }
   std::memcpy(actions, class_actions_ + std::size_t(node_class_[at]) * na_, na_);
+  if (leaf != nullptr) *leaf = Leaf{at, node_cases_[at], node_agreeing_[at]};
   return true;
 }
 
@@ -422,17 +434,21 @@ bool CandidateTree::copy_of(Arena& arena, const CandidateTree& o) {
   node_first_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
   node_count_ = arena.alloc_array_uninit<std::uint16_t>(nodes);
   node_class_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
+  node_cases_ = arena.alloc_array_uninit<double>(nodes);
+  node_agreeing_ = arena.alloc_array_uninit<double>(nodes);
   child_label_ = arena.alloc_array_uninit<std::uint8_t>(kids);
   child_node_ = arena.alloc_array_uninit<std::uint32_t>(kids);
   class_actions_ = arena.alloc_array_uninit<Label>(std::size_t(classes) * std::max(na_, 1u));
   if (arena.measuring_only()) return true;
-  if (!(node_channel_ && node_first_ && node_count_ && node_class_ && child_label_ && child_node_ &&
-        class_actions_))
+  if (!(node_channel_ && node_first_ && node_count_ && node_class_ && node_cases_ &&
+        node_agreeing_ && child_label_ && child_node_ && class_actions_))
     return false;
   std::memcpy(node_channel_, o.node_channel_, o.nodes_);
   std::memcpy(node_first_, o.node_first_, sizeof(std::uint32_t) * o.nodes_);
   std::memcpy(node_count_, o.node_count_, sizeof(std::uint16_t) * o.nodes_);
   std::memcpy(node_class_, o.node_class_, sizeof(std::uint32_t) * o.nodes_);
+  std::memcpy(node_cases_, o.node_cases_, sizeof(double) * o.nodes_);
+  std::memcpy(node_agreeing_, o.node_agreeing_, sizeof(double) * o.nodes_);
   std::memcpy(child_label_, o.child_label_, o.children_);
   std::memcpy(child_node_, o.child_node_, sizeof(std::uint32_t) * o.children_);
   std::memcpy(class_actions_, o.class_actions_, std::size_t(o.classes_) * na_);

@@ -75,10 +75,24 @@ class CandidateTree {
   // when a decision first needs the tree after a change (Engine::tree()).
   void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable);
 
+  // The leaf a decision came from, and its evidence: the weight of its
+  // cases (C4.5's: a case that does not know a split's channel shares its
+  // weight among the branches), and of those whose class is its decision.
+  struct Leaf {
+    std::uint32_t node = 0;
+    double cases = 0.0, agreeing = 0.0;
+  };
   // The majority action labels of the leaf `perception` (one label index
-  // per perception channel) leads to, into `actions`; false when the tree
-  // has no case.
-  bool decide(const Label* perception, Label* actions) const;
+  // per perception channel) leads to, into `actions`, and that leaf into
+  // `leaf` (may be nullptr); false when the tree has no case.  A label a
+  // split never saw stops at that split: its node is the leaf.
+  bool decide(const Label* perception, Label* actions, Leaf* leaf = nullptr) const;
+
+  // How sure a decision by `leaf` is, in [0, 1]: C4.5's own estimate of a
+  // leaf's accuracy, 1 - the upper limit (at kConfidence) of its error rate
+  // given the cases that disagree (docs/API.md "Confidence").  A leaf of
+  // one case is 0.25; of twenty that agree, 0.93.
+  static double confidence(const Leaf& leaf);
 
   std::uint32_t cases() const { return cases_; }
   std::uint32_t nodes() const { return nodes_; }
@@ -154,6 +168,8 @@ class CandidateTree {
   std::uint32_t* node_first_ = nullptr;
   std::uint16_t* node_count_ = nullptr;
   std::uint32_t* node_class_ = nullptr;
+  double* node_cases_ = nullptr;     // the node's case weight
+  double* node_agreeing_ = nullptr;  // of it, its majority class's
   std::uint8_t* child_label_ = nullptr;
   std::uint32_t* child_node_ = nullptr;
   // Growing: the row pool, and scratch.

@@ -4,7 +4,8 @@
  *    while a vial is clockwise, move while it is ahead, nothing else): the
  *    states no item matches are decided by the majority of MTM's
  *    candidates, counted here from coil_experimental_candidate_get, with
- *    outcome TREE, no item and confidence 0; the states items match are
+ *    outcome TREE, no item and the confidence of that majority by C4.5's
+ *    estimate of a leaf's accuracy (worked below); the states items match are
  *    decided by them, as with COIL_NO_MATCH_NONE;
  *  - coil_step, coil_query and coil_policy_get agree;
  *  - an actor of a shared model and a saved and loaded instance decide the
@@ -19,6 +20,16 @@
 #define COIL_EXPERIMENTAL_API
 #include "api_support.h"
 #include "coil/coil_experimental.h"
+
+/* C4.5's estimate of a leaf's accuracy (docs/API.md "Confidence") for
+ * e >= 1 errors among n > e + 0.5 cases: 1 - the upper limit at 0.25 of the
+ * error rate, by the normal approximation (z the upper 0.25 quantile). */
+static double c45_accuracy(double n, double e) {
+  const double z = 0.6744897501960817, f = (e + 0.5) / n;
+  const double r =
+      (f + z * z / (2 * n) + z * sqrt(f / n - f * f / n + z * z / (4 * n * n))) / (1 + z * z / n);
+  return 1.0 - r;
+}
 
 static coil_t* hand_worked(int32_t policy, uint32_t episodes) {
   coil_config c;
@@ -70,7 +81,11 @@ static void test_hand_worked(void** state) {
     assert_int_equal(dt.outcome, COIL_OUTCOME_TREE);
     assert_int_equal(dt.item_id, COIL_NO_ITEM);
     assert_int_equal(dt.item_kind, COIL_ITEM_NONE);
-    assert_true(dt.confidence == 0.0);
+    /* The root decides: its cases are every candidate (each A-event
+     * brought one), the minority its errors. */
+    const double e = turns < moves ? turns : moves;
+    assert_true(fabs(dt.confidence - c45_accuracy(turns + moves, e)) < 1e-9);
+    assert_true(dt.confidence > 0.0 && dt.confidence < 1.0);
     /* The tree's branches are bearing 1 (turn) and 0 (move); -1 and 100
      * are labels no candidate had. */
     assert_true(kBearings[b] == -1.0 || kBearings[b] == 100.0);

@@ -13,8 +13,12 @@
 //  - one A-event, one vote: equal cases one A-event brought count once
 //    (a channel outside `usable` multiplies them), also for what is left of
 //    an A-event whose first candidates were evicted;
+//  - a leaf's confidence (C4.5's estimate of its accuracy), and the leaf
+//    and evidence decide() gives;
 //  - the caps: a tree grown in the room of one candidate stays one leaf;
 //  - a copy decides as its original.
+#include <cmath>
+
 #include "behaviour/candidate_tree.hpp"
 #include "mutual_information/mtm.hpp"
 #include "stage_fixtures.hpp"
@@ -142,6 +146,43 @@ void one_event_one_vote(void**) {
     assert_int_equal(b.tree.cases(), 2);
     assert_int_equal(b.tree.duplicates(), 2);
   }
+}
+
+void leaf_confidence(void**) {
+  // C4.5's accuracy estimate of a leaf: 1 - the upper limit at 0.25 of its
+  // error rate.  No error among n cases: the limit is 1 - 0.25^(1/n).
+  using Leaf = CandidateTree::Leaf;
+  assert_true(CandidateTree::confidence(Leaf{0, 0.0, 0.0}) == 0.0);
+  assert_true(std::fabs(CandidateTree::confidence(Leaf{0, 1.0, 1.0}) - 0.25) < 1e-12);
+  assert_true(std::fabs(CandidateTree::confidence(Leaf{0, 20.0, 20.0}) - std::pow(0.25, 0.05)) <
+              1e-12);
+  // Three errors in twelve: the normal approximation, z the upper 0.25
+  // quantile, f = (3 + 0.5) / 12.
+  const double z = 0.6744897501960817, n = 12.0, f = 3.5 / 12.0;
+  const double r = (f + z * z / (2 * n) + z * std::sqrt(f / n - f * f / n + z * z / (4 * n * n))) /
+                   (1 + z * z / n);
+  assert_true(std::fabs(CandidateTree::confidence(Leaf{0, 12.0, 9.0}) - (1.0 - r)) < 1e-9);
+  // A leaf of more disagreeing than agreeing weight cannot be: never below 0.
+  assert_true(CandidateTree::confidence(Leaf{0, 2.0, 0.5}) >= 0.0);
+
+  // decide() names the leaf and its evidence: four turn right toward
+  // bearing CW, four left toward ACW, one of them weighed 1 at its leaf.
+  Channels ch(specs());
+  Box b(ch);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
+  b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 3);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBLeft}, 1);
+  b.fit();
+  const Label state[2] = {0, kBLeft};
+  Label out[2] = {99, 99};
+  Leaf leaf;
+  assert_true(b.tree.decide(state, out, &leaf));
+  assert_int_equal(out[kRot], kLeft);
+  assert_true(leaf.node != 0 && leaf.cases == 4.0 && leaf.agreeing == 3.0);
+  const Label unseen[2] = {0, kBAhead};  // stops at the root: 8 cases, 5 turn right
+  assert_true(b.tree.decide(unseen, out, &leaf));
+  assert_true(leaf.node == 0 && leaf.cases == 8.0 && leaf.agreeing == 5.0);
+  assert_int_equal(out[kRot], kRight);
 }
 
 void weights_and_ties(void**) {
@@ -281,9 +322,10 @@ void caps_and_copy(void**) {
 
 int main() {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(unknown_values),   cmocka_unit_test(one_event_one_vote),
-      cmocka_unit_test(weights_and_ties), cmocka_unit_test(pruning_and_usable),
-      cmocka_unit_test(gain_ratio),       cmocka_unit_test(caps_and_copy),
+      cmocka_unit_test(unknown_values),     cmocka_unit_test(one_event_one_vote),
+      cmocka_unit_test(leaf_confidence),    cmocka_unit_test(weights_and_ties),
+      cmocka_unit_test(pruning_and_usable), cmocka_unit_test(gain_ratio),
+      cmocka_unit_test(caps_and_copy),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
