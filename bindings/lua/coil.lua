@@ -174,6 +174,9 @@ typedef struct coil_decision {
   double confidence;
   uint32_t expected_item_id;
   int32_t surprise;
+  double tree_leaf_cases;
+  double tree_leaf_agreeing;
+  uint32_t tree_leaf;
 } coil_decision;
 typedef struct coil_policy_table {
   uint32_t struct_size;
@@ -191,6 +194,7 @@ typedef struct coil_policy_table {
   uint32_t* runner_up_item_id;
   double* runner_up_mutual_information;
   double* confidence;
+  uint32_t* tree_leaf;
 } coil_policy_table;
 typedef struct coil_item_info {
   uint32_t struct_size;
@@ -717,6 +721,8 @@ function Decision:copy()
                            item_kind = self.item_kind, mutual_information = self.mutual_information,
                            confidence = self.confidence,
                            expected_item_id = self.expected_item_id, surprise = self.surprise,
+                           tree_leaf = self.tree_leaf, tree_leaf_cases = self.tree_leaf_cases,
+                           tree_leaf_agreeing = self.tree_leaf_agreeing,
                            actions = {},
                            action_names = self.action_names }, Decision)
   for k, v in pairs(self.actions) do c.actions[k] = v end
@@ -853,6 +859,7 @@ function Coil:decision()
   for _, name in ipairs(self.action_names) do actions[name] = 0 end
   return setmetatable({ outcome = 0, item_id = nil, item_kind = nil, mutual_information = 0,
                         confidence = 0, expected_item_id = nil, surprise = 0,
+                        tree_leaf = 0, tree_leaf_cases = 0, tree_leaf_agreeing = 0,
                         actions = actions, action_names = self.action_names,
                         _raw = raw, _buf = buf, _n = na }, Decision)
 end
@@ -869,6 +876,10 @@ local function fill(d)  -- the C decision into the Lua table, allocating nothing
   local expected = raw.expected_item_id
   if expected == NO_ITEM then d.expected_item_id = nil else d.expected_item_id = expected end
   d.surprise = raw.surprise  -- 1: a surprise (a number: a boolean here made traces allocate)
+  -- The SVII-A tree's leaf that decided (0: not the tree) and its evidence.
+  d.tree_leaf = raw.tree_leaf
+  d.tree_leaf_cases = raw.tree_leaf_cases
+  d.tree_leaf_agreeing = raw.tree_leaf_agreeing
   local names, actions = d.action_names, d.actions
   local n = raw.action_count
   if n > d._n then n = d._n end

@@ -384,6 +384,16 @@ typedef struct coil_decision {
    * for the last decision's action, though some predicted another (a
    * surprise); else 0. */
   int32_t surprise;
+  /* What the SVII-A tree decided from (COIL_OUTCOME_TREE, and a repeat of
+   * such a decision; docs/API.md "The SVII-A tree"): the weight of the
+   * leaf's cases (candidates; one that does not know a split's channel
+   * shares its weight among the branches), and of those whose action is
+   * this decision's; 0 and 0 when the tree did not decide. */
+  double tree_leaf_cases;
+  double tree_leaf_agreeing;
+  /* The leaf, numbered from 1 in the tree as it was fitted when it
+   * decided; 0 when the tree did not decide. */
+  uint32_t tree_leaf;
 } coil_decision;
 
 /* The whole policy: one row per combination of declared perception labels,
@@ -412,6 +422,7 @@ typedef struct coil_policy_table {
   double* runner_up_mutual_information;
   /* --- Appended to the first layout (used if struct_size covers it). */
   double* confidence; /* the choice's, as coil_decision.confidence      */
+  uint32_t* tree_leaf; /* the choice's, as coil_decision.tree_leaf      */
 } coil_policy_table;
 
 /* One long-term-memory item.  `prototype` is the caller's buffer with one

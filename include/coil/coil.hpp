@@ -84,7 +84,8 @@ enum class Mode : int32_t { kObserve = COIL_MODE_OBSERVE, kAct = COIL_MODE_ACT }
 enum class NoMatch : int32_t {
   kNone = COIL_NO_MATCH_NONE,
   kHold = COIL_NO_MATCH_HOLD,
-  kRandom = COIL_NO_MATCH_RANDOM
+  kRandom = COIL_NO_MATCH_RANDOM,
+  kTree = COIL_NO_MATCH_TREE
 };
 enum class MiMeasure : int32_t { kBits = COIL_MI_BITS, kNormalisedMin = COIL_MI_NORMALISED_MIN };
 enum class ConflictRule : int32_t {
@@ -104,7 +105,8 @@ enum class Outcome : int32_t {
   kNoMatch = COIL_OUTCOME_NO_MATCH,
   kRandom = COIL_OUTCOME_RANDOM,
   kHeld = COIL_OUTCOME_HELD,
-  kHandedBack = COIL_OUTCOME_HANDED_BACK
+  kHandedBack = COIL_OUTCOME_HANDED_BACK,
+  kTree = COIL_OUTCOME_TREE
 };
 enum class LogLevel : int32_t {
   kDebug = COIL_LOG_DEBUG,
@@ -403,6 +405,11 @@ struct Decision {
   // (COIL_NO_ITEM: none), and whether this state was a surprise.
   uint32_t expected_item_id = COIL_NO_ITEM;
   bool surprise = false;
+  // The SVII-A tree's leaf that decided (Outcome::kTree; 0: not the tree),
+  // and its evidence: the weight of its cases, and of those proposing this.
+  uint32_t tree_leaf = 0;
+  double tree_leaf_cases = 0.0;
+  double tree_leaf_agreeing = 0.0;
   std::vector<double> actions;  // one label per action channel, in order
 };
 
@@ -425,6 +432,9 @@ inline void read_decision(const coil_decision& raw, Decision& d) {
   d.confidence = raw.confidence;
   d.expected_item_id = raw.expected_item_id;
   d.surprise = raw.surprise != 0;
+  d.tree_leaf = raw.tree_leaf;
+  d.tree_leaf_cases = raw.tree_leaf_cases;
+  d.tree_leaf_agreeing = raw.tree_leaf_agreeing;
   d.actions.resize(raw.action_count < raw.actions_capacity ? raw.action_count
                                                            : raw.actions_capacity);
 }

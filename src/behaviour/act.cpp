@@ -38,6 +38,9 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
         CandidateTree::Leaf leaf;
         if (m.tree->decide(perception, sel->actions, &leaf)) {
           sel->confidence = CandidateTree::confidence(leaf);
+          sel->tree_leaf = leaf.node + 1;
+          sel->tree_cases = leaf.cases;
+          sel->tree_agreeing = leaf.agreeing;
           return Decided::tree;
         }
       }
@@ -138,6 +141,9 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   std::memcpy(s.actions, actions, m.actions->channel_count);
   s.outcome = outcome_of(d);
   s.confidence = sel.confidence;
+  s.tree_leaf = sel.tree_leaf;
+  s.tree_cases = sel.tree_cases;
+  s.tree_agreeing = sel.tree_agreeing;
   // Not sure enough: the host acts (docs/API.md "Handing back").  A
   // no-match decision has confidence 0, so it is always handed back.
   if (m.handback_below > 0.0 && sel.confidence < m.handback_below)
@@ -171,6 +177,11 @@ void write_last_decision(const ActModel& m, const ActState& s, coil_decision* ou
     out->expected_item_id = s.expected_item_id;
     out->surprise = s.surprise;
   }
+  if (out->struct_size >= offsetof(coil_decision, tree_leaf) + sizeof(std::uint32_t)) {
+    out->tree_leaf_cases = s.tree_cases;
+    out->tree_leaf_agreeing = s.tree_agreeing;
+    out->tree_leaf = s.tree_leaf;
+  }
   out->action_count = as.channel_count;
   if (out->actions)
     for (std::uint32_t k = 0; k < as.channel_count; ++k)
@@ -195,6 +206,11 @@ void write_selection(const ActModel& m, std::int32_t outcome, const Selection& s
   if (out->struct_size >= offsetof(coil_decision, surprise) + sizeof(std::int32_t)) {
     out->expected_item_id = COIL_NO_ITEM;  // a query has no consequence to predict
     out->surprise = 0;
+  }
+  if (out->struct_size >= offsetof(coil_decision, tree_leaf) + sizeof(std::uint32_t)) {
+    out->tree_leaf_cases = sel.tree_cases;
+    out->tree_leaf_agreeing = sel.tree_agreeing;
+    out->tree_leaf = sel.tree_leaf;
   }
   out->action_count = as.channel_count;
   if (out->actions == nullptr) return;

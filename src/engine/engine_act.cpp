@@ -55,9 +55,10 @@ Engine::ActTick Engine::act_tick(double t, double previous_t, coil_decision* dec
     state[k] = held_[channels_.global_index(COIL_KIND_PERCEPTION, k)];
   ++stats_.decisions;
   const bool was_handed_back = handing_back();
-  const ActState s{act_state_,   act_actions_,    act_item_id_,  act_item_kind_,
-                   act_mi_,      act_confidence_, act_expected_, act_surprise_,
-                   act_outcome_, has_decision_,   rng_};
+  const ActState s{act_state_,      act_actions_,      act_item_id_,  act_item_kind_,
+                   act_mi_,         act_confidence_,   act_expected_, act_surprise_,
+                   act_outcome_,    has_decision_,     rng_,          act_tree_leaf_,
+                   act_tree_cases_, act_tree_agreeing_};
   const ExpectationCounts counts{&stats_.predictions, &stats_.surprises};
   with_act_model([&](const ActModel& m, const ActWork& work) {
     // Handed back, it decides afresh every tick: what it learns from the
@@ -146,6 +147,10 @@ coil_status Engine::policy(coil_policy_table* t) const {
   double* confidence = t->struct_size >= offsetof(coil_policy_table, confidence) + sizeof(double*)
                            ? t->confidence
                            : nullptr;
+  std::uint32_t* tree_leaf =
+      t->struct_size >= offsetof(coil_policy_table, tree_leaf) + sizeof(std::uint32_t*)
+          ? t->tree_leaf
+          : nullptr;
   Label state[kMaxChannels] = {0};
   Label best[kMaxChannels], second[kMaxChannels];
   for (std::uint32_t row = 0; row < rows; ++row) {
@@ -164,7 +169,8 @@ coil_status Engine::policy(coil_policy_table* t) const {
             as.slots[k].labels[sel.runner_up >= 0 ? second[k] : as.slots[k].rest_index];
     }
     if (t->outcome) t->outcome[row] = outcome_of(d);
-    if (confidence) confidence[row] = sel.confidence;  // 0 when no item decided
+    if (confidence) confidence[row] = sel.confidence;
+    if (tree_leaf) tree_leaf[row] = sel.tree_leaf;
     Item it{};
     if (t->item_id)
       t->item_id[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).id

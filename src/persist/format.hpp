@@ -51,10 +51,11 @@ constexpr std::size_t kSectionCount = sizeof kSections / sizeof kSections[0];
 // defaults when not (a file from before them); an older one skips them.
 constexpr std::uint32_t kConfigAppended = tag("CNF2");   // coil_config.handback_below
 constexpr std::uint32_t kLearnerAppended = tag("LRN2");  // last decision's confidence, counters
-constexpr std::uint32_t kEpisode = tag("EPIS");     // episodic memory (COIL_RECURRENCE_EPISODIC)
-constexpr std::uint32_t kMtmBatches = tag("MTMB");  // which candidates each A-event brought
+constexpr std::uint32_t kEpisode = tag("EPIS");       // episodic memory (COIL_RECURRENCE_EPISODIC)
+constexpr std::uint32_t kMtmBatches = tag("MTMB");    // which candidates each A-event brought
+constexpr std::uint32_t kTreeDecision = tag("LRN3");  // the last decision's SVII-A tree leaf
 constexpr std::uint32_t kOptionalSections[] = {kConfigAppended, kLearnerAppended, kEpisode,
-                                               kMtmBatches};
+                                               kMtmBatches, kTreeDecision};
 constexpr std::size_t kOptionalSectionCount =
     sizeof kOptionalSections / sizeof kOptionalSections[0];
 

@@ -250,17 +250,18 @@ static void test_forged_sections(void** state) {
   size_t bytes0 = 0, bytes_last = 0, bytes3 = 0;
   const size_t at0 = section_at(&m, 0, &bytes0);
   /* The 8 required sections of version 1, then the optional CNF2, LRN2,
-   * EPIS, MTMB. */
+   * EPIS, MTMB, LRN3. */
   const uint32_t required = 8;
   const size_t at_last = section_at(&m, required - 1, &bytes_last);
   const size_t at3 = section_at(&m, 3, &bytes3);
-  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0, bytes_mtmb = 0;
+  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0, bytes_mtmb = 0, bytes_lrn3 = 0;
   const size_t at_cnf2 = section_at(&m, required, &bytes_cnf2);
   const size_t at_lrn2 = section_at(&m, required + 1, &bytes_lrn2);
   const size_t at_epis = section_at(&m, required + 2, &bytes_epis);
   const size_t at_mtmb = section_at(&m, required + 3, &bytes_mtmb);
+  const size_t at_lrn3 = section_at(&m, required + 4, &bytes_lrn3);
   (void)state;
-  assert_int_equal(count, 12);
+  assert_int_equal(count, 13);
   assert_memory_equal(m.data + at_cnf2, "CNF2", 4);
   assert_memory_equal(m.data + at_lrn2, "LRN2", 4);
   assert_memory_equal(m.data + at_epis, "EPIS", 4);
@@ -268,6 +269,8 @@ static void test_forged_sections(void** state) {
   assert_true(at_lrn2 == at_cnf2 + bytes_cnf2);
   assert_true(at_epis == at_lrn2 + bytes_lrn2);
   assert_true(at_mtmb == at_epis + bytes_epis);
+  assert_memory_equal(m.data + at_lrn3, "LRN3", 4);
+  assert_true(at_lrn3 == at_mtmb + bytes_mtmb);
   assert_memory_equal(m.data + at0, "SCHM", 4);
   { /* The resealed model itself loads: the forging is sound. */
     model same = spliced(&m, 0, 0);
@@ -286,7 +289,8 @@ static void test_forged_sections(void** state) {
   }
   { /* A file from before the optional sections (all left out) loads,
      * with their defaults. */
-    model older = spliced(&m, at_cnf2, -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis + bytes_mtmb));
+    model older = spliced(&m, at_cnf2,
+                          -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis + bytes_mtmb + bytes_lrn3));
     coil_t* h = NULL;
     coil_stats st;
     reseal(&older, required);
@@ -346,6 +350,34 @@ static void test_forged_sections(void** state) {
     reseal(&longer, count);
     assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"MTMB\": bytes left over");
     free(longer.data);
+    longer = spliced(&m, at_lrn3 + bytes_lrn3, 1);
+    put_le(longer.data + at_lrn3 + 8, bytes_lrn3 - kSectionHead + 1, 8);
+    reseal(&longer, count);
+    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"LRN3\": bytes left over");
+    free(longer.data);
+  }
+  { /* LRN3: agreeing cases above the cases; cases without a leaf; a leaf
+     * past the largest tree. */
+    const size_t body = at_lrn3 + kSectionHead; /* u32 leaf, f64 cases, f64 agreeing */
+    const double one = 1.0;
+    uint64_t bits = 0;
+    memcpy(&bits, &one, sizeof bits);
+    model forged = spliced(&m, 0, 0);
+    put_le(forged.data + body + 0, 1, 4);
+    put_le(forged.data + body + 12, bits, 8); /* agreeing 1, cases 0 */
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "agreeing cases");
+    free(forged.data);
+    forged = spliced(&m, 0, 0);
+    put_le(forged.data + body + 4, bits, 8); /* cases 1, leaf 0 */
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "tree leaf is 0");
+    free(forged.data);
+    forged = spliced(&m, 0, 0);
+    put_le(forged.data + body + 0, 0xFFFFFFFFu, 4);
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "tree leaf is 4294967295");
+    free(forged.data);
   }
   { /* The last required section left out. */
     model fewer = spliced(&m, at_last, -(long)bytes_last);
@@ -359,14 +391,14 @@ static void test_forged_sections(void** state) {
   { /* One section fewer counted than there are. */
     model uncounted = spliced(&m, 0, 0);
     reseal(&uncounted, count - 1);
-    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 11 sections");
+    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 12 sections");
     free(uncounted.data);
   }
   { /* The first section's size past the end of the file. */
     model past = spliced(&m, 0, 0);
     put_le(past.data + at0 + 8, past.size, 8);
     reseal(&past, count);
-    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 12 runs past the end");
+    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 13 runs past the end");
     free(past.data);
   }
   { /* A byte more in a state section than its state reads. */

@@ -7,7 +7,9 @@
  *    outcome TREE, no item and the confidence of that majority by C4.5's
  *    estimate of a leaf's accuracy (worked below); the states items match are
  *    decided by them, as with COIL_NO_MATCH_NONE;
- *  - coil_step, coil_query and coil_policy_get agree;
+ *  - coil_step, coil_query and coil_policy_get agree, on the leaf and its
+ *    evidence too, and a repeated decision keeps them (also once saved and
+ *    loaded);
  *  - an actor of a shared model and a saved and loaded instance decide the
  *    same in every state (the tree is copied, and refitted after a load);
  *  - before any candidate the tree has nothing to say: NO_MATCH.
@@ -75,6 +77,7 @@ static void test_hand_worked(void** state) {
       assert_int_equal(dt.outcome, COIL_OUTCOME_MATCHED);
       assert_int_equal(dt.item_id, dn.item_id);
       assert_memory_equal(x, y, sizeof x);
+      assert_true(dt.tree_leaf == 0 && dt.tree_leaf_cases == 0.0 && dt.tree_leaf_agreeing == 0.0);
       continue;
     }
     assert_int_equal(dn.outcome, COIL_OUTCOME_NO_MATCH);
@@ -86,6 +89,10 @@ static void test_hand_worked(void** state) {
     const double e = turns < moves ? turns : moves;
     assert_true(fabs(dt.confidence - c45_accuracy(turns + moves, e)) < 1e-9);
     assert_true(dt.confidence > 0.0 && dt.confidence < 1.0);
+    /* ... leaf 1 (the root), its evidence every case and the majority. */
+    assert_int_equal(dt.tree_leaf, 1);
+    assert_true(dt.tree_leaf_cases == (double)(turns + moves));
+    assert_true(dt.tree_leaf_agreeing == (double)(turns > moves ? turns : moves));
     /* The tree's branches are bearing 1 (turn) and 0 (move); -1 and 100
      * are labels no candidate had. */
     assert_true(kBearings[b] == -1.0 || kBearings[b] == 100.0);
@@ -122,15 +129,19 @@ static void test_everywhere_the_same(void** state) {
     coil_policy_table t;
     double perception[4], choice[8];
     int32_t outcome[4];
+    uint32_t leaf[4];
     memset(&t, 0, sizeof t);
     t.struct_size = (uint32_t)sizeof t;
     t.row_capacity = 4;
     t.perception = perception;
     t.actions = choice;
     t.outcome = outcome;
+    t.tree_leaf = leaf;
     assert_ok(h, coil_policy_get(h, &t));
     for (uint32_t r = 0; r < 4; ++r) {
       assert_int_equal(outcome[r], q[r].outcome);
+      assert_int_equal(leaf[r], q[r].tree_leaf);
+      assert_true((leaf[r] != 0) == (q[r].outcome == COIL_OUTCOME_TREE));
       assert_memory_equal(&choice[2 * r], qa[r], sizeof qa[r]);
     }
     /* A step in each state decides the same. */
@@ -141,6 +152,18 @@ static void test_everywhere_the_same(void** state) {
       assert_ok(h, coil_step(h, (double)b, &d));
       assert_int_equal(d.outcome, q[b].outcome);
       assert_memory_equal(a, qa[b], sizeof a);
+      assert_true(d.tree_leaf == q[b].tree_leaf && d.tree_leaf_cases == q[b].tree_leaf_cases &&
+                  d.tree_leaf_agreeing == q[b].tree_leaf_agreeing &&
+                  d.confidence == q[b].confidence);
+    }
+    /* The last state's decision repeats with its leaf and evidence. */
+    {
+      double a[2];
+      coil_decision d = decision_into(a, 2);
+      assert_ok(h, coil_step(h, 4.0, &d));
+      assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
+      assert_true(d.tree_leaf == q[3].tree_leaf && d.tree_leaf_cases == q[3].tree_leaf_cases &&
+                  d.tree_leaf_agreeing == q[3].tree_leaf_agreeing);
     }
     /* An actor of a shared model. */
     coil_model* model = NULL;
@@ -152,6 +175,7 @@ static void test_everywhere_the_same(void** state) {
       coil_decision d = decision_into(a, 2);
       assert_ok(NULL, coil_actor_query(actor, &kBearings[b], 1, &d));
       assert_int_equal(d.outcome, q[b].outcome);
+      assert_int_equal(d.tree_leaf, q[b].tree_leaf);
       assert_memory_equal(a, qa[b], sizeof a);
     }
     assert_ok(NULL, coil_actor_destroy(actor));
@@ -165,12 +189,21 @@ static void test_everywhere_the_same(void** state) {
     coil_t* loaded = NULL;
     assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
     free(bytes);
+    { /* ... its last decision (the repeat above) with it */
+      double a[2];
+      coil_decision d = decision_into(a, 2);
+      assert_ok(loaded, coil_step(loaded, 5.0, &d));
+      assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
+      assert_true(d.tree_leaf == q[3].tree_leaf && d.tree_leaf_cases == q[3].tree_leaf_cases &&
+                  d.tree_leaf_agreeing == q[3].tree_leaf_agreeing);
+    }
     coil_decision l[4];
     double la[4][2];
     decisions(loaded, l, la);
     for (uint32_t b = 0; b < 4; ++b) {
       assert_int_equal(l[b].outcome, q[b].outcome);
       assert_memory_equal(la[b], qa[b], sizeof la[b]);
+      assert_int_equal(l[b].tree_leaf, q[b].tree_leaf);
     }
     assert_ok(loaded, coil_destroy(loaded));
     assert_ok(h, coil_destroy(h));

@@ -309,6 +309,35 @@ static void test_confidence_and_handback() {
   CHECK(stats.ok() && stats->handbacks == 1 && stats->handback_ticks == 1);
 }
 
+// The SVII-A tree through the facade: after the demonstration's first 8 s
+// (candidates, no item yet) it decides every state, each from its leaf.
+static void test_tree_decisions() {
+  auto made =
+      coil::Engine::create(task1_channels(), coil::Config().no_match_policy(coil::NoMatch::kTree));
+  CHECK(made.ok());
+  if (!made.ok()) return;
+  coil::Engine e = std::move(*made);
+  std::ifstream demo(COIL_TEST_DEMO);
+  for (std::string line; std::getline(demo, line);) {
+    std::istringstream in(line);
+    double t, v[3];
+    if (!(in >> t >> v[0] >> v[1] >> v[2]) || t > 8.0) continue;
+    for (uint32_t c = 0; c < 3; ++c) CHECK(e.push(c, v[c]).ok());
+    CHECK(e.step(t, nullptr).ok());
+  }
+  CHECK(e.set_mode(coil::Mode::kAct).ok());
+  for (double bearing : {-1.0, 0.0, 1.0, 100.0}) {
+    auto q = e.query({bearing});
+    CHECK(q.ok());
+    if (!q.ok()) continue;
+    const coil::Decision& d = *q;
+    CHECK(d.outcome == coil::Outcome::kTree);
+    CHECK(d.tree_leaf >= 1 && d.tree_leaf_agreeing > 0.0 &&
+          d.tree_leaf_agreeing <= d.tree_leaf_cases);
+    CHECK(d.confidence > 0.0 && d.confidence < 1.0);
+  }
+}
+
 static void test_memory_estimate() {
   auto bytes = coil::Engine::memory_estimate(task1_channels());
   CHECK(bytes.ok() && *bytes > 0);
@@ -497,6 +526,7 @@ int main() {
   test_recording();
   test_models_and_actors();
   test_confidence_and_handback();
+  test_tree_decisions();
   if (failures != 0) {
     std::fprintf(stderr, "%d checks failed\n", failures);
     return 1;

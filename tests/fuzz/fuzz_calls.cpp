@@ -532,17 +532,34 @@ void check_decision(const Run& r, const coil_decision& d, const char* call, bool
       FUZZ_REQUIRE(d.item_id == COIL_NO_ITEM && d.item_kind == COIL_ITEM_NONE,
                    "%s: outcome %d with item %u kind %d", call, d.outcome, d.item_id, d.item_kind);
     }
-    // Confidence: in 0..1, never 1; above 0 exactly when an item decided.
+    // Confidence: in 0..1, never 1; above 0 exactly when an item decided,
+    // or the tree (whose leaf may rate itself 0).
     FUZZ_REQUIRE(d.confidence >= 0.0 && d.confidence < 1.0, "%s: confidence %g", call,
                  d.confidence);
+    // The tree's leaf and evidence: on a tree decision (a hand-back may be
+    // one), and on no other new one.
+    FUZZ_REQUIRE(d.tree_leaf_agreeing >= 0.0 && d.tree_leaf_agreeing <= d.tree_leaf_cases &&
+                     std::isfinite(d.tree_leaf_cases),
+                 "%s: tree leaf %u with %g of %g cases", call, d.tree_leaf, d.tree_leaf_agreeing,
+                 d.tree_leaf_cases);
+    FUZZ_REQUIRE((d.tree_leaf == 0) == (d.tree_leaf_cases == 0.0) &&
+                     (d.tree_leaf == 0 || d.tree_leaf_agreeing > 0.0),
+                 "%s: tree leaf %u with %g of %g cases", call, d.tree_leaf, d.tree_leaf_agreeing,
+                 d.tree_leaf_cases);
+    if (d.outcome == COIL_OUTCOME_TREE)
+      FUZZ_REQUIRE(d.tree_leaf != 0, "%s: a tree decision without a leaf", call);
+    else if (d.outcome != COIL_OUTCOME_REPEATED && d.outcome != COIL_OUTCOME_HANDED_BACK)
+      FUZZ_REQUIRE(d.tree_leaf == 0, "%s: outcome %d names tree leaf %u", call, d.outcome,
+                   d.tree_leaf);
     if (d.outcome == COIL_OUTCOME_HANDED_BACK)
       FUZZ_REQUIRE(d.confidence < r.config.handback_below,
                    "%s: handed back with confidence %g, handback_below %g", call, d.confidence,
                    r.config.handback_below);
-    else if (d.outcome != COIL_OUTCOME_REPEATED)
+    else if (d.outcome != COIL_OUTCOME_REPEATED && d.outcome != COIL_OUTCOME_TREE)
       FUZZ_REQUIRE((d.confidence > 0.0) == (d.outcome == COIL_OUTCOME_MATCHED),
                    "%s: outcome %d with confidence %g", call, d.outcome, d.confidence);
-    if (d.outcome == COIL_OUTCOME_MATCHED && handing_back && !query)  // a query never hands back
+    if ((d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_TREE) && handing_back &&
+        !query)  // a query never hands back
       FUZZ_REQUIRE(d.confidence >= r.config.handback_below,
                    "%s: acted with confidence %g under handback_below %g", call, d.confidence,
                    r.config.handback_below);

@@ -270,6 +270,44 @@ test("handing back under config.handback_below", function()
   l:close()
 end)
 
+test("a decision of the SVII-A tree names its leaf", function()
+  -- The first 8 s of the demonstration: candidates, no item yet.
+  local l = coil.new({
+    coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
+    coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
+    coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
+  }, { no_match_policy = coil.NO_MATCH.TREE })
+  for line in io.lines(DEMO) do
+    local t, r, m, b = line:match("^(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s*$")
+    if t and not line:find("^#") and tonumber(t) <= 8 then
+      l:push("rotation", tonumber(r))
+      l:push("motion", tonumber(m))
+      l:push("bearing", tonumber(b))
+      l:step(tonumber(t))
+    end
+  end
+  l:set_mode(coil.MODE.ACT)
+  local leaves = {}
+  for _, bearing in ipairs({ -1, 0, 1, 100 }) do
+    local d = l:query({ bearing })
+    eq(d.outcome, coil.OUTCOME.TREE, "the tree decides")
+    assert(d.tree_leaf >= 1, "a leaf")
+    assert(d.tree_leaf_agreeing > 0 and d.tree_leaf_agreeing <= d.tree_leaf_cases, "its evidence")
+    assert(d.confidence > 0 and d.confidence < 1, "its confidence")
+    eq(d:copy().tree_leaf_cases, d.tree_leaf_cases, "copied")
+    leaves[d.tree_leaf] = true
+  end
+  assert(next(leaves, next(leaves)) ~= nil, "more than one leaf")
+  l:close()
+  local m = task1()
+  feed_demo(m)
+  m:set_mode(coil.MODE.ACT)
+  local d = m:query({ 0 })
+  eq(d.tree_leaf, 0, "no leaf when an item decides")
+  eq(d.tree_leaf_cases, 0, "no leaf evidence")
+  m:close()
+end)
+
 test("policy, query and items after the demonstration", function()
   local l = task1()
   feed_demo(l)

@@ -142,7 +142,10 @@ module.exports = {
     ["uint32_t", "action_count"],
     ["double", "confidence"],
     ["uint32_t", "expected_item_id"],
-    ["int32_t", "surprise"]
+    ["int32_t", "surprise"],
+    ["double", "tree_leaf_cases"],
+    ["double", "tree_leaf_agreeing"],
+    ["uint32_t", "tree_leaf"]
    ],
    "coil_policy_table": [
     ["uint32_t", "struct_size"],
@@ -159,7 +162,8 @@ module.exports = {
     ["double*", "runner_up_actions"],
     ["uint32_t*", "runner_up_item_id"],
     ["double*", "runner_up_mutual_information"],
-    ["double*", "confidence"]
+    ["double*", "confidence"],
+    ["uint32_t*", "tree_leaf"]
    ],
    "coil_item_info": [
     ["uint32_t", "struct_size"],

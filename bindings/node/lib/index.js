@@ -325,7 +325,8 @@ class Decision {
     if (!decisionLayout) {
       decisionLayout = {};
       for (const f of ['struct_size', 'outcome', 'item_id', 'item_kind', 'mutual_information', 'actions',
-        'actions_capacity', 'action_count', 'confidence', 'expected_item_id', 'surprise'])
+        'actions_capacity', 'action_count', 'confidence', 'expected_item_id', 'surprise',
+        'tree_leaf_cases', 'tree_leaf_agreeing', 'tree_leaf'])
         decisionLayout[f] = koffi.offsetof(T, f);
     }
     const n = actionNames.length;
@@ -334,7 +335,7 @@ class Decision {
     koffi.encode(this._ptr, T, {
       struct_size: koffi.sizeof(T), outcome: 0, item_id: 0, item_kind: -1, mutual_information: 0,
       actions: this._actionsPtr, actions_capacity: n, action_count: 0, confidence: 0,
-      expected_item_id: 0, surprise: 0,
+      expected_item_id: 0, surprise: 0, tree_leaf_cases: 0, tree_leaf_agreeing: 0, tree_leaf: 0,
     });
     this._view = new DataView(koffi.view(this._ptr, koffi.sizeof(T)));
     this._values = new Float64Array(koffi.view(this._actionsPtr, 8 * Math.max(n, 1)));
@@ -367,6 +368,14 @@ class Decision {
     return id === NO_ITEM ? null : id;
   }
   get surprise() { return this._view.getInt32(decisionLayout.surprise, true) !== 0; }
+  // The SVII-A tree's leaf that decided (coil.Outcome.TREE; null: not the tree), and
+  // its evidence: the weight of its cases, and of those proposing this action.
+  get treeLeaf() {
+    const leaf = this._view.getUint32(decisionLayout.tree_leaf, true);
+    return leaf === 0 ? null : leaf;
+  }
+  get treeLeafCases() { return this._view.getFloat64(decisionLayout.tree_leaf_cases, true); }
+  get treeLeafAgreeing() { return this._view.getFloat64(decisionLayout.tree_leaf_agreeing, true); }
 
   // A plain object with this decision's values, which no later call changes.
   copy() {
@@ -374,6 +383,7 @@ class Decision {
       outcome: this.outcome, outcomeName: this.outcomeName, itemId: this.itemId, itemKind: this.itemKind,
       mutualInformation: this.mutualInformation, confidence: this.confidence,
       expectedItemId: this.expectedItemId, surprise: this.surprise,
+      treeLeaf: this.treeLeaf, treeLeafCases: this.treeLeafCases, treeLeafAgreeing: this.treeLeafAgreeing,
       actions: Object.freeze({ ...this.actions }),
     });
   }

@@ -191,6 +191,42 @@ test('handing back under config handback_below', () => {
   l.close();
 });
 
+test('a decision of the SVII-A tree names its leaf', () => {
+  // The first 8 s of the demonstration: candidates, no item yet.
+  const l = new coil.Coil([
+    coil.action('rotation', [-1, 0, 1], { rest: 0 }),
+    coil.action('motion', [-1, 0, 1], { rest: 0 }),
+    coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
+  ], { no_match_policy: 'tree' });
+  for (const [t, r, m, b] of demo) {
+    if (t > 8) break;
+    l.push('rotation', r);
+    l.push('motion', m);
+    l.push('bearing', b);
+    l.step(t);
+  }
+  l.mode = coil.Mode.ACT;
+  const leaves = new Set();
+  for (const bearing of [-1, 0, 1, 100]) {
+    const d = l.query([bearing]);
+    assert.equal(d.outcome, coil.Outcome.TREE);
+    assert.ok(d.treeLeaf >= 1);
+    assert.ok(d.treeLeafAgreeing > 0 && d.treeLeafAgreeing <= d.treeLeafCases);
+    assert.ok(d.confidence > 0 && d.confidence < 1);
+    assert.equal(d.copy().treeLeafCases, d.treeLeafCases);
+    leaves.add(d.treeLeaf);
+  }
+  assert.ok(leaves.size > 1);
+  l.close();
+  const m = task1();
+  feed(m);
+  m.mode = coil.Mode.ACT;
+  const d = m.query([0]);
+  assert.equal(d.treeLeaf, null);
+  assert.equal(d.treeLeafCases, 0);
+  m.close();
+});
+
 test("step and query reuse the learner's Decision; copy() and decision() keep one", () => {
   const l = task1();
   feed(l);

@@ -427,7 +427,9 @@ class Decision:
     """A decision: outcome (Outcome), item_id (None when no item was used),
     item_kind (ItemKind or None), mutual_information, confidence (0..1,
     docs/API.md "Confidence"), expected_item_id and surprise (act mode,
-    docs/API.md "Expectations"), actions (a mapping
+    docs/API.md "Expectations"), tree_leaf, tree_leaf_cases and
+    tree_leaf_agreeing (the SVII-A tree's leaf that decided and its evidence,
+    docs/API.md "The SVII-A tree"; None, 0, 0 otherwise), actions (a mapping
     action channel name -> label, in declaration order).  Its fields read
     its C decision, so a learner's own Decision shows the last step or
     query; copy() gives one that keeps its values."""
@@ -477,12 +479,30 @@ class Decision:
         """Act mode: this new state is none that was predicted."""
         return bool(self._raw.surprise)
 
+    @property
+    def tree_leaf(self):
+        """The SVII-A tree's leaf that decided (Outcome.TREE), numbered from
+        1, or None."""
+        value = self._raw.tree_leaf
+        return None if value == 0 else value
+
+    @property
+    def tree_leaf_cases(self):
+        """The weight of that leaf's cases (0 when the tree did not decide)."""
+        return self._raw.tree_leaf_cases
+
+    @property
+    def tree_leaf_agreeing(self):
+        """Of them, the weight of those proposing this decision's action."""
+        return self._raw.tree_leaf_agreeing
+
     def copy(self) -> "Decision":
         """A Decision with this one's values, which no later call changes."""
         other = Decision(self.actions._names)
         ctypes.memmove(other._buf, self._buf, ctypes.sizeof(self._buf))
         for name in ("outcome", "item_id", "item_kind", "mutual_information", "confidence",
-                     "expected_item_id", "surprise", "action_count"):
+                     "expected_item_id", "surprise", "tree_leaf", "tree_leaf_cases",
+                     "tree_leaf_agreeing", "action_count"):
             setattr(other._raw, name, getattr(self._raw, name))
         return other
 

@@ -24,11 +24,13 @@ def task1_channels():
     ]
 
 
-def feed_demo(learner):
+def feed_demo(learner, until=None):
     with open(DEMO) as f:
         for line in f:
             if line.strip() and not line.startswith("#"):
                 t, rotation, motion, bearing = (float(x) for x in line.split())
+                if until is not None and t > until:
+                    break
                 learner.push("rotation", rotation)
                 learner.push("motion", motion)
                 learner.push("bearing", bearing)
@@ -286,6 +288,30 @@ class Instance(unittest.TestCase):
         with self.assertRaises(coil.CoilError) as cm:
             coil.Coil(task1_channels(), coil.Config(handback_below=2.0))
         self.assertIn("handback_below", cm.exception.message)
+
+    def test_tree_decisions_name_their_leaf(self):
+        # The first 8 s of the demonstration: candidates, no item yet, so the
+        # SVII-A tree decides every state, each from its leaf.
+        with coil.Coil(task1_channels(), coil.Config(no_match_policy="tree")) as tree:
+            feed_demo(tree, until=8.0)
+            tree.mode = coil.Mode.ACT
+            leaves = set()
+            for bearing in (-1, 0, 1, 100):
+                d = tree.query([bearing])
+                self.assertIs(d.outcome, coil.Outcome.TREE)
+                self.assertIsNone(d.item_id)
+                self.assertGreaterEqual(d.tree_leaf, 1)
+                self.assertTrue(0 < d.tree_leaf_agreeing <= d.tree_leaf_cases)
+                self.assertTrue(0.0 < d.confidence < 1.0)
+                kept = d.copy()
+                self.assertEqual((kept.tree_leaf, kept.tree_leaf_cases, kept.tree_leaf_agreeing),
+                                 (d.tree_leaf, d.tree_leaf_cases, d.tree_leaf_agreeing))
+                leaves.add(d.tree_leaf)
+            self.assertGreater(len(leaves), 1)
+        feed_demo(self.learner)
+        self.learner.mode = coil.Mode.ACT
+        d = self.learner.query([0])
+        self.assertEqual((d.tree_leaf, d.tree_leaf_cases, d.tree_leaf_agreeing), (None, 0.0, 0.0))
 
     def test_step_and_query_reuse_the_decision(self):
         feed_demo(self.learner)
