@@ -184,6 +184,12 @@ coil_status Engine::step(double t, coil_decision* decision) {
                              "the tick was learned, but ");
     if (recorder_ != nullptr && what == ActTick::handback_ended)
       return recorder_->reset(error_, "coil_step", "the decision was made, but ");
+    if (recorder_ != nullptr && what == ActTick::handback_restarted) {
+      if (coil_status s = recorder_->reset(error_, "coil_step", "the decision was made, but "))
+        return s;
+      return recorder_->tick(t, held_, channels_, error_, "coil_step",
+                             "the tick was learned, but ");
+    }
   }
   return COIL_OK;
 }

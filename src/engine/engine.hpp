@@ -139,8 +139,10 @@ class Engine {
   void with_act_model(Use&& use) const;
   Decided decide(const Label* perception_labels, std::uint64_t* rng, Selection* sel) const;
   // What an act-mode tick did, for the recorder: acted, learned a tick
-  // handed back, or acted again after a hand-back (its events closed).
-  enum class ActTick { acted, handed_back, handback_ended };
+  // handed back, acted again after a hand-back (its events closed), or
+  // closed a hand-back and, less sure on what it filed, handed back again
+  // (its events closed, then this tick learned).
+  enum class ActTick { acted, handed_back, handback_ended, handback_restarted };
   // `previous_t`: the step before this one.
   ActTick act_tick(double t, double previous_t, coil_decision* decision);
   // Act mode, the last decision handed back: the instance observes what

@@ -66,20 +66,31 @@ Engine::ActTick Engine::act_tick(double t, double previous_t, coil_decision* dec
     act_step(m, s, state, work, was_handed_back, &counts);
   });
   ActTick what = ActTick::acted;
-  if (handing_back()) {
-    // The host acts; what it pushed this tick is learned (docs/API.md
-    // "Handing back").  A hand-back starts from a fresh segmenter, as
-    // observing does after a mode switch.
-    if (!was_handed_back) ++stats_.handbacks;
-    ++stats_.handback_ticks;
-    observe_tick(t);
-    what = ActTick::handed_back;
-  } else if (was_handed_back) {
+  if (was_handed_back && !handing_back()) {
     // The instance acts again: what the host was doing ends now, and is
     // filed (handing_back() is already false, so the close is told).  The
     // last tick learned was the step before this one.
     close_open_events(true, t, previous_t);
     what = ActTick::handback_ended;
+    // Filing can change what decides (an item forgotten to make room in
+    // LTM, the tree grown anew), so the decision is made again on what is
+    // learned now: it never names a forgotten item.  Its surprise was
+    // judged above, on the state before (the same state now).
+    const std::int32_t surprise = act_surprise_;
+    with_act_model([&](const ActModel& m, const ActWork& work) {
+      act_step(m, s, state, work, true, nullptr);
+    });
+    act_surprise_ = surprise;
+    if (handing_back()) what = ActTick::handback_restarted;  // not sure any more
+  }
+  if (handing_back()) {
+    // The host acts; what it pushed this tick is learned (docs/API.md
+    // "Handing back").  A hand-back starts from a fresh segmenter, as
+    // observing does after a mode switch.
+    if (!was_handed_back || what == ActTick::handback_restarted) ++stats_.handbacks;
+    ++stats_.handback_ticks;
+    observe_tick(t);
+    if (what != ActTick::handback_restarted) what = ActTick::handed_back;
   }
   if (decision != nullptr)
     write_last_decision(act_model(nullptr), s, decision);  // reads the action space alone

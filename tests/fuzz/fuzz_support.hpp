@@ -80,7 +80,9 @@ inline double special_double(std::uint8_t which) {
 
 // ------------------------------------------------------------------ statuses
 
-inline bool known_status(coil_status s) { return s <= COIL_OK && s >= COIL_ERR_INTERNAL; }
+// Every status the headers define (COIL_ERR_INTERNAL is not the last: the
+// statuses of item lookup, model files and recordings follow it).
+inline bool known_status(coil_status s) { return s <= COIL_OK && s >= COIL_ERR_RECORDING_SCHEMA; }
 
 // The contract every call keeps: a status from the header's list, never
 // COIL_ERR_INTERNAL, and a failure comes with a sentence (from the
