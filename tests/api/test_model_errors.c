@@ -414,15 +414,9 @@ static void test_forged_sections(void** state) {
   free(m.data);
 }
 
-/* Section MTMB (docs/FORMAT.md) of a Task 2 instance that has learned,
- * forged: a count other than MTM's, a mark other than 0 or 1. */
-static void test_forged_batches(void** state) {
-  coil_channel_def ch[4];
-  coil_t* h = NULL;
-  (void)state;
-  task2_channels(ch);
-  assert_ok(NULL, coil_create(NULL, ch, 4, &h));
-  /* An enemy ahead, fired at; a friend to the side, turned from: thrice. */
+/* 12 s of Task 2: an enemy ahead, fired at; a friend to the side, turned
+ * from; three times. */
+static void task2_cycles(coil_t* h) {
   for (int k = 0; k < 120; ++k) {
     const int phase = (k / 10) % 4;
     assert_ok(h, coil_channel_push(h, 0, phase == 2 ? 1.0 : 0.0));
@@ -431,6 +425,17 @@ static void test_forged_batches(void** state) {
     assert_ok(h, coil_channel_push(h, 3, phase == 0 ? 0.0 : phase == 2 ? 1.0 : 100.0));
     assert_ok(h, coil_step(h, k / 10.0, NULL));
   }
+}
+
+/* Section MTMB (docs/FORMAT.md) of a Task 2 instance that has learned,
+ * forged: a count other than MTM's, a mark other than 0 or 1. */
+static void test_forged_batches(void** state) {
+  coil_channel_def ch[4];
+  coil_t* h = NULL;
+  (void)state;
+  task2_channels(ch);
+  assert_ok(NULL, coil_create(NULL, ch, 4, &h));
+  task2_cycles(h);
   model m = save_of(h);
   assert_ok(h, coil_destroy(h));
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
@@ -483,15 +488,7 @@ static void test_forged_episode(void** state) {
   assert_ok(NULL, coil_config_set_experimental(&c, COIL_EXPERIMENTAL_RECURRENCE,
                                                COIL_RECURRENCE_EPISODIC));
   assert_ok(NULL, coil_create(&c, ch, 4, &h));
-  /* An enemy ahead, fired at; a friend to the side, turned from: twice. */
-  for (int k = 0; k < 120; ++k) {
-    const int phase = (k / 10) % 4;
-    assert_ok(h, coil_channel_push(h, 0, phase == 2 ? 1.0 : 0.0));
-    assert_ok(h, coil_channel_push(h, 1, phase == 0 ? 1.0 : 0.0));
-    assert_ok(h, coil_channel_push(h, 2, phase == 0 ? 2.0 : phase == 2 ? 1.0 : 0.0));
-    assert_ok(h, coil_channel_push(h, 3, phase == 0 ? 0.0 : phase == 2 ? 1.0 : 100.0));
-    assert_ok(h, coil_step(h, k / 10.0, NULL));
-  }
+  task2_cycles(h);
   model m = save_of(h);
   assert_ok(h, coil_destroy(h));
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);

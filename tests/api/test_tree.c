@@ -109,6 +109,17 @@ static void decisions(const coil_t* h, coil_decision out[4], double actions[4][2
   for (uint32_t b = 0; b < 4; ++b) out[b] = query1(h, kBearings[b], actions[b]);
 }
 
+/* A step at `t` in the state held repeats the last decision, with the
+ * tree's leaf and evidence of `first`. */
+static void assert_repeats(coil_t* h, double t, const coil_decision* first) {
+  double a[2];
+  coil_decision d = decision_into(a, 2);
+  assert_ok(h, coil_step(h, t, &d));
+  assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
+  assert_true(d.tree_leaf == first->tree_leaf && d.tree_leaf_cases == first->tree_leaf_cases &&
+              d.tree_leaf_agreeing == first->tree_leaf_agreeing);
+}
+
 static void test_everywhere_the_same(void** state) {
   (void)state;
   coil_config c;
@@ -157,14 +168,7 @@ static void test_everywhere_the_same(void** state) {
                   d.confidence == q[b].confidence);
     }
     /* The last state's decision repeats with its leaf and evidence. */
-    {
-      double a[2];
-      coil_decision d = decision_into(a, 2);
-      assert_ok(h, coil_step(h, 4.0, &d));
-      assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
-      assert_true(d.tree_leaf == q[3].tree_leaf && d.tree_leaf_cases == q[3].tree_leaf_cases &&
-                  d.tree_leaf_agreeing == q[3].tree_leaf_agreeing);
-    }
+    assert_repeats(h, 4.0, &q[3]);
     /* An actor of a shared model. */
     coil_model* model = NULL;
     assert_ok(h, coil_model_create(h, &model));
@@ -189,14 +193,7 @@ static void test_everywhere_the_same(void** state) {
     coil_t* loaded = NULL;
     assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
     free(bytes);
-    { /* ... its last decision (the repeat above) with it */
-      double a[2];
-      coil_decision d = decision_into(a, 2);
-      assert_ok(loaded, coil_step(loaded, 5.0, &d));
-      assert_int_equal(d.outcome, COIL_OUTCOME_REPEATED);
-      assert_true(d.tree_leaf == q[3].tree_leaf && d.tree_leaf_cases == q[3].tree_leaf_cases &&
-                  d.tree_leaf_agreeing == q[3].tree_leaf_agreeing);
-    }
+    assert_repeats(loaded, 5.0, &q[3]); /* its last decision (the repeat above) too */
     coil_decision l[4];
     double la[4][2];
     decisions(loaded, l, la);
