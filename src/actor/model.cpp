@@ -43,7 +43,8 @@ bool Model::carve(Arena& arena, const Engine& e) {
                c.no_match_policy,
                item_actions_,
                c.handback_below,
-               has_tree ? &tree_ : nullptr};
+               has_tree ? &fitted_tree : nullptr,
+               &tree_};
   seed_ = c.seed;
   return true;
 }

@@ -34,9 +34,9 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
     case COIL_NO_MATCH_TREE:
       // The SVII-A tree on the candidates decides (candidate_tree.hpp),
       // as sure as its leaf's cases say.
-      if (m.tree != nullptr) {
+      if (const CandidateTree* tree = m.tree()) {
         CandidateTree::Leaf leaf;
-        if (m.tree->decide(perception, sel->actions, &leaf)) {
+        if (tree->decide(perception, sel->actions, &leaf)) {
           sel->confidence = CandidateTree::confidence(leaf);
           sel->tree_leaf = leaf.node + 1;
           sel->tree_cases = leaf.cases;

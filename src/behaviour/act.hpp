@@ -25,8 +25,18 @@ struct ActModel {
   std::int32_t no_match_policy;  // COIL_NO_MATCH_*
   const Label* item_actions;     // item_actions() of ltm
   double handback_below;         // coil_config.handback_below: 0 always acts
-  const CandidateTree* tree;     // COIL_NO_MATCH_TREE's, or nullptr
+  // COIL_NO_MATCH_TREE's tree, or nullptr: asked for only when no item
+  // matches, so that an instance fits it then and not for every decision
+  // (Engine::tree()); a shared model gives its copy.
+  const CandidateTree* (*tree_of)(const void* owner);
+  const void* tree_owner;
+  const CandidateTree* tree() const { return tree_of != nullptr ? tree_of(tree_owner) : nullptr; }
 };
+
+// ActModel::tree_of for a tree already fitted (owner is the tree).
+inline const CandidateTree* fitted_tree(const void* owner) {
+  return static_cast<const CandidateTree*>(owner);
+}
 
 // Working memory of one decision, owned by the caller.
 struct ActWork {

@@ -134,6 +134,7 @@ class Engine {
 
   // Acting (engine_act.cpp, over behaviour/act.hpp, which actors share).
   ActModel act_model(const Label* item_actions) const;
+  static const CandidateTree* tree_of(const void* engine);  // ActModel::tree_of: tree(), fitted
   // Calls use(ActModel, ActWork) with both carved from the scratch arena.
   template <class Use>
   void with_act_model(Use&& use) const;

@@ -16,7 +16,12 @@ ActModel Engine::act_model(const Label* item_actions) const {
       config_.no_match_policy,
       item_actions,
       config_.handback_below,
-      tree_.ready() ? &tree() : nullptr};
+      tree_.ready() ? &Engine::tree_of : nullptr,
+      this};
+}
+
+const CandidateTree* Engine::tree_of(const void* engine) {
+  return &static_cast<const Engine*>(engine)->tree();
 }
 
 template <class Use>

@@ -10,8 +10,12 @@
 // (defaults), and each again with the episodic memory in place of STM
 // (COIL_EXPERIMENTAL_RECURRENCE = COIL_RECURRENCE_EPISODIC, "_Episodic")
 // and with the SVII-A tree deciding the states no item matches
-// (no_match_policy = COIL_NO_MATCH_TREE, "_Tree": it is refitted on every
-// closing tick): compare each with its twin of the same run.  Its
+// (no_match_policy = COIL_NO_MATCH_TREE, "_Tree": it is refitted at the
+// first decision after a closing tick, so a closing tick costs the same):
+// compare each with its twin of the same run.  BM_FirstQuery* time that
+// first decision, after a closing A-event and a switch to act mode: where
+// no item matches, with the tree it pays the refit, its twin without the
+// tree does not; where an item matches, neither does.  Its
 // percentiles come in wall time (p50_us, p99_us) and in the thread's CPU
 // time (p50_cpu_us, p99_cpu_us), which another process on the machine
 // does not inflate.
@@ -238,6 +242,75 @@ void BM_ClosingTick_Tree(benchmark::State& state) {
   six_channel_closing(state, false, Learner::tree);
 }
 BENCHMARK(BM_ClosingTick_Tree)->Iterations(2000);
+
+// The first coil_query after an A-event closed (six channels, MTM warm):
+// observe, act for three ticks and return to rest (unmeasured), switch to
+// act mode, then the query is timed.
+void first_queries(benchmark::State& state, Learner learner, int episodes) {
+  CountingAllocator counter;
+  coil_t* h = six_channel_instance(&counter, false, learner);
+  play(h, episodes);
+  std::vector<double> us;
+  std::uint64_t before = 0;
+  std::size_t k = 0, by_tree = 0;
+  double actions[3];
+  coil_decision d{};
+  d.struct_size = sizeof d;
+  d.actions = actions;
+  d.actions_capacity = 3;
+  // A state no item matches (the same for both learners: the tree does not
+  // change what is learned), so that the tree decides it.
+  double perception[3] = {100, 0, 0};
+  coil_mode_set(h, COIL_MODE_ACT);
+  bool found = false;
+  for (double b : kBearing)
+    for (double a : kAffiliation)
+      for (double band : kTri) {
+        const double x[3] = {b, a, band};
+        coil_query(h, x, 3, &d);
+        if (!found && (d.outcome == COIL_OUTCOME_NO_MATCH || d.outcome == COIL_OUTCOME_TREE)) {
+          perception[0] = b, perception[1] = a, perception[2] = band;
+          found = true;
+        }
+      }
+  for (auto _ : state) {
+    state.PauseTiming();
+    coil_mode_set(h, COIL_MODE_OBSERVE);
+    const Phase& p = kEpisode[k++ % 4];
+    push_phase(h, p);
+    for (int i = 0; i < 3; ++i) coil_step(h, g_t, nullptr), g_t += 0.1;
+    push_phase(h, Phase{0, 0, 0, p.bearing, p.aff, p.band, 1});
+    coil_step(h, g_t, nullptr), g_t += 0.1;
+    coil_mode_set(h, COIL_MODE_ACT);
+    if (k == 1) before = counter.calls;
+    state.ResumeTiming();
+    auto t0 = std::chrono::steady_clock::now();
+    coil_query(h, perception, 3, &d);
+    auto t1 = std::chrono::steady_clock::now();
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    by_tree += d.outcome == COIL_OUTCOME_TREE;
+  }
+  percentiles(state, us, "p50_us", "p99_us");
+  state.counters["unmatched_state"] = found ? 1 : 0;
+  state.counters["tree_decided"] = us.empty() ? 0.0 : double(by_tree) / double(us.size());
+  state.counters["allocator_calls"] = static_cast<double>(counter.calls - before);
+  coil_destroy(h);
+}
+// After 40 episodes every state has an item (the tree is not asked, nor
+// fitted); after 1, some state has none, and the query that the tree
+// decides pays its refit.
+void BM_FirstQuery_Matched(benchmark::State& state) { first_queries(state, Learner::coil, 40); }
+BENCHMARK(BM_FirstQuery_Matched)->Iterations(2000);
+void BM_FirstQuery_Matched_Tree(benchmark::State& state) {
+  first_queries(state, Learner::tree, 40);
+}
+BENCHMARK(BM_FirstQuery_Matched_Tree)->Iterations(2000);
+void BM_FirstQuery_Unmatched(benchmark::State& state) { first_queries(state, Learner::coil, 1); }
+BENCHMARK(BM_FirstQuery_Unmatched)->Iterations(2000);
+void BM_FirstQuery_Unmatched_Tree(benchmark::State& state) {
+  first_queries(state, Learner::tree, 1);
+}
+BENCHMARK(BM_FirstQuery_Unmatched_Tree)->Iterations(2000);
 
 // Task 1's channels (tests/api/test_task1_demo.c): rotation and motion
 // {-1, 0, 1} (actions), bearing {-1, 0, 1, 100} nominal, event role, rest

@@ -474,6 +474,7 @@ void test_predict(void**) {
                    COIL_NO_MATCH_NONE,
                    item_labels.data(),
                    0.0,
+                   nullptr,
                    nullptr};
   std::vector<double> state(ch.p().dims), next(ch.p().dims), action(ch.a().dims);
   std::vector<std::uint64_t> matched(matched_words(l.ltm.size()));
