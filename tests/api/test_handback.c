@@ -8,6 +8,8 @@
  *    (and over it taken), a hand-back lasts while the state holds, and the
  *    ticks handed back are learned: handing back every decision learns
  *    exactly what observing the same ticks learns;
+ *  - when a hand-back ends, the decision taken never names an item that
+ *    filing the hand-back made LTM forget;
  *  - the hand-back survives a save and load; an actor of a shared model
  *    hands back too (and learns nothing);
  *  - handback_below outside 0..1 is refused with a sentence naming it;
@@ -148,6 +150,44 @@ static void test_handback_learns_online(void** state) {
   assert_true(handed[2] < handed[0]);            /* and hands back less for it */
   free(r.rows);
   assert_ok(h, coil_destroy(h));
+}
+
+/* When a hand-back ends, what it showed is filed before the decision is
+ * final: with a small LTM, filing makes it forget items for room, and a
+ * decision that acts never names one it forgot (found by fuzz_calls:
+ * docs/FUZZING.md).  Over several seeds and two LTM sizes, every taken
+ * decision's item is in LTM. */
+static void test_handback_end_names_a_living_item(void** state) {
+  uint64_t ends = 0, forgotten = 0;
+  (void)state;
+  for (uint32_t capacity = 2; capacity <= 4; capacity += 2)
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+      coil_config config = config_with_handback(0.5);
+      config.ltm_capacity = capacity;
+      coil_t* h = create_task1(&config, COIL_SCALE_NOMINAL);
+      demo_clock clock = demo_start();
+      demo_recording r = demo_record(seed + 100, 120.0);
+      demo_run(h, &clock, seed, 8.0);
+      assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+      int32_t last = COIL_OUTCOME_NONE;
+      for (size_t k = 0; k < r.count; ++k) {
+        double a[2];
+        coil_decision d = decision_into(a, 2);
+        act_tick(h, &r, k, (double)k / 10.0, &d);
+        if (last == COIL_OUTCOME_HANDED_BACK && d.outcome != COIL_OUTCOME_HANDED_BACK) ++ends;
+        if (d.outcome == COIL_OUTCOME_MATCHED) {
+          coil_item_info it;
+          memset(&it, 0, sizeof it);
+          it.struct_size = (uint32_t)sizeof it;
+          assert_ok(h, coil_item_find(h, d.item_id, &it));
+        }
+        last = d.outcome;
+      }
+      forgotten += stats_of(h).items_evicted;
+      free(r.rows);
+      assert_ok(h, coil_destroy(h));
+    }
+  assert_true(ends > 0 && forgotten > 0); /* the case arose */
 }
 
 /* handback_below = 1 hands back every decision (a confidence is under 1),
@@ -340,6 +380,7 @@ int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_confidence_everywhere),
       cmocka_unit_test(test_handback_learns_online),
+      cmocka_unit_test(test_handback_end_names_a_living_item),
       cmocka_unit_test(test_handback_everything_is_observing),
       cmocka_unit_test(test_handback_saved),
       cmocka_unit_test(test_actor_hands_back),
