@@ -42,9 +42,8 @@ class Actor {
   Actor() = default;
   bool carve(Arena& arena, const Model& m);
   ActState state() {
-    return ActState{state_,      actions_,     item_id_,    item_kind_,    mi_,
-                    confidence_, expected_id_, surprise_,   outcome_,      has_decision_,
-                    rng_,        tree_leaf_,   tree_cases_, tree_agreeing_};
+    return ActState{state_,       actions_,  item_id_, item_kind_,    mi_,  confidence_,
+                    expected_id_, surprise_, outcome_, has_decision_, rng_, tree_leaf_};
   }
 
   const Model* model_ = nullptr;
@@ -58,8 +57,7 @@ class Actor {
   std::uint64_t rng_ = 0;
   double mi_ = 0.0;
   double confidence_ = 0.0;
-  std::uint32_t tree_leaf_ = 0;  // the SVII-A tree's leaf that decided, and its evidence
-  double tree_cases_ = 0.0, tree_agreeing_ = 0.0;
+  CandidateTree::Leaf tree_leaf_;  // the SVII-A tree's leaf that decided
   std::uint32_t expected_id_ = COIL_NO_ITEM;
   std::int32_t surprise_ = 0;
   std::uint32_t item_id_ = COIL_NO_ITEM;

@@ -34,15 +34,10 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
     case COIL_NO_MATCH_TREE:
       // The SVII-A tree on the candidates decides (candidate_tree.hpp),
       // as sure as its leaf's cases say.
-      if (const CandidateTree* tree = m.tree()) {
-        CandidateTree::Leaf leaf;
-        if (tree->decide(perception, sel->actions, &leaf)) {
-          sel->confidence = CandidateTree::confidence(leaf);
-          sel->tree_leaf = leaf.node + 1;
-          sel->tree_cases = leaf.cases;
-          sel->tree_agreeing = leaf.agreeing;
-          return Decided::tree;
-        }
+      if (const CandidateTree* tree = m.tree();
+          tree != nullptr && tree->decide(perception, sel->actions, &sel->tree_leaf)) {
+        sel->confidence = CandidateTree::confidence(sel->tree_leaf);
+        return Decided::tree;
       }
       return Decided::no_match;
     case COIL_NO_MATCH_HOLD:
@@ -142,8 +137,6 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   s.outcome = outcome_of(d);
   s.confidence = sel.confidence;
   s.tree_leaf = sel.tree_leaf;
-  s.tree_cases = sel.tree_cases;
-  s.tree_agreeing = sel.tree_agreeing;
   // Not sure enough: the host acts (docs/API.md "Handing back").  A
   // no-match decision has confidence 0, so it is always handed back.
   if (m.handback_below > 0.0 && sel.confidence < m.handback_below)
@@ -165,6 +158,18 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   s.has_decision = true;
 }
 
+namespace {
+
+// The tree's leaf into a decision whose struct_size covers the fields.
+void write_tree_leaf(const CandidateTree::Leaf& leaf, coil_decision* out) {
+  if (out->struct_size < offsetof(coil_decision, tree_leaf) + sizeof(std::uint32_t)) return;
+  out->tree_leaf_cases = leaf.cases;
+  out->tree_leaf_agreeing = leaf.agreeing;
+  out->tree_leaf = leaf.number;
+}
+
+}  // namespace
+
 void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out) {
   const SideSpace& as = *m.actions;
   out->outcome = s.outcome;
@@ -177,11 +182,7 @@ void write_last_decision(const ActModel& m, const ActState& s, coil_decision* ou
     out->expected_item_id = s.expected_item_id;
     out->surprise = s.surprise;
   }
-  if (out->struct_size >= offsetof(coil_decision, tree_leaf) + sizeof(std::uint32_t)) {
-    out->tree_leaf_cases = s.tree_cases;
-    out->tree_leaf_agreeing = s.tree_agreeing;
-    out->tree_leaf = s.tree_leaf;
-  }
+  write_tree_leaf(s.tree_leaf, out);
   out->action_count = as.channel_count;
   if (out->actions)
     for (std::uint32_t k = 0; k < as.channel_count; ++k)
@@ -207,11 +208,7 @@ void write_selection(const ActModel& m, std::int32_t outcome, const Selection& s
     out->expected_item_id = COIL_NO_ITEM;  // a query has no consequence to predict
     out->surprise = 0;
   }
-  if (out->struct_size >= offsetof(coil_decision, tree_leaf) + sizeof(std::uint32_t)) {
-    out->tree_leaf_cases = sel.tree_cases;
-    out->tree_leaf_agreeing = sel.tree_agreeing;
-    out->tree_leaf = sel.tree_leaf;
-  }
+  write_tree_leaf(sel.tree_leaf, out);
   out->action_count = as.channel_count;
   if (out->actions == nullptr) return;
   for (std::uint32_t k = 0; k < as.channel_count; ++k)

@@ -66,11 +66,9 @@ struct ActState {
   std::int32_t& outcome;
   bool& has_decision;
   std::uint64_t& rng;  // the COIL_NO_MATCH_RANDOM stream
-  // The SVII-A tree's leaf that made the last decision, and its evidence
-  // (Selection's), kept while the decision repeats.
-  std::uint32_t& tree_leaf;
-  double& tree_cases;
-  double& tree_agreeing;
+  // The SVII-A tree's leaf that made the last decision (Selection's), kept
+  // while the decision repeats.
+  CandidateTree::Leaf& tree_leaf;
 };
 
 enum class Decided { matched, no_match, random, held, tree };

@@ -169,10 +169,10 @@ bool CandidateTree::taken_before(const std::uint8_t* labels, std::uint32_t klass
   for (;;) {
     if (case_batch_[slot] != batch) {  // free for this A-event: take the case
       case_batch_[slot] = batch;
-      case_table_[slot] = cases_ + 1;
+      case_table_[slot] = cases_;
       return false;
     }
-    const std::uint32_t j = case_table_[slot] - 1;
+    const std::uint32_t j = case_table_[slot];
     if (case_class_[j] == klass &&
         std::memcmp(case_labels_ + std::size_t(j) * np_, labels, np_) == 0)
       return true;
@@ -410,7 +410,7 @@ bool CandidateTree::decide(const Label* perception, Label* actions, Leaf* leaf) 
     at = child_node_[node_first_[at] + std::uint32_t(it - child_label_ - node_first_[at])];
   }
   std::memcpy(actions, class_actions_ + std::size_t(node_class_[at]) * na_, na_);
-  if (leaf != nullptr) *leaf = Leaf{at, node_cases_[at], node_agreeing_[at]};
+  if (leaf != nullptr) *leaf = Leaf{at + 1, node_cases_[at], node_agreeing_[at]};
   return true;
 }
 

@@ -78,8 +78,10 @@ class CandidateTree {
   // The leaf a decision came from, and its evidence: the weight of its
   // cases (C4.5's: a case that does not know a split's channel shares its
   // weight among the branches), and of those whose class is its decision.
+  // `number` is the leaf's node + 1 (coil_decision.tree_leaf); 0, with no
+  // evidence, when the tree did not decide.
   struct Leaf {
-    std::uint32_t node = 0;
+    std::uint32_t number = 0;
     double cases = 0.0, agreeing = 0.0;
   };
   // The majority action labels of the leaf `perception` (one label index
@@ -156,7 +158,7 @@ class CandidateTree {
   std::uint32_t* class_table_ = nullptr;  // open addressing over action vectors, class + 1
   std::uint32_t class_mask_ = 0;
   // The cases the current A-event brought: open addressing over (labels,
-  // class), case + 1, valid where case_batch_ holds the current batch.
+  // class), a case index, valid where case_batch_ holds the current batch.
   std::uint32_t* case_table_ = nullptr;
   std::uint32_t* case_batch_ = nullptr;
   // Candidates not taken as cases at the last fit: equal to one their

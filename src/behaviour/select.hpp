@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "behaviour/candidate_tree.hpp"
 #include "behaviour/ltm.hpp"
 #include "model/space.hpp"
 #include "segmentation/timeline.hpp"
@@ -28,10 +29,7 @@ struct Selection {
   double confidence = 0.0;             // evidence_confidence() of the choice; 0 with no item
   Label* actions = nullptr;            // caller's: one label per action channel
   Label* runner_up_actions = nullptr;  // caller's, may be nullptr
-  // When the SVII-A tree decided (act.cpp): its leaf (node + 1) and the
-  // weight of the leaf's cases, and of those agreeing; else 0.
-  std::uint32_t tree_leaf = 0;
-  double tree_cases = 0.0, tree_agreeing = 0.0;
+  CandidateTree::Leaf tree_leaf;       // when the SVII-A tree decided (act.cpp)
 };
 
 // An item's evidence in a confidence: its support times its I (clamped to

@@ -181,8 +181,7 @@ class Engine {
   double act_confidence_ = 0.0;
   std::uint32_t act_expected_ = COIL_NO_ITEM;  // the last decision's prediction
   std::int32_t act_surprise_ = 0;
-  std::uint32_t act_tree_leaf_ = 0;  // the SVII-A tree's leaf that decided, and its evidence
-  double act_tree_cases_ = 0.0, act_tree_agreeing_ = 0.0;
+  CandidateTree::Leaf act_tree_leaf_;  // the SVII-A tree's leaf that decided
   std::int32_t act_outcome_ = COIL_OUTCOME_NONE;
   bool has_decision_ = false;
 

@@ -60,10 +60,9 @@ Engine::ActTick Engine::act_tick(double t, double previous_t, coil_decision* dec
     state[k] = held_[channels_.global_index(COIL_KIND_PERCEPTION, k)];
   ++stats_.decisions;
   const bool was_handed_back = handing_back();
-  const ActState s{act_state_,      act_actions_,      act_item_id_,  act_item_kind_,
-                   act_mi_,         act_confidence_,   act_expected_, act_surprise_,
-                   act_outcome_,    has_decision_,     rng_,          act_tree_leaf_,
-                   act_tree_cases_, act_tree_agreeing_};
+  const ActState s{act_state_,   act_actions_,    act_item_id_,  act_item_kind_,
+                   act_mi_,      act_confidence_, act_expected_, act_surprise_,
+                   act_outcome_, has_decision_,   rng_,          act_tree_leaf_};
   const ExpectationCounts counts{&stats_.predictions, &stats_.surprises};
   with_act_model([&](const ActModel& m, const ActWork& work) {
     // Handed back, it decides afresh every tick: what it learns from the
@@ -186,7 +185,7 @@ coil_status Engine::policy(coil_policy_table* t) const {
     }
     if (t->outcome) t->outcome[row] = outcome_of(d);
     if (confidence) confidence[row] = sel.confidence;
-    if (tree_leaf) tree_leaf[row] = sel.tree_leaf;
+    if (tree_leaf) tree_leaf[row] = sel.tree_leaf.number;
     Item it{};
     if (t->item_id)
       t->item_id[row] = sel.item >= 0 ? ltm_.at(std::uint32_t(sel.item)).id

@@ -94,17 +94,18 @@ bool Engine::persist(std::uint32_t tag, Archive& ar) {
     case persist::kMtmBatches:
       mtm_.persist_batches(ar);
       return true;
-    case persist::kTreeDecision:
+    case persist::kTreeDecision: {
       // The leaf numbers a node of a tree of at most 4 x mtm_capacity + 1
       // (the tree is refitted after a load, from the same candidates).
-      ar.u32(act_tree_leaf_);
-      ar.real(act_tree_cases_, 0.0, double(config_.mtm_capacity), "the last tree leaf's cases");
-      ar.real(act_tree_agreeing_, 0.0, act_tree_cases_, "the last tree leaf's agreeing cases");
-      ar.check(act_tree_leaf_ <= 4 * std::uint64_t(config_.mtm_capacity) + 1 &&
-                   (act_tree_leaf_ != 0 || (act_tree_cases_ == 0.0 && act_tree_agreeing_ == 0.0)),
-               "the last decision's tree leaf is {} with {} cases", act_tree_leaf_,
-               act_tree_cases_);
+      CandidateTree::Leaf& l = act_tree_leaf_;
+      ar.u32(l.number);
+      ar.real(l.cases, 0.0, double(config_.mtm_capacity), "the last tree leaf's cases");
+      ar.real(l.agreeing, 0.0, l.cases, "the last tree leaf's agreeing cases");
+      ar.check(l.number <= 4 * std::uint64_t(config_.mtm_capacity) + 1 &&
+                   (l.number != 0 || (l.cases == 0.0 && l.agreeing == 0.0)),
+               "the last decision's tree leaf is {} with {} cases", l.number, l.cases);
       return true;
+    }
     case persist::kLearnerAppended:
       ar.real(act_confidence_, 0.0, 1.0, "the last decision's confidence");
       ar.u32(act_expected_);

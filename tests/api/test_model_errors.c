@@ -244,6 +244,20 @@ static model spliced(const model* m, size_t at, long extra) {
   return out;
 }
 
+/* Section `index` of `m` (of `count`) one byte longer than it reads: the
+ * load fails, naming the section. */
+static void assert_byte_more_fails(const model* m, uint32_t index, uint32_t count) {
+  size_t bytes = 0;
+  const size_t at = section_at(m, index, &bytes);
+  char word[40];
+  snprintf(word, sizeof word, "section \"%.4s\": bytes left over", (const char*)m->data + at);
+  model longer = spliced(m, at + bytes, 1);
+  put_le(longer.data + at + 8, bytes - kSectionHead + 1, 8);
+  reseal(&longer, count);
+  assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, word);
+  free(longer.data);
+}
+
 static void test_forged_sections(void** state) {
   model m = task2_model();
   const uint32_t count = (uint32_t)get_le(m.data + 24, 4);
@@ -304,17 +318,7 @@ static void test_forged_sections(void** state) {
   }
   { /* A byte more in SCHM and in CONF than they read; a CONF whose
      * configuration coil_create refuses (stm_capacity 0); header version 0. */
-    for (uint32_t k = 0; k < 2; ++k) {
-      size_t bytes_k = 0;
-      const size_t at_k = section_at(&m, k, &bytes_k);
-      model longer = spliced(&m, at_k + bytes_k, 1);
-      put_le(longer.data + at_k + 8, bytes_k - kSectionHead + 1, 8);
-      reseal(&longer, count);
-      assert_load_fails(
-          longer, NULL, COIL_ERR_BAD_MODEL,
-          k == 0 ? "section \"SCHM\": bytes left over" : "section \"CONF\": bytes left over");
-      free(longer.data);
-    }
+    for (uint32_t k = 0; k < 2; ++k) assert_byte_more_fails(&m, k, count);
     size_t bytes1 = 0;
     const size_t at1 = section_at(&m, 1, &bytes1);
     model refused = spliced(&m, 0, 0);
@@ -329,33 +333,8 @@ static void test_forged_sections(void** state) {
     assert_load_fails(v0, NULL, COIL_ERR_BAD_MODEL, "its header says version 0");
     free(v0.data);
   }
-  { /* A byte more in an optional section than it reads. */
-    model longer = spliced(&m, at_lrn2 + bytes_lrn2, 1);
-    put_le(longer.data + at_lrn2 + 8, bytes_lrn2 - kSectionHead + 1, 8);
-    reseal(&longer, count);
-    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"LRN2\": bytes left over");
-    free(longer.data);
-    longer = spliced(&m, at_cnf2 + bytes_cnf2, 1);
-    put_le(longer.data + at_cnf2 + 8, bytes_cnf2 - kSectionHead + 1, 8);
-    reseal(&longer, count);
-    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"CNF2\": bytes left over");
-    free(longer.data);
-    longer = spliced(&m, at_epis + bytes_epis, 1);
-    put_le(longer.data + at_epis + 8, bytes_epis - kSectionHead + 1, 8);
-    reseal(&longer, count);
-    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"EPIS\": bytes left over");
-    free(longer.data);
-    longer = spliced(&m, at_mtmb + bytes_mtmb, 1);
-    put_le(longer.data + at_mtmb + 8, bytes_mtmb - kSectionHead + 1, 8);
-    reseal(&longer, count);
-    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"MTMB\": bytes left over");
-    free(longer.data);
-    longer = spliced(&m, at_lrn3 + bytes_lrn3, 1);
-    put_le(longer.data + at_lrn3 + 8, bytes_lrn3 - kSectionHead + 1, 8);
-    reseal(&longer, count);
-    assert_load_fails(longer, NULL, COIL_ERR_BAD_MODEL, "section \"LRN3\": bytes left over");
-    free(longer.data);
-  }
+  /* A byte more in an optional section than it reads. */
+  for (uint32_t k = required; k < count; ++k) assert_byte_more_fails(&m, k, count);
   { /* LRN3: agreeing cases above the cases; cases without a leaf; a leaf
      * past the largest tree. */
     const size_t body = at_lrn3 + kSectionHead; /* u32 leaf, f64 cases, f64 agreeing */

@@ -178,10 +178,10 @@ void leaf_confidence(void**) {
   Leaf leaf;
   assert_true(b.tree.decide(state, out, &leaf));
   assert_int_equal(out[kRot], kLeft);
-  assert_true(leaf.node != 0 && leaf.cases == 4.0 && leaf.agreeing == 3.0);
+  assert_true(leaf.number > 1 && leaf.cases == 4.0 && leaf.agreeing == 3.0);
   const Label unseen[2] = {0, kBAhead};  // stops at the root: 8 cases, 5 turn right
   assert_true(b.tree.decide(unseen, out, &leaf));
-  assert_true(leaf.node == 0 && leaf.cases == 8.0 && leaf.agreeing == 5.0);
+  assert_true(leaf.number == 1 && leaf.cases == 8.0 && leaf.agreeing == 5.0);
   assert_int_equal(out[kRot], kRight);
 }
 
