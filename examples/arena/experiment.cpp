@@ -473,6 +473,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     if (record_paths) record_demo_tick(r.c.paths, t, all, expert, imitator);
     peer.record(perception2(l, po, dv), {l.rotation, l.firing});
     tree.record(perception2(l, po, dv), {l.rotation, l.firing});
+    const int cls = task2_class_of(l.bearing, l.affiliation);
+    if (cls >= 0) r.shown.record(cls, task2_correct(cls, Choice{true, {l.rotation, l.firing}}));
     for (int j = 0; j < w.physics_substeps; ++j) {
       const double tp = t + j * pdt;
       Command cmd = ex.control(tp, expert, bots, downed);
@@ -680,6 +682,10 @@ Trial3 run_trial3(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
     if (record_paths) record_demo_tick(r.c.paths, t, all, expert, imitator);
     peer.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
     tree.record(perception3(l, dv), {l.rotation, l.motion, l.firing});
+    const int cls = task3_class_of(l.bearing, l.kind);
+    if (cls >= 0) {
+      r.shown.record(cls, task3_correct(cls, Choice{true, {l.rotation, l.motion, l.firing}}));
+    }
     for (int j = 0; j < w.physics_substeps; ++j) {
       const double tp = t + j * pdt;
       Command cmd = ex.control(tp, expert, vials, bots, picked, downed);

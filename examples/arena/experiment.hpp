@@ -119,7 +119,8 @@ struct Trial2 {
   TrialCommon c;
   Score2 coil, peer, tree, cand;
   std::array<Score2, kRules> whatif{};
-  Tally demo;  // the expert during the demonstration
+  ShownClasses<7> shown;  // the classes the demonstration showed
+  Tally demo;             // the expert during the demonstration
   Tally expert_act, imitator_act;
   double act_seconds_expert = 0, act_seconds_imitator = 0;
   // --perception line_of_fire: the share of contexts in which the decision
@@ -136,8 +137,9 @@ struct Trial2 {
 struct Trial3 {
   TrialCommon c;
   Score3 coil, peer, tree, cand;
-  int demo_vials = 0;  // expert, during the demonstration
-  Tally demo;          // the expert's shots during the demonstration
+  ShownClasses<kTask3Classes> shown;  // the classes the demonstration showed
+  int demo_vials = 0;                 // expert, during the demonstration
+  Tally demo;                         // the expert's shots during the demonstration
   int expert_vials = 0, imitator_vials = 0;
   Tally expert_act, imitator_act;
 };

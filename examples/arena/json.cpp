@@ -238,6 +238,30 @@ void handback_fields(JsonWriter& j, const Handback& h) {
   j.field("correct_after_acting", h.right_after);
 }
 
+// Which classes the demonstration showed (scoring.hpp ShownClasses), and
+// COIL's credit on them and on the others.
+template <std::size_t N>
+void shown_fields(JsonWriter& j, const ShownClasses<N>& s, const std::array<double, N>& credit) {
+  j.begin_array("shown");
+  for (bool b : s.shown) j.value(b ? 1 : 0);
+  j.end_array();
+  j.field("shown_classes", s.share());
+  j.field("correct_shown", s.mean_credit(credit, true));
+  j.field("correct_unshown", s.mean_credit(credit, false));
+}
+
+// Over a run: ShownTotals (scoring.hpp).
+template <class Trial>
+void shown_summary(JsonWriter& j, const std::vector<Trial>& trials) {
+  ShownTotals s;
+  for (const Trial& t : trials) s.add(t.shown, t.coil.credit);
+  j.begin_object("shown");
+  j.field("classes_shown", s.share());
+  j.field("coil_correct_shown", s.correct_shown());
+  j.field("coil_correct_unshown", s.correct_unshown());
+  j.end_object();
+}
+
 void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials) {
   j.begin_object("task1");
   double vi = 0, ve = 0;
@@ -290,6 +314,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     fe += t.expert_act.friend_hits;
   }
   run_learners<Sum2>(j, trials);
+  shown_summary(j, trials);
   j.begin_object("paper");
   j.field("good", 21.5);
   j.field("safe", 7.0);
@@ -336,6 +361,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
     j.field("relevant_channels", static_cast<int>(t.c.stats.relevant_channels));
+    shown_fields(j, t.shown, t.coil.credit);
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
@@ -365,6 +391,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     fe += t.expert_act.friend_hits;
   }
   run_learners<Sum3>(j, trials);
+  shown_summary(j, trials);
   j.begin_array("optimal");
   for (const Task3Class& cl : task3_classes()) {
     j.begin_object();
@@ -391,6 +418,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     j.begin_array("credit");
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
+    shown_fields(j, t.shown, t.coil.credit);
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
     j.field("cand_correct", t.cand.percent);

@@ -232,6 +232,19 @@ void print_task1(std::FILE* out, const RunInfo& info, const std::vector<Trial1>&
   say_if_beats_coil(out, "cand", "Task 1: ", td.mean, tc.mean, "%");
 }
 
+// How much of the table the demonstrations could teach (scoring.hpp
+// ShownClasses), and how much of that COIL learned.
+template <class Trial>
+void print_shown(std::FILE* out, const std::vector<Trial>& trials) {
+  ShownTotals s;
+  for (const Trial& t : trials) s.add(t.shown, t.coil.credit);
+  std::fprintf(out,
+               "The demonstrations showed the optimal action in %s%% of the scored classes "
+               "(trials x classes); COIL was right in %s%% of those and %s%% of the others\n",
+               num(s.share()).c_str(), num(s.correct_shown()).c_str(),
+               num(s.correct_unshown()).c_str());
+}
+
 void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>& trials) {
   std::fprintf(out,
                "\nTABLE III. Results for Task 2 (fire at enemies, spare friends), ours beside the "
@@ -329,6 +342,7 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                  with < without ? "drop" : (with > without ? "rise" : "do not change"));
   }
   std::fprintf(out, "\n");
+  print_shown(out, trials);
   if (info.channels.perception.line_of_fire) {
     std::fprintf(
         out,
@@ -420,6 +434,7 @@ void print_task3(std::FILE* out, const RunInfo& info, const std::vector<Trial3>&
                num(ee.enemies_down / dn).c_str(), num(ei.friend_hits / dn).c_str(),
                num(ee.friend_hits / dn).c_str(), num(ei.shots / dn).c_str(),
                num(ee.shots / dn).c_str());
+  print_shown(out, trials);
   print_handback(out, trials, "vials, enemies down and friend hits");
   say_if_beats_coil(out, "peer", "Task 3: ", tp.mean, tc.mean, "%");
   say_if_beats_coil(out, "tree", "Task 3: ", tt.mean, tc.mean, "%");

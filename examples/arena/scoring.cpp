@@ -104,6 +104,17 @@ bool task2_correct(int k, const Choice& c) {
   return rot != 0.0;  // none visible, or a friend anywhere: turn either way
 }
 
+int task2_class_of(double bearing, double affiliation) {
+  const auto& cs = task2_classes();
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    if (kTask2Bearings[static_cast<std::size_t>(cs[k].bearing)] == bearing &&
+        kTask2Affiliations[static_cast<std::size_t>(cs[k].affiliation)] == affiliation) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
+}
+
 Score2 score_task2(const Policy2& policy) {
   Score2 s;
   auto share = [](const StateDecision& d, auto&& pred) {
@@ -161,6 +172,17 @@ const std::array<Task3Class, kTask3Classes>& task3_classes() {
       {2, 3, "enemy CW", "turn CW, stand, hold fire"},
   }};
   return k;
+}
+
+int task3_class_of(double bearing, double kind) {
+  const auto& cs = task3_classes();
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    if (kTask2Bearings[static_cast<std::size_t>(cs[k].bearing)] == bearing &&
+        kTask3Kinds[static_cast<std::size_t>(cs[k].kind)] == kind) {
+      return static_cast<int>(k);
+    }
+  }
+  return -1;
 }
 
 const std::array<Task3Key, kTask3Classes>& task3_key() {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,9 @@ const std::array<Task2Class, 7>& task2_classes();
 // Does choice c do the optimal thing in class k?  (actions: rotation, firing)
 bool task2_correct(int k, const Choice& c);
 bool fires(const Choice& c);
+// The scored class (index into task2_classes()) of a perceptual state, or
+// -1 for a state that cannot occur.
+int task2_class_of(double bearing, double affiliation);
 
 struct Score2 {
   double good = 0, safe = 0, trigger_happy = 0, bad = 0;  // sum to 1 (halves on ties)
@@ -133,5 +137,68 @@ struct Score3 {
 // policy[b][k]: the decision at bearing index b, kind index k.
 using Policy3 = std::array<std::array<StateDecision, kKinds>, kBearings>;
 Score3 score_task3(const Policy3& policy);
+int task3_class_of(double bearing, double kind);  // -1: a class not scored
+
+// Which scored classes the demonstration *shows*: at least one tick, as the
+// learner heard it, in that class with an action the key accepts.  A class
+// never shown can be answered right only by chance or by a learner's bias
+// (a search direction that happens to be the turn wanted), so the share shown
+// says how much of a table the demonstration can teach at all, and COIL's
+// credit on the shown classes how much of that it learned.
+template <std::size_t N>
+struct ShownClasses {
+  std::array<bool, N> shown{};
+  // A demonstration tick in class k (-1: not scored); right: its action
+  // is one the key accepts there.
+  void record(int k, bool right) {
+    if (k >= 0 && right) shown[static_cast<std::size_t>(k)] = true;
+  }
+  double share() const;  // in %, of the N classes
+  // Mean of credit over the shown classes (or the unshown: shown == false),
+  // in %; -1 when there is none.
+  double mean_credit(const std::array<double, N>& credit, bool over_shown) const;
+};
+
+// Over a run: the share of (trial, class) pairs shown, and COIL's mean
+// credit on the pairs shown and on those not (in %; -1 when there is none).
+struct ShownTotals {
+  double pairs = 0, shown = 0, credit_shown = 0, credit_unshown = 0;
+  template <std::size_t N>
+  void add(const ShownClasses<N>& s, const std::array<double, N>& credit) {
+    for (std::size_t k = 0; k < N; ++k) {
+      pairs += 1;
+      if (s.shown[k]) {
+        shown += 1;
+        credit_shown += credit[k];
+      } else {
+        credit_unshown += credit[k];
+      }
+    }
+  }
+  double share() const { return pairs > 0 ? 100.0 * shown / pairs : 0.0; }
+  double correct_shown() const { return shown > 0 ? 100.0 * credit_shown / shown : -1.0; }
+  double correct_unshown() const {
+    return pairs > shown ? 100.0 * credit_unshown / (pairs - shown) : -1.0;
+  }
+};
+
+template <std::size_t N>
+double ShownClasses<N>::share() const {
+  int n = 0;
+  for (bool b : shown) n += b ? 1 : 0;
+  return 100.0 * n / static_cast<double>(N);
+}
+
+template <std::size_t N>
+double ShownClasses<N>::mean_credit(const std::array<double, N>& credit, bool over_shown) const {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < N; ++k) {
+    if (shown[k] != over_shown) continue;
+    sum += credit[k];
+    ++n;
+  }
+  return n == 0 ? -1.0 : 100.0 * sum / n;
+}
 
 }  // namespace arena

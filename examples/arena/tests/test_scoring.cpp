@@ -162,6 +162,41 @@ void test_peer() {
   CHECK(c.states() == 2);
 }
 
+// Which classes a demonstration showed: a tick counts only in a scored class
+// and with an action the key accepts there; the credit is split by it.
+void test_shown() {
+  CHECK(task2_class_of(100.0, 0.0) == 0);
+  CHECK(task2_class_of(0.0, 2.0) == 2);
+  CHECK(task2_class_of(1.0, 1.0) == 6);
+  CHECK(task2_class_of(100.0, 2.0) == -1);  // cannot occur
+  CHECK(task2_class_of(0.0, 0.0) == -1);
+  CHECK(task3_class_of(0.0, kKindVial) == 2);
+  CHECK(task3_class_of(100.0, kKindEnemy) == -1);
+  ShownClasses<7> s;
+  const auto tick = [&](double b, double a, double rot, double fire) {
+    const int k = task2_class_of(b, a);
+    s.record(k, k >= 0 && task2_correct(k, Choice{true, {rot, fire}}));
+  };
+  tick(0.0, 2.0, 0.0, 1.0);    // enemy ahead, fires: KS1 shown
+  tick(-1.0, 2.0, 0.0, 0.0);   // enemy ACW, holds still: not the key's
+  tick(-1.0, 2.0, 1.0, 0.0);   // turns away from it: not either
+  tick(1.0, 2.0, 1.0, 0.0);    // enemy CW, turns CW: shown
+  tick(100.0, 2.0, 1.0, 0.0);  // cannot occur: ignored
+  CHECK(s.shown[2] && s.shown[3]);
+  CHECK(!s.shown[0] && !s.shown[1] && !s.shown[4] && !s.shown[5] && !s.shown[6]);
+  CHECK(s.share() == 100.0 * 2 / 7);
+  const std::array<double, 7> credit = {0, 1, 1, 0.5, 1, 1, 0};
+  CHECK(s.mean_credit(credit, true) == 75.0);   // (1 + 0.5) / 2
+  CHECK(s.mean_credit(credit, false) == 60.0);  // (0 + 1 + 1 + 1 + 0) / 5
+  ShownTotals t;
+  t.add(s, credit);
+  t.add(ShownClasses<7>{}, credit);  // a trial that showed nothing
+  CHECK(t.share() == 100.0 * 2 / 14);
+  CHECK(t.correct_shown() == 75.0);
+  CHECK(t.correct_unshown() == 100.0 * (3 + 4.5) / 12);
+  CHECK(ShownTotals{}.correct_shown() == -1.0);
+}
+
 }  // namespace
 
 int main() {
@@ -169,5 +204,6 @@ int main() {
   test_wrong1();
   test_task2();
   test_peer();
+  test_shown();
   return checks_exit_status("arena scoring");
 }
