@@ -98,6 +98,8 @@ void finish_common(TrialCommon& c, Learner& l, const Cloner& peer, const TreeClo
   c.cand_cases = cand.cases();
   c.cand_leaves = cand.leaves();
   c.cand_missed = l.candidates_missed();
+  for (int i : l.usable_channels())
+    c.usable.push_back(l.channels()[static_cast<std::size_t>(i)].name);
 }
 
 Combinations combinations_of(const ChannelOptions& co, std::uint64_t seed) {

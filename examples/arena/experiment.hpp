@@ -82,8 +82,9 @@ struct TrialCommon {
   coil_stats stats{};
   int inconsistencies = 0;
   std::size_t peer_states = 0;
-  std::size_t tree_leaves = 0;     // the tree peer's, after pruning
-  std::vector<int> tree_channels;  // perception channels it splits on
+  std::size_t tree_leaves = 0;      // the tree peer's, after pruning
+  std::vector<int> tree_channels;   // perception channels it splits on
+  std::vector<std::string> usable;  // the channels COIL's decisions could use at the end
   // The SVII-A tree on the candidates (candidate_peer.hpp): its cases, its
   // leaves, and the candidates MTM had dropped before they could be read
   // (should stay 0).

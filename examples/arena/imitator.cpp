@@ -157,6 +157,15 @@ void Learner::observe(double t, const std::vector<double>& values) {
   gather_candidates();
 }
 
+std::vector<int> Learner::usable_channels() const {
+  std::uint64_t mask = 0;
+  check(coil_experimental_usable_channels(h_, &mask), "coil_experimental_usable_channels");
+  std::vector<int> out;
+  for (int i = 0; i < 64; ++i)
+    if ((mask >> i) & 1) out.push_back(i);
+  return out;
+}
+
 void Learner::set_mode(int mode) {
   check(coil_mode_set(h_, mode), "coil_mode_set");
   policy_loaded_ = false;

@@ -78,6 +78,10 @@ class Learner {
   // already dropped when read (more made in one step than it holds).
   const std::vector<SymbolicCandidate>& candidates() const { return candidates_; }
   std::uint64_t candidates_missed() const { return candidates_missed_; }
+  // The channels (indices into channels()) decisions may use now
+  // (coil_experimental_usable_channels): the relevant ones, or the
+  // collected ones standing in.
+  std::vector<int> usable_channels() const;
 
   // --record: what the instance observes from now on, written to `path`
   // by libcoil's recorder (docs/FORMAT.md "Recorded demonstrations");

@@ -228,6 +228,14 @@ void trial_identity(JsonWriter& j, const Trial& t) {
   j.field("seed", hex(t.c.seed));
 }
 
+// The channels COIL's decisions could use at the end of the demonstration
+// (coil_experimental_usable_channels), by name.
+void usable_field(JsonWriter& j, const TrialCommon& c) {
+  j.begin_array("usable_channels");
+  for (const std::string& name : c.usable) j.value(name);
+  j.end_array();
+}
+
 // With handback_below set, a trial's hand-backs (experiment.hpp Handback).
 void handback_fields(JsonWriter& j, const Handback& h) {
   if (!h.on) return;
@@ -290,6 +298,7 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
     j.begin_array("learned");
     for (Act1 a : t.coil.learned) j.value(std::string(act1_name(a)));
     j.end_array();
+    usable_field(j, t.c);
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
     j.field("cand_correct", t.cand.percent);
@@ -361,6 +370,7 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
     j.field("relevant_channels", static_cast<int>(t.c.stats.relevant_channels));
+    usable_field(j, t.c);
     shown_fields(j, t.shown, t.coil.credit);
     j.field("peer_key_states", key_state_letter(t.peer));
     j.field("peer_correct", t.peer.percent);
@@ -419,6 +429,7 @@ void task3(JsonWriter& j, const RunInfo& info, const std::vector<Trial3>& trials
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
     shown_fields(j, t.shown, t.coil.credit);
+    usable_field(j, t.c);
     j.field("peer_correct", t.peer.percent);
     j.field("tree_correct", t.tree.percent);
     j.field("cand_correct", t.cand.percent);
