@@ -587,6 +587,8 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
       const bool back = outcome == COIL_OUTCOME_HANDED_BACK;
       backs.tick(back);
       const Command own = execute(c, 2, w);
+      // What the bot perceives as it fires: the friend hits are classed by it.
+      const Task2Labels seen = own_perception2(bot, f2, w);
       if (record) r.c.paths.acting.push_back(bot.pos());
       for (int j = 0; j < w.physics_substeps; ++j) {
         const double tp = kk * sdt + j * pdt;
@@ -597,7 +599,14 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
         f2.step(pdt);
         if (g2.pull(tp, cmd.fire, w.fire_rate)) {
           const ShotResult s = f2.shoot(bot, spread.normal(0.0, w.shot_spread));
+          const int before = tally.friend_hits;
           tally.add(s, f2);
+          if (tally.friend_hits > before && !back) {
+            if (seen.affiliation == kAffEnemy && seen.bearing == 0.0 && seen.friend_in_line == 1.0)
+              ++tally.friend_hits_in_line;
+            else if (seen.affiliation == kAffFriend)
+              ++tally.friend_hits_attending_friend;
+          }
           dn = s.downed;
         }
       }

@@ -315,12 +315,14 @@ void task1(JsonWriter& j, const RunInfo& info, const std::vector<Trial1>& trials
 
 void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials) {
   j.begin_object("task2");
-  double ei = 0, ee = 0, fi = 0, fe = 0;
+  double ei = 0, ee = 0, fi = 0, fe = 0, fl = 0, ff = 0;
   for (const Trial2& t : trials) {
     ei += t.imitator_act.enemies_down;
     ee += t.expert_act.enemies_down;
     fi += t.imitator_act.friend_hits;
     fe += t.expert_act.friend_hits;
+    fl += t.imitator_act.friend_hits_in_line;
+    ff += t.imitator_act.friend_hits_attending_friend;
   }
   run_learners<Sum2>(j, trials);
   shown_summary(j, trials);
@@ -339,6 +341,8 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
   j.field("expert_enemies_down", ee / n);
   j.field("imitator_friend_hits", fi / n);
   j.field("expert_friend_hits", fe / n);
+  j.field("imitator_friend_hits_in_line", fl / n);
+  j.field("imitator_friend_hits_attending_friend", ff / n);
   if (info.channels.perception.line_of_fire) {
     double plain = 0, lc = 0, lp = 0, lt = 0, ld = 0;
     for (const Trial2& t : trials) {

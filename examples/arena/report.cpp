@@ -271,6 +271,8 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
       demo.friend_hits += x->demo.friend_hits;
       ei.enemies_down += x->imitator_act.enemies_down;
       ei.friend_hits += x->imitator_act.friend_hits;
+      ei.friend_hits_in_line += x->imitator_act.friend_hits_in_line;
+      ei.friend_hits_attending_friend += x->imitator_act.friend_hits_attending_friend;
       ei.friends_down += x->imitator_act.friends_down;
       ei.shots += x->imitator_act.shots;
       ee.enemies_down += x->expert_act.enemies_down;
@@ -342,6 +344,13 @@ void print_task2(std::FILE* out, const RunInfo& info, const std::vector<Trial2>&
                  with < without ? "drop" : (with > without ? "rise" : "do not change"));
   }
   std::fprintf(out, "\n");
+  std::fprintf(out,
+               "The imitator's friend hits by what it perceived as it fired, per trial: an enemy "
+               "ahead with a friend in the line of fire %s, a friend attended %s, else %s\n",
+               num(ei.friend_hits_in_line / dn).c_str(),
+               num(ei.friend_hits_attending_friend / dn).c_str(),
+               num((ei.friend_hits - ei.friend_hits_in_line - ei.friend_hits_attending_friend) / dn)
+                   .c_str());
   print_shown(out, trials);
   if (info.channels.perception.line_of_fire) {
     std::fprintf(

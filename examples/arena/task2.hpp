@@ -54,6 +54,12 @@ struct Tally {
   int friend_hits = 0;
   int enemies_down = 0;
   int friends_down = 0;
+  // Of the friend hits, those the acting loop classed by what the shooter
+  // perceived as it fired (its own bearing helper): attending an enemy
+  // ahead with a friend in the line of fire, nearer (what the expert's
+  // rule holds fire for), and attending a friend.
+  int friend_hits_in_line = 0;
+  int friend_hits_attending_friend = 0;
   void add(const ShotResult& r, const BotField& f);
 };
 
