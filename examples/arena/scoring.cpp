@@ -104,15 +104,27 @@ bool task2_correct(int k, const Choice& c) {
   return rot != 0.0;  // none visible, or a friend anywhere: turn either way
 }
 
-int task2_class_of(double bearing, double affiliation) {
-  const auto& cs = task2_classes();
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (kTask2Bearings[static_cast<std::size_t>(cs[k].bearing)] == bearing &&
-        kTask2Affiliations[static_cast<std::size_t>(cs[k].affiliation)] == affiliation) {
+namespace {
+
+// The scored class whose bearing and second label (affiliation, or kind)
+// are these, or -1.
+template <class Class, std::size_t N, std::size_t M>
+int class_of(const std::array<Class, N>& classes, int Class::*second,
+             const std::array<double, M>& second_labels, double bearing, double value) {
+  for (std::size_t k = 0; k < N; ++k) {
+    if (kTask2Bearings[static_cast<std::size_t>(classes[k].bearing)] == bearing &&
+        second_labels[static_cast<std::size_t>(classes[k].*second)] == value) {
       return static_cast<int>(k);
     }
   }
   return -1;
+}
+
+}  // namespace
+
+int task2_class_of(double bearing, double affiliation) {
+  return class_of(task2_classes(), &Task2Class::affiliation, kTask2Affiliations, bearing,
+                  affiliation);
 }
 
 Score2 score_task2(const Policy2& policy) {
@@ -175,14 +187,7 @@ const std::array<Task3Class, kTask3Classes>& task3_classes() {
 }
 
 int task3_class_of(double bearing, double kind) {
-  const auto& cs = task3_classes();
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (kTask2Bearings[static_cast<std::size_t>(cs[k].bearing)] == bearing &&
-        kTask3Kinds[static_cast<std::size_t>(cs[k].kind)] == kind) {
-      return static_cast<int>(k);
-    }
-  }
-  return -1;
+  return class_of(task3_classes(), &Task3Class::kind, kTask3Kinds, bearing, kind);
 }
 
 const std::array<Task3Key, kTask3Classes>& task3_key() {
