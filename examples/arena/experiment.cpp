@@ -602,10 +602,9 @@ Trial2 run_trial2(const ArenaConfig& cfg, Tactic tactic, int index, std::uint64_
           const int before = tally.friend_hits;
           tally.add(s, f2);
           if (tally.friend_hits > before && !back) {
-            if (seen.affiliation == kAffEnemy && seen.bearing == 0.0 && seen.friend_in_line == 1.0)
-              ++tally.friend_hits_in_line;
-            else if (seen.affiliation == kAffFriend)
-              ++tally.friend_hits_attending_friend;
+            const ShotContext where = shot_context(seen);
+            tally.friend_hits_in_line += where == ShotContext::InLine ? 1 : 0;
+            tally.friend_hits_attending_friend += where == ShotContext::AttendingFriend ? 1 : 0;
           }
           dn = s.downed;
         }

@@ -156,6 +156,13 @@ Task2Labels ExpertObserver::observe2(const Body& imitator, const Body& expert, b
   return l;
 }
 
+ShotContext shot_context(const Task2Labels& seen) {
+  if (seen.affiliation == kAffEnemy && seen.bearing == 0.0 && seen.friend_in_line == 1.0)
+    return ShotContext::InLine;
+  if (seen.affiliation == kAffFriend) return ShotContext::AttendingFriend;
+  return ShotContext::Other;
+}
+
 Task1Labels own_perception1(const Body& self, const VialField& field, const WorldParams& w) {
   std::vector<double> xy;
   std::vector<int> index;

@@ -79,6 +79,11 @@ struct Task2Labels {
   double rotation = 0, firing = 0, bearing = COIL_BEARING_NONE, affiliation = kAffNone;
   double friend_in_line = 0;
 };
+// What a shooter perceived as it fired, for classing its friend hits
+// (docs/ARENA.md "Acting"): an enemy ahead with a friend in the line of
+// fire (the state the expert holds fire in), a friend attended, or else.
+enum class ShotContext { InLine, AttendingFriend, Other };
+ShotContext shot_context(const Task2Labels& seen);
 // Task 3: the kind is one of kKindNone, kKindVial, kKindFriend, kKindEnemy
 // (scoring.hpp).
 struct Task3Labels {

@@ -198,10 +198,32 @@ void test_expert2() {
   CHECK(finished >= 7);
 }
 
+// The classes of a friend hit: the line of fire only with an enemy ahead.
+void test_shot_context() {
+  Task2Labels l;
+  l.bearing = 0.0;
+  l.affiliation = kAffEnemy;
+  l.friend_in_line = 1.0;
+  CHECK(shot_context(l) == ShotContext::InLine);
+  l.bearing = 1.0;  // an enemy to the side, a friend in line: not the held shot
+  CHECK(shot_context(l) == ShotContext::Other);
+  l.bearing = 0.0;
+  l.friend_in_line = 0.0;  // a clear shot: the spread hit a friend
+  CHECK(shot_context(l) == ShotContext::Other);
+  l.affiliation = kAffFriend;
+  CHECK(shot_context(l) == ShotContext::AttendingFriend);
+  l.bearing = -1.0;
+  CHECK(shot_context(l) == ShotContext::AttendingFriend);
+  l.affiliation = kAffNone;
+  l.bearing = COIL_BEARING_NONE;
+  CHECK(shot_context(l) == ShotContext::Other);
+}
+
 }  // namespace
 
 int main() {
   test_rng();
+  test_shot_context();
   test_bearing();
   test_labels();
   test_expert1();
