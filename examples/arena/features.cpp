@@ -157,9 +157,9 @@ Task2Labels ExpertObserver::observe2(const Body& imitator, const Body& expert, b
 }
 
 ShotContext shot_context(const Task2Labels& seen) {
-  if (seen.affiliation == kAffEnemy && seen.bearing == 0.0 && seen.friend_in_line == 1.0)
+  if (seen.affiliation == double(kAffEnemy) && seen.bearing == 0.0 && seen.friend_in_line == 1.0)
     return ShotContext::InLine;
-  if (seen.affiliation == kAffFriend) return ShotContext::AttendingFriend;
+  if (seen.affiliation == double(kAffFriend)) return ShotContext::AttendingFriend;
   return ShotContext::Other;
 }
 
