@@ -374,6 +374,11 @@ void task2(JsonWriter& j, const RunInfo& info, const std::vector<Trial2>& trials
     for (double v : t.coil.credit) j.value(v);
     j.end_array();
     j.field("relevant_channels", static_cast<int>(t.c.stats.relevant_channels));
+    j.field("pairs_dropped", static_cast<double>(t.c.stats.pairs_dropped));
+    j.field("subevents_dropped", static_cast<double>(t.c.stats.subevents_dropped));
+    j.field("candidates_evicted", static_cast<double>(t.c.stats.candidates_evicted));
+    j.field("stm_evicted", static_cast<double>(t.c.stats.stm_evicted));
+    j.field("candidates_made", static_cast<double>(t.c.stats.candidates));
     usable_field(j, t.c);
     shown_fields(j, t.shown, t.coil.credit);
     j.field("peer_key_states", key_state_letter(t.peer));

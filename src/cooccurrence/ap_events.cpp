@@ -44,27 +44,32 @@ std::size_t coinciding_bitset_words(std::uint32_t a_capacity, std::uint32_t p_ca
 }
 
 std::uint32_t coinciding_pairs(const SubeventSet& a, const SubeventSet& p, std::uint64_t* bits,
-                               Triple* out, std::uint32_t capacity, std::uint64_t* dropped) {
+                               Triple* out, std::uint32_t capacity, std::uint64_t* dropped,
+                               std::uint32_t p_first_values) {
   std::size_t words = (std::size_t(a.value_count()) * p.value_count() * 2 + 63) / 64;
   std::memset(bits, 0, words * sizeof(std::uint64_t));
   std::uint32_t n = 0;
-  for (std::uint32_t i = 0; i < a.occurrence_count(); ++i) {
-    const Occurrence& x = a.occurrence(i);
-    for (std::uint32_t j = 0; j < p.occurrence_count(); ++j) {
-      const Occurrence& y = p.occurrence(j);
-      if (!(x.start < y.end && y.start < x.end)) continue;
-      bool p_first = y.start <= x.start;
-      std::size_t bit = (std::size_t(x.value) * p.value_count() + y.value) * 2 + (p_first ? 1 : 0);
-      std::uint64_t mask = std::uint64_t(1) << (bit % 64);
-      if (bits[bit / 64] & mask) continue;
-      bits[bit / 64] |= mask;
-      if (n == capacity) {
-        ++*dropped;
-        continue;
+  const int sweeps = p_first_values < p.value_count() ? 2 : 1;
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+    for (std::uint32_t i = 0; i < a.occurrence_count(); ++i) {
+      const Occurrence& x = a.occurrence(i);
+      for (std::uint32_t j = 0; j < p.occurrence_count(); ++j) {
+        const Occurrence& y = p.occurrence(j);
+        if ((y.value < p_first_values) != (sweep == 0)) continue;
+        if (!(x.start < y.end && y.start < x.end)) continue;
+        bool p_first = y.start <= x.start;
+        std::size_t bit =
+            (std::size_t(x.value) * p.value_count() + y.value) * 2 + (p_first ? 1 : 0);
+        std::uint64_t mask = std::uint64_t(1) << (bit % 64);
+        if (bits[bit / 64] & mask) continue;
+        bits[bit / 64] |= mask;
+        if (n == capacity) {
+          ++*dropped;
+          continue;
+        }
+        out[n++] = Triple{x.value, y.value, p_first};
       }
-      out[n++] = Triple{x.value, y.value, p_first};
     }
-  }
   return n;
 }
 

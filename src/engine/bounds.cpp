@@ -40,16 +40,19 @@ WorkBound tick_work_bound(const coil_config& c, const coil_channel_def* defs, st
   const Term terms[] = {
       // the relevance tables, once per A-event
       {double(Relevance::cells(defs, count)), "max_relevant_channels (or fewer labels)"},
-      // segments of every P-event read from the timeline
-      {r * r * channels, "timeline_capacity"},
+      // segments of every P-event read from the timeline, twice (for the
+      // spans over the relevant channels alone, then for those holding a
+      // channel collected on trial)
+      {2 * r * r * channels, "timeline_capacity"},
       // runs of up to max_segments_per_subevent segments, valued channel by
-      // channel, on both sides
-      {r * double(c.max_segments_per_subevent) * double(c.max_segments_per_subevent) * channels,
+      // channel, on both sides (the P-side twice)
+      {2 * r * double(c.max_segments_per_subevent) * double(c.max_segments_per_subevent) *
+           channels,
        "max_segments_per_subevent"},
       // every subevent written and compared for equality with the others
       {2 * s * s * dims / 8 + 2 * s * dims, "max_subevents_per_event"},
-      // coinciding pairs
-      {s * s, "max_subevents_per_event"},
+      // coinciding pairs, in two sweeps (the relevant channels' first)
+      {2 * s * s, "max_subevents_per_event"},
       // recurrence against every STM entry: values compared, then pairs;
       // or each pair looked up in the episode, and one forgotten for it
       // (a scan of the episode) when it is full

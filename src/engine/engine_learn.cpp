@@ -106,14 +106,36 @@ void Engine::close_a_event(const ClosedAEvent& a) {
   const RecurrenceParams rp{config_.t_a, config_.t_p};
   const bool episodic = config_.recurrence == COIL_RECURRENCE_EPISODIC;
   bool batch_start = true;  // the first candidate of this A-event
+  // A P-event's room goes first to the spans over the relevant channels
+  // alone, read from segments only they split; the spans that hold a
+  // channel collected on trial get what is left (DESIGN.md "Fair caps": a
+  // distractor's changes and its spans would otherwise crowd out the
+  // relevant channels' pairs).
+  const Span core = splitting & relevant;
+  const Span on_trial = relevant & ~core;
+  SubeventLimits core_limits = p_limits;
+  core_limits.allowed = core;
+  SubeventLimits trial_limits = p_limits;
+  trial_limits.required = on_trial;
   for (std::uint32_t e = 0; e < np; ++e) {
     const PEventRange& pe = p_events[e];
     std::uint32_t n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq,
-                                    pe.last_seq, pe.start, pe.end, p_segments, r, relevant);
+                                    pe.last_seq, pe.start, pe.end, p_segments, r, core);
     xp.clear();
-    count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, p_limits, tmp,
+    count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, core_limits, tmp,
                               tmp + dims, xp));
-    std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped);
+    const std::uint32_t core_values = xp.value_count();
+    if (on_trial != 0) {
+      const std::uint32_t used = xp.occurrence_count();
+      trial_limits.max_occurrences =
+          p_limits.max_occurrences > used ? p_limits.max_occurrences - used : 0;
+      n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq, pe.last_seq,
+                        pe.start, pe.end, p_segments, r, relevant);
+      count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, trial_limits, tmp,
+                                tmp + dims, xp));
+    }
+    std::uint32_t nt =
+        coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped, core_values);
     if (episodic)
       episode_.find_recurrences(xa, xp, triples, nt, recurred);
     else

@@ -171,13 +171,19 @@ SubeventCount enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
   // Pass 1: how many occurrences each span size would make over all runs.
   std::uint64_t per_size[kMaxChannels + 1] = {0};
   const std::uint32_t max_span = limits.max_span < kMaxChannels ? limits.max_span : kMaxChannels;
-  for_each_run(segments, segment_count, limits,
-               [&](std::uint32_t i, std::uint32_t len, double, double) {
-                 const std::uint32_t k = static_cast<std::uint32_t>(
-                     span_size(run_channels(channels, kind, segments, i, len, limits)));
-                 for (std::uint32_t j = 1; j <= max_span && j <= k; ++j)
-                   per_size[j] = add_saturating(per_size[j], binomial(k, j));
-               });
+  for_each_run(
+      segments, segment_count, limits, [&](std::uint32_t i, std::uint32_t len, double, double) {
+        const Span mask = run_channels(channels, kind, segments, i, len, limits);
+        const std::uint32_t k = static_cast<std::uint32_t>(span_size(mask));
+        // Spans of j holding at least one of r required channels:
+        // C(k, j) - C(k - r, j).  No requirement: r = k, and
+        // C(0, j) = 0.
+        const std::uint32_t r = limits.required != 0
+                                    ? static_cast<std::uint32_t>(span_size(mask & limits.required))
+                                    : k;
+        for (std::uint32_t j = 1; j <= max_span && j <= k; ++j)
+          per_size[j] = add_saturating(per_size[j], binomial(k, j) - binomial(k - r, j));
+      });
   // Keep span sizes 1, 2, ... while all of each fits; drop the rest whole.
   std::uint64_t room = out.capacity() - out.occurrence_count();
   if (room > limits.max_occurrences) room = limits.max_occurrences;
@@ -207,15 +213,17 @@ SubeventCount enumerate_subevents(const ChannelSet& channels, std::int32_t kind,
                    for (std::uint32_t q = 0; q < j; ++q) pick[q] = q;
                    for (;;) {
                      Span span = 0;
-                     std::memset(restricted, 0, sizeof(double) * side.dims);
-                     for (std::uint32_t q = 0; q < j; ++q) {
-                       const ChannelSlot& c = side.slots[member[pick[q]]];
-                       span |= Span(1) << member[pick[q]];
-                       std::memcpy(restricted + c.offset, coords + c.offset,
-                                   sizeof(double) * c.dims);
+                     for (std::uint32_t q = 0; q < j; ++q) span |= Span(1) << member[pick[q]];
+                     if (limits.required == 0 || (span & limits.required) != 0) {
+                       std::memset(restricted, 0, sizeof(double) * side.dims);
+                       for (std::uint32_t q = 0; q < j; ++q) {
+                         const ChannelSlot& c = side.slots[member[pick[q]]];
+                         std::memcpy(restricted + c.offset, coords + c.offset,
+                                     sizeof(double) * c.dims);
+                       }
+                       if (!out.add(span, restricted, start, end))
+                         ++result.dropped;  // sized above: never
                      }
-                     if (!out.add(span, restricted, start, end))
-                       ++result.dropped;  // sized above: never
                      // Next j-combination of 0..k-1 in lexicographic order.
                      std::int32_t q = static_cast<std::int32_t>(j) - 1;
                      while (q >= 0 && pick[q] == k - j + static_cast<std::uint32_t>(q)) --q;

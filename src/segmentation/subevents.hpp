@@ -63,6 +63,10 @@ struct SubeventLimits {
   double min_seconds = 0.0;
   double tick_seconds = 0.0;
   Span allowed = ~Span(0);  // channels a span may hold (the relevant ones)
+  // When not 0, only spans holding at least one of these channels are made
+  // (the spans over channels collected on trial, enumerated after those
+  // over the relevant channels alone: DESIGN.md "Fair caps").
+  Span required = 0;
   // Only runs that overlap [window_start, window_end) make subevents: a
   // P-subevent outside the A-event can never coincide with an A-subevent.
   double window_start = -1e300;

@@ -111,11 +111,11 @@ struct Pairs {
 };
 
 Pairs pairs_of(const Subevents& a, const Subevents& p, std::uint32_t capacity = 64,
-               std::uint64_t dropped = 0) {
+               std::uint64_t dropped = 0, std::uint32_t p_first_values = UINT32_MAX) {
   std::vector<std::uint64_t> bits(coinciding_bitset_words(64, 64));
   Pairs out{std::vector<Triple>(capacity), dropped};
-  out.triples.resize(
-      coinciding_pairs(a.set(), p.set(), bits.data(), out.triples.data(), capacity, &out.dropped));
+  out.triples.resize(coinciding_pairs(a.set(), p.set(), bits.data(), out.triples.data(), capacity,
+                                      &out.dropped, p_first_values));
   return out;
 }
 
@@ -233,6 +233,39 @@ void test_coinciding_capacity(void**) {
   assert_int_equal(r.dropped, 5 + 2);
 }
 
+// The P-values below p_first_values (the relevant channels' spans) come
+// first, whatever the A-occurrence: a0 over [0, 4), a1 over [4, 6); p0
+// (first class) over [0, 8), p1 (second) over [0, 8).  In plain order the
+// triples are (a0, p0), (a0, p1), (a1, p0), (a1, p1); with p_first_values 1,
+// (a0, p0), (a1, p0), (a0, p1), (a1, p1), so that a cap of 2 keeps both of
+// p0's.
+void test_coinciding_first_values(void**) {
+  Channels ch(task1_specs());
+  Subevents a(8, ch.a().dims), p(8, ch.p().dims);
+  Value cw(ch.a()), acw(ch.a()), bcw(ch.p()), bahead(ch.p());
+  cw.pure(0, kPos);
+  acw.pure(0, kNeg);
+  bcw.pure(0, kBCw);
+  bahead.pure(0, kBAhead);
+  a.add(bit(0), cw, 0, 4);
+  a.add(bit(0), acw, 4, 6);
+  p.add(bit(0), bcw, 0, 8);
+  p.add(bit(0), bahead, 0, 8);
+  Pairs plain = pairs_of(a, p);
+  assert_int_equal(plain.triples.size(), 4);
+  assert_true(is(plain.triples[1], 0, 1, true));
+  Pairs first = pairs_of(a, p, 64, 0, 1);
+  assert_int_equal(first.triples.size(), 4);
+  assert_true(is(first.triples[0], 0, 0, true));
+  assert_true(is(first.triples[1], 1, 0, true));
+  assert_true(is(first.triples[2], 0, 1, true));
+  assert_true(is(first.triples[3], 1, 1, true));
+  Pairs capped = pairs_of(a, p, 2, 0, 1);
+  assert_int_equal(capped.triples.size(), 2);
+  assert_true(is(capped.triples[0], 0, 0, true) && is(capped.triples[1], 1, 0, true));
+  assert_int_equal(capped.dropped, 2);
+}
+
 }  // namespace
 
 int main(void) {
@@ -241,6 +274,7 @@ int main(void) {
       cmocka_unit_test(test_overlapping_p_events_truncated),
       cmocka_unit_test(test_overlapping_p_events_from_segmenter),
       cmocka_unit_test(test_coinciding_pairs),
+      cmocka_unit_test(test_coinciding_first_values),
       cmocka_unit_test(test_coinciding_overlap_and_flag),
       cmocka_unit_test(test_coinciding_dedupe),
       cmocka_unit_test(test_coinciding_capacity),

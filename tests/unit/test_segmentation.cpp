@@ -827,6 +827,49 @@ void test_window_and_allowed(void**) {
   assert_int_equal(s0.set().occurrence_count(), 0);
 }
 
+// `required`: only spans holding one of its channels are made, and the cap
+// counts only those.  P-side, four perception channels; one segment with
+// every channel spanned, max_span 2: 4 singletons and 6 pairs.  With
+// required = {c, d}: {c}, {d} and the pairs holding c or d (5), 7 in all
+// ({a}, {b}, {a, b} are not made).  In room for 6 the pairs do not fit
+// (2 + 5 > 6): the two singletons alone, and 5 dropped.
+void test_required_channels(void**) {
+  Channels ch({action("act", {0, 1}, 0), perception("a", {0, 1}, 0), perception("b", {0, 1}, 0),
+               perception("c", {0, 1}, 0), perception("d", {0, 1}, 0)});
+  const SideSpace& ps = ch.p();
+  auto on = ch.rest_labels();
+  const std::vector<Segment> segs = {segment(0, 1, on)};
+  coil::SubeventLimits lim{1, 2, false};
+  Subevents all(64, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, all), 0);
+  assert_int_equal(all.set().occurrence_count(), 10);
+
+  lim.required = bit(2) | bit(3);
+  Subevents some(64, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, some), 0);
+  assert_int_equal(some.set().occurrence_count(), 7);
+  assert_int_equal(some.count_span(bit(0)), 0);
+  assert_int_equal(some.count_span(bit(1)), 0);
+  assert_int_equal(some.count_span(bit(0) | bit(1)), 0);
+  assert_int_equal(some.count_span(bit(2)), 1);
+  assert_int_equal(some.count_span(bit(3)), 1);
+  assert_int_equal(some.count_span(bit(0) | bit(2)), 1);
+  assert_int_equal(some.count_span(bit(1) | bit(3)), 1);
+  assert_int_equal(some.count_span(bit(2) | bit(3)), 1);
+
+  Subevents tight(6, ps.dims);
+  coil::SubeventCount c = enumerate_count(ch, COIL_KIND_PERCEPTION, segs, lim, tight);
+  assert_int_equal(c.dropped, 5);
+  assert_int_equal(c.largest_span, 1);
+  assert_int_equal(tight.set().occurrence_count(), 2);
+
+  // A required channel outside `allowed` makes nothing.
+  lim.allowed = bit(0) | bit(1);
+  Subevents none(64, ps.dims);
+  assert_int_equal(enumerate(ch, COIL_KIND_PERCEPTION, segs, lim, none), 0);
+  assert_int_equal(none.set().occurrence_count(), 0);
+}
+
 // The minimum A-subevent length compares the run's length less half a
 // tick, with a relative tolerance of 1e-9.  Rotation 1 over [0, 1), -1
 // over [1, 1.5), 1 over [1.5, 3.5); runs of one segment (1, 0.5, 2 s).
@@ -912,6 +955,7 @@ int main(void) {
       cmocka_unit_test(test_subevent_capacity),
       cmocka_unit_test(test_binomial_and_spans),
       cmocka_unit_test(test_window_and_allowed),
+      cmocka_unit_test(test_required_channels),
       cmocka_unit_test(test_min_seconds_half_tick),
       cmocka_unit_test(test_subevent_set_values),
   };
