@@ -27,7 +27,12 @@
  * (friend, ahead) it must not, under each of the 9 distractor combinations
  * (>= 95 %, i.e. all 18 queries), for each of four seeds.
  *
- * Configuration: the defaults.  The shares are printed. */
+ * The fourth runs the first world again with max_subevents_per_event = 4,
+ * where the relevant channel's spans must get the room first (the fair
+ * caps of docs/DESIGN.md).
+ *
+ * Configuration: the defaults (but for the fourth).  The shares are
+ * printed. */
 #include "api_support.h"
 
 /* ------------------------------------------------------------------ */
@@ -87,6 +92,8 @@ static const char* const kOutcome[] = {"none", "matched", "repeated", "no match"
 
 enum { ROT = 0, FIRE = 1, TARGET = 2, DISTRACTORS = 6, REL_CHANNELS = 3 + DISTRACTORS };
 enum { NONE = 0, LEFT = 1, AHEAD = 2, RIGHT = 3 };
+#define TIGHT_CAP 4
+#define TIGHT_CAP_TEXT "4"
 
 static const double kFourLabels[] = {0, 1, 2, 3};
 static const double kThreeLabels[] = {0, 1, 2};
@@ -98,7 +105,7 @@ static void expert_target(uint32_t t, double out[2]) {
   out[1] = t == AHEAD ? 1.0 : 0.0;
 }
 
-static coil_t* create_relevance(int32_t distractor_role) {
+static coil_t* create_relevance_with(const coil_config* config, int32_t distractor_role) {
   static const char* const names[DISTRACTORS] = {"d1", "d2", "d3", "d4", "d5", "d6"};
   coil_channel_def ch[REL_CHANNELS];
   coil_t* h = NULL;
@@ -107,7 +114,7 @@ static coil_t* create_relevance(int32_t distractor_role) {
   ch[TARGET] = nominal(COIL_KIND_PERCEPTION, "target", kFourLabels, 4, COIL_ROLE_EVENT);
   for (uint32_t d = 0; d < DISTRACTORS; ++d)
     ch[TARGET + 1 + d] = nominal(COIL_KIND_PERCEPTION, names[d], kThreeLabels, 3, distractor_role);
-  assert_ok(NULL, coil_create(NULL, ch, REL_CHANNELS, &h));
+  assert_ok(NULL, coil_create(config, ch, REL_CHANNELS, &h));
   assert_non_null(h);
   return h;
 }
@@ -188,12 +195,12 @@ static double score_relevance(const coil_t* h) {
   return (double)total_right / (double)total;
 }
 
-static void relevance(int32_t distractor_role, const char* title) {
+static void relevance_with(const coil_config* config, int32_t distractor_role, const char* title) {
   const uint64_t seeds[] = {1, 2, 3};
   double share[3];
   printf("%s: 1 relevant channel of 7, 120 s at 10 Hz per seed\n", title);
   for (int s = 0; s < 3; ++s) {
-    coil_t* h = create_relevance(distractor_role);
+    coil_t* h = create_relevance_with(config, distractor_role);
     char name[32];
     demonstrate_relevance(h, seeds[s], 120.0);
     assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
@@ -208,9 +215,28 @@ static void relevance(int32_t distractor_role, const char* title) {
   for (int s = 0; s < 3; ++s) assert_true(share[s] >= 0.95);
 }
 
+static void relevance(int32_t distractor_role, const char* title) {
+  relevance_with(NULL, distractor_role, title);
+}
+
 static void test_one_relevant_of_seven_event_distractors(void** state) {
   (void)state;
   relevance(COIL_ROLE_EVENT, "distractors in the event role");
+}
+
+/* Fair caps (docs/DESIGN.md): the room of a P-event goes first to the
+ * spans over the relevant channels alone.  The same world with
+ * max_subevents_per_event = 4: the two distractors collected on trial split
+ * every P-segment at their changes and make most of the spans, and while
+ * they shared the room with the target's, the target's were dropped with
+ * theirs (whole span sizes go, largest first): seeds 1 and 2 then scored
+ * 0 % (seed 3 100 %); with the relevant channels first, 100 % each. */
+static void test_relevant_spans_first_under_a_tight_cap(void** state) {
+  coil_config config;
+  (void)state;
+  assert_ok(NULL, coil_config_init(&config, sizeof config));
+  config.max_subevents_per_event = TIGHT_CAP;
+  relevance_with(&config, COIL_ROLE_EVENT, "max_subevents_per_event " TIGHT_CAP_TEXT);
 }
 
 static void test_one_relevant_of_seven_segment_distractors(void** state) {
@@ -350,6 +376,7 @@ int main(int argc, char** argv) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_one_relevant_of_seven_event_distractors),
       cmocka_unit_test(test_one_relevant_of_seven_segment_distractors),
+      cmocka_unit_test(test_relevant_spans_first_under_a_tight_cap),
       cmocka_unit_test(test_wider_span_wins_where_it_matters),
   };
   if (argc > 1) cmocka_set_test_filter(argv[1]);
