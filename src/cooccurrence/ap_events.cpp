@@ -45,17 +45,20 @@ std::size_t coinciding_bitset_words(std::uint32_t a_capacity, std::uint32_t p_ca
 
 std::uint32_t coinciding_pairs(const SubeventSet& a, const SubeventSet& p, std::uint64_t* bits,
                                Triple* out, std::uint32_t capacity, std::uint64_t* dropped,
-                               std::uint32_t p_first_values) {
+                               std::uint32_t p_first_occurrences) {
   std::size_t words = (std::size_t(a.value_count()) * p.value_count() * 2 + 63) / 64;
   std::memset(bits, 0, words * sizeof(std::uint64_t));
   std::uint32_t n = 0;
-  const int sweeps = p_first_values < p.value_count() ? 2 : 1;
-  for (int sweep = 0; sweep < sweeps; ++sweep)
+  const std::uint32_t count = p.occurrence_count();
+  const std::uint32_t split = p_first_occurrences < count ? p_first_occurrences : count;
+  // The P-occurrences before `split`, then the rest: each pair of
+  // occurrences is visited once.
+  const std::uint32_t from[2] = {0, split}, to[2] = {split, count};
+  for (int part = 0; part < 2; ++part)
     for (std::uint32_t i = 0; i < a.occurrence_count(); ++i) {
       const Occurrence& x = a.occurrence(i);
-      for (std::uint32_t j = 0; j < p.occurrence_count(); ++j) {
+      for (std::uint32_t j = from[part]; j < to[part]; ++j) {
         const Occurrence& y = p.occurrence(j);
-        if ((y.value < p_first_values) != (sweep == 0)) continue;
         if (!(x.start < y.end && y.start < x.end)) continue;
         bool p_first = y.start <= x.start;
         std::size_t bit =

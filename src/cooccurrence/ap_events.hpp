@@ -42,14 +42,15 @@ struct Triple {
 std::size_t coinciding_bitset_words(std::uint32_t a_capacity, std::uint32_t p_capacity);
 
 // The distinct (A-value, P-value, perception-first) of every A-subevent and
-// P-subevent that overlap in time, in the order first met: first those
-// with a P-value below `p_first_values` (the spans over the relevant
-// channels alone, which the engine adds first), then the others, so that
-// a cap downstream (max_pairs_per_ap_event) drops the others first.
+// P-subevent that overlap in time, in the order first met: first those of
+// the P-occurrences before `p_first_occurrences` (the spans over the
+// relevant channels alone, which the engine adds first), then the others,
+// so that a cap downstream (max_pairs_per_ap_event) drops the others
+// first.
 // `bits` holds coinciding_bitset_words() words.  Returns the count (at
 // most capacity); *dropped counts the distinct ones that did not fit.
 std::uint32_t coinciding_pairs(const SubeventSet& a, const SubeventSet& p, std::uint64_t* bits,
                                Triple* out, std::uint32_t capacity, std::uint64_t* dropped,
-                               std::uint32_t p_first_values = UINT32_MAX);
+                               std::uint32_t p_first_occurrences = UINT32_MAX);
 
 }  // namespace coil

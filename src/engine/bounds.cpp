@@ -51,7 +51,7 @@ WorkBound tick_work_bound(const coil_config& c, const coil_channel_def* defs, st
        "max_segments_per_subevent"},
       // every subevent written and compared for equality with the others
       {2 * s * s * dims / 8 + 2 * s * dims, "max_subevents_per_event"},
-      // coinciding pairs, in two sweeps (the relevant channels' first)
+      // coinciding pairs (the relevant channels' first)
       {2 * s * s, "max_subevents_per_event"},
       // recurrence against every STM entry: values compared, then pairs;
       // or each pair looked up in the episode, and one forgotten for it

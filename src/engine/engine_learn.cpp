@@ -124,9 +124,8 @@ void Engine::close_a_event(const ClosedAEvent& a) {
     xp.clear();
     count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, core_limits, tmp,
                               tmp + dims, xp));
-    const std::uint32_t core_values = xp.value_count();
+    const std::uint32_t used = xp.occurrence_count();  // by the relevant channels' spans
     if (on_trial != 0) {
-      const std::uint32_t used = xp.occurrence_count();
       trial_limits.max_occurrences =
           p_limits.max_occurrences > used ? p_limits.max_occurrences - used : 0;
       n = read_segments(timeline_, channels_, COIL_KIND_PERCEPTION, pe.first_seq, pe.last_seq,
@@ -134,8 +133,7 @@ void Engine::close_a_event(const ClosedAEvent& a) {
       count(enumerate_subevents(channels_, COIL_KIND_PERCEPTION, p_segments, n, trial_limits, tmp,
                                 tmp + dims, xp));
     }
-    std::uint32_t nt =
-        coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped, core_values);
+    std::uint32_t nt = coinciding_pairs(xa, xp, bits, triples, s, &stats_.pairs_dropped, used);
     if (episodic)
       episode_.find_recurrences(xa, xp, triples, nt, recurred);
     else

@@ -111,13 +111,24 @@ struct Pairs {
 };
 
 Pairs pairs_of(const Subevents& a, const Subevents& p, std::uint32_t capacity = 64,
-               std::uint64_t dropped = 0, std::uint32_t p_first_values = UINT32_MAX) {
+               std::uint64_t dropped = 0, std::uint32_t p_first_occurrences = UINT32_MAX) {
   std::vector<std::uint64_t> bits(coinciding_bitset_words(64, 64));
   Pairs out{std::vector<Triple>(capacity), dropped};
   out.triples.resize(coinciding_pairs(a.set(), p.set(), bits.data(), out.triples.data(), capacity,
-                                      &out.dropped, p_first_values));
+                                      &out.dropped, p_first_occurrences));
   return out;
 }
+
+// Rotation CW and ACW, bearing CW and ahead: the values the pair tests use.
+struct Task1Values {
+  Value cw, acw, bcw, bahead;
+  explicit Task1Values(const Channels& ch) : cw(ch.a()), acw(ch.a()), bcw(ch.p()), bahead(ch.p()) {
+    cw.pure(0, kPos);
+    acw.pure(0, kNeg);
+    bcw.pure(0, kBCw);
+    bahead.pure(0, kBAhead);
+  }
+};
 
 bool is(const Triple& t, std::uint32_t a, std::uint32_t p, bool pf) {
   return t.a_value == a && t.p_value == p && t.perception_first == pf;
@@ -131,11 +142,8 @@ bool is(const Triple& t, std::uint32_t a, std::uint32_t p, bool pf) {
 void test_coinciding_pairs(void**) {
   Channels ch(task1_specs());
   Subevents a(8, ch.a().dims), p(8, ch.p().dims);
-  Value cw(ch.a()), acw(ch.a()), bcw(ch.p()), bahead(ch.p());
-  cw.pure(0, kPos);
-  acw.pure(0, kNeg);
-  bcw.pure(0, kBCw);
-  bahead.pure(0, kBAhead);
+  const Task1Values v(ch);
+  const Value &cw = v.cw, &acw = v.acw, &bcw = v.bcw, &bahead = v.bahead;
   std::uint32_t a0 = a.add(bit(0), cw, 0, 4), a1 = a.add(bit(0), acw, 4, 6);
   std::uint32_t p0 = p.add(bit(0), bcw, 0, 5), p1 = p.add(bit(0), bahead, 5, 8);
   Pairs r = pairs_of(a, p);
@@ -215,11 +223,8 @@ void test_coinciding_dedupe(void**) {
 void test_coinciding_capacity(void**) {
   Channels ch(task1_specs());
   Subevents a(8, ch.a().dims), p(8, ch.p().dims);
-  Value cw(ch.a()), acw(ch.a()), bcw(ch.p()), bahead(ch.p());
-  cw.pure(0, kPos);
-  acw.pure(0, kNeg);
-  bcw.pure(0, kBCw);
-  bahead.pure(0, kBAhead);
+  const Task1Values v(ch);
+  const Value &cw = v.cw, &acw = v.acw, &bcw = v.bcw, &bahead = v.bahead;
   a.add(bit(0), cw, 0, 4);
   a.add(bit(0), acw, 4, 6);
   a.add(bit(0), acw, 4, 5);  // repeats (a1, p0, pf) and (a1, p1, af)
@@ -233,20 +238,17 @@ void test_coinciding_capacity(void**) {
   assert_int_equal(r.dropped, 5 + 2);
 }
 
-// The P-values below p_first_values (the relevant channels' spans) come
-// first, whatever the A-occurrence: a0 over [0, 4), a1 over [4, 6); p0
-// (first class) over [0, 8), p1 (second) over [0, 8).  In plain order the
-// triples are (a0, p0), (a0, p1), (a1, p0), (a1, p1); with p_first_values 1,
-// (a0, p0), (a1, p0), (a0, p1), (a1, p1), so that a cap of 2 keeps both of
-// p0's.
-void test_coinciding_first_values(void**) {
+// The P-occurrences before p_first_occurrences (the relevant channels'
+// spans) come first, whatever the A-occurrence: a0 over [0, 4), a1 over
+// [4, 6); p0 (first part) over [0, 8), p1 (second) over [0, 8).  In plain
+// order the triples are (a0, p0), (a0, p1), (a1, p0), (a1, p1); with
+// p_first_occurrences 1, (a0, p0), (a1, p0), (a0, p1), (a1, p1), so that a
+// cap of 2 keeps both of p0's.
+void test_coinciding_first_occurrences(void**) {
   Channels ch(task1_specs());
   Subevents a(8, ch.a().dims), p(8, ch.p().dims);
-  Value cw(ch.a()), acw(ch.a()), bcw(ch.p()), bahead(ch.p());
-  cw.pure(0, kPos);
-  acw.pure(0, kNeg);
-  bcw.pure(0, kBCw);
-  bahead.pure(0, kBAhead);
+  const Task1Values v(ch);
+  const Value &cw = v.cw, &acw = v.acw, &bcw = v.bcw, &bahead = v.bahead;
   a.add(bit(0), cw, 0, 4);
   a.add(bit(0), acw, 4, 6);
   p.add(bit(0), bcw, 0, 8);
@@ -274,7 +276,7 @@ int main(void) {
       cmocka_unit_test(test_overlapping_p_events_truncated),
       cmocka_unit_test(test_overlapping_p_events_from_segmenter),
       cmocka_unit_test(test_coinciding_pairs),
-      cmocka_unit_test(test_coinciding_first_values),
+      cmocka_unit_test(test_coinciding_first_occurrences),
       cmocka_unit_test(test_coinciding_overlap_and_flag),
       cmocka_unit_test(test_coinciding_dedupe),
       cmocka_unit_test(test_coinciding_capacity),
