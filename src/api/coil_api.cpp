@@ -32,6 +32,12 @@ coil_status internal_error(ErrorText& error, const char* fn) noexcept {
   }
 }
 
+coil_status null_handle(const char* fn) noexcept {
+  return guarded(thread_error(), fn, [&] {
+    return thread_error().set(COIL_ERR_NULL_ARGUMENT, "{}: coil is NULL", fn);
+  });
+}
+
 }  // namespace coil::api
 
 using coil::api::check_struct_size;
@@ -91,8 +97,10 @@ coil_status check_out_array(ErrorText& error, const char* fn, const void* array,
   return COIL_OK;
 }
 
-coil_status check_decision(ErrorText& error, const char* fn, const coil_decision* d,
-                           std::uint32_t actions) {
+// Out of line: inlined, its sentences' formatting gave coil_step's fast
+// path a large frame to set up on every tick.
+[[gnu::noinline]] coil_status check_decision(ErrorText& error, const char* fn,
+                                             const coil_decision* d, std::uint32_t actions) {
   if (coil_status s = check_struct_size(d, d->struct_size, kDecisionV1, sizeof(coil_decision),
                                         "decision->", "coil_decision", error, fn))
     return s;

@@ -15,6 +15,11 @@ namespace coil::api {
 // Sets `error` to "<fn>: internal error ..." without throwing.
 coil_status internal_error(ErrorText& error, const char* fn) noexcept;
 
+// COIL_ERR_NULL_ARGUMENT, "<fn>: coil is NULL", in the thread's sentence.
+// Out of line and cold, so that a call's fast path (coil_step's, every
+// tick) keeps no registers or stack for formatting it.
+[[gnu::cold, gnu::noinline]] coil_status null_handle(const char* fn) noexcept;
+
 template <class Body>
 coil_status guarded(ErrorText& error, const char* fn, Body&& body) noexcept {
   try {
@@ -30,10 +35,7 @@ coil_status guarded(ErrorText& error, const char* fn, Body&& body) noexcept {
 template <class Handle, class Body>
 coil_status guarded(Handle* h, const char* fn, Body&& body) noexcept {
   using E = std::conditional_t<std::is_const_v<Handle>, const Engine, Engine>;
-  if (h == nullptr)
-    return guarded(thread_error(), fn, [&] {
-      return thread_error().set(COIL_ERR_NULL_ARGUMENT, "{}: coil is NULL", fn);
-    });
+  if (h == nullptr) return null_handle(fn);
   E& e = *reinterpret_cast<E*>(h);
   return guarded(e.error(), fn, [&]() -> coil_status { return body(e); });
 }

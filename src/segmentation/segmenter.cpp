@@ -21,11 +21,24 @@ bool Segmenter::active(const Label* labels) const {
 }
 
 bool Segmenter::changed(const Label* labels) const {
-  return std::memcmp(labels, timeline_->labels(timeline_->last_seq()), channels_->count()) != 0;
+  // Most ticks change nothing and a bot has a handful of channels: compare
+  // eight at a time, without a call to memcmp.
+  const Label* last = timeline_->last_labels();
+  const std::uint32_t n = channels_->count();
+  std::uint32_t k = 0;
+  for (; k + 8 <= n; k += 8) {
+    std::uint64_t x, y;
+    std::memcpy(&x, labels + k, 8);
+    std::memcpy(&y, last + k, 8);
+    if (x != y) return true;
+  }
+  for (; k < n; ++k)
+    if (labels[k] != last[k]) return true;
+  return false;
 }
 
 bool Segmenter::event_role_changed(const Label* labels) const {
-  const Label* last = timeline_->labels(timeline_->last_seq());
+  const Label* last = timeline_->last_labels();
   for (Span m = channels_->event_role_mask(); m != 0; m &= m - 1) {
     std::uint32_t g = channels_->global_index(COIL_KIND_PERCEPTION, __builtin_ctzll(m));
     if (labels[g] != last[g]) return true;

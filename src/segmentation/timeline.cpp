@@ -12,6 +12,7 @@ bool Timeline::init(Arena& arena, std::uint32_t capacity, std::uint32_t channel_
   start_ = arena.alloc_array<double>(capacity);
   labels_ = arena.alloc_array<Label>(std::size_t(capacity) * channel_count);
   p_event_start_ = arena.alloc_array<std::uint8_t>(capacity);
+  last_labels_ = labels_;
   return arena.measuring_only() || (start_ && labels_ && p_event_start_);
 }
 
@@ -21,7 +22,8 @@ bool Timeline::append(double start, const Label* labels, bool p_event_start) {
   std::uint32_t s = slot(next_seq_);
   ++next_seq_;
   start_[s] = start;
-  std::memcpy(labels_ + std::size_t(s) * channel_count_, labels, channel_count_);
+  last_labels_ = labels_ + std::size_t(s) * channel_count_;
+  std::memcpy(last_labels_, labels, channel_count_);
   p_event_start_[s] = p_event_start ? 1 : 0;
   return dropped;
 }

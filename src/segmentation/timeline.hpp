@@ -32,6 +32,9 @@ class Timeline {
   const Label* labels(std::uint64_t seq) const {
     return labels_ + std::size_t(slot(seq)) * channel_count_;
   }
+  // The newest record's labels (when not empty) without a division: every
+  // tick compares the held labels with them.
+  const Label* last_labels() const { return last_labels_; }
   bool p_event_start(std::uint64_t seq) const { return p_event_start_[slot(seq)] != 0; }
 
   // Appends a record; returns true when the oldest had to be dropped.
@@ -51,6 +54,7 @@ class Timeline {
   std::uint64_t next_seq_ = 0;
   double* start_ = nullptr;
   Label* labels_ = nullptr;
+  Label* last_labels_ = nullptr;  // labels(last_seq()), kept by append and persist
   std::uint8_t* p_event_start_ = nullptr;
 };
 

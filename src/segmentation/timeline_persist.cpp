@@ -24,6 +24,7 @@ void Timeline::persist(Archive& ar, const ChannelSet& channels) {
   if constexpr (Archive::kLoading) {
     count_ = count;
     next_seq_ = next;
+    last_labels_ = labels_ + std::size_t(slot(next == 0 ? 0 : next - 1)) * channel_count_;
   }
   for (std::uint64_t seq = next - count; seq < next && ar.ok(); ++seq) {
     const std::uint32_t s = slot(seq);
