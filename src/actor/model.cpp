@@ -31,20 +31,34 @@ bool Model::carve(Arena& arena, const Engine& e) {
   item_actions_ = arena.alloc_array<Label>(std::size_t(e.ltm().size()) * na + 1);
   const bool has_tree = e.tree().ready();
   if (has_tree) ok = tree_.copy_of(arena, e.tree()) && ok;
+  WithheldTable withheld = e.relevance().withheld();
+  const std::size_t withheld_bytes = withheld.cells ? e.relevance().withheld_size() : 0;
+  const std::size_t pairs = withheld.cells ? e.relevance().pair_count() : 0;
+  if (withheld.cells) {
+    withheld_ = arena.alloc_array_uninit<std::uint8_t>(withheld_bytes);
+    pair_offset_ = arena.alloc_array_uninit<std::uint32_t>(pairs + 1);
+  }
   if (arena.measuring_only()) return true;
   if (!ok || item_actions_ == nullptr) return false;
+  if (withheld.cells) {
+    if (withheld_ == nullptr || pair_offset_ == nullptr) return false;
+    std::memcpy(withheld_, withheld.cells, withheld_bytes);
+    std::memcpy(pair_offset_, withheld.pair_offset, pairs * sizeof(std::uint32_t));
+    withheld.cells = withheld_;
+    withheld.pair_offset = pair_offset_;
+  }
   item_actions(ltm_, channels_.actions(), item_actions_);
   const Config& c = e.config();
-  act_ =
-      ActModel{&ltm_,
-               &channels_.actions(),
-               &channels_.perceptions(),
-               SelectParams{c.expectation_fallback != 0, c.conflict_rule, e.relevant_perceptions()},
-               c.no_match_policy,
-               item_actions_,
-               c.handback_below,
-               has_tree ? &fitted_tree : nullptr,
-               &tree_};
+  act_ = ActModel{&ltm_,
+                  &channels_.actions(),
+                  &channels_.perceptions(),
+                  SelectParams{c.expectation_fallback != 0, c.conflict_rule,
+                               e.relevant_perceptions(), withheld},
+                  c.no_match_policy,
+                  item_actions_,
+                  c.handback_below,
+                  has_tree ? &fitted_tree : nullptr,
+                  &tree_};
   seed_ = c.seed;
   return true;
 }

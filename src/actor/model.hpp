@@ -54,6 +54,9 @@ class Model {
   Ltm ltm_;
   CandidateTree tree_;  // a copy of the engine's fitted SVII-A tree, if it has one
   Label* item_actions_ = nullptr;
+  // The engine's withheld actions (relevance.hpp), copied.
+  std::uint8_t* withheld_ = nullptr;
+  std::uint32_t* pair_offset_ = nullptr;
   ActModel act_{};
   std::uint64_t seed_ = 0;
   coil_allocator allocator_{};

@@ -28,7 +28,8 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   const SideSpace& ps = *m.perceptions;
   std::memset(work.state, 0, sizeof(double) * ps.dims);
   for (std::uint32_t k = 0; k < ps.channel_count; ++k) ps.set_pure(k, perception[k], work.state);
-  select_action(*m.ltm, as, ps, work.state, m.select, m.item_actions, work.matched, sel);
+  select_action(*m.ltm, as, ps, work.state, perception, m.select, m.item_actions, work.matched,
+                sel);
   if (sel->item >= 0) return Decided::matched;
   switch (m.no_match_policy) {
     case COIL_NO_MATCH_TREE:

@@ -82,8 +82,8 @@ struct Ranked {
 }  // namespace
 
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, const Label* actions,
-                   std::uint64_t* matched, Selection* out) {
+                   const double* state, const Label* perception, const SelectParams& params,
+                   const Label* actions, std::uint64_t* matched, Selection* out) {
   const std::uint32_t na = a_space.channel_count;
   const std::uint32_t n = ltm.size();
   out->item = out->runner_up = -1;
@@ -92,8 +92,30 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
     out->actions[k] = static_cast<Label>(a_space.slots[k].rest_index);
     if (out->runner_up_actions) out->runner_up_actions[k] = out->actions[k];
   }
+  // True when the expert withholds item i's action in this state: some
+  // action channel it moves is withheld at the label of a channel decisions
+  // use, marginally or within the anchor's label.
+  const WithheldTable& held_back = params.withheld;
+  const std::int32_t anchor_label = held_back.anchor >= 0 && perception != nullptr
+                                        ? std::int32_t(perception[held_back.anchor])
+                                        : -1;
+  auto withheld = [&](std::uint32_t i) {
+    if (held_back.cells == nullptr || perception == nullptr) return false;
+    const Label* row = actions + std::size_t(i) * na;
+    for (std::uint32_t a = 0; a < na; ++a) {
+      if (row[a] == a_space.slots[a].rest_index) continue;
+      for (Span u = params.relevant & p_space.full_span(); u != 0; u &= u - 1) {
+        const std::uint32_t c = static_cast<std::uint32_t>(__builtin_ctzll(u));
+        if (held_back.withholds(a, row[a], c, p_space.slots[c].label_count, perception[c],
+                                anchor_label))
+          return true;
+      }
+    }
+    return false;
+  };
   // Marks the items of one kind whose P-category holds the state (and,
-  // when `within` is not 0, whose P-span strictly contains it); true if any.
+  // when `within` is not 0, whose P-span strictly contains it) and whose
+  // action is not withheld there; true if any.
   auto gather = [&](bool motivation, Span within) {
     std::memset(matched, 0, matched_words(n) * sizeof(std::uint64_t));
     bool any = false;
@@ -103,6 +125,7 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
       if ((it.p_span & ~params.relevant) != 0) continue;
       if (within != 0 && ((it.p_span & within) != within || it.p_span == within)) continue;
       if (p_space.distance(it.p_span, it.p, state) > it.radius_p) continue;
+      if (withheld(i)) continue;
       matched[i >> 6] |= std::uint64_t(1) << (i & 63);
       any = true;
     }
@@ -185,8 +208,8 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
 }
 
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, Arena& scratch,
-                   Selection* out) {
+                   const double* state, const Label* perception, const SelectParams& params,
+                   Arena& scratch, Selection* out) {
   const Arena::Mark mark = scratch.mark();
   Label* actions =
       scratch.alloc_array_uninit<Label>(std::size_t(ltm.size()) * a_space.channel_count);
@@ -194,7 +217,7 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   out->item = out->runner_up = -1;
   if (actions != nullptr && matched != nullptr) {
     item_actions(ltm, a_space, actions);
-    select_action(ltm, a_space, p_space, state, params, actions, matched, out);
+    select_action(ltm, a_space, p_space, state, perception, params, actions, matched, out);
   }
   scratch.release(mark);
 }

@@ -10,6 +10,7 @@
 #include "behaviour/candidate_tree.hpp"
 #include "behaviour/ltm.hpp"
 #include "model/space.hpp"
+#include "relevance/relevance.hpp"
 #include "segmentation/timeline.hpp"
 #include "support/arena.hpp"
 
@@ -21,6 +22,9 @@ struct SelectParams {
   // Items whose P-span holds a channel outside this mask take no part: the
   // demonstration has not shown that the expert's actions depend on it.
   Span relevant = ~Span(0);
+  // Where the expert withholds an action (relevance.hpp): an item proposing
+  // it there does not match (DESIGN.md "Withheld actions").  Empty: none.
+  WithheldTable withheld{};
 };
 
 struct Selection {
@@ -60,19 +64,21 @@ void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out);
 inline std::size_t matched_words(std::uint32_t items) { return (std::size_t(items) + 63) / 64; }
 
 // Chooses for a state given as P-space coordinates over every perception
-// channel (pure labels).  `actions` is item_actions() of `ltm`; `matched`
+// channel (pure labels), `perception` the same state as labels (nullptr:
+// nothing is withheld).  `actions` is item_actions() of `ltm`; `matched`
 // holds matched_words(ltm.size()) words of working memory.  Allocates
 // nothing and writes nothing else, so a model shared by many actors is
 // only read.
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, const Label* actions,
-                   std::uint64_t* matched, Selection* out);
+                   const double* state, const Label* perception, const SelectParams& params,
+                   const Label* actions, std::uint64_t* matched, Selection* out);
 
 // The same with the per-item actions and the bitset carved from `scratch`
 // and released again (for a caller holding an arena, such as tests/unit);
 // out->item is -1 if the arena is too small.
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
-                   const double* state, const SelectParams& params, Arena& scratch, Selection* out);
+                   const double* state, const Label* perception, const SelectParams& params,
+                   Arena& scratch, Selection* out);
 
 // Bytes of the scratch arena a decision of an instance takes for the
 // per-item actions and the bitset (with alignment slack); an upper bound.

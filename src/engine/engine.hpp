@@ -78,6 +78,7 @@ class Engine {
   // The perception channels decisions may depend on (relevance gate; until
   // one clears the bar, the collected ones: Relevance::usable()).
   Span relevant_perceptions() const { return relevance_.usable(); }
+  const Relevance& relevance() const { return relevance_; }
   void stats(coil_stats* out) const;
 
   // Model files (engine_persist.cpp, docs/FORMAT.md): the state of the

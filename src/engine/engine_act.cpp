@@ -8,16 +8,16 @@
 namespace coil {
 
 ActModel Engine::act_model(const Label* item_actions) const {
-  return ActModel{
-      &ltm_,
-      &channels_.actions(),
-      &channels_.perceptions(),
-      SelectParams{config_.expectation_fallback != 0, config_.conflict_rule, relevance_.usable()},
-      config_.no_match_policy,
-      item_actions,
-      config_.handback_below,
-      tree_.ready() ? &Engine::tree_of : nullptr,
-      this};
+  return ActModel{&ltm_,
+                  &channels_.actions(),
+                  &channels_.perceptions(),
+                  SelectParams{config_.expectation_fallback != 0, config_.conflict_rule,
+                               relevance_.usable(), relevance_.withheld()},
+                  config_.no_match_policy,
+                  item_actions,
+                  config_.handback_below,
+                  tree_.ready() ? &Engine::tree_of : nullptr,
+                  this};
 }
 
 const CandidateTree* Engine::tree_of(const void* engine) {

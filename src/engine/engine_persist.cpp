@@ -88,6 +88,9 @@ bool Engine::persist(std::uint32_t tag, Archive& ar) {
     case persist::kRelevance:
       relevance_.persist(ar);
       return true;
+    case persist::kWithheld:
+      relevance_.persist_withheld(ar);
+      return true;
     case persist::kEpisode:
       episode_.persist(ar, as, ps);
       return true;

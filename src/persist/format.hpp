@@ -54,8 +54,9 @@ constexpr std::uint32_t kLearnerAppended = tag("LRN2");  // last decision's conf
 constexpr std::uint32_t kEpisode = tag("EPIS");       // episodic memory (COIL_RECURRENCE_EPISODIC)
 constexpr std::uint32_t kMtmBatches = tag("MTMB");    // which candidates each A-event brought
 constexpr std::uint32_t kTreeDecision = tag("LRN3");  // the last decision's SVII-A tree leaf
+constexpr std::uint32_t kWithheld = tag("WHLD");      // the withheld actions of the last update
 constexpr std::uint32_t kOptionalSections[] = {kConfigAppended, kLearnerAppended, kEpisode,
-                                               kMtmBatches, kTreeDecision};
+                                               kMtmBatches,     kTreeDecision,    kWithheld};
 constexpr std::size_t kOptionalSectionCount =
     sizeof kOptionalSections / sizeof kOptionalSections[0];
 

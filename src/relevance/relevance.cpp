@@ -77,6 +77,8 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   const double tests = 2.0 * double(na_) * double(np_ > 0 ? np_ : 1);
   z_critical_ = admit_all_ ? -std::numeric_limits<double>::infinity()
                            : normal_quantile(1.0 - alpha / (tests > 0 ? tests : 1.0));
+  log_alpha_ = alpha > 0.0 ? std::log(alpha / (tests > 0 ? tests : 1.0))
+                           : -std::numeric_limits<double>::infinity();
   std::size_t total = 0;
   pair_offset_ = arena.alloc_array<std::uint32_t>(std::size_t(na_) * np_);
   for (std::uint32_t a = 0; a < na_; ++a)
@@ -97,6 +99,7 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   score_ = arena.alloc_array<double>(np_);
   marginal_ = arena.alloc_array<double>(np_);
   scratch_ = arena.alloc_array<double>(6 * std::size_t(kMaxLabels) + 2);
+  withheld_ = arena.alloc_array<std::uint8_t>(total * (1 + std::size_t(strata_)));
   for (std::uint32_t c = 0; score_ && marginal_ && c < np_; ++c)
     score_[c] = marginal_[c] = -std::numeric_limits<double>::infinity();
   relevant_ = collected_ = 0;
@@ -105,7 +108,7 @@ bool Relevance::init(Arena& arena, const ChannelSet& channels, const coil_channe
   update_credit_ = 0.0;
   return arena.measuring_only() ||
          (pair_offset_ && seconds_ && onsets_ && open_runs_ && run_sums_ && run_label_ &&
-          anchored_seconds_ && anchored_onsets_ && score_ && marginal_ && scratch_);
+          anchored_seconds_ && anchored_onsets_ && score_ && marginal_ && scratch_ && withheld_);
 }
 
 void Relevance::observe(const Label* held, double seconds, const Label* next, double tick) {
@@ -308,6 +311,91 @@ void Relevance::update() {
       relevant_ |= Span(1) << c;
     else
       ++capped_;
+  }
+  update_withheld();
+}
+
+WithheldTable Relevance::withheld() const {
+  WithheldTable t;
+  if (withheld_ == nullptr || admit_all_) return t;
+  t.cells = withheld_;
+  t.pair_offset = pair_offset_;
+  t.marginal_cells = cells_;
+  t.np = np_;
+  t.strata = strata_;
+  t.anchor = anchor_;
+  return t;
+}
+
+void Relevance::update_withheld() {
+  if (withheld_ == nullptr) return;
+  std::memset(withheld_, 0, withheld_size());
+  if (admit_all_) return;
+  const SideSpace& as = channels_->actions();
+  const SideSpace& ps = channels_->perceptions();
+  for (std::uint32_t a = 0; a < na_; ++a)
+    for (std::uint32_t c = 0; c < np_; ++c) {
+      const std::uint32_t la = as.slots[a].label_count, lc = ps.slots[c].label_count;
+      const std::uint32_t pair = a * np_ + c;
+      const std::size_t offset = pair_offset_[pair];
+      mark_withheld(a, pair, la, lc, seconds_ + offset, onsets_ + offset, lc, 1,
+                    withheld_ + offset);
+      if (anchor_ < 0 || c == std::uint32_t(anchor_)) continue;
+      for (std::uint32_t s = 0; s < strata_; ++s) {
+        const std::size_t at = offset * strata_ + s;
+        mark_withheld(a, pair, la, lc, anchored_seconds_ + at, anchored_onsets_ + at,
+                      std::size_t(lc) * strata_, strata_, withheld_ + cells_ + at);
+      }
+    }
+}
+
+void Relevance::mark_withheld(std::uint32_t a, std::uint32_t pair, std::uint32_t la,
+                              std::uint32_t lc, const double* seconds, const double* onsets,
+                              std::size_t row, std::size_t column, std::uint8_t* out) const {
+  // The time each label of c was held, whatever a did (the open record
+  // may owe a tick: negative cells count as none).
+  double* held = scratch_;
+  double all = 0.0;
+  for (std::uint32_t v = 0; v < lc; ++v) {
+    held[v] = 0.0;
+    for (std::uint32_t w = 0; w < la; ++w) {
+      const double t = seconds[w * row + v * column];
+      held[v] += t > 0.0 ? t : 0.0;
+    }
+    all += held[v];
+  }
+  const std::uint32_t rest = channels_->actions().slots[a].rest_index;
+  for (std::uint32_t x = 0; x < la; ++x) {
+    if (x == rest) continue;  // holding back is never withheld
+    double n = 0.0, open = 0.0, doing = 0.0;
+    for (std::uint32_t v = 0; v < lc; ++v) {
+      const double d = seconds[x * row + v * column];
+      n += onsets[x * row + v * column];
+      doing += d > 0.0 ? d : 0.0;
+      open += held[v] - (d > 0.0 ? d : 0.0);
+    }
+    if (!(n > 0.0) || !(open > 0.0)) continue;
+    const double phi = dispersion(pair, x, lc);
+    for (std::uint32_t y = 0; y < lc; ++y) {
+      const double d = seconds[x * row + y * column] > 0.0 ? seconds[x * row + y * column] : 0.0;
+      // Not started: of the n onsets into x a share q fell at y, against
+      // the share p of the time x could have started; the one-sided
+      // Chernoff bound on a binomial share that low, exp(-n KL(q || p)),
+      // with the onsets' dispersion counting clustered ones as fewer.
+      const double p = (held[y] - d) / open;
+      const double q = onsets[x * row + y * column] / n;
+      if (!(p > 0.0) || !(p < 1.0) || !(q < p)) continue;
+      // Nor kept: x takes a far smaller share of y's time than of the rest
+      // (an action carried into y, or started just before it, is not
+      // withheld there).
+      const double elsewhere = all - held[y];
+      if (!(elsewhere > 0.0)) continue;
+      const double share_y = held[y] > 0.0 ? d / held[y] : 0.0;
+      if (!(share_y * kWithheldOccupancy < (doing - d) / elsewhere)) continue;
+      const double kl =
+          (q > 0.0 ? q * std::log(q / p) : 0.0) + (1.0 - q) * std::log((1.0 - q) / (1.0 - p));
+      if (n * kl / phi > -log_alpha_) out[x * row + y * column] = 1;
+    }
   }
 }
 

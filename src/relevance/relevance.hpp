@@ -41,6 +41,14 @@
 // bound on mistaking an independent channel for a relevant one.  The
 // relevant channels and the kTrialChannels strongest others are collected,
 // at most `max_relevant`.
+//
+// The same tables say where the expert *withholds* an action: a label x of
+// action channel a that the expert neither starts nor keeps while channel c
+// holds y, though it starts x elsewhere (Task 2: the trigger is never
+// pulled with a friend in the line of fire).  An item proposing x does not
+// decide in such a state (DESIGN.md "Withheld actions"): holding back is the
+// rest label, which never becomes an item, so without this nothing keeps a
+// firing item from matching there.
 #pragma once
 
 #include <cstddef>
@@ -51,6 +59,30 @@
 #include "support/arena.hpp"
 
 namespace coil {
+
+// Where the demonstration shows the expert withholding an action, as of the
+// last Relevance::update(): a flat copy that a decision reads, whether it
+// belongs to an instance (pointing into its Relevance) or to a shared model
+// (pointing into the model's block).  Empty (cells == nullptr): nothing is
+// withheld.
+struct WithheldTable {
+  const std::uint8_t* cells = nullptr;  // marginal cells, then anchored ones
+  const std::uint32_t* pair_offset = nullptr;
+  std::size_t marginal_cells = 0;
+  std::uint32_t np = 0, strata = 0;
+  std::int32_t anchor = -1;
+
+  // Label x of action channel a while perception channel c (of lc labels)
+  // holds y, the anchor holding s (-1: no anchor): withheld marginally, or
+  // within the anchor's label.
+  bool withholds(std::uint32_t a, std::uint32_t x, std::uint32_t c, std::uint32_t lc,
+                 std::uint32_t y, std::int32_t s) const {
+    const std::size_t cell = pair_offset[a * np + c] + std::size_t(x) * lc + y;
+    if (cells[cell] != 0) return true;
+    return s >= 0 && anchor >= 0 && c != std::uint32_t(anchor) && std::uint32_t(s) < strata &&
+           cells[marginal_cells + cell * strata + std::uint32_t(s)] != 0;
+  }
+};
 
 class Relevance {
  public:
@@ -98,6 +130,20 @@ class Relevance {
   // The anchor's perception index, or -1 while no channel is relevant.
   std::int32_t anchor() const { return anchor_; }
 
+  // Withheld actions as of the last update() (or load): empty with
+  // relevance_alpha >= 1 (the paper's behaviour).  The bytes, one per
+  // marginal and anchored cell, for a model file and a shared model's copy.
+  WithheldTable withheld() const;
+  std::uint8_t* withheld_bytes() { return withheld_; }
+  std::size_t withheld_size() const { return cells_ * (1 + std::size_t(strata_)); }
+  std::uint32_t pair_count() const { return na_ * np_; }
+  const std::uint32_t* pair_offsets() const { return pair_offset_; }
+  // An action withheld where the expert does it at most this share of the
+  // time it does it elsewhere, besides starting it less often than chance
+  // (DESIGN.md "Withheld actions": 8 cost Task 2 half a point, 50 kept
+  // firing in nearly every line-of-fire state).
+  static constexpr double kWithheldOccupancy = 20.0;
+
   static constexpr std::uint32_t kAnchorLabels = 16;
   static constexpr double kUpdateCellsPerCall = 8192.0;
   // Channels collected on trial, beyond the relevant ones: learning gathers
@@ -112,11 +158,21 @@ class Relevance {
   // persist::Reader, which checks it (relevance_persist.cpp, docs/FORMAT.md).
   template <class Archive>
   void persist(Archive& ar);
+  // The withheld actions of the last update() (docs/FORMAT.md "WHLD").
+  template <class Archive>
+  void persist_withheld(Archive& ar);
 
  private:
   // Picks the anchor from the marginal scores; a new anchor's tables start
   // empty.
   void choose_anchor();
+  // Recomputes withheld_ from the tables (update(), and a load).
+  void update_withheld();
+  // Marks in `out` (laid out as the tables) the labels of action channel a
+  // withheld at each label of c, from one table or one stratum of it.
+  void mark_withheld(std::uint32_t a, std::uint32_t pair, std::uint32_t la, std::uint32_t lc,
+                     const double* seconds, const double* onsets, std::size_t row,
+                     std::size_t column, std::uint8_t* out) const;
   // The onset statistic of one (a, c) table, or of one of its strata: the
   // cell (x, y) of the time and onset tables at x * row + y * column.
   // Adds the degrees of freedom to *df.
@@ -127,6 +183,7 @@ class Relevance {
   std::uint32_t na_ = 0, np_ = 0;
   std::uint32_t max_relevant_ = 0;
   double z_critical_ = 0.0;  // standard-normal quantile of 1 - alpha / (2 na np)
+  double log_alpha_ = 0.0;   // log(alpha / (2 na np)): the withheld test's bar
   bool admit_all_ = false;   // alpha >= 1
   // Cell (a, c, x, y) at pair_offset_[a * np + c] + x * labels(c) + y: the
   // seconds a = x and c = y were held, and the onsets into x at c = y.
@@ -157,10 +214,11 @@ class Relevance {
   double* anchored_seconds_ = nullptr;
   double* anchored_onsets_ = nullptr;
   std::int32_t anchor_ = -1;
-  double* score_ = nullptr;     // per perception channel: the larger test
-  double* marginal_ = nullptr;  // per perception channel: the marginal test
-  double* scratch_ = nullptr;   // 6 kMaxLabels + 2 doubles (onset_g)
-  double update_credit_ = 0.0;  // cells' worth of recomputation paid for
+  double* score_ = nullptr;           // per perception channel: the larger test
+  double* marginal_ = nullptr;        // per perception channel: the marginal test
+  double* scratch_ = nullptr;         // 6 kMaxLabels + 2 doubles (onset_g, mark_withheld)
+  std::uint8_t* withheld_ = nullptr;  // withheld_size() bytes, 0 or 1
+  double update_credit_ = 0.0;        // cells' worth of recomputation paid for
   Span relevant_ = 0, collected_ = 0;
   std::uint32_t capped_ = 0;
 };

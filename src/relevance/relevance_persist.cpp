@@ -59,12 +59,32 @@ void Relevance::persist(Archive& ar) {
   ar.u64(collected_);
   ar.u32(capped_);
   const Span all = channels_->perceptions().full_span();
-  ar.check((relevant_ & ~all) == 0 && (collected_ & ~all) == 0,
-           "the relevant channels {:#x} or the collected {:#x} name a channel not declared",
-           relevant_, collected_);
+  if (!ar.check((relevant_ & ~all) == 0 && (collected_ & ~all) == 0,
+                "the relevant channels {:#x} or the collected {:#x} name a channel not declared",
+                relevant_, collected_))
+    return;
+  // A file from before "WHLD": the withheld actions from the tables (the
+  // section, when present, then gives those of the last update).
+  if constexpr (Archive::kLoading) update_withheld();
+}
+
+template <class Archive>
+void Relevance::persist_withheld(Archive& ar) {
+  std::uint64_t size = withheld_size();
+  ar.u64(size);
+  if (!ar.check(size == withheld_size(), "{} withheld-action cells (these channels make {})", size,
+                withheld_size()))
+    return;
+  ar.u8s(withheld_, withheld_size());
+  for (std::size_t i = 0; i < withheld_size() && ar.ok(); ++i)
+    if (!ar.check(withheld_[i] <= (admit_all_ ? 0 : 1), "withheld-action cell {} is {} (0{})", i,
+                  withheld_[i], admit_all_ ? ", relevance_alpha being 1" : " or 1"))
+      return;
 }
 
 template void Relevance::persist(persist::Writer&);
 template void Relevance::persist(persist::Reader&);
+template void Relevance::persist_withheld(persist::Writer&);
+template void Relevance::persist_withheld(persist::Reader&);
 
 }  // namespace coil

@@ -264,18 +264,20 @@ static void test_forged_sections(void** state) {
   size_t bytes0 = 0, bytes_last = 0, bytes3 = 0;
   const size_t at0 = section_at(&m, 0, &bytes0);
   /* The 8 required sections of version 1, then the optional CNF2, LRN2,
-   * EPIS, MTMB, LRN3. */
+   * EPIS, MTMB, LRN3, WHLD. */
   const uint32_t required = 8;
   const size_t at_last = section_at(&m, required - 1, &bytes_last);
   const size_t at3 = section_at(&m, 3, &bytes3);
-  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0, bytes_mtmb = 0, bytes_lrn3 = 0;
+  size_t bytes_cnf2 = 0, bytes_lrn2 = 0, bytes_epis = 0, bytes_mtmb = 0, bytes_lrn3 = 0,
+         bytes_whld = 0;
   const size_t at_cnf2 = section_at(&m, required, &bytes_cnf2);
   const size_t at_lrn2 = section_at(&m, required + 1, &bytes_lrn2);
   const size_t at_epis = section_at(&m, required + 2, &bytes_epis);
   const size_t at_mtmb = section_at(&m, required + 3, &bytes_mtmb);
   const size_t at_lrn3 = section_at(&m, required + 4, &bytes_lrn3);
+  const size_t at_whld = section_at(&m, required + 5, &bytes_whld);
   (void)state;
-  assert_int_equal(count, 13);
+  assert_int_equal(count, 14);
   assert_memory_equal(m.data + at_cnf2, "CNF2", 4);
   assert_memory_equal(m.data + at_lrn2, "LRN2", 4);
   assert_memory_equal(m.data + at_epis, "EPIS", 4);
@@ -285,6 +287,8 @@ static void test_forged_sections(void** state) {
   assert_true(at_mtmb == at_epis + bytes_epis);
   assert_memory_equal(m.data + at_lrn3, "LRN3", 4);
   assert_true(at_lrn3 == at_mtmb + bytes_mtmb);
+  assert_memory_equal(m.data + at_whld, "WHLD", 4);
+  assert_true(at_whld == at_lrn3 + bytes_lrn3);
   assert_memory_equal(m.data + at0, "SCHM", 4);
   { /* The resealed model itself loads: the forging is sound. */
     model same = spliced(&m, 0, 0);
@@ -303,8 +307,9 @@ static void test_forged_sections(void** state) {
   }
   { /* A file from before the optional sections (all left out) loads,
      * with their defaults. */
-    model older = spliced(&m, at_cnf2,
-                          -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis + bytes_mtmb + bytes_lrn3));
+    model older = spliced(
+        &m, at_cnf2,
+        -(long)(bytes_cnf2 + bytes_lrn2 + bytes_epis + bytes_mtmb + bytes_lrn3 + bytes_whld));
     coil_t* h = NULL;
     coil_stats st;
     reseal(&older, required);
@@ -358,6 +363,22 @@ static void test_forged_sections(void** state) {
     assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "tree leaf is 4294967295");
     free(forged.data);
   }
+  { /* WHLD: a cell neither 0 nor 1; a cell count these channels do not
+     * make. */
+    const size_t body = at_whld + kSectionHead; /* u64 cells, then one byte each */
+    const uint64_t cells = get_le(m.data + body, 8);
+    model forged = spliced(&m, 0, 0);
+    assert_true(cells > 0 && kSectionHead + 8 + cells == bytes_whld);
+    forged.data[body + 8] = 2;
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "withheld-action cell 0 is 2");
+    free(forged.data);
+    forged = spliced(&m, 0, 0);
+    put_le(forged.data + body, cells + 1, 8);
+    reseal(&forged, count);
+    assert_load_fails(forged, NULL, COIL_ERR_BAD_MODEL, "withheld-action cells (these channels");
+    free(forged.data);
+  }
   { /* The last required section left out. */
     model fewer = spliced(&m, at_last, -(long)bytes_last);
     char tag[5] = {0};
@@ -370,14 +391,14 @@ static void test_forged_sections(void** state) {
   { /* One section fewer counted than there are. */
     model uncounted = spliced(&m, 0, 0);
     reseal(&uncounted, count - 1);
-    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 12 sections");
+    assert_load_fails(uncounted, NULL, COIL_ERR_BAD_MODEL, "after its 13 sections");
     free(uncounted.data);
   }
   { /* The first section's size past the end of the file. */
     model past = spliced(&m, 0, 0);
     put_le(past.data + at0 + 8, past.size, 8);
     reseal(&past, count);
-    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 13 runs past the end");
+    assert_load_fails(past, NULL, COIL_ERR_BAD_MODEL, "section 1 of 14 runs past the end");
     free(past.data);
   }
   { /* A byte more in a state section than its state reads. */

@@ -53,7 +53,7 @@ class LtmBox {
     sel.actions = c.actions.data();
     sel.runner_up_actions = c.runner_up_actions.data();
     const SelectParams params{fallback, rule};
-    select_action(ltm, ch_.a(), ch_.p(), state.data(), params, scratch_.arena(), &sel);
+    select_action(ltm, ch_.a(), ch_.p(), state.data(), nullptr, params, scratch_.arena(), &sel);
     assert_int_equal(scratch_.arena().used(), 0);
     c.item = sel.item;
     c.runner_up = sel.runner_up;
@@ -574,7 +574,7 @@ void test_select_relevant_mask(void**) {
     sel.runner_up_actions = runner.data();
     SelectParams params{true, COIL_CONFLICT_HIGHEST_MI};
     params.relevant = relevant;
-    select_action(l.ltm, ch.a(), ch.p(), s.data(), params, scratch.arena(), &sel);
+    select_action(l.ltm, ch.a(), ch.p(), s.data(), nullptr, params, scratch.arena(), &sel);
     return std::make_pair(sel.item, sel.runner_up);
   };
   std::vector<Label> act;

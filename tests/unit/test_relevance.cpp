@@ -225,14 +225,117 @@ void test_relevance_zero_seconds(void**) {
   assert_true(s.rel.score(kCopy) == -kInf);
 }
 
+// ------------------------------------------------------------ withheld
+
+// Withheld actions (DESIGN.md "Withheld actions"): one action "fire"
+// (0/1, rest 0) and two perception channels, "target" (0 none, 1 ahead)
+// and "blocked" (0/1; a friend in the line of fire).  The expert fires at
+// a target ahead unless blocked.  One cycle is seven records of 1 s
+// (fire, target, blocked), each observed with the next, tick 0.1 s:
+//   R0 (0,0,0) R1 (0,1,0) R2 (1,1,0) R3 (0,1,0) R4 (0,0,0) R5 (0,1,1) R6 (0,0,1)
+// The tick of each onset is moved to the old action and the new labels:
+// the onset into 1 (R1 -> R2) moves 0.1 s from firing to not, the offset
+// (R2 -> R3, at the same labels) moves it back, so per cycle fire = 1 holds
+// 1 s, at target 1 and blocked 0.
+// On blocked: one onset into 1 per cycle, at 0; the time it could start
+// (fire not 1): 4 s at 0 (R0, R1, R3, R4), 2 s at 1 (R5, R6), so p = 1/3
+// of it at 1, where q = 0 of the onsets fell.  Each run of blocked = 0
+// holds one onset in 4 s of open time, each run of 1 none: the counts
+// match each label's rate, dispersion 1.  The bound: after N cycles, N
+// KL(0 || p) = N ln(3/2) = N x 0.405465 against -ln(alpha / (2 tests x 1
+// action x 2 perceptions)) = -ln(0.3 / 4) = 2.590267: withheld from N = 7
+// (2.838), not at N = 6 (2.433).  The share of blocked = 1's time spent
+// firing is 0, against 1 / 5 elsewhere: under 1 / kWithheldOccupancy of it.
+// On target: the onsets all at 1; open time 3 s at 0 (R0, R4, R6) and 3 s
+// at 1 (R1, R3, R5): p = 1/2, KL = ln 2 = 0.693147 per cycle: withheld at
+// target = 0 from N = 4 (2.773), not at N = 3 (2.079).  (Runs of target
+// = 1 hold 1 onset in 2 s and none in 1 s: Pearson 2/9 per onset, under
+// 1, so dispersion 1.)
+// Firing where it happens (q > p) and the rest label are never withheld.
+struct Blocked {
+  Channels ch{{action("fire", {0, 1}, 0), perception("target", {0, 1}, 0),
+               perception("blocked", {0, 1}, 0)}};
+  Memory mem{1 << 16};
+  Relevance rel;
+  std::vector<std::vector<Label>> cycle{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 1, 0},
+                                        {0, 0, 0}, {0, 1, 1}, {0, 0, 1}};
+  std::size_t at = 0;
+
+  explicit Blocked(double alpha) {
+    if (!rel.init(mem.arena(), ch.set(), ch.defs(), ch.count(), alpha, 6)) std::abort();
+  }
+  void cycles(std::size_t n) {
+    for (std::size_t k = 0; k < 7 * n; ++k, ++at)
+      rel.observe(cycle[at % 7].data(), 1.0, cycle[(at + 1) % 7].data(), 0.1);
+    rel.update();
+  }
+  // Marginally withheld: fire = x while perception channel c holds y.
+  bool withheld(std::uint32_t x, std::uint32_t c, std::uint32_t y) const {
+    const WithheldTable t = rel.withheld();
+    return t.cells != nullptr && t.withholds(0, x, c, 2, y, -1);
+  }
+};
+
+constexpr std::uint32_t kTarget = 0, kBlocked = 1;
+
+void test_withheld_actions(void**) {
+  // The figures above.
+  assert_true(near(std::log(1.5), 0.405465, 1e-6));
+  assert_true(near(-std::log(0.3 / 4.0), 2.590267, 1e-6));
+  Blocked b(0.3);
+  b.cycles(3);
+  assert_false(b.withheld(1, kTarget, 0));
+  assert_false(b.withheld(1, kBlocked, 1));
+  b.cycles(1);  // 4 cycles
+  assert_true(b.withheld(1, kTarget, 0));
+  assert_false(b.withheld(1, kBlocked, 1));
+  b.cycles(2);  // 6
+  assert_false(b.withheld(1, kBlocked, 1));
+  b.cycles(1);  // 7
+  assert_true(b.withheld(1, kBlocked, 1));
+  // Where the expert fires, and holding back, never.
+  assert_false(b.withheld(1, kTarget, 1));
+  assert_false(b.withheld(1, kBlocked, 0));
+  for (std::uint32_t c = 0; c < 2; ++c)
+    for (std::uint32_t y = 0; y < 2; ++y) assert_false(b.withheld(0, c, y));
+  // relevance_alpha = 1, the paper's behaviour: nothing is withheld.
+  Blocked paper(1.0);
+  paper.cycles(50);
+  assert_null(paper.rel.withheld().cells);
+}
+
+// The same demonstration, but in every fourth cycle the expert fires while
+// blocked (R5 becomes (1,1,1)): a quarter of a second a cycle at blocked
+// = 1, an eighth of its 2 s, more than 1 / kWithheldOccupancy of the share
+// elsewhere (1 / 5), so however long the demonstration it is not withheld.
+// A target is still needed: the only firing at target = 0 is the offset's
+// tick after the blocked shot (0.1 s every fourth cycle, under a 20th).
+void test_withheld_needs_the_action_absent(void**) {
+  Blocked b(0.3);
+  std::vector<std::vector<Label>> sometimes = b.cycle;
+  sometimes[5] = {1, 1, 1};
+  for (std::size_t k = 0; k < 200; ++k) {
+    const auto& c = k % 4 == 3 ? sometimes : b.cycle;
+    for (std::size_t r = 0; r < 7; ++r, ++b.at)
+      b.rel.observe(c[r].data(), 1.0, c[(r + 1) % 7].data(), 0.1);
+  }
+  b.rel.update();
+  assert_false(b.withheld(1, kBlocked, 1));
+  assert_true(b.withheld(1, kTarget, 0));
+}
 }  // namespace
 
 int main(void) {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(test_normal_quantile),        cmocka_unit_test(test_chi_square_z),
-      cmocka_unit_test(test_relevance_stream),       cmocka_unit_test(test_relevance_given_anchor),
-      cmocka_unit_test(test_relevance_alpha_bounds), cmocka_unit_test(test_relevance_cap),
+      cmocka_unit_test(test_normal_quantile),
+      cmocka_unit_test(test_chi_square_z),
+      cmocka_unit_test(test_relevance_stream),
+      cmocka_unit_test(test_relevance_given_anchor),
+      cmocka_unit_test(test_relevance_alpha_bounds),
+      cmocka_unit_test(test_relevance_cap),
       cmocka_unit_test(test_relevance_zero_seconds),
+      cmocka_unit_test(test_withheld_actions),
+      cmocka_unit_test(test_withheld_needs_the_action_absent),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }
