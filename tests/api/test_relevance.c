@@ -370,6 +370,130 @@ static void test_wider_span_wins_where_it_matters(void** state) {
   for (int s = 0; s < 4; ++s) assert_true(share[s] >= 0.95);
 }
 
+/* ------------------------------------------------------------------ */
+/* Withheld actions: holding fire where the line is blocked.           */
+/* ------------------------------------------------------------------ */
+
+/* Channels: rotation {-1, 0, 1} and fire {0, 1} (actions); target {0 none,
+ * 1 ahead} and blocked {0, 1} (a friend in the line of fire), both nominal
+ * in the event role.  Episodes: nothing 0.5-1.5 s, then a target ahead for
+ * 1-2 s; in half of them a friend blocks the line for the first 0.5-1 s.
+ * The expert (0.1-0.2 s after each change) fires at a target ahead when
+ * the line is clear, holds fire while it is blocked, and turns clockwise
+ * while nothing is in view.  Holding fire is the rest label, which never
+ * becomes an item, so only the withheld-action rule (DESIGN.md "Withheld
+ * actions") keeps the items "target ahead -> fire" from matching where
+ * the line is blocked. */
+enum { B_ROT = 0, B_FIRE = 1, B_TARGET = 2, B_BLOCKED = 3, B_CHANNELS = 4 };
+
+static coil_t* create_blocked(double relevance_alpha) {
+  static const double two[] = {0, 1};
+  coil_channel_def ch[B_CHANNELS];
+  coil_config c;
+  coil_t* h = NULL;
+  assert_ok(NULL, coil_config_init(&c, sizeof c));
+  c.relevance_alpha = relevance_alpha;
+  ch[B_ROT] = channel_def(COIL_KIND_ACTION, "rotation", kMoves, 3, 0.0);
+  ch[B_FIRE] = channel_def(COIL_KIND_ACTION, "fire", kFiring, 2, 0.0);
+  ch[B_TARGET] = nominal(COIL_KIND_PERCEPTION, "target", two, 2, COIL_ROLE_EVENT);
+  ch[B_BLOCKED] = nominal(COIL_KIND_PERCEPTION, "blocked", two, 2, COIL_ROLE_EVENT);
+  assert_ok(NULL, coil_create(&c, ch, B_CHANNELS, &h));
+  return h;
+}
+
+static void demonstrate_blocked(coil_t* h, uint64_t seed, double seconds) {
+  uint64_t rng = seed, next = uniform(&rng, 5, 15), clears = 0, acts_from = 0;
+  uint32_t target = 0, blocked = 0;
+  for (uint64_t k = 0; k < (uint64_t)(seconds * 10.0); ++k) {
+    if (k >= next) { /* the episode's next phase */
+      if (target == 0) {
+        target = 1;
+        next = k + uniform(&rng, 10, 20);
+        blocked = uniform(&rng, 0, 1) != 0;
+        clears = k + uniform(&rng, 5, 10);
+      } else {
+        target = blocked = 0;
+        next = k + uniform(&rng, 5, 15);
+      }
+      acts_from = k + uniform(&rng, 1, 2);
+    } else if (blocked && k >= clears) {
+      blocked = 0;
+      acts_from = k + uniform(&rng, 1, 2);
+    }
+    double rot = 0.0, fire = 0.0;
+    if (k >= acts_from) {
+      rot = target == 0 ? 1.0 : 0.0;
+      fire = target == 1 && !blocked ? 1.0 : 0.0;
+    }
+    assert_ok(h, coil_channel_push(h, B_ROT, rot));
+    assert_ok(h, coil_channel_push(h, B_FIRE, fire));
+    assert_ok(h, coil_channel_push(h, B_TARGET, (double)target));
+    assert_ok(h, coil_channel_push(h, B_BLOCKED, (double)blocked));
+    assert_ok(h, coil_step(h, (double)k / 10.0, NULL));
+  }
+}
+
+/* Fire, as coil_query and a shared model's actor decide at (target,
+ * blocked): 1 fires, 0 not; -1 when the two disagree. */
+static int fires_at(const coil_t* h, coil_actor* actor, double target, double blocked) {
+  const double p[2] = {target, blocked};
+  double a[2], b[2];
+  coil_decision d = query(h, p, 2, a);
+  coil_decision e = decision_into(b, 2);
+  assert_ok(NULL, coil_actor_query(actor, p, 2, &e));
+  (void)d;
+  return a[1] != b[1] || a[0] != b[0] ? -1 : a[1] == 1.0;
+}
+
+static void test_holds_fire_where_the_line_is_blocked(void** state) {
+  (void)state;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    coil_t* h = create_blocked(0.1); /* the default */
+    coil_t* paper = create_blocked(1.0);
+    demonstrate_blocked(h, seed, 120.0);
+    demonstrate_blocked(paper, seed, 120.0);
+    assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
+    assert_ok(paper, coil_mode_set(paper, COIL_MODE_ACT));
+    /* A saved and loaded copy decides the same (the section WHLD). */
+    uint64_t size = 0;
+    assert_int_equal(coil_save(h, NULL, 0, &size), COIL_ERR_BUFFER_TOO_SMALL);
+    void* bytes = malloc((size_t)size);
+    assert_non_null(bytes);
+    assert_ok(h, coil_save(h, bytes, size, &size));
+    coil_t* loaded = NULL;
+    assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
+    free(bytes);
+    coil_model *model = NULL, *loaded_model = NULL, *paper_model = NULL;
+    coil_actor *actor = NULL, *loaded_actor = NULL, *paper_actor = NULL;
+    assert_ok(h, coil_model_create(h, &model));
+    assert_ok(loaded, coil_model_create(loaded, &loaded_model));
+    assert_ok(paper, coil_model_create(paper, &paper_model));
+    assert_ok(NULL, coil_actor_create(model, NULL, &actor));
+    assert_ok(NULL, coil_actor_create(loaded_model, NULL, &loaded_actor));
+    assert_ok(NULL, coil_actor_create(paper_model, NULL, &paper_actor));
+    const int clear = fires_at(h, actor, 1, 0), blocked = fires_at(h, actor, 1, 1);
+    const int paper_blocked = fires_at(paper, paper_actor, 1, 1);
+    printf("seed %d: fires with the line clear %d, blocked %d; relevance_alpha = 1: blocked %d\n",
+           (int)seed, clear, blocked, paper_blocked);
+    assert_int_equal(clear, 1);
+    assert_int_equal(blocked, 0);
+    assert_int_equal(fires_at(loaded, loaded_actor, 1, 0), 1);
+    assert_int_equal(fires_at(loaded, loaded_actor, 1, 1), 0);
+    /* Without the rule (relevance_alpha = 1, the paper's behaviour) the
+     * items "target ahead -> fire" match there and fire. */
+    assert_int_equal(paper_blocked, 1);
+    assert_ok(NULL, coil_actor_destroy(actor));
+    assert_ok(NULL, coil_actor_destroy(loaded_actor));
+    assert_ok(NULL, coil_actor_destroy(paper_actor));
+    assert_ok(NULL, coil_model_destroy(model));
+    assert_ok(NULL, coil_model_destroy(loaded_model));
+    assert_ok(NULL, coil_model_destroy(paper_model));
+    assert_ok(h, coil_destroy(h));
+    assert_ok(loaded, coil_destroy(loaded));
+    assert_ok(paper, coil_destroy(paper));
+  }
+}
+
 /* An argument runs only the tests whose names match it (a CMocka pattern,
  * "*" and "?" allowed), e.g. "*_16". */
 int main(int argc, char** argv) {
@@ -378,6 +502,7 @@ int main(int argc, char** argv) {
       cmocka_unit_test(test_one_relevant_of_seven_segment_distractors),
       cmocka_unit_test(test_relevant_spans_first_under_a_tight_cap),
       cmocka_unit_test(test_wider_span_wins_where_it_matters),
+      cmocka_unit_test(test_holds_fire_where_the_line_is_blocked),
   };
   if (argc > 1) cmocka_set_test_filter(argv[1]);
   return cmocka_run_group_tests(tests, NULL, NULL);
