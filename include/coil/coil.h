@@ -302,8 +302,11 @@ typedef struct coil_config {
    * candidate; finite, >= 0, 0 = none dropped (the paper) [0.25]. */
   double min_a_subevent_seconds;
   /* Family-wise error rate at which a perception channel is taken to be
-   * one the expert's actions depend on (DESIGN.md "Relevance"); 0..1,
-   * 1 = every channel (the paper) [0.1]. */
+   * one the expert's actions depend on (DESIGN.md "Relevance"), and an
+   * action to be withheld where the demonstration shows the expert never
+   * doing it (an item proposing it does not decide there: DESIGN.md
+   * "Withheld actions"); 0..1, 1 = every channel and nothing withheld (the
+   * paper) [0.1]. */
   double relevance_alpha;
   /* Seeds the random no-match action; any value [0x5EED]. */
   uint64_t seed;
