@@ -83,7 +83,7 @@ std::string explain_state(const Model& model, const std::string& text) {
   }
   out += "why: " + conflict_rule_sentence(sections.config.conflict_rule) + ".\n";
   out += std::string("     Motivation items are consulted first; Expectation items ") +
-         (sections.config.expectation_fallback ? "only when no Motivation item matches"
+         (sections.config.expectation_fallback ? "when no Motivation item matches, or when one whose P-span strictly contains the winner's refines it"
                                                : "never (expectation_fallback=0)") +
          ".\n";
 
@@ -95,8 +95,11 @@ std::string explain_state(const Model& model, const std::string& text) {
     }
     out += fmt::format(
         "{} items whose P-category holds the state, best first{}:\n", kind_word(kind),
-        match.deciding_kind == kind             ? ""
+        match.deciding_kind == kind && match.refined
+            ? " (consulted: one whose P-span strictly contains the Motivation winner's refines it)"
+        : match.deciding_kind == kind           ? ""
         : kind == 1 && match.deciding_kind == 0 ? " (not consulted: a Motivation item matched)"
+        : kind == 0 && match.refined            ? " (the first is refined by an Expectation item)"
                                                 : " (not consulted: expectation_fallback=0)");
     std::vector<std::vector<std::string>> cells = {
         {"rank", "item", "P-span", "distance", "r_p", "I", "support", "votes", "proposes", ""}};
@@ -106,12 +109,12 @@ std::string explain_state(const Model& model, const std::string& text) {
       std::vector<double> proposed;
       for (std::size_t k = 0; k < m.action.size(); ++k)
         proposed.push_back(model.action(k).labels[m.action[k]]);
-      cells.push_back({std::to_string(r + 1), std::to_string(it.id),
-                       span_text(model, items[m.stored].p_span), fmt::format("{:.3f}", m.distance),
-                       fmt::format("{:.3f}", it.radius_p),
-                       fmt::format("{:.3f}", it.mutual_information), std::to_string(it.support),
-                       std::to_string(m.votes), actions_text(model, proposed),
-                       match.deciding_kind == kind && r == 0 ? "<- decided" : ""});
+      cells.push_back(
+          {std::to_string(r + 1), std::to_string(it.id), span_text(model, items[m.stored].p_span),
+           fmt::format("{:.3f}", m.distance), fmt::format("{:.3f}", it.radius_p),
+           fmt::format("{:.3f}", it.mutual_information), std::to_string(it.support),
+           std::to_string(m.votes), actions_text(model, proposed),
+           match.deciding_kind == kind && r == match.deciding_rank ? "<- decided" : ""});
     }
     out += text_table(cells);
   }
@@ -121,10 +124,17 @@ std::string explain_state(const Model& model, const std::string& text) {
       ids += (ids.empty() ? "" : ", ") + std::to_string(sections.items[i].id);
     out += "left out (their P-span holds a channel not found relevant): items " + ids + "\n";
   }
+  if (!match.withheld.empty()) {
+    std::string ids;
+    for (std::size_t i : match.withheld)
+      ids += (ids.empty() ? "" : ", ") + std::to_string(sections.items[i].id);
+    out += "left out (the expert withholds their action in this state): items " + ids + "\n";
+  }
   // The reconstruction must agree with the library's own choice.
-  const std::uint32_t ours = match.deciding_kind >= 0
-                                 ? sections.items[match.ranked[match.deciding_kind][0].stored].id
-                                 : static_cast<std::uint32_t>(COIL_NO_ITEM);
+  const std::uint32_t ours =
+      match.deciding_kind >= 0
+          ? sections.items[match.ranked[match.deciding_kind][match.deciding_rank].stored].id
+          : static_cast<std::uint32_t>(COIL_NO_ITEM);
   if (ours != d.item_id) {
     out += fmt::format(
         "note: this explanation ranks item {} first, but the library decided with item {}; the "

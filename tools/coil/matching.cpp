@@ -123,6 +123,47 @@ Matching match_state(const ModelSections& m, const std::vector<double>& state) {
     }
     ++k;
   }
+  // The state's label index per perception channel, and where each
+  // (action channel, perception channel) pair's withheld cells start
+  // (src/relevance/relevance.cpp's layout: pair by pair, a's labels times
+  // c's).
+  std::vector<std::uint32_t> labels;
+  std::vector<std::size_t> label_count_p, label_count_a;
+  for (const SchemaChannel& ch : m.channels) {
+    if (ch.kind == COIL_KIND_ACTION) {
+      label_count_a.push_back(ch.labels.size());
+      continue;
+    }
+    std::uint32_t label = 0;
+    while (label < ch.labels.size() && ch.labels[label] != state[labels.size()]) ++label;
+    labels.push_back(label);
+    label_count_p.push_back(ch.labels.size());
+  }
+  std::vector<std::size_t> pair_offset;
+  std::size_t cells = 0;
+  for (std::size_t la : label_count_a)
+    for (std::size_t lc : label_count_p) {
+      pair_offset.push_back(cells);
+      cells += la * lc;
+    }
+  const bool has_withheld = m.withheld.size() == cells * (1 + std::size_t(m.strata));
+  auto withheld = [&](const std::vector<std::uint32_t>& action) {
+    if (!has_withheld) return false;
+    const std::int32_t s = m.anchor >= 0 ? std::int32_t(labels[std::size_t(m.anchor)]) : -1;
+    for (std::size_t a = 0; a < action.size(); ++a) {
+      if (action[a] == a_slots[a].rest) continue;
+      for (std::size_t c = 0; c < labels.size(); ++c) {
+        if (!((m.relevant >> c) & 1) || labels[c] >= label_count_p[c]) continue;
+        const std::size_t cell =
+            pair_offset[a * labels.size() + c] + action[a] * label_count_p[c] + labels[c];
+        if (m.withheld[cell]) return true;
+        if (s >= 0 && std::int32_t(c) != m.anchor && std::uint32_t(s) < m.strata &&
+            m.withheld[cells + cell * m.strata + std::size_t(s)])
+          return true;
+      }
+    }
+    return false;
+  };
   Matching out;
   for (std::size_t i = 0; i < m.items.size(); ++i) {
     const StoredItem& it = m.items[i];
@@ -137,6 +178,10 @@ Matching match_state(const ModelSections& m, const std::vector<double>& state) {
     mi.distance = d;
     for (std::size_t c = 0; c < a_slots.size(); ++c)
       mi.action.push_back((it.a_span >> c) & 1 ? nearest_label(a_slots[c], it.a) : a_slots[c].rest);
+    if (withheld(mi.action)) {
+      out.withheld.push_back(i);
+      continue;
+    }
     out.ranked[it.motivation ? 0 : 1].push_back(std::move(mi));
   }
   const int rule = m.config.conflict_rule;
@@ -160,6 +205,17 @@ Matching match_state(const ModelSections& m, const std::vector<double>& state) {
   }
   if (!out.ranked[0].empty()) {
     out.deciding_kind = 0;
+    // The best Expectation item whose P-span strictly contains the
+    // winner's refines it (src/behaviour/select.cpp).
+    const std::uint64_t w = m.items[out.ranked[0][0].stored].p_span;
+    for (std::size_t r = 0; m.config.expectation_fallback && r < out.ranked[1].size(); ++r) {
+      const std::uint64_t span = m.items[out.ranked[1][r].stored].p_span;
+      if ((span & w) != w || span == w) continue;
+      out.deciding_kind = 1;
+      out.deciding_rank = r;
+      out.refined = true;
+      break;
+    }
   } else if (!out.ranked[1].empty() && m.config.expectation_fallback) {
     out.deciding_kind = 1;
   }

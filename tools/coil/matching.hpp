@@ -26,9 +26,17 @@ struct Matching {
   std::vector<MatchedItem> ranked[2];
   // Items left out because their P-span holds a channel not found relevant.
   std::vector<std::size_t> irrelevant;
+  // Matching items left out because the expert withholds their action in
+  // this state (docs/DESIGN.md "Withheld actions").
+  std::vector<std::size_t> withheld;
   // The kind that decided (0 or 1), or -1 when nothing matched (or the
-  // Expectation items matched but the fallback is off).
+  // Expectation items matched but the fallback is off), and the rank of
+  // the item that decided in ranked[deciding_kind].
   int deciding_kind = -1;
+  std::size_t deciding_rank = 0;
+  // An Expectation item whose P-span strictly contains the Motivation
+  // winner's refined it (docs/DESIGN.md step 6): it decided.
+  bool refined = false;
 };
 
 // `state`: one label value per perception channel, declaration order.

@@ -200,6 +200,25 @@ ModelSections read_model_sections(const std::vector<unsigned char>& bytes,
   m.relevant = tail.u64();
   if (!schema.ok() || !conf.ok() || !ltm.ok() || !tail.ok() || relv.size < 20)
     unreadable(what, "a section is shorter than its layout");
+  // RELV starts u64 cells, u32 na, np, la_max, strata, and ends i32 anchor,
+  // f64 score[np], f64 marginal[np], f64 credit, then the 20 bytes above.
+  Cursor relv_head(relv.data, relv.size);
+  relv_head.u64();
+  relv_head.u32();
+  const std::uint32_t np = relv_head.u32();
+  relv_head.u32();
+  m.strata = relv_head.u32();
+  const std::size_t anchor_at = 20 + 8 + 16 * std::size_t(np) + 4;
+  Cursor anchor(relv.data + (relv.size >= anchor_at ? relv.size - anchor_at : 0),
+                relv.size >= anchor_at ? 4 : 0);
+  m.anchor = anchor.i32();
+  if (!relv_head.ok() || !anchor.ok()) unreadable(what, "section RELV is shorter than its layout");
+  if (found.find("WHLD") != found.end()) {
+    Cursor whld(found["WHLD"].data, found["WHLD"].size);
+    const std::uint64_t n = whld.u64();
+    if (!whld.ok() || n != whld.left()) unreadable(what, "section WHLD is not its layout");
+    for (std::uint64_t i = 0; i < n; ++i) m.withheld.push_back(whld.u8());
+  }
   return m;
 }
 

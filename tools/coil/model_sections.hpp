@@ -40,6 +40,13 @@ struct ModelSections {
   coil_config config{};           // CONF, with the callbacks and allocator NULL
   std::vector<StoredItem> items;  // LTM's age order, coil_item_get's
   std::uint64_t relevant = 0;     // perception-side mask: channels act mode uses
+  // WHLD (optional; docs/DESIGN.md "Withheld actions"): one byte per
+  // relevance cell, the marginal cells (action channel a, perception
+  // channel c, a's label x, c's label y) pair by pair, then the anchored
+  // ones (cell x strata + the anchor's label); empty if the file has none.
+  std::vector<std::uint8_t> withheld;
+  std::uint32_t strata = 0;  // RELV's
+  std::int32_t anchor = -1;  // RELV's: the anchor's perception index, or -1
 };
 
 // Reads the sections of a model's bytes; `what` names it in messages.

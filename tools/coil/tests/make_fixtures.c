@@ -6,6 +6,9 @@
  *   one.coil / one.demo    rotation, motion; bearing                (1 perception channel)
  *   two.coil / two.demo    rotation, motion; bearing, affiliation   (2, affiliation named)
  *   empty.coil             the two-channel schema, nothing learned
+ *   blocked.coil           rotation, fire; target, blocked: the expert fires
+ *                          at a target ahead unless a friend blocks the
+ *                          line (docs/DESIGN.md "Withheld actions")
  */
 #include <coil/coil.h>
 #include <stdio.h>
@@ -104,11 +107,61 @@ static int make(const char* dir, const char* name, int with_affiliation, int tic
   return e.status == COIL_OK ? 0 : 1;
 }
 
+/* Episodes of 120 s at 10 Hz: nothing in view for 0.5-1.5 s (the expert
+ * turns clockwise), then a target ahead for 1-2 s, blocked for its first
+ * 0.5-1 s in half of them; the expert reacts 0.1-0.2 s after each change,
+ * fires while the line is clear and holds fire while it is blocked. */
+static int make_blocked(const char* dir) {
+  static const double two[] = {0, 1}, fire[] = {0, 1};
+  static const char* const names[] = {"rotation", "fire", "target", "blocked"};
+  coil_channel_def ch[4];
+  for (unsigned i = 0; i < 4; i++) {
+    coil_channel_def_init(&ch[i], sizeof ch[i]);
+    ch[i].kind = i < 2 ? COIL_KIND_ACTION : COIL_KIND_PERCEPTION;
+    ch[i].name = names[i];
+    ch[i].labels = i == 0 ? kMoves : i == 1 ? fire : two;
+    ch[i].label_count = i == 0 ? 3 : 2;
+    if (i >= 2) ch[i].scale = COIL_SCALE_NOMINAL;
+  }
+  expert e = {0};
+  e.random = 7;
+  if (coil_create(NULL, ch, 4, &e.coil) != COIL_OK) {
+    fprintf(stderr, "make_fixtures: %s\n", coil_error_get(NULL));
+    return 1;
+  }
+  int target = 0, blocked = 0, next = between(&e, 5, 15), clears = 0, acts_from = 0;
+  for (int k = 0; k < 1200 && e.status == COIL_OK; k++) {
+    if (k >= next) {
+      target = !target;
+      next = k + (target ? between(&e, 10, 20) : between(&e, 5, 15));
+      blocked = target && between(&e, 0, 1);
+      clears = k + between(&e, 5, 10);
+      acts_from = k + between(&e, 1, 2);
+    } else if (blocked && k >= clears) {
+      blocked = 0;
+      acts_from = k + between(&e, 1, 2);
+    }
+    const int acting = k >= acts_from;
+    const double v[4] = {acting && !target ? 1.0 : 0.0, acting && target && !blocked ? 1.0 : 0.0,
+                         target, blocked};
+    for (unsigned c = 0; c < 4 && e.status == COIL_OK; c++)
+      e.status = coil_channel_push(e.coil, c, v[c]);
+    if (e.status == COIL_OK) e.status = coil_step(e.coil, k / 10.0, NULL);
+  }
+  char path[4096];
+  snprintf(path, sizeof path, "%s/blocked.coil", dir);
+  if (e.status == COIL_OK) e.status = coil_mode_set(e.coil, COIL_MODE_ACT);
+  if (e.status == COIL_OK) e.status = coil_save_file(e.coil, path);
+  if (e.status != COIL_OK) fprintf(stderr, "make_fixtures: blocked: %s\n", coil_error_get(e.coil));
+  coil_destroy(e.coil);
+  return e.status == COIL_OK ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     fprintf(stderr, "usage: make_fixtures DIR\n");
     return 2;
   }
   return make(argv[1], "one", 0, 600) || make(argv[1], "two", 1, 1200) ||
-         make(argv[1], "empty", 1, 0);
+         make(argv[1], "empty", 1, 0) || make_blocked(argv[1]);
 }

@@ -93,6 +93,21 @@ for b in -1 0 1 100; do
   done
 done
 lacks explain-all.txt "note: this explanation ranks" "explain agrees with the library in all 16 states"
+# Withheld actions: with the line blocked, the firing items are left out
+# and said to be; the reconstruction still agrees in every state.
+expect 0 "explain blocked.coil target=1,blocked=1" "$coil" explain blocked.coil target=1,blocked=1
+has out.txt "decision: rotation=0 fire=0" "explain: a blocked target is not fired at"
+has out.txt "left out (the expert withholds their action in this state): items" \
+  "explain lists the items whose action is withheld"
+for t in 0 1; do
+  for k in 0 1; do
+    "$coil" explain blocked.coil "target=$t,blocked=$k" >>explain-blocked.txt 2>&1 ||
+      fail "explain target=$t,blocked=$k"
+  done
+done
+lacks explain-blocked.txt "note: this explanation ranks" "explain agrees with the library in all 4 blocked states"
+expect 0 "explain blocked.coil target=1,blocked=0" "$coil" explain blocked.coil target=1,blocked=0
+has out.txt "fire=1 (matched" "explain: a clear target is fired at"
 expect 0 "explain by label name" "$coil" explain two.coil bearing=0,affiliation=enemy
 cp out.txt by-name.txt
 expect 0 "explain by label value" "$coil" explain two.coil affiliation=2,bearing=0
