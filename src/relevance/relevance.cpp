@@ -333,8 +333,12 @@ void Relevance::update_withheld() {
   if (admit_all_) return;
   const SideSpace& as = channels_->actions();
   const SideSpace& ps = channels_->perceptions();
+  // Decisions consult only usable channels, which are collected ones: the
+  // others' cells stay 0, and the pass costs at most max_relevant
+  // channels' tables whatever the channel count.
   for (std::uint32_t a = 0; a < na_; ++a)
     for (std::uint32_t c = 0; c < np_; ++c) {
+      if (((collected_ >> c) & 1) == 0) continue;
       const std::uint32_t la = as.slots[a].label_count, lc = ps.slots[c].label_count;
       const std::uint32_t pair = a * np_ + c;
       const std::size_t offset = pair_offset_[pair];
