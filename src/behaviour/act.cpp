@@ -159,6 +159,13 @@ void act_step(const ActModel& m, const ActState& s, const Label* perception, con
   s.has_decision = true;
 }
 
+void refresh_expectation(const ActModel& m, const ActState& s, const ActWork& work) {
+  if (!s.has_decision) return;
+  const Prediction next = predict(m, s.state, s.actions, nullptr, work);
+  s.expected_item_id = next.best >= 0 ? m.ltm->at(static_cast<std::uint32_t>(next.best)).id
+                                      : static_cast<std::uint32_t>(COIL_NO_ITEM);
+}
+
 namespace {
 
 // The tree's leaf into a decision whose struct_size covers the fields.

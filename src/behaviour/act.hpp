@@ -108,6 +108,11 @@ struct ExpectationCounts {
 void act_step(const ActModel& m, const ActState& s, const Label* perception, const ActWork& work,
               bool redecide = false, const ExpectationCounts* counts = nullptr);
 
+// The last decision's prediction made again from what LTM holds now: a
+// hand-back tick decides and then learns, and what it learns may forget or
+// merge the Expectation item the prediction named.
+void refresh_expectation(const ActModel& m, const ActState& s, const ActWork& work);
+
 // The last decision of `s` into the caller's decision (labels, not indices).
 void write_last_decision(const ActModel& m, const ActState& s, coil_decision* out);
 
