@@ -32,17 +32,16 @@ bool Model::carve(Arena& arena, const Engine& e) {
   const bool has_tree = e.tree().ready();
   if (has_tree) ok = tree_.copy_of(arena, e.tree()) && ok;
   WithheldTable withheld = e.relevance().withheld();
-  const std::size_t withheld_bytes = withheld.cells ? e.relevance().withheld_size() : 0;
-  const std::size_t pairs = withheld.cells ? e.relevance().pair_count() : 0;
+  const std::size_t pairs = std::size_t(na) * withheld.np;
   if (withheld.cells) {
-    withheld_ = arena.alloc_array_uninit<std::uint8_t>(withheld_bytes);
-    pair_offset_ = arena.alloc_array_uninit<std::uint32_t>(pairs + 1);
+    withheld_ = arena.alloc_array_uninit<std::uint8_t>(withheld.size());
+    pair_offset_ = arena.alloc_array_uninit<std::uint32_t>(pairs + 1);  // never 0 long
   }
   if (arena.measuring_only()) return true;
   if (!ok || item_actions_ == nullptr) return false;
   if (withheld.cells) {
     if (withheld_ == nullptr || pair_offset_ == nullptr) return false;
-    std::memcpy(withheld_, withheld.cells, withheld_bytes);
+    std::memcpy(withheld_, withheld.cells, withheld.size());
     std::memcpy(pair_offset_, withheld.pair_offset, pairs * sizeof(std::uint32_t));
     withheld.cells = withheld_;
     withheld.pair_offset = pair_offset_;

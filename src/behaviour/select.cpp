@@ -96,15 +96,16 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   // action channel it moves is withheld at the label of a channel decisions
   // use, marginally or within the anchor's label.
   const WithheldTable& held_back = params.withheld;
-  const std::int32_t anchor_label = held_back.anchor >= 0 && perception != nullptr
-                                        ? std::int32_t(perception[held_back.anchor])
-                                        : -1;
+  const bool any_withheld = held_back.cells != nullptr && perception != nullptr;
+  const std::int32_t anchor_label =
+      any_withheld && held_back.anchor >= 0 ? std::int32_t(perception[held_back.anchor]) : -1;
+  const Span consulted = params.relevant & p_space.full_span();
   auto withheld = [&](std::uint32_t i) {
-    if (held_back.cells == nullptr || perception == nullptr) return false;
+    if (!any_withheld) return false;
     const Label* row = actions + std::size_t(i) * na;
     for (std::uint32_t a = 0; a < na; ++a) {
       if (row[a] == a_space.slots[a].rest_index) continue;
-      for (Span u = params.relevant & p_space.full_span(); u != 0; u &= u - 1) {
+      for (Span u = consulted; u != 0; u &= u - 1) {
         const std::uint32_t c = static_cast<std::uint32_t>(__builtin_ctzll(u));
         if (held_back.withholds(a, row[a], c, p_space.slots[c].label_count, perception[c],
                                 anchor_label))

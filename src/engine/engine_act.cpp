@@ -93,15 +93,14 @@ Engine::ActTick Engine::act_tick(double t, double previous_t, coil_decision* dec
     // observing does after a mode switch.
     if (!was_handed_back || what == ActTick::handback_restarted) ++stats_.handbacks;
     ++stats_.handback_ticks;
-    const std::uint64_t ltm_changes = stats_.items + stats_.items_merged + stats_.items_evicted;
     observe_tick(t);
     if (what != ActTick::handback_restarted) what = ActTick::handed_back;
-    // The decision was made before this tick was learned: if LTM changed,
-    // the item its prediction named may be gone, so predict again (found
-    // by fuzz_calls: "expects item 3, not an Expectation item in LTM").
-    if (stats_.items + stats_.items_merged + stats_.items_evicted != ltm_changes)
-      with_act_model(
-          [&](const ActModel& m, const ActWork& work) { refresh_expectation(m, s, work); });
+    // The decision was made before this tick was learned, which may have
+    // forgotten the item its prediction named: predict again from what
+    // LTM holds (the same prediction if nothing changed; found by
+    // fuzz_calls: "expects item 3, not an Expectation item in LTM").
+    with_act_model(
+        [&](const ActModel& m, const ActWork& work) { refresh_expectation(m, s, work); });
   }
   if (decision != nullptr)
     write_last_decision(act_model(nullptr), s, decision);  // reads the action space alone

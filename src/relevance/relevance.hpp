@@ -72,6 +72,9 @@ struct WithheldTable {
   std::uint32_t np = 0, strata = 0;
   std::int32_t anchor = -1;
 
+  // Bytes of `cells`: one per marginal and anchored cell.
+  std::size_t size() const { return marginal_cells * (1 + std::size_t(strata)); }
+
   // Label x of action channel a while perception channel c (of lc labels)
   // holds y, the anchor holding s (-1: no anchor): withheld marginally, or
   // within the anchor's label.
@@ -131,13 +134,8 @@ class Relevance {
   std::int32_t anchor() const { return anchor_; }
 
   // Withheld actions as of the last update() (or load): empty with
-  // relevance_alpha >= 1 (the paper's behaviour).  The bytes, one per
-  // marginal and anchored cell, for a model file and a shared model's copy.
+  // relevance_alpha >= 1 (the paper's behaviour).
   WithheldTable withheld() const;
-  std::uint8_t* withheld_bytes() { return withheld_; }
-  std::size_t withheld_size() const { return cells_ * (1 + std::size_t(strata_)); }
-  std::uint32_t pair_count() const { return na_ * np_; }
-  const std::uint32_t* pair_offsets() const { return pair_offset_; }
   // An action withheld where the expert does it at most this share of the
   // time it does it elsewhere, besides starting it less often than chance
   // (DESIGN.md "Withheld actions": 8 cost Task 2 half a point, 50 kept
@@ -168,6 +166,7 @@ class Relevance {
   void choose_anchor();
   // Recomputes withheld_ from the tables (update(), and a load).
   void update_withheld();
+  std::size_t withheld_size() const { return cells_ * (1 + std::size_t(strata_)); }
   // Marks in `out` (laid out as the tables) the labels of action channel a
   // withheld at each label of c, from one table or one stratum of it.
   void mark_withheld(std::uint32_t a, std::uint32_t pair, std::uint32_t la, std::uint32_t lc,

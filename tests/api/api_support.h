@@ -69,6 +69,19 @@ static inline coil_stats stats_of(const coil_t* h) {
   return st;
 }
 
+/* A new instance loaded from what `h` saves (coil_save into a buffer). */
+static inline coil_t* saved_and_loaded(const coil_t* h) {
+  uint64_t size = 0;
+  coil_t* loaded = NULL;
+  assert_int_equal(coil_save(h, NULL, 0, &size), COIL_ERR_BUFFER_TOO_SMALL);
+  void* bytes = malloc((size_t)size);
+  assert_non_null(bytes);
+  assert_ok(h, coil_save(h, bytes, size, &size));
+  assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
+  free(bytes);
+  return loaded;
+}
+
 /* An empty decision that takes up to `capacity` actions into `actions`. */
 static inline coil_decision decision_into(double* actions, uint32_t capacity) {
   coil_decision d;

@@ -455,14 +455,7 @@ static void test_holds_fire_where_the_line_is_blocked(void** state) {
     assert_ok(h, coil_mode_set(h, COIL_MODE_ACT));
     assert_ok(paper, coil_mode_set(paper, COIL_MODE_ACT));
     /* A saved and loaded copy decides the same (the section WHLD). */
-    uint64_t size = 0;
-    assert_int_equal(coil_save(h, NULL, 0, &size), COIL_ERR_BUFFER_TOO_SMALL);
-    void* bytes = malloc((size_t)size);
-    assert_non_null(bytes);
-    assert_ok(h, coil_save(h, bytes, size, &size));
-    coil_t* loaded = NULL;
-    assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
-    free(bytes);
+    coil_t* loaded = saved_and_loaded(h);
     coil_model *model = NULL, *loaded_model = NULL, *paper_model = NULL;
     coil_actor *actor = NULL, *loaded_actor = NULL, *paper_actor = NULL;
     assert_ok(h, coil_model_create(h, &model));

@@ -185,14 +185,7 @@ static void test_everywhere_the_same(void** state) {
     assert_ok(NULL, coil_actor_destroy(actor));
     assert_ok(NULL, coil_model_destroy(model));
     /* Saved and loaded: the tree is refitted on the same candidates. */
-    uint64_t size = 0;
-    assert_int_equal(coil_save(h, NULL, 0, &size), COIL_ERR_BUFFER_TOO_SMALL);
-    void* bytes = malloc((size_t)size);
-    assert_non_null(bytes);
-    assert_ok(h, coil_save(h, bytes, size, &size));
-    coil_t* loaded = NULL;
-    assert_ok(NULL, coil_load(bytes, size, NULL, &loaded));
-    free(bytes);
+    coil_t* loaded = saved_and_loaded(h);
     assert_repeats(loaded, 5.0, &q[3]); /* its last decision (the repeat above) too */
     coil_decision l[4];
     double la[4][2];
