@@ -153,7 +153,8 @@ enum {
   COIL_NO_MATCH_TREE = 3    /* the paper's SVII-A decision tree on the
                                M-E candidates in mid-term memory decides
                                (docs/DESIGN.md "The SVII-A tree"), outcome
-                               TREE; NO_MATCH while it has no candidate  */
+                               TREE; NO_MATCH while MTM holds fewer than
+                               mtm_min candidates; the default            */
 };
 
 /* What the mutual-information filter maximises (and the unit of
@@ -275,7 +276,7 @@ typedef struct coil_config {
    * 0: Motivation items only, the paper's behaviour.  0 or 1 [1]. */
   int32_t expectation_fallback;
   /* What act mode does when no item matches: COIL_NO_MATCH_*
-   * [COIL_NO_MATCH_NONE]. */
+   * [COIL_NO_MATCH_TREE]. */
   int32_t no_match_policy;
   /* What the MI filter maximises, and so the unit of mi_threshold:
    * COIL_MI_* [COIL_MI_NORMALISED_MIN]. */

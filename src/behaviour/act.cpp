@@ -34,10 +34,18 @@ Decided decide(const ActModel& m, const Label* perception, const Label* held, st
   switch (m.no_match_policy) {
     case COIL_NO_MATCH_TREE:
       // The SVII-A tree on the candidates decides (candidate_tree.hpp),
-      // as sure as its leaf's cases say.
+      // as sure as its leaf's cases say.  It does not do what the expert is
+      // seen withholding in this state, any more than an item may: such a
+      // channel stays at rest (DESIGN.md "Withheld actions").
       if (const CandidateTree* tree = m.tree();
           tree != nullptr && tree->decide(perception, sel->actions, &sel->tree_leaf)) {
         sel->confidence = CandidateTree::confidence(sel->tree_leaf);
+        const std::uint64_t held_back =
+            withheld_channels(m.select.withheld, as, ps, m.select.relevant & ps.full_span(),
+                              perception, sel->actions);
+        for (std::uint32_t k = 0; k < as.channel_count; ++k) {
+          if ((held_back >> k) & 1u) sel->actions[k] = static_cast<Label>(as.slots[k].rest_index);
+        }
         return Decided::tree;
       }
       return Decided::no_match;

@@ -106,7 +106,7 @@ double CandidateTree::fit_steps(double capacity, double perceptions, double acti
 }
 
 void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
-                        Span usable) {
+                        Span usable, std::uint32_t min_candidates) {
   cases_ = classes_ = nodes_ = children_ = 0;
   splits_dropped_ = duplicates_ = 0;
   work_ = 0;
@@ -119,6 +119,9 @@ void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpac
   std::uint32_t usable_count = 0;
   for (std::uint32_t p = 0; p < np_; ++p) usable_count += (usable >> p) & 1;
   Label vec[kMaxChannels];
+  std::uint32_t informative = 0;  // candidates over a usable channel
+  for (std::uint32_t i = 0; i < n; ++i) informative += (mtm.at(i).p_span & usable) != 0;
+  if (informative < min_candidates) return;
   for (std::uint32_t i = 0; i < n; ++i) {
     const CandidateRef c = mtm.at(i);
     if (i == 0 || mtm.batch_start(i)) ++batch;

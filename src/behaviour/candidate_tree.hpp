@@ -73,7 +73,11 @@ class CandidateTree {
   // Grows and prunes the tree on the candidates `mtm` holds, over the
   // perception channels in `usable` (side indices).  The engine calls it
   // when a decision first needs the tree after a change (Engine::tree()).
-  void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable);
+  // With fewer than `min_candidates` candidates over a usable channel the
+  // tree stays empty and decides nothing (the engine passes mtm_min, the
+  // evidence the MI filter waits for too).
+  void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable,
+           std::uint32_t min_candidates = 1);
 
   // The leaf a decision came from, and its evidence: the weight of its
   // cases (C4.5's: a case that does not know a split's channel shares its

@@ -81,6 +81,26 @@ struct Ranked {
 
 }  // namespace
 
+std::uint64_t withheld_channels(const WithheldTable& table, const SideSpace& a_space,
+                                const SideSpace& p_space, Span consulted, const Label* perception,
+                                const Label* action) {
+  if (table.cells == nullptr || perception == nullptr) return 0;
+  const std::int32_t anchor_label = table.anchor >= 0 ? std::int32_t(perception[table.anchor]) : -1;
+  std::uint64_t out = 0;
+  for (std::uint32_t a = 0; a < a_space.channel_count; ++a) {
+    if (action[a] == a_space.slots[a].rest_index) continue;
+    for (Span u = consulted; u != 0; u &= u - 1) {
+      const std::uint32_t c = static_cast<std::uint32_t>(__builtin_ctzll(u));
+      if (table.withholds(a, action[a], c, p_space.slots[c].label_count, perception[c],
+                          anchor_label)) {
+        out |= std::uint64_t(1) << a;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_space,
                    const double* state, const Label* perception, const SelectParams& params,
                    const Label* actions, std::uint64_t* matched, Selection* out) {
@@ -95,24 +115,11 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   // True when the expert withholds item i's action in this state: some
   // action channel it moves is withheld at the label of a channel decisions
   // use, marginally or within the anchor's label.
-  const WithheldTable& held_back = params.withheld;
-  const bool any_withheld = held_back.cells != nullptr && perception != nullptr;
-  const std::int32_t anchor_label =
-      any_withheld && held_back.anchor >= 0 ? std::int32_t(perception[held_back.anchor]) : -1;
+  const bool any_withheld = params.withheld.cells != nullptr && perception != nullptr;
   const Span consulted = params.relevant & p_space.full_span();
   auto withheld = [&](std::uint32_t i) {
-    if (!any_withheld) return false;
-    const Label* row = actions + std::size_t(i) * na;
-    for (std::uint32_t a = 0; a < na; ++a) {
-      if (row[a] == a_space.slots[a].rest_index) continue;
-      for (Span u = consulted; u != 0; u &= u - 1) {
-        const std::uint32_t c = static_cast<std::uint32_t>(__builtin_ctzll(u));
-        if (held_back.withholds(a, row[a], c, p_space.slots[c].label_count, perception[c],
-                                anchor_label))
-          return true;
-      }
-    }
-    return false;
+    return any_withheld && withheld_channels(params.withheld, a_space, p_space, consulted,
+                                             perception, actions + std::size_t(i) * na) != 0;
   };
   // Marks the items of one kind whose P-category holds the state (and,
   // when `within` is not 0, whose P-span strictly contains it) and whose

@@ -59,6 +59,15 @@ void item_action(const SideSpace& a_space, const Item& item, Label* out);
 // read-only model computes it once (src/actor/model.cpp).
 void item_actions(const Ltm& ltm, const SideSpace& a_space, Label* out);
 
+// The action channels whose label in `action` (one per action channel) the
+// expert withholds in the state `perception`, at the label of a channel in
+// `consulted`, marginally or within the anchor's label: a bit per action
+// channel (DESIGN.md "Withheld actions"); 0 when the table is empty or
+// `perception` is nullptr.
+std::uint64_t withheld_channels(const WithheldTable& table, const SideSpace& a_space,
+                                const SideSpace& p_space, Span consulted, const Label* perception,
+                                const Label* action);
+
 // Words of the bitset of matching items select_action takes for an LTM of
 // `items` items.
 inline std::size_t matched_words(std::uint32_t items) { return (std::size_t(items) + 63) / 64; }

@@ -68,7 +68,8 @@ class Engine {
   // state, like a cache (an instance belongs to one thread at a time).
   const CandidateTree& tree() const {
     if (tree_stale_ && tree_.ready()) {
-      tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable());
+      tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable(),
+                config_.mtm_min);
       tree_stale_ = false;
     }
     return tree_;

@@ -62,7 +62,7 @@ void default_config(coil_config* c) {
   c->max_subevents_per_event = 128;
   c->max_relevant_channels = 6;
   c->expectation_fallback = 1;
-  c->no_match_policy = COIL_NO_MATCH_NONE;
+  c->no_match_policy = COIL_NO_MATCH_TREE;
   c->mi_measure = COIL_MI_NORMALISED_MIN;
   c->conflict_rule = COIL_CONFLICT_NARROWEST;
   c->log_level = COIL_LOG_INFO;

@@ -130,8 +130,10 @@ static void test_handback_learns_online(void** state) {
       ++ticks_back;
       if (last != COIL_OUTCOME_HANDED_BACK) ++starts;
     } else {
-      /* Taken: a new decision over the threshold, or its repetition. */
-      assert_true(d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_REPEATED);
+      /* Taken: a new decision over the threshold (an item's or the tree's),
+       * or its repetition. */
+      assert_true(d.outcome == COIL_OUTCOME_MATCHED || d.outcome == COIL_OUTCOME_TREE ||
+                  d.outcome == COIL_OUTCOME_REPEATED);
       assert_true(d.confidence >= below);
       ++taken[third];
     }

@@ -123,17 +123,19 @@ static void assert_decision_well_formed(const coil_decision* d, const coil_chann
                                         uint32_t channels, uint32_t action_count) {
   assert_int_equal(d->action_count, action_count);
   assert_true(d->outcome == COIL_OUTCOME_MATCHED || d->outcome == COIL_OUTCOME_REPEATED ||
-              d->outcome == COIL_OUTCOME_NO_MATCH);
+              d->outcome == COIL_OUTCOME_TREE || d->outcome == COIL_OUTCOME_NO_MATCH);
   assert_true(isfinite(d->mutual_information));
   if (d->outcome == COIL_OUTCOME_MATCHED) {
     assert_true(d->item_id != COIL_NO_ITEM);
     assert_true(d->item_kind == COIL_ITEM_MOTIVATION || d->item_kind == COIL_ITEM_EXPECTATION);
     assert_true(d->mutual_information > 0.0);
   }
-  if (d->outcome == COIL_OUTCOME_NO_MATCH) {
+  if (d->outcome == COIL_OUTCOME_NO_MATCH || d->outcome == COIL_OUTCOME_TREE) {
     assert_int_equal(d->item_id, COIL_NO_ITEM);
     assert_int_equal(d->item_kind, COIL_ITEM_NONE);
   }
+  /* The tree (the default for a state no item matches) names its leaf. */
+  if (d->outcome == COIL_OUTCOME_TREE) assert_true(d->tree_leaf > 0);
   for (uint32_t c = 0, a = 0; c < channels; ++c) {
     int found = 0;
     if (ch[c].kind != COIL_KIND_ACTION) continue;
@@ -319,7 +321,7 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
   uint64_t rng = seed;
   double last = 0.0;
   const coil_stats before = stats_of(m->h);
-  uint32_t matched = 0, repeated = 0, no_match = 0;
+  uint32_t matched = 0, repeated = 0, no_match = 0, tree = 0;
   assert_ok(m->h, coil_mode_set(m->h, COIL_MODE_ACT));
   for (uint32_t k = 0; k < ticks; ++k) {
     double a[1], qa[1], p[MC_MAX_PERCEPTIONS];
@@ -342,6 +344,7 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
     assert_true(d.outcome != COIL_OUTCOME_REPEATED);
     matched += d.outcome == COIL_OUTCOME_MATCHED;
     no_match += d.outcome == COIL_OUTCOME_NO_MATCH;
+    tree += d.outcome == COIL_OUTCOME_TREE;
     for (uint32_t c = 1; c < m->channels; ++c) p[c - 1] = m->ch[c].labels[m->value[c]];
     assert_ok(m->h, coil_query(m->h, p, m->perceptions, &q));
     assert_int_equal(q.outcome, d.outcome);
@@ -354,8 +357,8 @@ static void many_act(many* m, uint64_t seed, uint32_t ticks) {
     assert_true(after.decisions == before.decisions + ticks);
     assert_true(after.ticks == before.ticks + ticks);
   }
-  printf("    act mode, %u ticks: %u matched, %u no match, %u repeated\n", ticks, matched, no_match,
-         repeated);
+  printf("    act mode, %u ticks: %u matched, %u by the tree, %u no match, %u repeated\n", ticks,
+         matched, tree, no_match, repeated);
 }
 
 static void many_check_and_destroy(many* m, uint64_t observed, const char* title) {

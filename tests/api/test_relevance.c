@@ -448,7 +448,9 @@ static int fires_at(const coil_t* h, coil_actor* actor, double target, double bl
 static void test_holds_fire_where_the_line_is_blocked(void** state) {
   (void)state;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    coil_t* h = create_blocked(0.1); /* the default */
+    /* The default (states no item matches go to the SVII-A tree, which
+     * must not fire where the expert withholds firing either). */
+    coil_t* h = create_blocked(0.1);
     coil_t* paper = create_blocked(1.0);
     demonstrate_blocked(h, seed, 120.0);
     demonstrate_blocked(paper, seed, 120.0);

@@ -12,7 +12,8 @@
  *    loaded);
  *  - an actor of a shared model and a saved and loaded instance decide the
  *    same in every state (the tree is copied, and refitted after a load);
- *  - before any candidate the tree has nothing to say: NO_MATCH.
+ *  - before any candidate, and with fewer than mtm_min, the tree has
+ *    nothing to say: NO_MATCH.
  * Against an independent C4.5 (the arena's): arena_test_library_tree. */
 #include <math.h>
 #include <stdint.h>
@@ -125,6 +126,9 @@ static void test_everywhere_the_same(void** state) {
   coil_config c;
   assert_ok(NULL, coil_config_init(&c, (uint32_t)sizeof c));
   c.no_match_policy = COIL_NO_MATCH_TREE;
+  /* The tree waits for mtm_min candidates, as the MI filter does; fewer
+   * let it decide after the short demonstration below. */
+  c.mtm_min = 2;
   uint32_t by_tree = 0;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     coil_t* h = create_task1(&c, COIL_SCALE_NOMINAL);
@@ -213,6 +217,27 @@ static void test_nothing_to_say_yet(void** state) {
   assert_int_equal(d.outcome, COIL_OUTCOME_NO_MATCH);
   assert_true(a[0] == 0.0 && a[1] == 0.0);
   assert_ok(h, coil_destroy(h));
+  /* Nor with fewer than mtm_min candidates (a tree on a handful is noise,
+   * as MI on them would be): the hand-worked demonstration's n candidates
+   * decide where mtm_min is n, and nothing where it is n + 1. */
+  uint32_t n = 0;
+  coil_t* worked = hand_worked(COIL_NO_MATCH_TREE, 12);
+  assert_ok(worked, coil_experimental_candidate_count(worked, &n));
+  assert_ok(worked, coil_destroy(worked));
+  for (uint32_t extra = 0; extra <= 1; ++extra) {
+    coil_config m;
+    assert_ok(NULL, coil_config_init(&m, (uint32_t)sizeof m));
+    m.mtm_min = n + extra;
+    coil_t* g = create_task1(&m, COIL_SCALE_NOMINAL);
+    demo_turn_then_move(g, 12);
+    assert_ok(g, coil_mode_set(g, COIL_MODE_ACT));
+    uint32_t held = 0;
+    assert_ok(g, coil_experimental_candidate_count(g, &held));
+    assert_int_equal(held, n);
+    const coil_decision none_seen = query1(g, 100.0, a); /* a bearing no candidate had */
+    assert_int_equal(none_seen.outcome, extra ? COIL_OUTCOME_NO_MATCH : COIL_OUTCOME_TREE);
+    assert_ok(g, coil_destroy(g));
+  }
   /* The value past the last policy is refused, naming the field. */
   c.no_match_policy = COIL_NO_MATCH_TREE + 1;
   coil_t* bad = NULL;

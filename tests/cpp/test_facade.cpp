@@ -310,10 +310,12 @@ static void test_confidence_and_handback() {
 }
 
 // The SVII-A tree through the facade: after the demonstration's first 8 s
-// (candidates, no item yet) it decides every state, each from its leaf.
+// (a few candidates; mtm_min lowered to 2, since the tree waits for mtm_min
+// as the MI filter does) every state is decided, those no item matches
+// from the tree's leaf.
 static void test_tree_decisions() {
-  auto made =
-      coil::Engine::create(task1_channels(), coil::Config().no_match_policy(coil::NoMatch::kTree));
+  auto made = coil::Engine::create(task1_channels(),
+                                   coil::Config().no_match_policy(coil::NoMatch::kTree).mtm_min(2));
   CHECK(made.ok());
   if (!made.ok()) return;
   coil::Engine e = std::move(*made);
@@ -326,16 +328,20 @@ static void test_tree_decisions() {
     CHECK(e.step(t, nullptr).ok());
   }
   CHECK(e.set_mode(coil::Mode::kAct).ok());
+  int by_tree = 0;
   for (double bearing : {-1.0, 0.0, 1.0, 100.0}) {
     auto q = e.query({bearing});
     CHECK(q.ok());
     if (!q.ok()) continue;
     const coil::Decision& d = *q;
-    CHECK(d.outcome == coil::Outcome::kTree);
+    CHECK(d.outcome == coil::Outcome::kTree || d.outcome == coil::Outcome::kMatched);
+    if (d.outcome != coil::Outcome::kTree) continue;
+    ++by_tree;
     CHECK(d.tree_leaf >= 1 && d.tree_leaf_agreeing > 0.0 &&
           d.tree_leaf_agreeing <= d.tree_leaf_cases);
     CHECK(d.confidence > 0.0 && d.confidence < 1.0);
   }
+  CHECK(by_tree >= 1);
 }
 
 static void test_memory_estimate() {

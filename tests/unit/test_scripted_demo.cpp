@@ -71,9 +71,13 @@ struct Demo {
   }
 };
 
+// The demos are worked by hand on COIL's items alone, so a state no item
+// matches gets no decision (the §VII-A tree, the default, is tested in
+// test_candidate_tree.cpp and tests/api/test_tree.c).
 coil_config base_config() {
   coil_config c;
   assert_int_equal(coil_config_init(&c, sizeof c), COIL_OK);
+  c.no_match_policy = COIL_NO_MATCH_NONE;
   return c;
 }
 

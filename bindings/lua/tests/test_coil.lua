@@ -271,12 +271,14 @@ test("handing back under config.handback_below", function()
 end)
 
 test("a decision of the SVII-A tree names its leaf", function()
-  -- The first 8 s of the demonstration: candidates, no item yet.
+  -- The first 8 s of the demonstration: a few candidates (the tree waits
+  -- for mtm_min of them, lowered here), no item (none clears an
+  -- mi_threshold of 2).
   local l = coil.new({
     coil.action("rotation", { -1, 0, 1 }, { rest = 0 }),
     coil.action("motion", { -1, 0, 1 }, { rest = 0 }),
     coil.perception("bearing", { -1, 0, 1, 100 }, { role = coil.ROLE.EVENT, initial = 100 }),
-  }, { no_match_policy = coil.NO_MATCH.TREE })
+  }, { no_match_policy = coil.NO_MATCH.TREE, mtm_min = 2, mi_threshold = 2 })
   for line in io.lines(DEMO) do
     local t, r, m, b = line:match("^(%S+)%s+(%S+)%s+(%S+)%s+(%S+)%s*$")
     if t and not line:find("^#") and tonumber(t) <= 8 then

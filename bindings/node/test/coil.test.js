@@ -192,12 +192,14 @@ test('handing back under config handback_below', () => {
 });
 
 test('a decision of the SVII-A tree names its leaf', () => {
-  // The first 8 s of the demonstration: candidates, no item yet.
+  // The first 8 s of the demonstration: a few candidates (the tree waits
+  // for mtm_min of them, lowered here), no item (none clears an
+  // mi_threshold of 2).
   const l = new coil.Coil([
     coil.action('rotation', [-1, 0, 1], { rest: 0 }),
     coil.action('motion', [-1, 0, 1], { rest: 0 }),
     coil.perception('bearing', [-1, 0, 1, 100], { role: 'event', initial: 100 }),
-  ], { no_match_policy: 'tree' });
+  ], { no_match_policy: 'tree', mtm_min: 2, mi_threshold: 2 });
   for (const [t, r, m, b] of demo) {
     if (t > 8) break;
     l.push('rotation', r);

@@ -290,9 +290,12 @@ class Instance(unittest.TestCase):
         self.assertIn("handback_below", cm.exception.message)
 
     def test_tree_decisions_name_their_leaf(self):
-        # The first 8 s of the demonstration: candidates, no item yet, so the
-        # SVII-A tree decides every state, each from its leaf.
-        with coil.Coil(task1_channels(), coil.Config(no_match_policy="tree")) as tree:
+        # The first 8 s of the demonstration: a few candidates (the tree waits
+        # for mtm_min of them, lowered here) and no item (none can clear an
+        # mi_threshold of 2), so the SVII-A tree decides every state, each
+        # from its leaf.
+        config = coil.Config(no_match_policy="tree", mtm_min=2, mi_threshold=2.0)
+        with coil.Coil(task1_channels(), config) as tree:
             feed_demo(tree, until=8.0)
             tree.mode = coil.Mode.ACT
             leaves = set()

@@ -78,6 +78,7 @@ void check_against_arena(const ArenaConfig& cfg, const std::string& path,
       if (std::isnan(x)) x = -1e300;
     return v;
   };
+  uint32_t informative = 0;  // candidates over a usable channel (before the per-event merge)
   for (uint32_t i = 0; i < held; ++i) {
     coil_experimental_candidate c{};
     c.struct_size = sizeof c;
@@ -86,6 +87,7 @@ void check_against_arena(const ArenaConfig& cfg, const std::string& path,
     CHECK(coil_experimental_candidate_get(fresh.h, i, &c) == COIL_OK);
     if (i == 0 || c.batch_start) this_event.clear();
     if ((c.p_span & usable) == 0) continue;  // no case (candidate_tree.hpp)
+    ++informative;
     SymbolicCandidate s;
     for (uint32_t g : perception)
       s.perception.push_back((usable >> g) & 1 ? labels[g] : std::nan(""));
@@ -126,7 +128,9 @@ void check_against_arena(const ArenaConfig& cfg, const std::string& path,
       }
       CHECK(same);
     } else {
-      CHECK(d.outcome == COIL_OUTCOME_MATCHED || cands.empty());
+      // No tree: no candidate, or fewer than mtm_min (the tree waits for
+      // them, as the MI filter does).
+      CHECK(d.outcome == COIL_OUTCOME_MATCHED || informative < config.mtm_min);
     }
     // Odometer: the last channel fastest; done when the first wraps.
     bool done = true;
