@@ -9,7 +9,8 @@
     return 1;                                                 \
   }
 
-static const char* const kOutcome[] = {"none", "matched", "repeated", "no match", "random", "held"};
+static const char* const kOutcome[] = {"none",   "matched", "repeated",    "no match",
+                                       "random", "held",    "handed back", "tree"};
 static const double kMoves[] = {-1, 0, 1}, kBearings[] = {-1, 0, 1, 100};
 
 static coil_channel_def channel(int32_t kind, const char* name, const double* labels,

@@ -14,7 +14,8 @@ static int fail(const coil::Error& e) {
 }
 
 int main(int argc, char** argv) {
-  const char* kOutcome[] = {"none", "matched", "repeated", "no match", "random", "held"};
+  const char* kOutcome[] = {"none",   "matched", "repeated",    "no match",
+                            "random", "held",    "handed back", "tree"};
   auto engine = coil::Engine::create({
       coil::ActionChannel("rotation", {-1, 0, 1}).rest(0),
       coil::ActionChannel("motion", {-1, 0, 1}).rest(0),

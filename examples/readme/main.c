@@ -5,7 +5,8 @@
 enum { kTicks = 600 }; /* 60 s of ticks of 0.1 s */
 static const double kMoves[] = {-1, 0, 1}, kBearings[] = {-1, 0, 1, 100};
 static const char* const kNames[] = {"rotation", "motion", "bearing"};
-static const char* const kOutcome[] = {"none", "matched", "repeated", "no match", "random", "held"};
+static const char* const kOutcome[] = {"none",   "matched", "repeated",    "no match",
+                                       "random", "held",    "handed back", "tree"};
 
 typedef struct {
   coil_t* coil;
