@@ -75,17 +75,29 @@ std::string explain_state(const Model& model, const std::string& text) {
     out += fmt::format(" (matched: item {}, {}, I={:.3f})\n", d.item_id,
                        d.item_kind == COIL_ITEM_MOTIVATION ? "Motivation" : "Expectation",
                        d.mutual_information);
+  } else if (d.outcome == COIL_OUTCOME_TREE) {
+    out += fmt::format(
+        " (no item matched: the SVII-A tree on MTM's candidates decided, leaf {}: {:g} cases, "
+        "{:g} agreeing, confidence {:.2f}; no_match_policy=tree)\n",
+        d.tree_leaf, d.tree_leaf_cases, d.tree_leaf_agreeing, d.confidence);
   } else if (d.outcome == COIL_OUTCOME_RANDOM) {
     out += " (no item matched: a seeded random action, no_match_policy=random)\n";
+  } else if (sections.config.no_match_policy == COIL_NO_MATCH_TREE) {
+    out +=
+        " (no item matched, and the SVII-A tree has nothing to say yet: fewer than mtm_min "
+        "candidates; the rest labels, no_match_policy=tree)\n";
   } else {
     out += " (no item matched: the rest labels, no_match_policy=" +
-           std::string(d.outcome == COIL_OUTCOME_HELD ? "hold" : "none") + ")\n";
+           std::string(sections.config.no_match_policy == COIL_NO_MATCH_HOLD ? "hold" : "none") +
+           ")\n";
   }
   out += "why: " + conflict_rule_sentence(sections.config.conflict_rule) + ".\n";
-  out += std::string("     Motivation items are consulted first; Expectation items ") +
-         (sections.config.expectation_fallback ? "when no Motivation item matches, or when one whose P-span strictly contains the winner's refines it"
-                                               : "never (expectation_fallback=0)") +
-         ".\n";
+  out +=
+      std::string("     Motivation items are consulted first; Expectation items ") +
+      (sections.config.expectation_fallback ? "when no Motivation item matches, or when one whose "
+                                              "P-span strictly contains the winner's refines it"
+                                            : "never (expectation_fallback=0)") +
+      ".\n";
 
   for (int kind = 0; kind < 2; ++kind) {
     const auto& list = match.ranked[kind];
@@ -129,6 +141,10 @@ std::string explain_state(const Model& model, const std::string& text) {
     for (std::size_t i : match.withheld)
       ids += (ids.empty() ? "" : ", ") + std::to_string(sections.items[i].id);
     out += "left out (the expert withholds their action in this state): items " + ids + "\n";
+    if (d.outcome == COIL_OUTCOME_TREE)
+      out +=
+          "the tree's leaf is held to the same: a channel whose label the expert withholds "
+          "here stays at rest\n";
   }
   // The reconstruction must agree with the library's own choice.
   const std::uint32_t ours =

@@ -97,6 +97,8 @@ lacks explain-all.txt "note: this explanation ranks" "explain agrees with the li
 # and said to be; the reconstruction still agrees in every state.
 expect 0 "explain blocked.coil target=1,blocked=1" "$coil" explain blocked.coil target=1,blocked=1
 has out.txt "decision: rotation=0 fire=0" "explain: a blocked target is not fired at"
+has out.txt "the SVII-A tree on MTM's candidates decided, leaf" "explain: the tree decided there, and says so"
+has out.txt "the tree's leaf is held to the same" "explain: the tree's withheld labels stay at rest"
 has out.txt "left out (the expert withholds their action in this state): items" \
   "explain lists the items whose action is withheld"
 for t in 0 1; do
