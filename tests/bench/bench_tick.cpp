@@ -35,14 +35,15 @@
 
 namespace {
 
-// Which learner a benchmark runs: COIL as the defaults have it, with the
-// episodic memory, or with the SVII-A tree for the states no item matches.
+// Which learner a benchmark runs: COIL's items alone (no_match_policy
+// none, the paper's), the same with the episodic memory, or with the SVII-A
+// tree for the states no item matches (the defaults since session 12).
 enum class Learner { coil, episodic, tree };
 
 void apply(coil_config* cfg, Learner l) {
   if (l == Learner::episodic)
     coil_config_set_experimental(cfg, COIL_EXPERIMENTAL_RECURRENCE, COIL_RECURRENCE_EPISODIC);
-  if (l == Learner::tree) cfg->no_match_policy = COIL_NO_MATCH_TREE;
+  cfg->no_match_policy = l == Learner::tree ? COIL_NO_MATCH_TREE : COIL_NO_MATCH_NONE;
 }
 
 struct CountingAllocator {
@@ -386,8 +387,9 @@ BENCHMARK(BM_ClosingTick_Tree_Task1)->Iterations(2000);
 // Default memory per instance, Task 1 and the six-channel set.
 void BM_DefaultMemory(benchmark::State& state) {
   CountingAllocator counter;
-  coil_t* h = six_channel_instance(&counter);
-  coil_t* t1 = task1_instance(&counter);
+  // The defaults: the tree's storage included.
+  coil_t* h = six_channel_instance(&counter, false, Learner::tree);
+  coil_t* t1 = task1_instance(&counter, Learner::tree);
   coil_stats st{}, st1{};
   st.struct_size = st1.struct_size = sizeof st;
   for (auto _ : state) benchmark::DoNotOptimize(coil_stats_get(h, &st));
