@@ -68,12 +68,7 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   work_per_case_ = limits.work_per_case;
   const std::uint32_t table = pow2_at_least(2 * std::uint64_t(capacity));
   class_mask_ = table - 1;
-  case_labels_ = arena.alloc_array_uninit<std::uint8_t>(std::size_t(capacity) * perceptions);
-  case_class_ = arena.alloc_array_uninit<std::uint32_t>(capacity);
   class_actions_ = arena.alloc_array_uninit<Label>(std::size_t(capacity) * actions);
-  class_table_ = arena.alloc_array_uninit<std::uint32_t>(table);
-  case_table_ = arena.alloc_array_uninit<std::uint32_t>(table);
-  case_batch_ = arena.alloc_array_uninit<std::uint32_t>(table);
   node_channel_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
   node_first_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
   node_count_ = arena.alloc_array_uninit<std::uint16_t>(max_nodes_);
@@ -82,19 +77,38 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   node_agreeing_ = arena.alloc_array_uninit<double>(max_nodes_);
   child_label_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
   child_node_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
-  rows_ = arena.alloc_array_uninit<Row>(max_rows_);
-  hist_ = arena.alloc_array<double>(capacity);
-  touched_ = arena.alloc_array_uninit<std::uint32_t>(capacity);
-  order_ = arena.alloc_array_uninit<std::uint32_t>(max_rows_);
-  label_rows_ = arena.alloc_array<std::uint32_t>(256);
-  labels_touched_ = arena.alloc_array_uninit<std::uint8_t>(256);
-  splits_ = arena.alloc_array_uninit<Split>(perceptions);
-  const bool ok = case_labels_ && case_class_ && class_actions_ && class_table_ && case_table_ &&
-                  case_batch_ && node_channel_ && node_cases_ && node_agreeing_ && node_first_ &&
-                  node_count_ && node_class_ && child_label_ && child_node_ && rows_ && hist_ &&
-                  touched_ && order_ && label_rows_ && labels_touched_ && splits_;
+  const bool ok = class_actions_ && node_channel_ && node_cases_ && node_agreeing_ && node_first_ &&
+                  node_count_ && node_class_ && child_label_ && child_node_;
   cases_ = classes_ = nodes_ = children_ = 0;
   return arena.measuring_only() || ok;
+}
+
+bool CandidateTree::carve_growth(Arena& scratch) {
+  const std::size_t table = std::size_t(class_mask_) + 1;
+  case_labels_ = scratch.alloc_array_uninit<std::uint8_t>(std::size_t(capacity_) * np_);
+  case_class_ = scratch.alloc_array_uninit<std::uint32_t>(capacity_);
+  class_table_ = scratch.alloc_array_uninit<std::uint32_t>(table);
+  case_table_ = scratch.alloc_array_uninit<std::uint32_t>(table);
+  case_batch_ = scratch.alloc_array_uninit<std::uint32_t>(table);
+  rows_ = scratch.alloc_array_uninit<Row>(max_rows_);
+  hist_ = scratch.alloc_array<double>(capacity_);
+  touched_ = scratch.alloc_array_uninit<std::uint32_t>(capacity_);
+  order_ = scratch.alloc_array_uninit<std::uint32_t>(max_rows_);
+  label_rows_ = scratch.alloc_array<std::uint32_t>(256);
+  labels_touched_ = scratch.alloc_array_uninit<std::uint8_t>(256);
+  splits_ = scratch.alloc_array_uninit<Split>(np_);
+  return case_labels_ && case_class_ && class_table_ && case_table_ && case_batch_ && rows_ &&
+         hist_ && touched_ && order_ && label_rows_ && labels_touched_ && splits_;
+}
+
+std::size_t CandidateTree::fit_scratch_bytes(std::uint32_t capacity, std::uint32_t perceptions,
+                                             Limits limits) {
+  CandidateTree probe;
+  Arena none = Arena::measuring();
+  probe.init(none, capacity, perceptions, 0, limits);
+  Arena measure = Arena::measuring();
+  probe.carve_growth(measure);
+  return measure.used();
 }
 
 double CandidateTree::fit_steps(double capacity, double perceptions, double actions) {
@@ -106,13 +120,30 @@ double CandidateTree::fit_steps(double capacity, double perceptions, double acti
 }
 
 void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
-                        Span usable, std::uint32_t min_candidates) {
+                        Span usable, std::uint32_t min_candidates, Arena& scratch) {
   cases_ = classes_ = nodes_ = children_ = 0;
   splits_dropped_ = duplicates_ = 0;
   work_ = 0;
   used_ = 0;
   usable_ = usable;
   if (capacity_ == 0) return;
+  const Arena::Mark mark = scratch.mark();
+  if (carve_growth(scratch)) grow_from(mtm, actions, perceptions, min_candidates);
+  // What decide() reads is in the nodes; the cases go with the scratch.
+  scratch.release(mark);
+  case_labels_ = nullptr;
+  case_class_ = nullptr;
+  class_table_ = case_table_ = case_batch_ = nullptr;
+  rows_ = nullptr;
+  hist_ = nullptr;
+  touched_ = order_ = label_rows_ = nullptr;
+  labels_touched_ = nullptr;
+  splits_ = nullptr;
+}
+
+void CandidateTree::grow_from(const Mtm& mtm, const SideSpace& actions,
+                              const SideSpace& perceptions, std::uint32_t min_candidates) {
+  const Span usable = usable_;
   for (std::uint32_t i = 0; i <= class_mask_; ++i) class_table_[i] = case_batch_[i] = 0;
   std::uint32_t batch = 0;  // the current A-event's number (from 1)
   const std::uint32_t n = std::min(mtm.size(), capacity_);

@@ -60,8 +60,10 @@ class CandidateTree {
     std::uint32_t work_per_case;   // row visits per case and usable channel
   };
   static constexpr Limits kLimits{4, 8, 64};  // the documented ones
-  // Storage for a full MTM of `capacity` candidates over `perceptions`
-  // perception and `actions` action channels (measuring arenas only count).
+  // Storage for the fitted tree of a full MTM of `capacity` candidates
+  // over `perceptions` perception and `actions` action channels (measuring
+  // arenas only count); what growing it needs besides is carved by fit()
+  // from a scratch arena (fit_scratch_bytes()).
   bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions, std::uint32_t actions,
             Limits limits);
   bool init(Arena& arena, std::uint32_t capacity, std::uint32_t perceptions,
@@ -75,9 +77,14 @@ class CandidateTree {
   // when a decision first needs the tree after a change (Engine::tree()).
   // With fewer than `min_candidates` candidates over a usable channel the
   // tree stays empty and decides nothing (the engine passes mtm_min, the
-  // evidence the MI filter waits for too).
+  // evidence the MI filter waits for too).  The cases and the growing
+  // path's rows are carved from `scratch` and released before it returns
+  // (at least fit_scratch_bytes(); with less, the tree stays empty).
   void fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions, Span usable,
-           std::uint32_t min_candidates = 1);
+           std::uint32_t min_candidates, Arena& scratch);
+  // The scratch one fit takes, for the init() arguments.
+  static std::size_t fit_scratch_bytes(std::uint32_t capacity, std::uint32_t perceptions,
+                                       Limits limits = kLimits);
 
   // The leaf a decision came from, and its evidence: the weight of its
   // cases (C4.5's: a case that does not know a split's channel shares its
@@ -147,6 +154,13 @@ class CandidateTree {
   Split evaluate(std::uint32_t begin, std::uint32_t end, std::uint32_t channel, double n);
 
   std::uint32_t capacity_ = 0, np_ = 0, na_ = 0;
+  // The growing arrays, from the scratch arena for one fit (nullptr
+  // outside it); false when it is too small.
+  bool carve_growth(Arena& scratch);
+  // fit() once the growing arrays are carved.
+  void grow_from(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
+                 std::uint32_t min_candidates);
+
   std::uint32_t cases_ = 0, classes_ = 0, nodes_ = 0, children_ = 0;
   std::uint32_t max_nodes_ = 0, max_rows_ = 0, work_per_case_ = 64;
   std::uint64_t work_ = 0, max_work_ = 0;
@@ -154,8 +168,8 @@ class CandidateTree {
   Span usable_ = 0;
   Span used_ = 0;  // channels split on along the growing path
 
-  // The cases: labels (np_ per case, kUnknown outside the P-span) and
-  // class; the classes' action labels (na_ each).
+  // The cases (from scratch): labels (np_ per case, kUnknown outside the
+  // P-span) and class; the classes' action labels (na_ each, kept).
   std::uint8_t* case_labels_ = nullptr;
   std::uint32_t* case_class_ = nullptr;
   Label* class_actions_ = nullptr;
@@ -178,7 +192,7 @@ class CandidateTree {
   double* node_agreeing_ = nullptr;  // of it, its majority class's
   std::uint8_t* child_label_ = nullptr;
   std::uint32_t* child_node_ = nullptr;
-  // Growing: the row pool, and scratch.
+  // Growing (from scratch): the row pool, and working arrays.
   Row* rows_ = nullptr;
   double* hist_ = nullptr;                  // per class
   std::uint32_t* touched_ = nullptr;        // classes touched by a tally

@@ -21,7 +21,8 @@ std::uint32_t Engine::items_per_filter_run(const coil_config& c) {
 }
 
 std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, std::uint32_t p_dims,
-                                  std::uint32_t action_channels) {
+                                  std::uint32_t action_channels,
+                                  std::uint32_t perception_channels) {
   const std::size_t r = c.timeline_capacity, s = c.max_subevents_per_event;
   const std::size_t dims = a_dims > p_dims ? a_dims : p_dims;
   const std::size_t slack = 32 * kAlign;
@@ -44,9 +45,12 @@ std::size_t Engine::scratch_bytes(const coil_config& c, std::uint32_t a_dims, st
   std::size_t filter = mi_filter_scratch_bytes(c.mtm_capacity) + a_dims * sizeof(double) +
                        std::size_t(items_per_filter_run(c)) * sizeof(NewItem) + view.used() +
                        std::size_t(c.mtm_capacity) * sizeof(std::uint32_t);
-  // A decision (act mode, query, policy rows).
+  // A decision (act mode, query, policy rows), and within it the SVII-A
+  // tree's refit when it is the first to need the tree (Engine::tree()).
   std::size_t act = select_scratch_bytes(c.ltm_capacity, action_channels) +
                     4 * dims * sizeof(double) + 4 * std::size_t(kMaxChannels);
+  if (c.no_match_policy == COIL_NO_MATCH_TREE)
+    act += CandidateTree::fit_scratch_bytes(c.mtm_capacity, perception_channels) + 16 * kAlign;
   std::size_t most = close > filter ? close : filter;
   if (act > most) most = act;
   return most + slack;
@@ -100,7 +104,7 @@ std::size_t Engine::block_bytes(const Config& config, const coil_channel_def* de
     actions += action;
   }
   return round_up(sizeof(Engine)) + round_up(measure.used()) +
-         round_up(scratch_bytes(config, a_dims, p_dims, actions));
+         round_up(scratch_bytes(config, a_dims, p_dims, actions, count - actions));
 }
 
 Engine* Engine::build(void* block, std::size_t bytes, const Config& config,

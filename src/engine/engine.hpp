@@ -69,7 +69,7 @@ class Engine {
   const CandidateTree& tree() const {
     if (tree_stale_ && tree_.ready()) {
       tree_.fit(mtm_, channels_.actions(), channels_.perceptions(), relevance_.usable(),
-                config_.mtm_min);
+                config_.mtm_min, scratch_);
       tree_stale_ = false;
     }
     return tree_;
@@ -104,7 +104,8 @@ class Engine {
   bool carve(Arena& arena, const coil_channel_def* defs, std::uint32_t count);
   static std::uint32_t items_per_filter_run(const coil_config& config);
   static std::size_t scratch_bytes(const coil_config& config, std::uint32_t a_dims,
-                                   std::uint32_t p_dims, std::uint32_t action_channels);
+                                   std::uint32_t p_dims, std::uint32_t action_channels,
+                                   std::uint32_t perception_channels);
 
   // Learning (engine_learn.cpp).
   void observe_tick(double t);

@@ -1,6 +1,5 @@
 /* An instance's life through the public API: what it asks for (the
- * estimate is the allocation; the default instance fits in 384 KiB, 256 KiB
- * without the SVII-A tree), what
+ * estimate is the allocation; the default instance fits in 256 KiB), what
  * it keeps (copied names and labels; items across mode switches), how it
  * decides (matched, then repeated; the no-match policies on a fresh
  * instance; random repeatable from the seed), that it is deterministic and
@@ -140,22 +139,24 @@ static void test_default_memory_per_instance(void** state) {
   task2_channels(t2);
   assert_ok(NULL, coil_memory_estimate(NULL, t2, 4, &bytes[2]));
   for (int i = 0; i < 3; ++i) {
-    printf("  default memory per instance, %s: %llu bytes (%.1f KiB; limit 384 KiB)\n", what[i],
+    printf("  default memory per instance, %s: %llu bytes (%.1f KiB; limit 256 KiB)\n", what[i],
            (unsigned long long)bytes[i], (double)bytes[i] / 1024.0);
     assert_true(bytes[i] > 0);
-    assert_true(bytes[i] <= 384u * 1024u);
+    assert_true(bytes[i] <= 256u * 1024u);
   }
-  /* Without the SVII-A tree's storage (COIL_NO_MATCH_NONE), 256 KiB. */
+  /* The SVII-A tree's share (the default; COIL_NO_MATCH_NONE carves none
+   * of it): its nodes are kept, what growing it needs comes from the
+   * scratch a decision has anyway. */
   {
     coil_config none;
     uint64_t without = 0;
     assert_ok(NULL, coil_config_init(&none, sizeof none));
     none.no_match_policy = COIL_NO_MATCH_NONE;
     assert_ok(NULL, coil_memory_estimate(&none, t2, 4, &without));
-    printf("  without the tree, Task 2: %llu bytes (%.1f KiB; limit 256 KiB)\n",
-           (unsigned long long)without, (double)without / 1024.0);
+    printf("  without the tree, Task 2: %llu bytes (%.1f KiB)\n", (unsigned long long)without,
+           (double)without / 1024.0);
     assert_true(without < bytes[2]);
-    assert_true(without <= 256u * 1024u);
+    assert_true(bytes[2] - without <= 64u * 1024u);
   }
   /* And what the instance holds is what was estimated. */
   {

@@ -63,7 +63,12 @@ struct Box {
     for (int i = 0; i < times; ++i)
       mtm.push(as, va.data(), ps, vp.data(), true, !same_event || (i == 0 && !continues));
   }
-  void fit(Span usable = ~Span(0)) { tree.fit(mtm, ch_.a(), ch_.p(), usable); }
+  void fit(Span usable = ~Span(0)) {
+    Arena& scratch = mem_.arena();
+    const std::size_t before = scratch.used();
+    tree.fit(mtm, ch_.a(), ch_.p(), usable, 1, scratch);
+    assert_int_equal(scratch.used(), before);  // the growing arrays are given back
+  }
   // The decision for (affiliation, bearing), as (rotation, firing).
   std::pair<Label, Label> decide(Label aff, Label bear) const {
     const Label state[2] = {aff, bear};
