@@ -68,19 +68,24 @@ bool CandidateTree::init(Arena& arena, std::uint32_t capacity, std::uint32_t per
   work_per_case_ = limits.work_per_case;
   const std::uint32_t table = pow2_at_least(2 * std::uint64_t(capacity));
   class_mask_ = table - 1;
-  class_actions_ = arena.alloc_array_uninit<Label>(std::size_t(capacity) * actions);
-  node_channel_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
-  node_first_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
-  node_count_ = arena.alloc_array_uninit<std::uint16_t>(max_nodes_);
-  node_class_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
-  node_cases_ = arena.alloc_array_uninit<double>(max_nodes_);
-  node_agreeing_ = arena.alloc_array_uninit<double>(max_nodes_);
-  child_label_ = arena.alloc_array_uninit<std::uint8_t>(max_nodes_);
-  child_node_ = arena.alloc_array_uninit<std::uint32_t>(max_nodes_);
-  const bool ok = class_actions_ && node_channel_ && node_cases_ && node_agreeing_ && node_first_ &&
-                  node_count_ && node_class_ && child_label_ && child_node_;
+  const bool ok = carve_nodes(arena, max_nodes_, max_nodes_, std::size_t(capacity) * actions);
   cases_ = classes_ = nodes_ = children_ = 0;
   return arena.measuring_only() || ok;
+}
+
+bool CandidateTree::carve_nodes(Arena& arena, std::uint32_t nodes, std::uint32_t children,
+                                std::size_t class_labels) {
+  class_actions_ = arena.alloc_array_uninit<Label>(class_labels);
+  node_channel_ = arena.alloc_array_uninit<std::uint8_t>(nodes);
+  node_first_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
+  node_count_ = arena.alloc_array_uninit<std::uint16_t>(nodes);
+  node_class_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
+  node_cases_ = arena.alloc_array_uninit<double>(nodes);
+  node_agreeing_ = arena.alloc_array_uninit<double>(nodes);
+  child_label_ = arena.alloc_array_uninit<std::uint8_t>(children);
+  child_node_ = arena.alloc_array_uninit<std::uint32_t>(children);
+  return class_actions_ && node_channel_ && node_cases_ && node_agreeing_ && node_first_ &&
+         node_count_ && node_class_ && child_label_ && child_node_;
 }
 
 bool CandidateTree::carve_growth(Arena& scratch) {
@@ -464,19 +469,9 @@ bool CandidateTree::copy_of(Arena& arena, const CandidateTree& o) {
   capacity_ = o.nodes_;
   const std::uint32_t nodes = std::max(o.nodes_, 1u), kids = std::max(o.children_, 1u);
   const std::uint32_t classes = std::max(o.classes_, 1u);
-  node_channel_ = arena.alloc_array_uninit<std::uint8_t>(nodes);
-  node_first_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
-  node_count_ = arena.alloc_array_uninit<std::uint16_t>(nodes);
-  node_class_ = arena.alloc_array_uninit<std::uint32_t>(nodes);
-  node_cases_ = arena.alloc_array_uninit<double>(nodes);
-  node_agreeing_ = arena.alloc_array_uninit<double>(nodes);
-  child_label_ = arena.alloc_array_uninit<std::uint8_t>(kids);
-  child_node_ = arena.alloc_array_uninit<std::uint32_t>(kids);
-  class_actions_ = arena.alloc_array_uninit<Label>(std::size_t(classes) * std::max(na_, 1u));
+  const bool ok = carve_nodes(arena, nodes, kids, std::size_t(classes) * std::max(na_, 1u));
   if (arena.measuring_only()) return true;
-  if (!(node_channel_ && node_first_ && node_count_ && node_class_ && node_cases_ &&
-        node_agreeing_ && child_label_ && child_node_ && class_actions_))
-    return false;
+  if (!ok) return false;
   std::memcpy(node_channel_, o.node_channel_, o.nodes_);
   std::memcpy(node_first_, o.node_first_, sizeof(std::uint32_t) * o.nodes_);
   std::memcpy(node_count_, o.node_count_, sizeof(std::uint16_t) * o.nodes_);

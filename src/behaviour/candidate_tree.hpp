@@ -157,6 +157,10 @@ class CandidateTree {
   // The growing arrays, from the scratch arena for one fit (nullptr
   // outside it); false when it is too small.
   bool carve_growth(Arena& scratch);
+  // The fitted tree's arrays: `nodes` nodes, `children` child slots, the
+  // classes' action labels.
+  bool carve_nodes(Arena& arena, std::uint32_t nodes, std::uint32_t children,
+                   std::size_t class_labels);
   // fit() once the growing arrays are carved.
   void grow_from(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
                  std::uint32_t min_candidates);
