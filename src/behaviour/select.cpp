@@ -115,11 +115,10 @@ void select_action(const Ltm& ltm, const SideSpace& a_space, const SideSpace& p_
   // True when the expert withholds item i's action in this state: some
   // action channel it moves is withheld at the label of a channel decisions
   // use, marginally or within the anchor's label.
-  const bool any_withheld = params.withheld.cells != nullptr && perception != nullptr;
   const Span consulted = params.relevant & p_space.full_span();
   auto withheld = [&](std::uint32_t i) {
-    return any_withheld && withheld_channels(params.withheld, a_space, p_space, consulted,
-                                             perception, actions + std::size_t(i) * na) != 0;
+    return withheld_channels(params.withheld, a_space, p_space, consulted, perception,
+                             actions + std::size_t(i) * na) != 0;
   };
   // Marks the items of one kind whose P-category holds the state (and,
   // when `within` is not 0, whose P-span strictly contains it) and whose
