@@ -2,8 +2,10 @@
 
 namespace arena {
 
-void CandidateTree::fit(const std::vector<SymbolicCandidate>& candidates) {
+void CandidateTree::fit(const std::vector<SymbolicCandidate>& candidates,
+                        TreeCloner::Unseen unseen) {
   tree_ = TreeCloner();
+  tree_.set_unseen(unseen);
   cases_ = 0;
   for (const SymbolicCandidate& c : candidates) {
     tree_.record(c.perception, c.actions);

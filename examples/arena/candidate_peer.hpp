@@ -36,8 +36,10 @@ struct SymbolicCandidate {
 
 class CandidateTree {
  public:
-  // Grows (and prunes) the tree on the candidates.
-  void fit(const std::vector<SymbolicCandidate>& candidates);
+  // Grows (and prunes) the tree on the candidates; `unseen` as
+  // TreeCloner's (the peer row: C4.5's node majority).
+  void fit(const std::vector<SymbolicCandidate>& candidates,
+           TreeCloner::Unseen unseen = TreeCloner::Unseen::NodeMajority);
   StateDecision decide(const std::vector<double>& perception) const {
     return tree_.decide(perception);
   }

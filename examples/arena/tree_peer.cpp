@@ -163,6 +163,7 @@ int TreeCloner::grow(const std::vector<Row>& rows, std::vector<bool>& used) {
   }
   for (const Row& r : rows) {  // an unknown value goes down every branch
     if (!std::isnan(x_[r.at][channel])) continue;
+    nodes_[std::size_t(index)].unknown[y_[r.at]] += r.weight;
     for (auto& [label, sub] : parts)
       sub.push_back({r.at, r.weight * part_weight[label] / known_weight});
   }
@@ -203,7 +204,18 @@ StateDecision TreeCloner::decide(const std::vector<double>& perception) const {
     const Node& nd = nodes_[std::size_t(at)];
     if (nd.channel < 0) break;
     auto it = nd.child.find(perception[std::size_t(nd.channel)]);
-    if (it == nd.child.end()) break;  // a label this split never saw: this node decides
+    if (it == nd.child.end()) {  // a label this split never saw: this node decides
+      if (unseen_ == Unseen::NodeMajority) break;
+      const std::vector<double>* tied = nullptr;
+      d.best.decided = true;
+      d.best.actions = *situations(at, &tied);
+      if (tied != nullptr) {
+        d.tie = true;
+        d.runner_up.decided = true;
+        d.runner_up.actions = *tied;
+      }
+      return d;
+    }
     at = it->second;
   }
   const Majority m = majority(nodes_[std::size_t(at)].counts);
@@ -216,6 +228,53 @@ StateDecision TreeCloner::decide(const std::vector<double>& perception) const {
     d.runner_up.actions = *m.second;
   }
   return d;
+}
+
+const std::vector<double>* TreeCloner::situations(int node,
+                                                  const std::vector<double>** tied) const {
+  // C4.5's estimate of a leaf's accuracy (libcoil's CandidateTree::confidence).
+  auto confidence = [](const Counts& counts) {
+    const double n = total(counts);
+    if (!(n > 0.0)) return 0.0;
+    const double errors = n - majority(counts).best_n;
+    const double upper = (errors + pessimistic_extra_errors(n, errors, kConfidence)) / n;
+    return std::min(std::max(1.0 - upper, 0.0), 1.0);
+  };
+  std::vector<std::pair<const std::vector<double>*, double>> votes;  // in the order met
+  auto vote = [&](const std::vector<double>* klass, double v) {
+    for (auto& kv : votes)
+      if (*kv.first == *klass) {
+        kv.second += v;
+        return;
+      }
+    votes.push_back({klass, v});
+  };
+  const Node& top = nodes_[std::size_t(node)];
+  if (!top.unknown.empty()) vote(majority(top.unknown).best, confidence(top.unknown));
+  std::vector<int> stack;
+  for (auto it = top.child.rbegin(); it != top.child.rend(); ++it) stack.push_back(it->second);
+  while (!stack.empty()) {  // preorder, children in label order
+    const Node& nd = nodes_[std::size_t(stack.back())];
+    stack.pop_back();
+    if (nd.channel < 0) {
+      vote(majority(nd.counts).best, confidence(nd.counts));
+      continue;
+    }
+    for (auto it = nd.child.rbegin(); it != nd.child.rend(); ++it) stack.push_back(it->second);
+  }
+  const std::vector<double>* best = majority(top.counts).best;
+  double best_v = 0.0;
+  for (const auto& kv : votes)
+    if (*kv.first == *best) best_v = kv.second;
+  for (const auto& kv : votes)
+    if (kv.second > best_v) {
+      best = kv.first;
+      best_v = kv.second;
+    }
+  *tied = nullptr;
+  for (const auto& kv : votes)
+    if (*kv.first != *best && std::fabs(kv.second - best_v) < 1e-12) *tied = kv.first;
+  return best;
 }
 
 std::size_t TreeCloner::leaves() const {

@@ -33,6 +33,16 @@ namespace arena {
 
 class TreeCloner {
  public:
+  // What decides a label a split never saw: C4.5's node majority (the
+  // peers), or the node's situations as libcoil's SVII-A tree decides it
+  // (its oracle in tests/test_library_tree.cpp): each leaf below votes for
+  // its class with its confidence, and so do the node's cases that do not
+  // know the channel, as one group; most confidence wins, equal to the
+  // node's majority stays with it, else the first met (the group, then the
+  // leaves in label order).
+  enum class Unseen { NodeMajority, Situations };
+  void set_unseen(Unseen u) { unseen_ = u; }
+
   // One case: NaN in `perception` is an unknown value.
   void record(const std::vector<double>& perception, const std::vector<double>& actions,
               double weight = 1.0);
@@ -50,9 +60,10 @@ class TreeCloner {
 
  private:
   struct Node {
-    int channel = -1;                              // -1: a leaf
-    std::map<double, int> child;                   // label -> node index
-    std::map<std::vector<double>, double> counts;  // action vector -> weight here
+    int channel = -1;                               // -1: a leaf
+    std::map<double, int> child;                    // label -> node index
+    std::map<std::vector<double>, double> counts;   // action vector -> weight here
+    std::map<std::vector<double>, double> unknown;  // of them, not knowing `channel`
   };
   struct Row {
     std::size_t at;  // index of the case
@@ -62,6 +73,10 @@ class TreeCloner {
   // Estimated errors of the subtree at `node` (pruning it where a leaf
   // would do no worse).
   double prune(int node);
+  // Unseen::Situations at `node`: the class, and a tie's other class (or
+  // nullptr).
+  const std::vector<double>* situations(int node, const std::vector<double>** tied) const;
+  Unseen unseen_ = Unseen::NodeMajority;
 
   std::vector<std::vector<double>> x_;
   std::vector<std::vector<double>> y_;

@@ -118,10 +118,14 @@ std::size_t CandidateTree::fit_scratch_bytes(std::uint32_t capacity, std::uint32
 
 double CandidateTree::fit_steps(double capacity, double perceptions, double actions) {
   // Reading the cases (a nearest label per channel, up to 255 labels each),
-  // the row visits of the work budget, and a node's per-channel overhead.
+  // the row visits of the work budget, a node's per-channel overhead, and
+  // past the budget the unseen labels' votes along one path (at most P
+  // nodes, each its rows twice and its subtree).
+  const double rows = double(kLimits.rows_per_case) * capacity + 8.0;
+  const double nodes = double(kLimits.nodes_per_case) * capacity + 1.0;
   return capacity * (perceptions + actions) * 255.0 +
          double(kLimits.work_per_case) * capacity * (perceptions + 1.0) +
-         (4.0 * capacity + 1.0) * perceptions * 4.0;
+         nodes * perceptions * 4.0 + perceptions * (2.0 * rows + nodes);
 }
 
 void CandidateTree::fit(const Mtm& mtm, const SideSpace& actions, const SideSpace& perceptions,
@@ -427,7 +431,47 @@ double CandidateTree::grow(std::uint32_t begin, std::uint32_t end) {
     children_ = first;
     return as_leaf;
   }
+  decide_unseen(node, begin, end, channel);
   return subtree;
+}
+
+void CandidateTree::decide_unseen(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
+                                  std::uint32_t channel) {
+  // The votes, into hist_ (touched_ lists the classes): first the node's
+  // cases that do not know the channel, as one group; then each leaf of
+  // the subtree, nodes (node, nodes_), made in preorder.  A vote is the
+  // group's or the leaf's confidence in its majority.
+  std::uint32_t unknown = 0;
+  for (std::uint32_t i = begin; i < end; ++i)
+    if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == kUnknown) order_[unknown++] = i;
+  std::uint32_t touched = 0;
+  if (unknown > 0) {
+    std::uint32_t klass = 0, t = 0;
+    const double n = tally(order_, unknown, nullptr, &klass, &t);
+    const double vote = confidence(Leaf{0, n, hist_[klass]});
+    untally(t);
+    touched_[touched++] = klass;
+    hist_[klass] = vote;
+  }
+  for (std::uint32_t n = node + 1; n < nodes_; ++n) {
+    if (node_channel_[n] != kLeaf) continue;
+    const std::uint32_t c = node_class_[n];
+    if (hist_[c] == 0.0) touched_[touched++] = c;
+    hist_[c] += confidence(Leaf{n + 1, node_cases_[n], node_agreeing_[n]});
+  }
+  // The most confidence; equal to the cases' majority's, the majority.
+  std::uint32_t best = node_class_[node];
+  for (std::uint32_t k = 0; k < touched; ++k)
+    if (hist_[touched_[k]] > hist_[best]) best = touched_[k];
+  untally(touched);
+  // Its evidence: of the node's cases, the weight of those in its class.
+  for (std::uint32_t i = begin; i < end; ++i) order_[i - begin] = i;
+  std::uint32_t t = 0;
+  tally(order_, end - begin, nullptr, nullptr, &t);
+  node_agreeing_[node] = hist_[best];
+  untally(t);
+  node_class_[node] = best;
+  work_ += 2 * (end - begin) + (nodes_ - node);
 }
 
 double CandidateTree::confidence(const Leaf& leaf) {

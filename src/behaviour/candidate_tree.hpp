@@ -28,16 +28,26 @@
 // information with the unknown ones as one more branch; an unknown case
 // goes down every branch, its weight shared in proportion to the known
 // weight there.  Pessimistic subtree-replacement pruning at confidence
-// 0.25, done as each subtree is finished.  A label a split never saw is
-// decided by that node's majority.  Majority ties go to the action labels
-// declared first (per channel, in order).
+// 0.25, done as each subtree is finished.  Majority ties go to the action
+// labels declared first (per channel, in order).
+//
+// A label a split never saw (beyond C4.5, which gives it the node's
+// majority) is a situation the demonstration did not show there, and is
+// decided by the situations the node holds: each leaf below votes for its
+// class with its confidence, and so do the node's cases that do not know
+// the channel, as one group; the class of most confidence wins (equal to
+// the majority's, the majority).  The majority counts cases, and an action
+// the expert repeats in one situation (Task 2's shots: an enemy takes
+// eight hits) outnumbers what it does in many; "nothing visible", seen for
+// a tick or two, was answered with fire.  docs/DESIGN.md "The SVII-A tree".
 //
 // Bounded: the tree is grown in storage carved at create for a full MTM of
 // N candidates: at most 4N + 1 nodes, 8N + 8 row copies on the growing
 // path, and 64 row visits per candidate and usable channel; a split past
 // any of them is not made (the node stays a leaf) and counted.  Fitting is
-// O(64 N (P + 1)) row visits plus O(N A) to read the cases.  Decisions walk
-// at most P nodes.  No allocation after init.
+// O(64 N (P + 1)) row visits plus O(N A) to read the cases, and for the
+// unseen labels P (4N + 1) node visits.  Decisions walk at most P nodes.
+// No allocation after init.
 #pragma once
 
 #include <cstddef>
@@ -98,7 +108,9 @@ class CandidateTree {
   // The majority action labels of the leaf `perception` (one label index
   // per perception channel) leads to, into `actions`, and that leaf into
   // `leaf` (may be nullptr); false when the tree has no case.  A label a
-  // split never saw stops at that split: its node is the leaf.
+  // split never saw stops at that split: its node is the leaf, deciding
+  // by its situations (above), its evidence the node's cases and those of
+  // them in the class decided.
   bool decide(const Label* perception, Label* actions, Leaf* leaf = nullptr) const;
 
   // How sure a decision by `leaf` is, in [0, 1]: C4.5's own estimate of a
@@ -152,6 +164,10 @@ class CandidateTree {
   // declared first.
   bool better_class(std::uint32_t a, double wa, std::uint32_t b, double wb) const;
   Split evaluate(std::uint32_t begin, std::uint32_t end, std::uint32_t channel, double n);
+  // Once `node`'s subtree has grown (and stayed): what it decides for a
+  // label its split never saw, into its class and agreeing weight.
+  void decide_unseen(std::uint32_t node, std::uint32_t begin, std::uint32_t end,
+                     std::uint32_t channel);
 
   std::uint32_t capacity_ = 0, np_ = 0, na_ = 0;
   // The growing arrays, from the scratch arena for one fit (nullptr

@@ -23,7 +23,7 @@ WorkBound tick_work_bound(const coil_config& config, const coil_channel_def* def
 
 // Past this many steps a configuration is rejected (about a second on a
 // 2020s desktop core; the defaults with 63 binary perception channels are
-// at 3.8e7, docs/DESIGN.md "Bounded cost").
+// at 3.9e7, docs/DESIGN.md "Bounded cost").
 constexpr double kMaxTickSteps = 1e9;
 
 // COIL_OK, or COIL_ERR_INVALID_ARGUMENT with a sentence naming the cap to

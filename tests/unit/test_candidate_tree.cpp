@@ -15,6 +15,8 @@
 //    an A-event whose first candidates were evicted;
 //  - a leaf's confidence (C4.5's estimate of its accuracy), and the leaf
 //    and evidence decide() gives;
+//  - a label a split never saw: the leaves below and the cases that do
+//    not know the channel vote with their confidence, not their cases;
 //  - the caps: a tree grown in the room of one candidate stays one leaf;
 //  - a copy decides as its original.
 #include <cmath>
@@ -93,8 +95,10 @@ void unknown_values(void**) {
   // toward bearing CW and four left toward bearing ACW (affiliation
   // outside).  Affiliation has one known label, so bearing splits: gain
   // 8/14 x 1 bit.  The six go down both branches with weight 3 each,
-  // outvoted there by the four turns; a bearing no case had (ahead) is
-  // decided by the root's majority, fire (6 against 4 and 4).
+  // outvoted there by the four turns.  A bearing no case had (ahead) is
+  // decided by the root's situations: the six that do not know bearing
+  // vote fire with their confidence, 0.25^(1/6) = 0.79, against each
+  // leaf's 4 of 7 (about 0.37 for right, the same for left).
   b.add(kFireOnly, {kStill, kShoot}, kAffOnly, {kEnemy, 0}, 6);
   b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 4);
   b.add(kRotOnly, {kLeft, kHold}, kBearOnly, {0, kBLeft}, 4);
@@ -184,10 +188,52 @@ void leaf_confidence(void**) {
   assert_true(b.tree.decide(state, out, &leaf));
   assert_int_equal(out[kRot], kLeft);
   assert_true(leaf.number > 1 && leaf.cases == 4.0 && leaf.agreeing == 3.0);
-  const Label unseen[2] = {0, kBAhead};  // stops at the root: 8 cases, 5 turn right
+  // A bearing no case had stops at the root (8 cases, 5 turn right): the
+  // leaves vote, right with 0.25^(1/4) = 0.71 against left's 3 of 4.
+  const Label unseen[2] = {0, kBAhead};
   assert_true(b.tree.decide(unseen, out, &leaf));
   assert_true(leaf.number == 1 && leaf.cases == 8.0 && leaf.agreeing == 5.0);
   assert_int_equal(out[kRot], kRight);
+}
+
+void unseen_label_situations(void**) {
+  // A label a split never saw is a situation the demonstration did not
+  // show: what the expert does across the situations below decides, not
+  // what fills most of its candidates.  Six fire at bearing ahead (bursts
+  // at one enemy), two turn right at CW and two at ACW (the search, turning
+  // away).  The root splits on bearing into three pure leaves; "no bearing"
+  // (100) is decided by their votes: fire 0.25^(1/6) = 0.79 against right
+  // 0.25^(1/2) + 0.25^(1/2) = 1.0, though fire has 6 cases of 10.
+  Channels ch(specs());
+  Box b(ch);
+  b.add(kFireOnly, {kStill, kShoot}, kBearOnly, {0, kBAhead}, 6);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 2);
+  b.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBLeft}, 2);
+  b.fit();
+  assert_int_equal(b.tree.leaves(), 3);
+  assert_true(b.decide(0, kBAhead) == std::make_pair(kStill, kShoot));
+  const Label unseen[2] = {0, kBNone};
+  Label out[2] = {99, 99};
+  CandidateTree::Leaf leaf;
+  assert_true(b.tree.decide(unseen, out, &leaf));
+  assert_true(out[kRot] == kRight && out[kFire] == kHold);
+  assert_true(leaf.number == 1 && leaf.cases == 10.0 && leaf.agreeing == 4.0);
+  // With two more firing cases, fire's one leaf (0.25^(1/8) = 0.84) is
+  // still outvoted: a vote grows slowly with its leaf's cases.
+  Box d(ch);
+  d.add(kFireOnly, {kStill, kShoot}, kBearOnly, {0, kBAhead}, 8);
+  d.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 2);
+  d.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBLeft}, 2);
+  d.fit();
+  assert_true(d.decide(0, kBNone) == std::make_pair(kRight, kHold));
+  // One right turn fewer at ACW leaves a leaf of one (0.25), and right's
+  // 0.75 loses to fire's 0.79.
+  Box c(ch);
+  c.add(kFireOnly, {kStill, kShoot}, kBearOnly, {0, kBAhead}, 6);
+  c.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBRight}, 2);
+  c.add(kRotOnly, {kRight, kHold}, kBearOnly, {0, kBLeft}, 1);
+  c.fit();
+  assert_true(c.decide(0, kBNone) == std::make_pair(kStill, kShoot));
 }
 
 void weights_and_ties(void**) {
@@ -320,17 +366,17 @@ void caps_and_copy(void**) {
     }
   // The work bound grows linearly in MTM's capacity.
   assert_true(CandidateTree::fit_steps(200, 6, 2) ==
-              2 * CandidateTree::fit_steps(100, 6, 2) - (6 * 4.0));
+              2 * CandidateTree::fit_steps(100, 6, 2) - (6 * 4.0 + 6 * 17.0));
 }
 
 }  // namespace
 
 int main() {
   const struct CMUnitTest tests[] = {
-      cmocka_unit_test(unknown_values),     cmocka_unit_test(one_event_one_vote),
-      cmocka_unit_test(leaf_confidence),    cmocka_unit_test(weights_and_ties),
-      cmocka_unit_test(pruning_and_usable), cmocka_unit_test(gain_ratio),
-      cmocka_unit_test(caps_and_copy),
+      cmocka_unit_test(unknown_values),   cmocka_unit_test(one_event_one_vote),
+      cmocka_unit_test(leaf_confidence),  cmocka_unit_test(unseen_label_situations),
+      cmocka_unit_test(weights_and_ties), cmocka_unit_test(pruning_and_usable),
+      cmocka_unit_test(gain_ratio),       cmocka_unit_test(caps_and_copy),
   };
   return cmocka_run_group_tests(tests, nullptr, nullptr);
 }

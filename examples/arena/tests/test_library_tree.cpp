@@ -10,7 +10,9 @@
 // (coil_experimental_usable_channels), each A-event's equal cases once
 // (coil_experimental_candidate.batch_start); then every perceptual state whose
 // decision coil_query says the tree made (COIL_OUTCOME_TREE) must carry the
-// arena tree's action, or one of its tied actions.
+// arena tree's action, or one of its tied actions.  The arena's tree decides
+// a label a split never saw as libcoil's does (by the votes of the node's
+// situations, TreeCloner::Unseen::Situations), which its `cand` row does not.
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -97,7 +99,7 @@ void check_against_arena(const ArenaConfig& cfg, const std::string& path,
     cands.push_back(std::move(s));
   }
   CandidateTree oracle;
-  oracle.fit(cands);
+  oracle.fit(cands, TreeCloner::Unseen::Situations);
 
   // Every state, the odometer over the perception channels' labels.
   std::vector<std::size_t> at(perception.size(), 0);
