@@ -440,37 +440,39 @@ void CandidateTree::decide_unseen(std::uint32_t node, std::uint32_t begin, std::
   // The votes, into hist_ (touched_ lists the classes): first the node's
   // cases that do not know the channel, as one group; then each leaf of
   // the subtree, nodes (node, nodes_), made in preorder.  A vote is the
-  // group's or the leaf's confidence in its majority.
+  // group's or the leaf's confidence in its majority; a vote of 0 is not
+  // cast (it changes nothing, and would list its class again: there are
+  // more leaves than touched_ has room for).
+  std::uint32_t touched = 0;
+  auto vote = [&](std::uint32_t klass, double v) {
+    if (!(v > 0.0)) return;
+    if (hist_[klass] == 0.0) touched_[touched++] = klass;
+    hist_[klass] += v;
+  };
   std::uint32_t unknown = 0;
   for (std::uint32_t i = begin; i < end; ++i)
     if (case_labels_[std::size_t(rows_[i].at) * np_ + channel] == kUnknown) order_[unknown++] = i;
-  std::uint32_t touched = 0;
   if (unknown > 0) {
     std::uint32_t klass = 0, t = 0;
     const double n = tally(order_, unknown, nullptr, &klass, &t);
-    const double vote = confidence(Leaf{0, n, hist_[klass]});
+    const double v = confidence(Leaf{0, n, hist_[klass]});
     untally(t);
-    touched_[touched++] = klass;
-    hist_[klass] = vote;
+    vote(klass, v);
   }
-  for (std::uint32_t n = node + 1; n < nodes_; ++n) {
-    if (node_channel_[n] != kLeaf) continue;
-    const std::uint32_t c = node_class_[n];
-    if (hist_[c] == 0.0) touched_[touched++] = c;
-    hist_[c] += confidence(Leaf{n + 1, node_cases_[n], node_agreeing_[n]});
-  }
+  for (std::uint32_t n = node + 1; n < nodes_; ++n)
+    if (node_channel_[n] == kLeaf)
+      vote(node_class_[n], confidence(Leaf{n + 1, node_cases_[n], node_agreeing_[n]}));
   // The most confidence; equal to the cases' majority's, the majority.
   std::uint32_t best = node_class_[node];
   for (std::uint32_t k = 0; k < touched; ++k)
     if (hist_[touched_[k]] > hist_[best]) best = touched_[k];
   untally(touched);
   // Its evidence: of the node's cases, the weight of those in its class.
-  for (std::uint32_t i = begin; i < end; ++i) order_[i - begin] = i;
-  std::uint32_t t = 0;
-  tally(order_, end - begin, nullptr, nullptr, &t);
-  node_agreeing_[node] = hist_[best];
-  untally(t);
+  double agreeing = 0.0;
+  for (std::uint32_t i = begin; i < end; ++i)
+    if (case_class_[rows_[i].at] == best) agreeing += rows_[i].weight;
   node_class_[node] = best;
+  node_agreeing_[node] = agreeing;
   work_ += 2 * (end - begin) + (nodes_ - node);
 }
 

@@ -45,9 +45,11 @@
 // N candidates: at most 4N + 1 nodes, 8N + 8 row copies on the growing
 // path, and 64 row visits per candidate and usable channel; a split past
 // any of them is not made (the node stays a leaf) and counted.  Fitting is
-// O(64 N (P + 1)) row visits plus O(N A) to read the cases, and for the
-// unseen labels P (4N + 1) node visits.  Decisions walk at most P nodes.
-// No allocation after init.
+// O(64 N (P + 1)) row visits plus O(N A) to read the cases; the unseen
+// labels' votes are counted in that budget, and past it take at most P
+// (2 (8N + 8) + 4N + 1) more (the nodes on one path, each its rows twice
+// and its subtree).  Decisions walk at most P nodes.  No allocation after
+// init.
 #pragma once
 
 #include <cstddef>
